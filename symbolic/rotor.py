@@ -49,8 +49,8 @@ def shaft_point(axial_position):
     return (0, axial_position - CORE_POSITION.symbol, 0)
 
 
-def gyroscopic_moments(body: RigidBody = ROTOR) -> dict:
-    """Generalized gyroscopic moments of a spinning rigid rotor (Genta 2005, Eq. 4.x)."""
-    j_omega = POLAR_INERTIA.symbol * SPEED.symbol
+def gyroscopic_moments(body: RigidBody = ROTOR, speed=SPEED.symbol) -> dict:
+    """Generalized gyroscopic moments of a rigid rotor spinning at ``speed`` (Genta 2005, Ch. 4)."""
+    j_omega = POLAR_INERTIA.symbol * speed
     return {f"{body.name}_roll": j_omega * body.q_dot("yaw"),
             f"{body.name}_yaw": -j_omega * body.q_dot("roll")}

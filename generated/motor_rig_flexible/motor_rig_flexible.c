@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_flexible
  * Traction motor on a test rig with elastic shaft and bearings (the paper's FM)
- * symbolic source digest 4f1d20c256cea633bf6ae446639dcf7f30c9a7bdcc0044863466b5ca14a5fbf9, CasADi 3.8.2
+ * symbolic source digest e9800dc4ab617bfe9804e8ec5a77174daea6c76de9ccfa1b515fa41cccd4cad0, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
