@@ -4,7 +4,7 @@ Imports numpy, casadi, xarray and friends, never sympy or ``symbolic``.
 
 >>> from runtime import Model, Parameters
 >>> Model.variants()
-['motor_rig_flexible', 'motor_rig_rigid']
+['locomotive_flexible', 'locomotive_rigid', 'motor_rig_flexible', 'motor_rig_rigid']
 """
 from .errors import (ParameterError, SimulationDiverged, StaleModelError, TmdynError,  # noqa: F401
                      UnstableStepError)

@@ -16,7 +16,7 @@ from .errors import OptionError, SimulationDiverged, StepSizeWarning, UnstableSt
 from .parameters import Parameters
 
 METHODS = ("zhai", "rk4")
-#: |state| beyond which a run counts as diverged, by unit
+#: |state - initial state| beyond which a run counts as diverged, by unit
 RUNAWAY_LIMITS = {"m": 0.1, "rad": 1.0, "m/s": 100.0, "rad/s": 1.0e4}
 STEPS_PER_PERIOD = 20  # default dt resolves the fastest linear mode with this many steps
 ACCURACY_FRACTION = 0.5  # warn above this fraction of the stability bound
@@ -69,11 +69,12 @@ def _positive_number(name: str, value, unit: str) -> float:
     return value
 
 
-def initial_conditions(model, params: Parameters, initial_state, initial_velocity):
+def initial_conditions(model, params: Parameters, initial_state, initial_velocity, excitation=None):
     n = model.n
+    steady_v = None
     if isinstance(initial_state, str):
         if initial_state == "static":
-            q0 = model.static_equilibrium(params)
+            q0, steady_v = model.steady_state(params, excitation=excitation)
         elif initial_state == "zero":
             q0 = np.zeros(n)
         else:
@@ -86,24 +87,27 @@ def initial_conditions(model, params: Parameters, initial_state, initial_velocit
         q0 = np.array([float(initial_state.get(k, 0.0)) for k in model.state_names])
     else:
         q0 = np.asarray(initial_state, dtype=float).ravel()
-    v0 = np.zeros(n) if initial_velocity is None else np.asarray(initial_velocity, dtype=float).ravel()
+    if initial_velocity is not None:
+        v0 = np.asarray(initial_velocity, dtype=float).ravel()
+    else:
+        v0 = steady_v if steady_v is not None else np.zeros(n)
     for name, x in (("initial_state", q0), ("initial_velocity", v0)):
         if x.shape != (n,) or not np.all(np.isfinite(x)):
             raise OptionError(f"{name} must be {n} finite values (states {model.state_names}), got shape {x.shape}")
     return q0, v0
 
 
-def step_bound(model, params, method, q0, initial_state):
+def step_bound(model, params, method, q0, initial_state, v0=None, excitation=None):
     """Stability bound at the initial state and at the loaded static state, whichever is tighter.
 
     Contacts open at an unloaded start have no stiffness yet, so the bound there
     alone would be far too generous.
     """
-    bound, omega = model.stability_bound(params, method, q=q0)
+    bound, omega = model.stability_bound(params, method, q=q0, q_dot=v0, excitation=excitation)
     if not (isinstance(initial_state, str) and initial_state == "static"):
         from .errors import TmdynError
         try:
-            loaded = model.stability_bound(params, method)
+            loaded = model.stability_bound(params, method, excitation=excitation)
         except TmdynError as exc:
             warnings.warn(f"stability bound from the initial state only ({exc})", StepSizeWarning, stacklevel=3)
         else:
@@ -113,15 +117,18 @@ def step_bound(model, params, method, q0, initial_state):
 
 
 def _runaway_limits(model, overrides) -> np.ndarray:
-    units = [s["unit"] for s in model.manifest["states"]] + [r["unit"] for r in model.manifest["rates"]]
+    """Per state and rate: the size beyond which a run counts as diverged (none for cyclic angles)."""
+    states = model.manifest["states"]
     limits = dict(RUNAWAY_LIMITS)
     limits.update(overrides or {})
-    return np.array([limits.get(u, np.inf) for u in units])
+    angle = [np.inf if s.get("cyclic") else limits.get(s["unit"], np.inf) for s in states]
+    return np.array(angle + [limits.get(r["unit"], np.inf) for r in model.manifest["rates"]])
 
 
 def simulate(model, params: Parameters, t_end: float, dt: float | None = None, method: str = "zhai",
              output_interval: float | None = None, initial_state="static", initial_velocity=None,
-             progress: bool = False, allow_unstable_dt: bool = False, runaway_limits: dict | None = None):
+             progress: bool = False, allow_unstable_dt: bool = False, runaway_limits: dict | None = None,
+             track=None, seed: int = 0):
     """Integrate ``model`` from t = 0 to ``t_end`` [s] and return a :class:`runtime.result.Result`.
 
     dt [s]: time step; default 1/20 of the period of the fastest linear mode at
@@ -130,15 +137,27 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     initial_state: 'static' (equilibrium with the forcing frozen at t = 0),
     'zero', an array, or a dict of state values. A dt beyond the estimated
     stability bound raises UnstableStepError unless ``allow_unstable_dt``.
+    track: for models that read a track irregularity (the locomotive), a
+    :class:`runtime.irregularity.TrackIrregularity` or a case (1 'none',
+    2 'measured', 3 'aar6', 4 'aar5'; default none), generated with ``seed``; the
+    profile is stored with the result.
     """
     from .result import Result
 
     if method not in METHODS:
         raise OptionError(f"method = {method!r}: allowed {list(METHODS)}")
     t_end = _positive_number("t_end", t_end, "s")
-    p = model.parameter_vector(params)
-    q0, v0 = initial_conditions(model, params, initial_state, initial_velocity)
-    dt_bound, omega_max = step_bound(model, params, method, q0, initial_state)
+    table, profile = None, None
+    if model.excitation is not None:
+        if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+            raise OptionError(f"seed must be an integer >= 0, got {seed!r}")
+        table, profile = model.excitation_table(params, ("none" if track is None else track, int(seed)), t_end) \
+            if not hasattr(track, "table") else model.excitation_table(params, track, t_end)
+    elif track is not None:
+        raise OptionError(f"model {model.name!r} has no track; track = {track!r} applies to the locomotive models")
+    p = model.parameter_vector(params, table)
+    q0, v0 = initial_conditions(model, params, initial_state, initial_velocity, table)
+    dt_bound, omega_max = step_bound(model, params, method, q0, initial_state, v0, table)
     if dt is None:
         dt = nice_step(2 * math.pi / omega_max / STEPS_PER_PERIOD)
     dt = _positive_number("dt", dt, "s")
@@ -177,7 +196,7 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
             picks = [j for j in range(per_chunk) if (raw_index + j + 1) % keep_every == 0]
             raw_index += per_chunk
             kept = samples[:, picks][:, : n_samples - stored]
-            _check_divergence(model, kept, limits, n, rows, params, method, dt)
+            _check_divergence(model, kept, limits, n, rows, params, method, dt, profile)
             rows.append(kept)
             stored += kept.shape[1]
             if bar is not None:
@@ -187,20 +206,24 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
             bar.close()
     data = np.concatenate(rows, axis=1)
     return Result.from_samples(model, params, data, method=method, dt=dt, t_end=t_end,
-                               dt_bound=dt_bound, omega_max=omega_max)
+                               dt_bound=dt_bound, omega_max=omega_max, track=profile)
 
 
-def _check_divergence(model, kept, limits, n, rows, params, method, dt):
-    """Stop at the first sample with non-finite values, runaway states or an output beyond its limit."""
+def _check_divergence(model, kept, limits, n, rows, params, method, dt, profile=None):
+    """Stop at the first sample with non-finite values, runaway states or an output beyond its limit.
+
+    A state runs away when it moves from its initial value by more than its limit.
+    """
     states = kept[1:1 + 2 * n]
-    bad = ~np.isfinite(kept).all(axis=0) | (np.abs(states) > limits[:, None]).any(axis=0)
+    start = rows[0][1:1 + 2 * n, 0]
+    bad = ~np.isfinite(kept).all(axis=0) | (np.abs(states - start[:, None]) > limits[:, None]).any(axis=0)
     for o in model.manifest["outputs"]:  # outputs with a limit are convergence checks of in-step solves
         if "limit" in o:
             values = np.abs(kept[1 + 2 * n + o["offset"]])
             over = values > o["limit"]
             if over.any() and (not bad.any() or np.argmax(over) <= np.argmax(bad)):
                 j = int(np.argmax(over))
-                _stop(model, params, rows, kept, j, method, dt, {o["name"]: float(values[j])},
+                _stop(model, params, rows, kept, j, method, dt, profile, {o["name"]: float(values[j])},
                       f"the in-step solve did not converge: {o['name']} = {values[j]:.3g} {o['unit']} > "
                       f"{o['limit']:g}; {o.get('limit_reason', o['description'])}")
     if not bad.any():
@@ -209,18 +232,18 @@ def _check_divergence(model, kept, limits, n, rows, params, method, dt):
     names = model.state_names + [r["name"] for r in model.manifest["rates"]]
     column = states[:, j]
     offending = {names[i]: float(column[i]) for i in range(2 * n)
-                 if not np.isfinite(column[i]) or abs(column[i]) > limits[i]} or {"outputs": float("nan")}
+                 if not np.isfinite(column[i]) or abs(column[i] - start[i]) > limits[i]} or {"outputs": float("nan")}
     listing = ", ".join(f"{k} = {v:.3g}" for k, v in offending.items())
-    _stop(model, params, rows, kept, j, method, dt, offending,
+    _stop(model, params, rows, kept, j, method, dt, profile, offending,
           f"simulation diverged ({method}, dt = {dt:g} s): {listing}; try a smaller dt")
 
 
-def _stop(model, params, rows, kept, j, method, dt, states: dict, reason: str):
+def _stop(model, params, rows, kept, j, method, dt, profile, states: dict, reason: str):
     """Raise SimulationDiverged at sample j of this chunk, keeping every sample before it."""
     from .result import Result
     time = float(kept[0, j])
     partial = Result.from_samples(model, params, np.concatenate(rows + [kept[:, :j]], axis=1), method=method,
-                                  dt=dt, t_end=time, diverged=True)
+                                  dt=dt, t_end=time, diverged=True, track=profile)
     raise SimulationDiverged(f"at t = {time:.6g} s {reason}", time, states, partial)
 
 

@@ -21,6 +21,7 @@ from . import compiler
 from .errors import CompilerWarning, ModelNotFoundError, OptionError, StaleModelError
 from .parameters import Parameters
 
+LEAD_IN = 10.0  # m over which a track irregularity fades in ahead of the leading wheel
 STABILITY_LIMIT = {"zhai": 2.0, "rk4": 2.0 * np.sqrt(2.0)}  # omega_max * dt, undamped
 
 
@@ -114,10 +115,69 @@ class Model:
     def n(self) -> int:
         return len(self.manifest["states"])
 
-    def parameter_vector(self, params: Parameters) -> np.ndarray:
+    @property
+    def excitation(self) -> dict | None:
+        """The excitation table the model reads (track irregularity), or None."""
+        return self.manifest.get("excitation")
+
+    def parameter_vector(self, params: Parameters, excitation=None) -> np.ndarray:
+        """[parameters in manifest order; excitation table (zeros if not given)]."""
         if not isinstance(params, Parameters):
             raise OptionError(f"params must be a runtime.Parameters, got {type(params).__name__}")
-        return params.vector(self.parameter_names)
+        base = params.vector(self.parameter_names)
+        spec = self.excitation
+        if spec is None:
+            if excitation is not None:
+                raise OptionError(f"model {self.name!r} reads no excitation table; got one")
+            return base
+        if excitation is None:
+            return np.concatenate([base, np.zeros(spec["size"])])
+        table = np.asarray(excitation, dtype=float).ravel()
+        if table.shape != (spec["size"],) or not np.all(np.isfinite(table)):
+            raise OptionError(f"excitation table {spec['name']!r} must be {spec['size']} finite values "
+                              f"({spec['samples']} points x channels {spec['channels']}), got shape {table.shape}")
+        return np.concatenate([base, table])
+
+    def excitation_table(self, params: Parameters, track, t_end: float, lead_in: float = LEAD_IN):
+        """(table, TrackIrregularity) covering every reading position over 0 ... t_end.
+
+        ``track``: a :class:`runtime.irregularity.TrackIrregularity`, a case (1-4 or
+        'none', 'measured', 'aar6', 'aar5'), or (case, seed). The profile is faded in
+        over ``lead_in`` [m] ahead of the leading wheel's start (a smoothstep from 0 to 1),
+        so every wheel starts on level rail in the static state; the returned profile is
+        the faded one the run uses.
+        """
+        from .irregularity import TrackIrregularity, irregularity_case
+        spec = self.excitation
+        spacing = params[spec["spacing_parameter"]]
+        positions = self.function("excitation_positions")
+        p = self.parameter_vector(params)
+        start = np.asarray(positions(0.0, p)).ravel()
+        end = np.asarray(positions(t_end, p)).ravel()
+        lowest, highest = float(min(start.min(), end.min())), float(max(start.max(), end.max()))
+        reach = (spec["samples"] - 2) * spacing
+        if lowest < 0 or highest > reach:
+            raise OptionError(
+                f"the wheels read the irregularity table from {lowest:.1f} m to {highest:.1f} m over 0 ... "
+                f"{t_end:g} s, but the table of {spec['samples']} points at {spec['spacing_parameter']} = "
+                f"{spacing:g} m covers 0 ... {reach:.1f} m; shorten t_end, raise the spacing, or move "
+                f"track_start_distance")
+        if not isinstance(track, TrackIrregularity):
+            case, seed = (track, 0) if not isinstance(track, tuple) else track
+            track = irregularity_case(case, length_m=highest + 2 * spacing, spacing_m=spacing, seed=seed)
+        count = min(spec["samples"], int(np.floor(min(track.length_m, reach) / spacing + 1e-9)) + 1)
+        if (count - 1) * spacing < highest:
+            raise OptionError(f"track irregularity {track.case!r} is {track.length_m:.1f} m long; the run needs "
+                              f"0 ... {highest:.1f} m")
+        values = np.zeros((len(spec["channels"]), spec["samples"]))
+        values[:, :count] = track.table(0.0, count, spacing)
+        distance = np.arange(spec["samples"]) * spacing
+        fade = np.clip((distance - float(start.max())) / lead_in, 0.0, 1.0) if lead_in > 0 else \
+            (distance > float(start.max())).astype(float)
+        values *= fade * fade * (3 - 2 * fade)
+        used = TrackIrregularity(track.case, distance[:count], values[0, :count], values[1, :count], track.seed,
+                                 f"{track.source}; faded in over {lead_in:g} m from {float(start.max()):.2f} m")
+        return values.T.ravel(), used
 
     # --- evaluation helpers ------------------------------------------------------------
     def acceleration(self, q, q_dot, time: float, params: Parameters) -> np.ndarray:
@@ -129,24 +189,37 @@ class Model:
         return {o["name"]: (y[o["offset"]] if o["size"] == 1 else y[o["offset"]:o["offset"] + o["size"]])
                 for o in self.manifest["outputs"]}
 
-    def static_equilibrium(self, params: Parameters, time: float = 0.0, guess=None) -> np.ndarray:
-        """q with q_ddot(q, 0, time) = 0, time-dependent forcing frozen at ``time`` (cached per input)."""
+    def static_equilibrium(self, params: Parameters, time: float = 0.0, guess=None, excitation=None) -> np.ndarray:
+        """q with q_ddot(q, v, time) = 0, time-dependent forcing frozen at ``time`` (cached per input).
+
+        v = 0, or for a model that runs on creep (the locomotive) the steady-running rates
+        of :meth:`steady_state`.
+        """
+        return self.steady_state(params, time, guess, excitation)[0]
+
+    def steady_state(self, params: Parameters, time: float = 0.0, guess=None, excitation=None):
+        """(q, q_dot): static equilibrium, with steady slip rates where the model declares them."""
         from .statics import solve_static
-        p = self.parameter_vector(params)
+        p = self.parameter_vector(params, excitation)
         key = p.tobytes() + np.float64(time).tobytes() + (b"" if guess is None else np.asarray(guess, float).tobytes())
         if key not in self._statics:
             if len(self._statics) >= 64:
                 self._statics.pop(next(iter(self._statics)))
             self._statics[key] = solve_static(self, p, time, guess)
-        return self._statics[key].copy()
+        q, v = self._statics[key]
+        return q.copy(), v.copy()
 
-    def stability_bound(self, params: Parameters, method: str = "zhai", q=None, time: float = 0.0):
+    def stability_bound(self, params: Parameters, method: str = "zhai", q=None, time: float = 0.0, q_dot=None,
+                        excitation=None):
         """(dt_max, omega_max): the explicit method's step bound at the linearization about q."""
         if method not in STABILITY_LIMIT:
             raise OptionError(f"method {method!r} is not one of {sorted(STABILITY_LIMIT)}")
-        p = self.parameter_vector(params)
-        q = self.static_equilibrium(params, time) if q is None else np.asarray(q, float)
-        jac_q, _ = self.function("acceleration_jacobian")(q, np.zeros(self.n), time, p)
+        p = self.parameter_vector(params, excitation)
+        if q is None:
+            q, q_dot = self.steady_state(params, time, excitation=excitation)
+        q = np.asarray(q, float)
+        q_dot = np.zeros(self.n) if q_dot is None else np.asarray(q_dot, float)
+        jac_q, _ = self.function("acceleration_jacobian")(q, q_dot, time, p)
         eig = np.linalg.eigvals(np.asarray(jac_q))
         omega_max = float(np.sqrt(np.max(np.abs(eig))))
         return STABILITY_LIMIT[method] / omega_max, omega_max

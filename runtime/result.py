@@ -17,6 +17,16 @@ import xarray as xr
 from .errors import OptionError
 
 NETCDF_ENGINE = "netcdf4"
+DIMENSION_BASE = {"wheelset": 1, "motor": 1, "bogie": 1}  # numbered from 1 as on the drawing; rollers from 0
+
+
+def _with_track(ds: xr.Dataset, track) -> xr.Dataset:
+    """The irregularity profile the run used, over its own distance axis."""
+    profile = track.to_dataset().rename({"distance": "track_distance", "irregularity_left": "track_profile_left",
+                                         "irregularity_right": "track_profile_right"})
+    for key, value in profile.attrs.items():
+        ds.attrs[f"track_{key}"] = value if value is not None else "none"
+    return ds.assign({k: v for k, v in profile.data_vars.items()}).assign_coords(track_distance=profile["track_distance"])
 
 
 class Result:
@@ -48,7 +58,13 @@ class Result:
         """A result over raw sample rows [time; q; q_dot; y]; the Dataset is built when first used."""
         manifest, vector = model.manifest, params.vector([p["name"] for p in model.manifest["parameters"]])
         info = {"variant": model.name, "backend": model.backend, "parameter_set": params.name}
-        return cls(build=lambda: _dataset(manifest, info, vector, data, meta))
+        track = meta.pop("track", None)
+
+        def build():
+            ds = _dataset(manifest, info, vector, data, meta)
+            return ds if track is None else _with_track(ds, track)
+
+        return cls(build=build)
 
 
     # --- persistence -------------------------------------------------------------------
@@ -97,7 +113,7 @@ def _dataset(m: dict, info: dict, parameter_vector: np.ndarray, data: np.ndarray
     for i, r in enumerate(m["rates"]):
         variables[r["name"]] = ("time", data[1 + n + i], {"units": r["unit"], "long_name": r["description"]})
     base = 1 + 2 * n
-    roller_count = None
+    dim_sizes = {}
     for o in m["outputs"]:
         block = data[base + o["offset"]: base + o["offset"] + o["size"]]
         attrs = {"units": o["unit"], "long_name": o["description"]}
@@ -105,7 +121,7 @@ def _dataset(m: dict, info: dict, parameter_vector: np.ndarray, data: np.ndarray
             variables[o["name"]] = ("time", block[0], attrs)
         else:
             dims = ("time", *o["dims"])
-            roller_count = o["size"]
+            dim_sizes[o["dims"][0]] = o["size"]
             variables[o["name"]] = (dims, block.T, attrs)
     names = [p["name"] for p in m["parameters"]]
     variables["parameter_value"] = ("parameter", parameter_vector,
@@ -113,8 +129,8 @@ def _dataset(m: dict, info: dict, parameter_vector: np.ndarray, data: np.ndarray
     variables["parameter_unit"] = ("parameter", np.array([p["unit"] for p in m["parameters"]], dtype=object),
                                    {"long_name": "SI unit of each parameter"})
     coords = {"time": ("time", time, {"units": "s", "long_name": "Time"}), "parameter": names}
-    if roller_count:
-        coords["roller"] = ("roller", np.arange(roller_count), {"long_name": "Roller index"})
+    for dim, size in dim_sizes.items():
+        coords[dim] = (dim, np.arange(size) + DIMENSION_BASE.get(dim, 0), {"long_name": f"{dim.replace('_', ' ')} index"})
     attrs = {**info,
              "casadi_version": m["casadi_version"], "symbolic_source_digest": m["symbolic_source_digest"],
              "structure": json.dumps(m["structure"], sort_keys=True), "software": "tmdyn"}

@@ -62,6 +62,11 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--method", default="zhai", choices=["zhai", "rk4"], help="integrator (default: zhai)")
     s.add_argument("--initial-state", default="static", choices=["static", "zero"],
                    help="start at the static equilibrium (default) or at zero displacement")
+    s.add_argument("--track", default=None,
+                   help="track irregularity for the locomotive models: 1 none, 2 measured (shipped stand-in "
+                        "sample), 3 aar6, 4 aar5, or a CSV file of distance_m,vertical_left_m,vertical_right_m "
+                        "(default: none)")
+    s.add_argument("--seed", type=int, default=0, help="seed of a generated irregularity profile (default: 0)")
     s.add_argument("--out", type=Path, default=Path("results/run.nc"), help="netCDF result file")
     s.add_argument("--no-progress", action="store_true", help="hide the progress bar")
 
@@ -86,9 +91,13 @@ def _simulate(args) -> int:
     if args.overrides:
         params = params.replace(**dict(args.overrides))
     model = Model.load(args.model)
+    track = args.track
+    if track is not None and track.lower().endswith(".csv"):
+        from runtime.irregularity import TrackIrregularity
+        track = TrackIrregularity.load_csv(track)
     result = model.simulate(params, t_end=args.t_end, dt=args.dt, method=args.method,
                             output_interval=args.output_interval, initial_state=args.initial_state,
-                            progress=not args.no_progress)
+                            progress=not args.no_progress, track=track, seed=args.seed)
     path = result.save(args.out)
     ds = result.dataset
     print(f"{args.model}: {ds.sizes['time']} samples to t = {args.t_end:g} s, dt = {ds.attrs['dt']:g} s "

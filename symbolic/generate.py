@@ -23,7 +23,7 @@ from . import integrators
 from .variants import VARIANTS, build
 
 # Called a few times per run (energy checks), not per step: kept out of the C, run from the bundle.
-VM_ONLY = ("mechanical_energy",)
+VM_ONLY = ("mechanical_energy", "steady_velocity", "excitation_positions")
 # Not stored at all: the runtime derives it by AD from the serialized acceleration (stored, its
 # derivative kernels were most of the C and megabytes of the bundle for the flexible motor).
 DERIVED = {"acceleration_jacobian": "acceleration"}
@@ -47,6 +47,9 @@ SYSTEM_DOCS = {
     "outputs": "y(q, q_dot, time, parameters): stacked outputs, layout in manifest 'outputs'",
     "mechanical_energy": "Kinetic energy 1/2 q_dot' M q_dot and potential energy (gravity, mounts, contacts)",
     "acceleration_jacobian": "d q_ddot / d q and d q_ddot / d q_dot (linearization, stability bound)",
+    "steady_velocity": "q_dot of steady running: group_rates[g] times a factor on the coordinates of group g "
+                       "(a wheelset's rotation and its rotor's spin under creep), 0 elsewhere",
+    "excitation_positions": "Distances along the excitation table at which the model reads it (time, parameters)",
     "step_zhai": "One step of Zhai's explicit two-step method on carry [q; q_dot; a_prev; step_count]",
     "step_rk4": "One classical Runge-Kutta step on carry [q; q_dot; a_prev; step_count]",
 }
@@ -113,7 +116,10 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
     codegen = spec.get("codegen", {})
     if codegen.get("expand_system"):
         cs.functions = {name: f.expand() for name, f in cs.functions.items()}
-    for name in ("acceleration", "outputs", "mechanical_energy", "acceleration_jacobian"):
+    for name in ("acceleration", "outputs", "mechanical_energy", "acceleration_jacobian", "steady_velocity",
+                 "excitation_positions"):
+        if name not in cs.functions:
+            continue
         f = cs.functions[name]
         entries[name] = {**_function_entry(f, SYSTEM_DOCS[name], units_system, units_system), "kind": "system"}
         if name in DERIVED:
@@ -123,7 +129,8 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
         if name in VM_ONLY:
             entries[name]["compiled"] = False
     acc, out = cs.functions["acceleration"], cs.functions["outputs"]
-    steps = {"zhai": integrators.zhai_step(acc, n, n_p), "rk4": integrators.rk4_step(acc, n, n_p)}
+    n_p_vector = acc.size1_in(3)  # the parameters, then the excitation table if the system has one
+    steps = {"zhai": integrators.zhai_step(acc, n, n_p_vector), "rk4": integrators.rk4_step(acc, n, n_p_vector)}
     units_int = {"carry": "[q; q_dot; a; step_count]", "carry_next": "[q; q_dot; a; step_count]", "dt": "s",
                  "parameters": "see parameters", "carry_end": "[q; q_dot; a; step_count]",
                  "samples": "rows [time; q; q_dot; y], one column per sample"}
@@ -151,11 +158,15 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
         "symbolic_sources": sources,
         "symbolic_source_digest": generated.symbolic_source_digest(sources),
         "casadi_version": ca.__version__,
-        "states": [{"name": c.name, "unit": c.unit, "description": c.description} for c in system.coordinates],
+        "states": [{"name": c.name, "unit": c.unit, "description": c.description, **({"cyclic": True} if c.cyclic else {})}
+                   for c in system.coordinates],
         "rates": [{"name": c.rate_name, "unit": c.rate_unit, "description": f"rate of {c.name}"}
                   for c in system.coordinates],
         "parameters": [p.manifest_entry() for p in system.parameters],
         "relations": [r.manifest_entry() for r in system.relations],
+        # the parameter vector of every function is [parameters; excitation table]
+        "excitation": None if system.excitation is None else system.excitation.manifest_entry(),
+        "steady_state_groups": [sorted(g) for g in system.steady_rates],
         "inputs": [{"name": "time", "unit": "s", "description": "Time"}],
         "outputs": outputs,
         "output_size": sum(o["size"] for o in outputs),

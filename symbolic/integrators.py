@@ -64,27 +64,45 @@ def rk4_step(acceleration: ca.Function, n: int, n_p: int) -> ca.Function:
                        ["carry", "dt", "parameters"], ["carry_next"])
 
 
-def _passing(step: ca.Function) -> ca.Function:
-    """The step with dt and parameters carried along, so folds need no copies of them."""
+def repeated(step: ca.Function, times: int) -> ca.Function:
+    """``times`` steps as one function, built by repeated doubling (F_2k = F_k o F_k).
+
+    dt and the parameters are plain inputs handed to every call (by reference in the C),
+    so a long parameter vector (an excitation table) is never copied per step.
+    """
     c, dt, p = (ca.MX.sym(step.name_in(i), step.sparsity_in(i)) for i in range(3))
-    return ca.Function(f"{step.name()}_carried", [c, dt, p], [step(c, dt, p), dt, p],
-                       ["carry", "dt", "parameters"], ["carry_next", "dt_next", "parameters_next"])
+    method = step.name().removeprefix("step_")
+    powers, power, k = {1: step}, step, 1
+    while 2 * k <= times:
+        mid = power(c, dt, p)
+        power = ca.Function(f"steps_{method}_{2 * k}", [c, dt, p], [power(mid, dt, p)],
+                            ["carry", "dt", "parameters"], ["carry_next"])
+        k *= 2
+        powers[k] = power
+    if times == k:
+        return power
+    out, left = c, times
+    for size in sorted(powers, reverse=True):
+        while left >= size:
+            out = powers[size](out, dt, p)
+            left -= size
+    return ca.Function(f"steps_{method}_{times}", [c, dt, p], [out], ["carry", "dt", "parameters"], ["carry_next"])
 
 
 def chunk(step: ca.Function, outputs: ca.Function, n: int, decimation: int,
           samples: int = SAMPLES_PER_CHUNK) -> ca.Function:
     """``samples`` output samples, each ``decimation`` steps apart, from one call."""
     method = step.name().removeprefix("step_")
-    carried = _passing(step)
-    advance = carried.fold(decimation) if decimation > 1 else carried
+    advance = repeated(step, decimation)
     c, dt, p = ca.MX.sym("carry", 3 * n + 1), ca.MX.sym("dt"), ca.MX.sym("parameters", step.sparsity_in(2))
-    c_next, _, _ = advance(c, dt, p)
+    c_next = advance(c, dt, p)
     q, v, _, k = _split(c_next, n)
     t = _time(k, dt)
-    row = ca.vertcat(t, q, v, outputs(q, v, t, p))
-    sample = ca.Function("sample", [c, dt, p], [c_next, dt, p, row],
-                         ["carry", "dt", "parameters"], ["carry_next", "dt_next", "parameters_next", "row"])
-    accumulated = sample.mapaccum("accumulated", samples, [0, 1, 2], [0, 1, 2])
-    carries, _, _, rows = accumulated(c, dt, p)
-    return ca.Function(f"chunk_{method}_{decimation}", [c, dt, p], [carries[:, -1], rows],
+    sample = ca.Function(f"sample_{method}_{decimation}", [c, dt, p], [c_next, ca.vertcat(t, q, v, outputs(q, v, t, p))],
+                         ["carry", "dt", "parameters"], ["carry_next", "row"])
+    carry, rows = c, []
+    for _ in range(samples):
+        carry, row = sample(carry, dt, p)
+        rows.append(row)
+    return ca.Function(f"chunk_{method}_{decimation}", [c, dt, p], [carry, ca.horzcat(*rows)],
                        ["carry", "dt", "parameters"], ["carry_end", "samples"])

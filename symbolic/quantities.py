@@ -71,11 +71,19 @@ class Relation:
 
 @dataclass(frozen=True)
 class Coordinate:
-    """A generalized coordinate ``q`` with its velocity ``q_dot``."""
+    """A generalized coordinate ``q`` with its velocity ``q_dot``.
+
+    ``cyclic``: an angle that drifts in steady running (a wheelset's or rotor's rotation
+    deviation under creep); its size says nothing about divergence.
+    """
 
     name: str
     unit: str
     description: str
+    cyclic: bool = False
+
+    def as_cyclic(self) -> "Coordinate":
+        return Coordinate(self.name, self.unit, self.description, cyclic=True)
 
     @property
     def symbol(self) -> sp.Symbol:

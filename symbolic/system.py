@@ -18,19 +18,27 @@ import sympy as sp
 
 from .body import RigidBody
 from .law import Law
+from .linear_elements import assemble
 from .quantities import TIME, Coordinate, Parameter, Relation
 from .to_casadi import Translator
 
 
 @dataclass(frozen=True)
 class Load:
-    """Law outputs (force_x, force_z) acting on ``body`` at ``offset``, times ``sign``."""
+    """Law outputs (force_x, force_z) acting on ``body`` at ``offset``, times ``sign``.
 
-    body: RigidBody
+    ``x_sign`` = -1 when the law works in a frame whose x axis is opposite to the body's
+    (a motor frame turned about z against the vehicle frame): the law's force_x is then
+    -F_x of the body's frame, and the virtual work is sign (x_sign F_x du_x + F_z du_z).
+    ``body`` is anything with ``point_displacement(offset, rates)`` (rigid bodies, the rail).
+    """
+
+    body: object
     offset: tuple
     sign: int = 1
     force_x: str = "force_x"
     force_z: str = "force_z"
+    x_sign: int = 1
 
 
 @dataclass(frozen=True)
@@ -63,6 +71,35 @@ class Output:
         return len(self.expression) if isinstance(self.expression, (list, tuple)) else 1
 
 
+@dataclass(frozen=True)
+class Excitation:
+    """A table of excitation samples appended to the parameter vector, read by linear interpolation.
+
+    The table holds ``channels`` values at each of ``samples`` points ``k * spacing``
+    (k = 0 ... samples - 1, interleaved point by point). ``readings`` maps placeholder
+    symbols to ``(channel, position)``: the symbol stands for the table's value of that
+    channel at the position (an expression in time and parameters). Used for the track
+    irregularity under each wheel.
+    """
+
+    name: str
+    unit: str
+    description: str
+    channels: tuple[str, ...]
+    samples: int
+    spacing: Parameter
+    readings: dict  # sympy Symbol -> (channel index, position expression)
+
+    @property
+    def size(self) -> int:
+        return len(self.channels) * self.samples
+
+    def manifest_entry(self) -> dict:
+        return {"name": self.name, "unit": self.unit, "description": self.description,
+                "channels": list(self.channels), "samples": self.samples, "spacing_parameter": self.spacing.name,
+                "size": self.size}
+
+
 @dataclass
 class MechanicalSystem:
     name: str
@@ -76,6 +113,11 @@ class MechanicalSystem:
     extra_outputs: list[Output] = field(default_factory=list)
     structure: dict = field(default_factory=dict)
     extra_laws: list[Law] = field(default_factory=list)  # exported as functions, not part of the equations
+    expand_forces: bool = True  # sympy-expand each generalized force (small systems; off for the track)
+    excitation: "Excitation | None" = None
+    # steady running: groups of coordinates whose rates are a common unknown s_g times a factor
+    steady_rates: list = field(default_factory=list)
+    linear_elements: list = field(default_factory=list)  # linear_elements.Element: assembled as sparse products
 
     @property
     def n(self) -> int:
@@ -90,14 +132,16 @@ class MechanicalSystem:
     def generalized_forces(self) -> list:
         """Q = direct forces + sum over loads of sign (F_x du_x/dq + F_z du_z/dq)."""
         q = self.q_symbols()
+        index = {s: i for i, s in enumerate(q)}
         forces = [self.direct_forces.get(c.name, sp.Integer(0)) for c in self.coordinates]
         for inter in self.interactions:
             for load in inter.loads:
-                u_x, u_z = load.body.point_displacement(load.offset)
+                u_x, u_z = (sp.sympify(u) for u in load.body.point_displacement(load.offset))
                 f_x, f_z = inter.output_symbol(load.force_x), inter.output_symbol(load.force_z)
-                for i, qi in enumerate(q):
-                    forces[i] += load.sign * (f_x * sp.diff(u_x, qi) + f_z * sp.diff(u_z, qi))
-        return [sp.expand(f) for f in forces]
+                moved = (u_x.free_symbols | u_z.free_symbols) & index.keys()
+                for qi in sorted(moved, key=index.get):
+                    forces[index[qi]] += load.sign * (load.x_sign * f_x * sp.diff(u_x, qi) + f_z * sp.diff(u_z, qi))
+        return [sp.expand(f) for f in forces] if self.expand_forces else forces
 
     def outputs(self) -> list[Output]:
         outs = []
@@ -122,6 +166,8 @@ class MechanicalSystem:
     def check_parameters(self):
         """Every free symbol must be a coordinate, a rate, time, a parameter or a law output symbol."""
         known = set(self.q_symbols()) | set(self.q_dot_symbols()) | {TIME} | {p.symbol for p in self.parameters}
+        if self.excitation is not None:
+            known |= set(self.excitation.readings)
         for inter in self.interactions:  # in order: an interaction may use the outputs of earlier ones
             for name, expr in inter.inputs.items():
                 free = sp.sympify(expr).free_symbols - known
@@ -135,6 +181,26 @@ class MechanicalSystem:
                 known.update(sym if isinstance(sym, list) else [sym])
 
 
+def _bind_excitation(excitation: Excitation, tr: Translator, table) -> None:
+    """Bind each reading to a linear interpolation in the table (one index computation per position).
+
+    s = x / spacing, k = floor(s) kept within the table, value = T_k + (s - k)(T_(k+1) - T_k),
+    read with CasADi's parametric indexing (no copy of the table in the graph).
+    """
+    channels = len(excitation.channels)
+    by_position: dict = {}
+    for symbol, (channel, position) in excitation.readings.items():
+        by_position.setdefault(sp.sympify(position), []).append((channel, symbol))
+    for position, readings in by_position.items():
+        s = tr(position / excitation.spacing.symbol)
+        k = ca.fmin(ca.fmax(ca.floor(s), 0), excitation.samples - 2)
+        fraction = s - k
+        for channel, symbol in readings:
+            left = table[channels * k + channel]
+            right = table[channels * (k + 1) + channel]
+            tr.bind(symbol, left + fraction * (right - left))
+
+
 @dataclass
 class CasadiSystem:
     functions: dict  # name -> ca.Function
@@ -146,16 +212,19 @@ def build_functions(system: MechanicalSystem) -> CasadiSystem:
     """CasADi MX functions of the system: acceleration, outputs, energy, Jacobian."""
     system.check_parameters()
     n, n_p = system.n, len(system.parameters)
+    n_table = 0 if system.excitation is None else system.excitation.size
     q = ca.MX.sym("q", n)
     q_dot = ca.MX.sym("q_dot", n)
     t = ca.MX.sym("time")
-    p = ca.MX.sym("parameters", n_p)
+    p = ca.MX.sym("parameters", n_p + n_table)
     bindings = {TIME: t}
     for i, (s, r) in enumerate(zip(system.q_symbols(), system.q_dot_symbols())):
         bindings[s], bindings[r] = q[i], q_dot[i]
     for k, par in enumerate(system.parameters):
         bindings[par.symbol] = p[k]
     tr = Translator(bindings)
+    if system.excitation is not None:
+        _bind_excitation(system.excitation, tr, p[n_p:])
 
     kernels: dict[str, ca.Function] = {}
     for inter in system.interactions:
@@ -176,7 +245,15 @@ def build_functions(system: MechanicalSystem) -> CasadiSystem:
         return ca.vertcat(*[ca.MX(tr(e)) for e in exprs])
 
     generalized = vec(system.generalized_forces())
-    acceleration = generalized / vec(system.mass)
+    element_forces, element_energy = assemble(system.linear_elements, [c.name for c in system.coordinates], tr,
+                                              q, q_dot)
+    acceleration = (generalized + element_forces) / vec(system.mass)
+    args, names = [q, q_dot, t, p], ["q", "q_dot", "time", "parameters"]
+    acceleration_function = ca.Function("acceleration", args, [acceleration], names, ["q_ddot"])
+    # outputs may name accelerations as <coordinate>_ddot: a call of the function, not a copy of its graph
+    acceleration_call = acceleration_function(q, q_dot, t, p)
+    for i, c in enumerate(system.coordinates):
+        tr.bind(sp.Symbol(f"{c.name}_ddot", real=True), acceleration_call[i])
     layout, pieces, offset = [], [], 0
     for out in system.outputs():
         exprs = out.expression if isinstance(out.expression, (list, tuple)) else [out.expression]
@@ -184,11 +261,10 @@ def build_functions(system: MechanicalSystem) -> CasadiSystem:
         layout.append((out, offset))
         offset += out.size
     y = ca.vertcat(*pieces)
-    args, names = [q, q_dot, t, p], ["q", "q_dot", "time", "parameters"]
     kinetic = ca.MX(tr(system.kinetic_energy()))
-    potential = ca.MX(tr(system.potential_energy()))
+    potential = ca.MX(tr(system.potential_energy())) + element_energy
     functions = {
-        "acceleration": ca.Function("acceleration", args, [acceleration], names, ["q_ddot"]),
+        "acceleration": acceleration_function,
         "outputs": ca.Function("outputs", args, [y], names, ["y"]),
         "mechanical_energy": ca.Function("mechanical_energy", args, [kinetic, potential], names,
                                          ["kinetic_energy", "potential_energy"]),
@@ -196,4 +272,22 @@ def build_functions(system: MechanicalSystem) -> CasadiSystem:
             "acceleration_jacobian", args, [ca.jacobian(acceleration, q), ca.jacobian(acceleration, q_dot)],
             names, ["d_q_ddot_d_q", "d_q_ddot_d_q_dot"]),
     }
+    if system.steady_rates:
+        functions["steady_velocity"] = _steady_velocity(system, tr, p)
+    if system.excitation is not None:
+        positions = sorted({sp.sympify(pos) for _, pos in system.excitation.readings.values()}, key=str)
+        functions["excitation_positions"] = ca.Function(
+            "excitation_positions", [t, p], [ca.vertcat(*[ca.MX(tr(x)) for x in positions])],
+            ["time", "parameters"], ["positions"])
     return CasadiSystem(functions, kernels, layout)
+
+
+def _steady_velocity(system: MechanicalSystem, tr: Translator, p) -> ca.Function:
+    """q_dot(s, parameters): rate s_g times its factor for the coordinates of group g, 0 elsewhere."""
+    s = ca.MX.sym("group_rates", len(system.steady_rates))
+    index = {c.name: i for i, c in enumerate(system.coordinates)}
+    rates = [ca.MX(0)] * system.n
+    for g, group in enumerate(system.steady_rates):
+        for name, factor in group.items():
+            rates[index[name]] = s[g] * tr(factor)
+    return ca.Function("steady_velocity", [s, p], [ca.vertcat(*rates)], ["group_rates", "parameters"], ["q_dot"])

@@ -24,6 +24,20 @@ VARIANTS: dict[str, dict] = {
         "codegen": {"expand_system": False},
         "aliases": {"bearing_forces": "bearing_forces_flexible"},
     },
+    "locomotive_rigid": {
+        "builder": "symbolic.locomotive:locomotive_rigid",
+        "description": "B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track",
+        "structure": {"rollers_per_bearing": 14, "sleepers": 60, "mode_pairs": 36, "irregularity_samples": 16384},
+        "codegen": {"expand_system": False},
+    },
+    "locomotive_flexible": {
+        "builder": "symbolic.locomotive:locomotive_flexible",
+        "description": "B0-B0 locomotive with four flexible traction motors (FM) on a ballasted track",
+        "structure": {"rollers_per_bearing": 14, "sleepers": 60, "mode_pairs": 36, "irregularity_samples": 16384,
+                      "shaft_iterations": 6},
+        "codegen": {"expand_system": False},
+        "aliases": {"bearing_forces": "bearing_forces_flexible"},
+    },
 }
 
 
