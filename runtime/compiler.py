@@ -1,8 +1,9 @@
 """Compilation of generated C into a content-addressed cache of shared libraries.
 
-The cache key is the SHA-256 of the C source, the compiler's identity and the
-flags, so a library is rebuilt only when one of them changes. A library is
-built in a private temporary file and installed with an atomic rename, so two
+The cache key is the SHA-256 of the C source (with the exact ``PRELUDE`` put in
+front of it), the compiler's identity and the flags, so a library is rebuilt
+only when one of them changes. A library is built in a private temporary file
+and installed with an atomic rename, so two
 processes compiling at once both end with a complete library; a lock file
 avoids doing the work twice.
 
@@ -22,8 +23,28 @@ from pathlib import Path
 
 from .errors import TmdynError
 
-FLAGS = ("-O3", "-fPIC", "-shared")
+BASE_FLAGS = ("-O3", "-fPIC", "-shared")
+# Both keep IEEE semantics and every result bit for bit (no -ffast-math, no FMA contraction on
+# the default x86-64 target): -fno-semantic-interposition lets the compiler inline CasADi's
+# small helpers (casadi_sq, casadi_fmax, ...), which -fPIC otherwise calls through the PLT;
+# -fno-math-errno drops the errno side effect of the math functions, so sqrt is one instruction
+# and repeated sin/cos/pow calls of the same argument are computed once.
+OPTIONAL_FLAGS = ("-fno-semantic-interposition", "-fno-math-errno")
+FLAGS = BASE_FLAGS + OPTIONAL_FLAGS  # what a compiler that accepts them all gets
 SUFFIX = ".dylib" if sys.platform == "darwin" else ".so"
+
+# Put in front of every generated source before compiling. An exact shortcut: C99 Annex F
+# (F.9.4.4) fixes pow(+-0, y) = +0 for y > 0 not an odd integer, which the library reaches only
+# through its special-case path; a rigid roller out of contact evaluates pow(max(delta, 0), 10/9)
+# at 0 every step. For a constant y (all the generated exponents) the test on y folds away.
+PRELUDE = b"""/* tmdyn compile prelude (runtime/compiler.py): exact fast path of pow at a zero base */
+#include <math.h>
+static inline double tmdyn_pow(double x, double y) {
+  if (x == 0.0 && y > 0.0 && fmod(y, 2.0) != 1.0) return 0.0;
+  return pow(x, y);
+}
+#define pow tmdyn_pow
+"""
 
 
 class CompilerNotFound(TmdynError):
@@ -71,9 +92,33 @@ class CompiledLibrary:
     built: bool  # True if this call compiled it, False if it came from the cache
 
 
+_accepted: dict[str, tuple[str, ...]] = {}
+
+
+def compiler_flags(compiler: str) -> tuple[str, ...]:
+    """BASE_FLAGS and those OPTIONAL_FLAGS that ``compiler`` accepts (probed once per process)."""
+    if compiler not in _accepted:
+        with tempfile.TemporaryDirectory() as probe_dir:
+            probe = Path(probe_dir) / "probe.c"
+            probe.write_text("double tmdyn_probe(double x) { return x; }\n")
+
+            def accepts(flags) -> bool:
+                try:
+                    proc = subprocess.run([compiler, *BASE_FLAGS, *flags, "-Werror", str(probe), "-o",
+                                           str(Path(probe_dir) / f"probe{SUFFIX}")],
+                                          capture_output=True, text=True, timeout=60)
+                except (OSError, subprocess.SubprocessError):
+                    return False
+                return proc.returncode == 0
+
+            accepted = OPTIONAL_FLAGS if accepts(OPTIONAL_FLAGS) else tuple(f for f in OPTIONAL_FLAGS if accepts((f,)))
+        _accepted[compiler] = BASE_FLAGS + accepted
+    return _accepted[compiler]
+
+
 def cache_key(c_source: bytes, compiler: str) -> str:
     digest = hashlib.sha256()
-    for part in (c_source, _compiler_identity(compiler).encode(), " ".join(FLAGS).encode()):
+    for part in (PRELUDE, c_source, _compiler_identity(compiler).encode(), " ".join(compiler_flags(compiler)).encode()):
         digest.update(part)
         digest.update(b"\0")
     return digest.hexdigest()
@@ -98,8 +143,8 @@ def compile_shared_library(c_file: Path, name: str) -> CompiledLibrary:
         try:
             with tempfile.TemporaryDirectory() as build_dir:
                 src = Path(build_dir) / f"{name}.c"
-                src.write_bytes(source)
-                proc = subprocess.run([compiler, *FLAGS, str(src), "-o", str(tmp), "-lm"],
+                src.write_bytes(PRELUDE + source)
+                proc = subprocess.run([compiler, *compiler_flags(compiler), str(src), "-o", str(tmp), "-lm"],
                                       capture_output=True, text=True)
             if proc.returncode != 0:
                 raise CompilationFailed(f"{compiler} failed on {c_file.name} (exit {proc.returncode}):\n"

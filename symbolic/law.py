@@ -75,6 +75,9 @@ class Law:
         for port in self.outputs:
             e = exprs[port.name]
             sx_outputs.append(ca.vertcat(*[tr(x) for x in e]) if port.size > 1 else ca.SX(tr(e)))
+        # sympy shares a node only where the build reused it; equal pieces built twice (e.g. a
+        # distance in a force and in its direction) are merged here, so each is evaluated once.
+        sx_outputs = ca.cse(sx_outputs)
         return ca.Function(self.name, sx_inputs, sx_outputs,
                            [p.name for p in self.inputs], [p.name for p in self.outputs])
 

@@ -115,6 +115,38 @@ def permeance_square_coefficient(order: int, mean, harmonics):
     return total
 
 
+def reduced_permeance_square_coefficients(orders, terms: int, vacuum_permeability, air_gap, eps_sq) -> dict:
+    """{k: C_k / eps^k} for the series truncated at N = ``terms``, in closed form in eps^2.
+
+    With Lambda_0 = A, Lambda_n = 2 A q^n (A = mu0 / (delta0 sqrt(1 - eps^2)), q = eps s,
+    s = 1 / (1 + sqrt(1 - eps^2))) every product in :func:`permeance_square_coefficient` is
+    A^2 q^k times a power of q^2, so
+
+        C_k / eps^k = A^2 s^k [4 [k <= N] + 2 m_k + 4 sum_{n=1}^{N-k} (eps^2 s^2)^n],
+
+    m_k = number of n in 1..k-1 with n <= N and k - n <= N. The same truncated series,
+    summed in another order (one square root and two divisions instead of one division per
+    term); equal to the term-by-term form up to rounding.
+    """
+    root = sp.sqrt(1 - eps_sq)
+    s = 1 / (1 + root)
+    a_sq = (vacuum_permeability / air_gap) ** 2 / (1 - eps_sq)
+    w = eps_sq * s ** 2
+    powers, partial, sums = [], 0, {0: 0}
+    for n in range(1, terms + 1):
+        powers.append(w if n == 1 else powers[-1] * w)
+        partial = partial + powers[-1]
+        sums[n] = partial
+    out = {}
+    for k in orders:
+        pairs = max(0, min(k - 1, terms) - max(1, k - terms) + 1)
+        constant = 4 * (1 if k <= terms else 0) + 2 * pairs
+        series = sums[max(terms - k, 0)]
+        bracket = sp.Integer(constant) + 4 * series if series != 0 else sp.Integer(constant)
+        out[k] = a_sq * s ** k * bracket
+    return out
+
+
 def ump_harmonic_orders(pole_pairs: int = POLE_PAIRS) -> tuple[int, int, int]:
     """Wavenumbers of Lambda^2 that pull: 1 (steady), 2p - 1 and 2p + 1 (the 2 omega_e terms)."""
     return 1, 2 * pole_pairs - 1, 2 * pole_pairs + 1
@@ -174,35 +206,37 @@ def ump(eccentricity_x, eccentricity_z, electrical_angle, air_gap, rotor_radius,
         eccentricity_limit: float = ECCENTRICITY_LIMIT) -> dict:
     """UMP force and coefficients, Eqs. 17-18 with Sec. 5 coefficients, regular at e = 0.
 
-    C_k is proportional to eps^k, so the force is evaluated as (C_k/eps^k) times
+    C_k is proportional to eps^k, so the force is evaluated as (C_k/eps^k) (closed form,
+    :func:`reduced_permeance_square_coefficients`) times
     (eps^k cos k g, eps^k sin k g) = (Re, Im) of ((e_z + i e_x)/delta0)^k: polynomials in
     e_x, e_z with coefficients in eps^2 only (no sqrt(e^2) or atan2 at the centre).
     Above ``eccentricity_limit`` see ``ECCENTRICITY_LIMIT``.
     """
-    ecc_sq = sp.Dummy("eps_sq", nonnegative=True)
-    eps = sp.sqrt(ecc_sq)
-    mean = permeance_mean(vacuum_permeability, air_gap, eps)
-    lam = [permeance_harmonic(n, vacuum_permeability, air_gap, eps) for n in range(1, terms + 1)]
     orders = ump_harmonic_orders(pole_pairs)
-    reduced = {}
-    for k in orders:
-        c_k = permeance_square_coefficient(k, mean, lam)
-        reduced[k] = sp.Add(*[term / eps ** k for term in sp.Add.make_args(c_k)])
-        odd = [a for a in reduced[k].atoms(sp.Pow) if a.base == ecc_sq and not a.exp.is_integer]
-        assert not odd, f"C_{k}/eps^{k} is not a function of eps^2: {odd}"
-    # Beyond the limit, evaluate on the limit circle and scale back: F(e) = F(rho e) / rho.
-    actual_sq = (eccentricity_x ** 2 + eccentricity_z ** 2) / air_gap ** 2
-    rho = eccentricity_limit / sp.sqrt(sp.Max(actual_sq, eccentricity_limit ** 2))
-    reduced = {k: v.xreplace({ecc_sq: rho ** 2 * actual_sq}) for k, v in reduced.items()}
-    _, low, high = orders
-    g1, g3c, g3s, g4c, g4s = ump_coefficients(rotor_radius, core_length, vacuum_permeability, mmf_amplitude,
-                                              mmf_phase, reduced[1], reduced[low], reduced[high])
-    scaled = angle_harmonics(rho * eccentricity_z / air_gap, rho * eccentricity_x / air_gap, set(orders))
-    force_x, force_z = ump_force_components(g1, g3c, g3s, g4c, g4s, scaled, electrical_angle, pole_pairs)
-    eps = rho * sp.sqrt(actual_sq)
-    return {"force_x": force_x / rho, "force_z": force_z / rho,
-            "f1": g1 * eps / rho, "f3c": g3c * eps ** low / rho, "f3s": g3s * eps ** low / rho,
-            "f4c": g4c * eps ** high / rho, "f4s": g4s * eps ** high / rho}
+    # Symbolic inputs (code generation): built unevaluated, because sympy's automatic
+    # simplification would multiply the shared pieces (rho, e/delta0, the powers of eps^2 s^2)
+    # out into separate powers of their factors, one division each; kept as written, every
+    # piece is one node, evaluated once. Numbers (direct evaluation) are evaluated as they go:
+    # an unevaluated tree of numbers would be walked as a tree, repeating every shared piece.
+    inputs = (eccentricity_x, eccentricity_z, electrical_angle, air_gap, rotor_radius, core_length, mmf_amplitude,
+              mmf_phase, vacuum_permeability)
+    with sp.evaluate(all(sp.sympify(x).is_number for x in inputs)):
+        # Beyond the limit, evaluate on the limit circle and scale back: F(e) = F(rho e) / rho.
+        actual_sq = (eccentricity_x ** 2 + eccentricity_z ** 2) / air_gap ** 2
+        limit_sq = sp.Float(eccentricity_limit ** 2)
+        clamped_sq = sp.Max(actual_sq, limit_sq)
+        rho = sp.Float(eccentricity_limit) / sp.sqrt(clamped_sq)
+        reduced = reduced_permeance_square_coefficients(orders, terms, vacuum_permeability, air_gap,
+                                                        limit_sq * actual_sq / clamped_sq)
+        _, low, high = orders
+        g1, g3c, g3s, g4c, g4s = ump_coefficients(rotor_radius, core_length, vacuum_permeability, mmf_amplitude,
+                                                  mmf_phase, reduced[1], reduced[low], reduced[high])
+        scaled = angle_harmonics(rho * eccentricity_z / air_gap, rho * eccentricity_x / air_gap, set(orders))
+        force_x, force_z = ump_force_components(g1, g3c, g3s, g4c, g4s, scaled, electrical_angle, pole_pairs)
+        eps = rho * sp.sqrt(actual_sq)
+        return {"force_x": force_x / rho, "force_z": force_z / rho,
+                "f1": g1 * eps / rho, "f3c": g3c * eps ** low / rho, "f3s": g3s * eps ** low / rho,
+                "f4c": g4c * eps ** high / rho, "f4s": g4s * eps ** high / rho}
 
 
 def electrical_angle(rotor_speed, time, pole_pairs: int = POLE_PAIRS):

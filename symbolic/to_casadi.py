@@ -1,9 +1,10 @@
 """Translation of sympy expressions into CasADi SX or MX graphs.
 
-Handles the operators the laws use: arithmetic, powers with integer and
-rational exponents, ``Max``/``Min``, ``Piecewise``, ``Heaviside``, ``Abs``,
-``sign``, ``floor``, relations and boolean connectives, and the elementary
-functions. Shared subexpressions are translated once (memoized on the sympy
+Handles the operators the laws use: arithmetic (a product's factors with negative
+integer or half-integer exponents share one division), powers with integer and
+rational exponents (half-integer ones through a square root, no pow call),
+``Max``/``Min``, ``Piecewise``, ``Heaviside``, ``Abs``, ``sign``, ``floor``,
+relations and boolean connectives, and the elementary functions. Shared subexpressions are translated once (memoized on the sympy
 node), so the CasADi graph keeps sympy's sharing.
 """
 from __future__ import annotations
@@ -70,7 +71,7 @@ class Translator:
         if isinstance(e, sp.Add):
             return reduce(lambda a, b: a + b, (self._tr(a) for a in e.args))
         if isinstance(e, sp.Mul):
-            return reduce(lambda a, b: a * b, (self._tr(a) for a in e.args))
+            return self._product(e)
         if isinstance(e, sp.Pow):
             return self._power(e)
         if isinstance(e, sp.Max):
@@ -102,19 +103,47 @@ class Translator:
             return ca.logic_not(self._tr(e.args[0]))
         raise TranslationError(f"no CasADi translation for {type(e).__name__}: {e}")
 
+    def _product(self, e):
+        """a b / (c d): the factors with negative constant exponents go to one denominator, so a
+        quotient costs one division (sympy writes a/b as a * b^-1)."""
+        numerator, denominator = [], []
+        for factor in e.args:
+            if isinstance(factor, sp.Pow) and self._reciprocal_form(factor.exp):
+                denominator.append(self._positive_power(self._tr(factor.base), -factor.exp))
+            else:
+                numerator.append(self._tr(factor))
+        top = reduce(lambda a, b: a * b, numerator) if numerator else 1.0
+        if not denominator:
+            return top
+        return top / reduce(lambda a, b: a * b, denominator)
+
+    @staticmethod
+    def _reciprocal_form(exponent) -> bool:
+        """A negative integer or half-integer exponent: evaluated as 1 / (multiplications, sqrt)."""
+        return bool(exponent.is_Number and exponent.is_negative
+                    and (exponent.is_Integer or (exponent.is_Rational and exponent.q == 2)))
+
+    @staticmethod
+    def _positive_power(b, exponent):
+        """b^exponent for a constant exponent > 0: integer powers by multiplication, half-integer
+        ones through one square root (no pow call), other exponents by constpow."""
+        if exponent.is_Integer:
+            return ca.constpow(b, float(int(exponent)))
+        if exponent.is_Rational and exponent.q == 2:
+            root = ca.sqrt(b)
+            return root if exponent.p == 1 else ca.constpow(root, float(exponent.p))
+        return ca.constpow(b, float(exponent))
+
     def _power(self, e):
         base, exponent = e.args
         b = self._tr(base)
-        if exponent == sp.Rational(1, 2):
-            return ca.sqrt(b)
-        if exponent == sp.Rational(-1, 2):
-            return 1.0 / ca.sqrt(b)
-        if exponent.is_Integer:
-            n = int(exponent)
-            if n == -1:
-                return 1.0 / b
-            return ca.constpow(b, float(n)) if n >= 0 else 1.0 / ca.constpow(b, float(-n))
-        if exponent.is_Rational or exponent.is_Float:
+        if exponent.is_Number:
+            if exponent.is_zero:
+                return 1.0
+            if exponent.is_positive:
+                return self._positive_power(b, exponent)
+            if self._reciprocal_form(exponent):
+                return 1.0 / self._positive_power(b, -exponent)
             return ca.constpow(b, float(exponent))
         return ca.power(b, self._tr(exponent))
 

@@ -273,3 +273,17 @@ def test_law_interfaces():
     assert {p.name: p.unit for p in rub.inputs} == {
         "eccentricity_x": "m", "eccentricity_z": "m", "rotor_speed": "rad/s", "air_gap": "m",
         "rub_contact_stiffness": "N/m", "rub_friction_coefficient": "1"}
+
+
+@pytest.mark.parametrize("terms", [2, 4, 5, 10, 12])
+def test_closed_form_reduced_coefficients_equal_the_term_by_term_series(terms):
+    """C_k/eps^k of reduced_permeance_square_coefficients = permeance_square_coefficient/eps^k
+    (the series as written, Guo et al.), also for orders beyond the truncation."""
+    orders = (1, 3, 5, 7)
+    for eps in (0.05, 0.4, 0.8, 0.95):
+        mean = mp.permeance_mean(MU0, AIR_GAP, sp.Float(eps, 40))
+        lam = [mp.permeance_harmonic(n, MU0, AIR_GAP, sp.Float(eps, 40)) for n in range(1, terms + 1)]
+        closed = mp.reduced_permeance_square_coefficients(orders, terms, MU0, AIR_GAP, sp.Float(eps, 40) ** 2)
+        for k in orders:
+            series = mp.permeance_square_coefficient(k, mean, lam) / sp.Float(eps, 40) ** k
+            assert float(closed[k]) == pytest.approx(float(series), rel=1e-14, abs=0.0 if float(series) else 1e-300)

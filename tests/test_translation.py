@@ -44,3 +44,20 @@ def test_heaviside_value_at_zero_follows_sympy_argument():
 def test_unbound_symbol_is_named():
     with pytest.raises(TranslationError, match="'y'"):
         translate(x + y, {x: ca.SX.sym("x")})
+
+
+def _operations(expr):
+    """CasADi operation codes of the translated expression, by name (OP_DIV, OP_CONSTPOW, ...)."""
+    sx, sy = ca.SX.sym("x"), ca.SX.sym("y")
+    f = ca.Function("f", [sx, sy], [ca.SX(translate(expr, {x: sx, y: sy}))])
+    names = {getattr(ca, n): n for n in dir(ca) if n.startswith("OP_")}
+    return [names.get(f.instruction_id(k), "?") for k in range(f.n_instructions())]
+
+
+def test_a_quotient_costs_one_division_and_half_integer_powers_no_pow_call():
+    quotient = x * y / ((1 + x ** 2) * (2 + y ** 2) ** 3 * sp.sqrt(3 + x ** 2))
+    ops = _operations(quotient)
+    assert ops.count("OP_DIV") == 1 and "OP_CONSTPOW" not in ops and "OP_POW" not in ops
+    ops = _operations((1 + x ** 2) ** sp.Rational(-3, 2) + (2 + y ** 2) ** sp.Rational(5, 2))
+    assert "OP_CONSTPOW" not in ops and "OP_POW" not in ops and ops.count("OP_SQRT") == 2
+    assert "OP_CONSTPOW" in _operations((1 + x ** 2) ** sp.Float(-0.13))  # other exponents: one pow call
