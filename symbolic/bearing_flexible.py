@@ -153,6 +153,11 @@ class RollerSeries:
     """The series equation of one roller, as a function of the inner-contact deflection s.
 
     residual(s) = s + delta_c(N + F_c) + N c_dr - h_i(N) - h_o(N + F_c) - delta', N = K_c s^(10/9).
+
+    Each fractional power is evaluated once per iterate and its neighbour exponent follows by a
+    multiplication or division: s^(10/9) = s s^(1/9), (N_o/K_c)^(9/10) = (N_o/K_c) (N_o/K_c)^(-1/10),
+    (N + Q_f)^(-1.13) = (N + Q_f)^(-0.13) / (N + Q_f); four pow calls per Newton step instead of
+    eight, equal up to rounding.
     """
 
     def __init__(self, contact_constant, centrifugal_force, body_compliance, film_inner, film_outer,
@@ -161,32 +166,45 @@ class RollerSeries:
         self.h_i, self.h_o, self.q_f = film_inner, film_outer, film_load_offset
 
     def load(self, s):
-        return self.k_c * at_least(s, TINY_DEFLECTION) ** LOAD_EXPONENT
+        return self.at(s)["load"]
+
+    def at(self, s) -> dict:
+        """The pieces of the series equation at s that every use shares (one node each)."""
+        s_g = at_least(s, TINY_DEFLECTION)
+        root = s_g ** _SLOPE_POWER  # s^(1/9)
+        n = self.k_c * (s_g * root)
+        n_o = at_least(n + self.f_c, TINY_CONTACT_LOAD)
+        ratio = n_o / self.k_c
+        outer_root = ratio ** _OUTER_SLOPE_POWER  # (N_o/K_c)^(-1/10)
+        inner_base, outer_base = n + self.q_f, n_o + self.q_f
+        inner_film, outer_film = inner_base ** _FILM_POWER, outer_base ** _FILM_POWER
+        return {"s": s_g, "root": root, "load": n, "outer_load": n_o, "ratio": ratio, "outer_root": outer_root,
+                "inner_base": inner_base, "outer_base": outer_base, "inner_film": inner_film,
+                "outer_film": outer_film}
 
     def onset_offset(self):
         """delta'(0) = delta_c(F_c) - h_i(0) - h_o(F_c): contact iff delta' exceeds it."""
         return palmgren_deflection_guarded(self.f_c, self.k_c) - film(self.h_i, 0, self.q_f) - film(
             self.h_o, self.f_c, self.q_f)
 
-    def slopes(self, s):
+    def slopes(self, s, pieces=None):
         """(dN/ds, d residual/ds) at s: the load's slope and the series equation's Newton slope."""
-        s_g = at_least(s, TINY_DEFLECTION)
-        n = self.load(s)
-        n_o = at_least(n + self.f_c, TINY_CONTACT_LOAD)
-        dn_ds = LOAD_EXPONENT * self.k_c * s_g ** _SLOPE_POWER
-        slope = (1 + (n_o / self.k_c) ** _OUTER_SLOPE_POWER * s_g ** _SLOPE_POWER
+        v = self.at(s) if pieces is None else pieces
+        dn_ds = LOAD_EXPONENT * self.k_c * v["root"]
+        slope = (1 + v["outer_root"] * v["root"]
                  + dn_ds * (self.c_dr
-                            + FILM_EXPONENT * self.h_i * (n + self.q_f) ** _FILM_SLOPE_POWER
-                            + FILM_EXPONENT * self.h_o * (n_o + self.q_f) ** _FILM_SLOPE_POWER))
+                            + FILM_EXPONENT * self.h_i * v["inner_film"] / v["inner_base"]
+                            + FILM_EXPONENT * self.h_o * v["outer_film"] / v["outer_base"]))
         return dn_ds, slope
 
+    def residual(self, s, free_approach, pieces=None):
+        v = self.at(s) if pieces is None else pieces
+        return (v["s"] + v["ratio"] * v["outer_root"] + v["load"] * self.c_dr
+                - self.h_i * v["inner_film"] - self.h_o * v["outer_film"] - free_approach)
+
     def newton_step(self, s, free_approach):
-        s_g = at_least(s, TINY_DEFLECTION)
-        n = self.load(s)
-        n_o = at_least(n + self.f_c, TINY_CONTACT_LOAD)
-        residual = s_g + (n_o / self.k_c) ** PALMGREN_EXPONENT + n * self.c_dr \
-            - film(self.h_i, n, self.q_f) - film(self.h_o, n_o, self.q_f) - free_approach
-        return at_least(s - residual / self.slopes(s)[1])
+        v = self.at(s)
+        return at_least(s - self.residual(s, free_approach, v) / self.slopes(s, v)[1])
 
     def solve(self, free_approach):
         """N >= 0 from the unrolled Newton steps; 0 without contact (paper Eq. 23)."""

@@ -91,8 +91,9 @@ def solve_with_slope(roller: bf.RollerSeries, free_approach):
     s = bf.at_least(margin) / 2
     for _ in range(bf.NEWTON_STEPS):
         s = roller.newton_step(s, free_approach)
-    n = roller.load(s)
-    dn_ds, slope = roller.slopes(s)
+    pieces = roller.at(s)
+    n = pieces["load"]
+    dn_ds, slope = roller.slopes(s, pieces)
     contact = sp.StrictGreaterThan(margin, 0, evaluate=False)
     return _select(contact, n), _select(contact, dn_ds / slope)
 
