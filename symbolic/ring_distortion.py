@@ -40,7 +40,10 @@ system is solved by Gaussian elimination without pivoting, written out: for
 K >= 0 every leading minor det(I + M_m K_m) = det(I + K_m^1/2 M_m K_m^1/2) >= 1
 (M is positive semi-definite), so no pivot vanishes; at zero load J = I.
 After the last step the loads are re-solved at the final a (newton_steps + 1
-per-roller solves in all). g(a) = a - sum N_k b_k is, along the load
+per-roller solves in all). Each per-roller solve after the first starts warm, at the Newton
+predictor from the same roller's root in the previous pass (cold if that roller had no contact),
+so later passes need fewer roller Newton steps (:data:`ROLLER_STEPS_PER_PASS`).
+g(a) = a - sum N_k b_k is, along the load
 direction, increasing and concave (N(free) convex), so Newton from a = 0
 approaches the root from below without overshoot.
 
@@ -69,6 +72,11 @@ from .law import Law, ports
 from .quantities import Port
 
 NEWTON_STEPS = 3  # default number of outer (coupling) Newton steps
+# Roller Newton steps in coupling pass 0, 1, 2 and every later pass (the last entry repeats).
+# Pass 0 starts cold; later passes start warm, from each roller's previous root. Chosen by a
+# convergence measurement (150 random DB states, K2 up to 3e-9 m/N, 100 N - 50 kN, 0-400 rad/s):
+# the coupled residuals equal those of 5 steps in every pass (tests/test_ring_distortion.py).
+ROLLER_STEPS_PER_PASS = (bf.NEWTON_STEPS, bf.NEWTON_STEPS, 4, 2)
 AMPLITUDES = ("S0", "C1", "S1", "C2", "S2")
 DISTORTION_KEYS = tuple(f"{ring}_ring_distortion_k{k}" for ring in ("outer", "inner") for k in (0, 1, 2))
 
@@ -84,27 +92,38 @@ def load_basis(cos_psi, sin_psi):
     return (sp.Integer(1), cos_psi, sin_psi, cos_psi ** 2 - sin_psi ** 2, 2 * cos_psi * sin_psi)
 
 
-def solve_with_slope(roller: bf.RollerSeries, free_approach):
-    """(N, dN/d free) of one roller: the unrolled Newton steps of RollerSeries.solve, and the
-    analytic slope (dN/ds) / (d residual/ds) at the last iterate; both 0 without contact."""
+def solve_with_slope(roller: bf.RollerSeries, free_approach, previous=None, steps: int = bf.NEWTON_STEPS):
+    """(N, dN/d free, state) of one roller: unrolled Newton steps of RollerSeries and the analytic
+    slope (dN/ds) / (d residual/ds) at the last iterate; N and the slope are 0 without contact.
+
+    Without ``previous``: RollerSeries.solve's cold start s_0 = max(margin, 0)/2. With the
+    ``state`` of the same roller's solve in the previous coupling pass: a warm start at the Newton
+    predictor s_prev + (free - free_prev) / slope_prev (one Newton step from the previous root, at
+    no extra cost) if that roller was in contact, else the cold start.
+    """
     margin = free_approach - roller.onset_offset()
-    s = bf.at_least(margin) / 2
-    for _ in range(bf.NEWTON_STEPS):
+    cold = bf.at_least(margin) / 2
+    if previous is None:
+        s = cold
+    else:
+        s_prev, slope_prev, margin_prev, free_prev = previous
+        predicted = bf.at_least(s_prev + (free_approach - free_prev) / slope_prev)
+        s = _select(sp.StrictGreaterThan(margin_prev, 0, evaluate=False), predicted, cold)
+    for _ in range(steps):
         s = roller.newton_step(s, free_approach)
     pieces = roller.at(s)
-    n = pieces["load"]
     dn_ds, slope = roller.slopes(s, pieces)
     contact = sp.StrictGreaterThan(margin, 0, evaluate=False)
-    return _select(contact, n), _select(contact, dn_ds / slope)
+    return _select(contact, pieces["load"]), _select(contact, dn_ds / slope), (s, slope, margin, free_approach)
 
 
-def _select(condition, value):
-    """Piecewise((value, condition), (0, True)), built raw.
+def _select(condition, value, otherwise=sp.Integer(0)):
+    """Piecewise((value, condition), (otherwise, True)), built raw.
 
     sp.Piecewise, even unevaluated, folds a condition that contains a Piecewise (here: the loads of
     the previous coupling step), walking it as a tree, exponential in the depth of the steps.
     """
-    pairs = (Tuple.__new__(ExprCondPair, value, condition), Tuple.__new__(ExprCondPair, sp.Integer(0), sp.true))
+    pairs = (Tuple.__new__(ExprCondPair, value, condition), Tuple.__new__(ExprCondPair, otherwise, sp.true))
     return Basic.__new__(sp.Piecewise, *pairs)
 
 
@@ -128,9 +147,12 @@ def solve_linear(matrix, rhs):
     return x
 
 
-def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS) -> Law:
+def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS,
+                          roller_steps: tuple[int, ...] = ROLLER_STEPS_PER_PASS) -> Law:
     if newton_steps < 0:
         raise ValueError("newton_steps must be >= 0")
+    if not roller_steps or min(roller_steps) < 0:
+        raise ValueError("roller_steps must be a non-empty tuple of step counts >= 0")
     flexible = bf.flexible_bearing_law(roller_count)
     distortion = distortion_parameters("db")
     distortion_ports = ports(list(distortion.values()), {p.name: key for key, p in distortion.items()})
@@ -191,11 +213,17 @@ def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS) -
                     return list(offset)
                 return [sum((kb * ai for kb, ai in zip(kb_j, a)), off) for kb_j, off in zip(weighted, offset)]
 
+            states = [None] * z  # each roller's last solve, for the warm start of the next pass
+            passes = []
+
             def loads_at(a):
                 dist = distortions(a)
                 free = [f - d for f, d in zip(rigid_free, dist)]
-                solved = [solve_with_slope(roller, f) for f in free]
-                return dist, free, [n for n, _ in solved], [c for _, c in solved]
+                steps = roller_steps[min(len(passes), len(roller_steps) - 1)]
+                passes.append(steps)
+                solved = [solve_with_slope(roller, f, prev, steps) for f, prev in zip(free, states)]
+                states[:] = [state for _, _, state in solved]
+                return dist, free, [n for n, _, _ in solved], [c for _, c, _ in solved]
 
             a = None
             for _ in range(newton_steps):
@@ -232,5 +260,6 @@ def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS) -
                flexible.doc + "; with ring distortion (paper Eqs. 11, 24): free_j reduced by "
                "u_j = sum_k N_k [K0 + K1 cos(psi_j - psi_k) + K2 cos 2(psi_j - psi_k)] (inner + outer K) "
                "+ F_c Z K0_outer, coupled through the load amplitudes a = sum N_k (1, cos, sin, cos 2, sin 2) psi_k, "
-               f"solved by {newton_steps} unrolled Newton steps from a = 0; potential adds N^T C N / 2",
+               f"solved by {newton_steps} unrolled Newton steps from a = 0 (roller solves warm started after the "
+               f"first pass, {', '.join(map(str, roller_steps))} roller Newton steps per pass); potential adds N^T C N / 2",
                flexible.inputs + distortion_ports, outputs, build)

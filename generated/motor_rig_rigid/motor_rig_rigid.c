@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest 7add0661039003606e4fbb62199a6471a3323541db71a177e2307dedb9d5ee54, CasADi 3.8.2
+ * symbolic source digest 36189351497af545e7a19e85b4fcf12bfa75f2ec72535ff29f0eb5d0aad5e942, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
