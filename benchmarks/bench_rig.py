@@ -311,11 +311,12 @@ def machine() -> list[str]:
     try:
         cc = compiler.find_compiler()
         cc_version = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout.splitlines()[0]
+        flags = compiler.compiler_flags(cc)
     except Exception as exc:  # noqa: BLE001 - report only
-        cc_version = f"? ({exc})"
+        cc_version, flags = f"? ({exc})", compiler.FLAGS
     load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
     return [f"- CPU: {cpu}, {os.cpu_count()} logical CPUs (nproc); load average at start: {load}",
-            f"- C compiler: {cc_version}, flags {' '.join(compiler.FLAGS)}",
+            f"- C compiler: {cc_version}, flags {' '.join(flags)} (and the exact pow prelude of runtime/compiler.py)",
             f"- Python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
             f"casadi {ca.__version__}"]
 
