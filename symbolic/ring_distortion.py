@@ -74,9 +74,10 @@ from .quantities import Port
 NEWTON_STEPS = 3  # default number of outer (coupling) Newton steps
 # Roller Newton steps in coupling pass 0, 1, 2 and every later pass (the last entry repeats).
 # Pass 0 starts cold; later passes start warm, from each roller's previous root. Chosen by a
-# convergence measurement (150 random DB states, K2 up to 3e-9 m/N, 100 N - 50 kN, 0-400 rad/s):
-# the coupled residuals equal those of 5 steps in every pass (tests/test_ring_distortion.py).
-ROLLER_STEPS_PER_PASS = (bf.NEWTON_STEPS, bf.NEWTON_STEPS, 4, 2)
+# convergence measurement (150 random DB states, K2 up to 3e-9 m/N, 100 N - 50 kN, 0-400 rad/s,
+# and a 49-state grid to 40 kN): with 3 or 4 coupling steps the worst coupled residuals equal those
+# of 5 steps in every pass (tests/test_ring_distortion.py); 4, 4, ... or 5, 5, 3, ... do not.
+ROLLER_STEPS_PER_PASS = (bf.NEWTON_STEPS - 1, bf.NEWTON_STEPS, 4, 2)
 AMPLITUDES = ("S0", "C1", "S1", "C2", "S2")
 DISTORTION_KEYS = tuple(f"{ring}_ring_distortion_k{k}" for ring in ("outer", "inner") for k in (0, 1, 2))
 

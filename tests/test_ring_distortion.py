@@ -272,27 +272,34 @@ def test_potential_is_the_force_potential(kernel4):
 # --- (5) warm-started roller solves: fewer Newton steps, the same coupled residuals ----------
 
 def test_warm_started_roller_steps_keep_the_coupled_residuals():
-    """ROLLER_STEPS_PER_PASS against 5 roller Newton steps in every pass, on random DB states
+    """ROLLER_STEPS_PER_PASS against 5 roller Newton steps in every pass, on 60 random DB states
     (K2 1e-11 ... 3e-9 m/N, some with K0, K1 and an inner K2; most loaded roller 100 N ... 50 kN;
-    0 ... 400 rad/s; off-axis displacement, cage position), 4 coupling steps as in the model: the
-    worst coupled residual must not grow (measured on 150 states: 1.1e-9 / 2.2e-9 for both)."""
+    0 ... 400 rad/s; off-axis displacement, cage position) and a 48-state grid, 4 coupling steps as
+    in the model: the worst coupled residual must not grow (measured: 1.3e-8 for both)."""
     from symbolic.bearing_flexible import NEWTON_STEPS as COLD
     from symbolic.ring_distortion import ROLLER_STEPS_PER_PASS
-    assert sum(ROLLER_STEPS_PER_PASS[:2]) + 3 * ROLLER_STEPS_PER_PASS[-1] < 5 * COLD  # actually fewer steps
+    assert sum(ROLLER_STEPS_PER_PASS[:3]) + 2 * ROLLER_STEPS_PER_PASS[-1] < 5 * COLD  # actually fewer steps
     warm = distorted_bearing_law(Z, newton_steps=4).to_casadi()
     full = distorted_bearing_law(Z, newton_steps=4, roller_steps=(COLD,)).to_casadi()
     rng = np.random.default_rng(11)
+    states = []
+    for _ in range(60):
+        p = dict(DB, **dict(NO_DISTORTION, outer_ring_distortion_k2=10 ** rng.uniform(-11, np.log10(4 * K2_OUTER))))
+        if rng.random() < 0.3:
+            p.update(outer_ring_distortion_k0=rng.uniform(0, 3e-11), outer_ring_distortion_k1=rng.uniform(-3e-11, 3e-11),
+                     inner_ring_distortion_k2=rng.uniform(0, 3e-10))
+        states.append((p, 10 ** rng.uniform(2, np.log10(5e4)), rng.uniform(0, 400), rng.uniform(-2e-5, 2e-5),
+                       rng.uniform(0, 0.01)))
+    for k2 in (K2_OUTER, 4 * K2_OUTER):  # the grid whose light loads at 400 rad/s need the third pass's 4 steps
+        for n_max in (300.0, 3e3, 10e3, 40e3):
+            for speed in (0.0, 171.0, 400.0):
+                for dz, time in ((-6e-6, 0.0021), (4e-6, 0.0)):
+                    states.append((dict(DB, **dict(NO_DISTORTION, outer_ring_distortion_k2=k2)), n_max, speed, dz, time))
     global ROLLER
     saved = ROLLER
     worst = {"warm": 0.0, "full": 0.0}
     try:
-        for _ in range(60):
-            p = dict(DB, **dict(NO_DISTORTION, outer_ring_distortion_k2=10 ** rng.uniform(-11, np.log10(4 * K2_OUTER))))
-            if rng.random() < 0.3:
-                p.update(outer_ring_distortion_k0=rng.uniform(0, 3e-11), outer_ring_distortion_k1=rng.uniform(-3e-11, 3e-11),
-                         inner_ring_distortion_k2=rng.uniform(0, 3e-10))
-            n_max, speed = 10 ** rng.uniform(2, np.log10(5e4)), rng.uniform(0, 400)
-            dz, time = rng.uniform(-2e-5, 2e-5), rng.uniform(0, 0.01)
+        for p, n_max, speed, dz, time in states:
             ROLLER = Roller(DB, speed)
             x = ROLLER.displacement_for(n_max) + 13e-6
             for name, kern in (("warm", warm), ("full", full)):
