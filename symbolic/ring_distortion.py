@@ -34,7 +34,7 @@ and a = sum_k N_k(free_k(a)) b_k is solved by ``newton_steps`` Newton steps,
 unrolled, from a = 0 (whose loads are exactly those of flexible_bearing_law),
 with the Jacobian J = I + sum_k N'_k b_k (K (.) b_k)^T = I + M diag(K), M =
 sum_k N'_k b_k b_k^T. N'_k = dN/d(free) of the roller's series equation at
-its solved load, analytically: N' = (dN/ds) / (d residual/ds), the Newton
+its solved load (at the start of its last Newton step), analytically: N' = (dN/ds) / (d residual/ds), the Newton
 slope of RollerSeries in s = (N/K_c)^(9/10) (0 without contact). The 5x5
 system is solved by Gaussian elimination without pivoting, written out: for
 K >= 0 every leading minor det(I + M_m K_m) = det(I + K_m^1/2 M_m K_m^1/2) >= 1
@@ -95,7 +95,9 @@ def load_basis(cos_psi, sin_psi):
 
 def solve_with_slope(roller: bf.RollerSeries, free_approach, previous=None, steps: int = bf.NEWTON_STEPS):
     """(N, dN/d free, state) of one roller: unrolled Newton steps of RollerSeries and the analytic
-    slope (dN/ds) / (d residual/ds) at the last iterate; N and the slope are 0 without contact.
+    slope (dN/ds) / (d residual/ds) at the start of the last step (one quadratically converged
+    step from the final iterate; the slope only steers the coupling Newton step and the next warm
+    start, not the loads it converges to); N and the slope are 0 without contact.
 
     Without ``previous``: RollerSeries.solve's cold start s_0 = max(margin, 0)/2. With the
     ``state`` of the same roller's solve in the previous coupling pass: a warm start at the Newton
@@ -110,12 +112,16 @@ def solve_with_slope(roller: bf.RollerSeries, free_approach, previous=None, step
         s_prev, slope_prev, margin_prev, free_prev = previous
         predicted = bf.at_least(s_prev + (free_approach - free_prev) / slope_prev)
         s = _select(sp.StrictGreaterThan(margin_prev, 0, evaluate=False), predicted, cold)
+    pieces = roller.at(s) if steps == 0 else None
     for _ in range(steps):
-        s = roller.newton_step(s, free_approach)
-    pieces = roller.at(s)
+        pieces = roller.at(s)
+        s = bf.at_least(s - roller.residual(s, free_approach, pieces) / roller.slopes(s, pieces)[1])
+    # the slopes from the pieces of the last Newton step (at its start, computed already): three
+    # pow calls fewer per roller and pass; the load at the final s
     dn_ds, slope = roller.slopes(s, pieces)
+    load = roller.load(s)
     contact = sp.StrictGreaterThan(margin, 0, evaluate=False)
-    return _select(contact, pieces["load"]), _select(contact, dn_ds / slope), (s, slope, margin, free_approach)
+    return _select(contact, load), _select(contact, dn_ds / slope), (s, slope, margin, free_approach)
 
 
 def _select(condition, value, otherwise=sp.Integer(0)):

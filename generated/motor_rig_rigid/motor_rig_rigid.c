@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest 1cdaff9d1e1a812310f1414d00e5b63237102ce42c0e9cc3d53cc6042af987ce, CasADi 3.8.2
+ * symbolic source digest eafd1be71cba96d5da15427ba757ff019791777cc4e96b7ab5e13d4931a168df, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
