@@ -34,6 +34,7 @@ class Model:
         self.library = library  # CompiledLibrary, or None for the virtual machine
         self._functions: dict[str, ca.Function] = {}
         self._statics: dict[bytes, np.ndarray] = {}
+        self._bounds: dict[bytes, float] = {}  # omega_max per (parameter vector, time, q, q_dot)
 
     # --- discovery and loading ---------------------------------------------------------
     @staticmethod
@@ -219,9 +220,13 @@ class Model:
             q, q_dot = self.steady_state(params, time, excitation=excitation)
         q = np.asarray(q, float)
         q_dot = np.zeros(self.n) if q_dot is None else np.asarray(q_dot, float)
-        jac_q, _ = self.function("acceleration_jacobian")(q, q_dot, time, p)
-        eig = np.linalg.eigvals(np.asarray(jac_q))
-        omega_max = float(np.sqrt(np.max(np.abs(eig))))
+        key = p.tobytes() + np.float64(time).tobytes() + q.tobytes() + q_dot.tobytes()
+        if key not in self._bounds:  # omega_max only; the method's limit is applied below
+            if len(self._bounds) >= 64:
+                self._bounds.pop(next(iter(self._bounds)))
+            jac_q, _ = self.function("acceleration_jacobian")(q, q_dot, time, p)
+            self._bounds[key] = float(np.sqrt(np.max(np.abs(np.linalg.eigvals(np.asarray(jac_q))))))
+        omega_max = self._bounds[key]
         return STABILITY_LIMIT[method] / omega_max, omega_max
 
     def simulate(self, params: Parameters, t_end: float, dt: float | None = None, method: str = "zhai", **options):

@@ -10,7 +10,12 @@ Kinds:
   the roller's angular position, in polar form;
 * ``shaft_deflection``: elastic deflection of the shaft at the rotor core and
   at the pinion (flexible motor only);
-* ``motor_forces``: dynamic eccentricity, centrifugal force, UMP and mesh force.
+* ``motor_forces``: dynamic eccentricity, centrifugal force, UMP and mesh force;
+* ``vehicle``: wheel-rail forces and the vertical accelerations of rotor, motor,
+  wheelset and bogie (locomotive models).
+
+On a locomotive result the motor kinds show one motor, ``motor=1`` by default
+(:meth:`runtime.result.Result.motor`).
 """
 from __future__ import annotations
 
@@ -18,7 +23,7 @@ import numpy as np
 
 from .errors import OptionError
 
-KINDS = ("rotor_orbit", "time_series", "roller_loads", "shaft_deflection", "motor_forces")
+KINDS = ("rotor_orbit", "time_series", "roller_loads", "shaft_deflection", "motor_forces", "vehicle")
 BEARINGS = (("ndb", "non-drive end"), ("db", "drive end"))
 
 
@@ -84,7 +89,9 @@ def time_series(result, variables=None):
     for names, _, _ in groups:
         for v in names:
             if v not in ds:
-                raise OptionError(f"variable {v!r} not in the result; available: {sorted(ds.data_vars)}")
+                near = [n for n in sorted(ds.data_vars) if v.split("_")[0] in n][:12]
+                raise OptionError(f"variable {v!r} not in the result ({len(ds.data_vars)} variables; "
+                                  f"similar: {near})")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(len(groups), 1, figsize=(9, 2.3 * len(groups)), sharex=True, squeeze=False)
     t = ds["time"].values
@@ -165,11 +172,29 @@ def motor_forces(result):
     ], "Motor forces")
 
 
+def vehicle(result):
+    ds = result.dataset
+
+    def per(name, dim):
+        _series(ds, name)
+        return [(f"{dim} {k}", ds[name].sel({dim: k}).values) for k in ds[dim].values]
+
+    return _stacked(result, [
+        (per("wheel_rail_force_left", "wheelset"), 1e-3, "wheel-rail force, left [kN]"),
+        (per("rotor_vertical_acceleration", "motor"), 1 / 9.81, "rotor vertical acc. [g]"),
+        (per("motor_vertical_acceleration", "motor"), 1 / 9.81, "motor vertical acc. [g]"),
+        (per("wheelset_vertical_acceleration", "wheelset"), 1 / 9.81, "wheelset vertical acc. [g]"),
+        (per("bogie_vertical_acceleration", "bogie"), 1 / 9.81, "bogie vertical acc. [g]"),
+    ], "Vehicle")
+
+
 _PLOTTERS = {"rotor_orbit": rotor_orbit, "time_series": time_series, "roller_loads": roller_loads,
-             "shaft_deflection": shaft_deflection, "motor_forces": motor_forces}
+             "shaft_deflection": shaft_deflection, "motor_forces": motor_forces, "vehicle": vehicle}
 
 
-def plot(result, kind: str, **options):
+def plot(result, kind: str, motor: int | None = None, **options):
     if kind not in _PLOTTERS:
         raise OptionError(f"plot kind {kind!r}: allowed {list(KINDS)}")
+    if kind != "vehicle" and (motor is not None or "mesh_force_motor1" in result.dataset):
+        result = result.motor(1 if motor is None else motor)
     return _PLOTTERS[kind](result, **options)

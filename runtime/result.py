@@ -97,6 +97,23 @@ class Result:
     def parameter(self, name: str) -> float:
         return float(self.dataset["parameter_value"].sel(parameter=name))
 
+    def motor(self, index: int) -> "Result":
+        """The view of one motor of a locomotive result: ``<name>_motor<index>`` renamed to ``<name>``."""
+        ds = self.dataset
+        suffix = f"_motor{index}"
+        names = [v for v in ds.data_vars if v.endswith(suffix)]
+        if not names:
+            motors = sorted({v.rsplit("_motor", 1)[1] for v in ds.data_vars if "_motor" in v})
+            raise OptionError(f"motor = {index!r}: this result has motors {motors or 'none'}")
+        others = [v for v in ds.data_vars if "_motor" in v and not v.endswith(suffix)]
+        renames = {v: v[: -len(suffix)] for v in names}
+        for body in ("rotor", "housing"):  # the motor's own bodies: rotor_<i>_x -> rotor_x
+            renames.update({v: f"{body}_{v[len(body) + len(str(index)) + 2:]}" for v in ds.data_vars
+                            if v.startswith(f"{body}_{index}_")})
+        view = ds.drop_vars(others).rename(renames)
+        view.attrs["variant"] = f"{ds.attrs.get('variant')} motor {index}"
+        return Result(view)
+
     def plot(self, kind: str = "time_series", **options):
         """Figure of one kind: see :data:`runtime.plots.KINDS`."""
         from .plots import plot

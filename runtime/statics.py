@@ -179,8 +179,12 @@ def _settled_guess(model, p: np.ndarray, rate_map: np.ndarray) -> np.ndarray:
 
 
 def _omega_max(model, q, p) -> float:
-    jac_q, _ = model.function("acceleration_jacobian")(q, np.zeros(model.n), 0.0, p)
-    return float(np.sqrt(np.max(np.abs(np.linalg.eigvals(np.asarray(jac_q))))))
+    """Fastest linear mode at q, from a difference Jacobian of the compiled acceleration (the AD one is
+    not finite at a power-law contact's onset, as in the elastic bearings at zero load)."""
+    evaluate = _buffered(model.function("acceleration"), model.n, 0.0, p)
+    zero = np.zeros(model.n)
+    jac_q = _difference_jacobian(lambda x: evaluate(x, zero), np.asarray(q, float))
+    return float(np.sqrt(np.max(np.abs(np.linalg.eigvals(jac_q)))))
 
 
 def _newton_polish(model, residual, jacobian, z, split, iterations: int = 30):

@@ -146,3 +146,37 @@ def test_result_keeps_the_track_profile(rigid, tmp_path):
     xs = front + p["running_speed"] * ds["time"].values
     np.testing.assert_allclose(ds["irregularity_left"].values[:, 0],
                                np.interp(xs, x, ds["track_profile_left"].values), atol=1e-12)
+
+
+def test_creep_law_is_linear_then_saturates(rigid):
+    """Kalker's F = -f11 xi for small creepage; Shen-Hedrick-Elkins caps |F| at mu P, continuously."""
+    creep = rigid.function("wheel_rail_creep_force")
+    f11, mu, load, speed = 1e7, 0.3, 1e5, 22.0
+
+    def force(slip):
+        return float(creep(slip, speed, load, f11, mu)[0])
+
+    tiny = 1e-6 * speed  # xi = 1e-6: beta = 3e-4, F within 1e-4 of Kalker's
+    assert force(tiny) == pytest.approx(-f11 * 1e-6, rel=1e-3)
+    assert force(10.0) == pytest.approx(-mu * load, rel=1e-9)  # beta >> 3: full sliding (1e-6 N regularisation)
+    beta3 = 3 * mu * load / f11 * speed  # slip velocity where beta = 3: eps = 1, F = mu P
+    assert force(beta3 * (1 - 1e-9)) == pytest.approx(force(beta3 * (1 + 1e-9)), rel=1e-6)
+    assert force(-10.0) == pytest.approx(mu * load, rel=1e-9)
+
+
+def test_hertz_contact_law(rigid):
+    """P = (delta / G)^(3/2) in compression, 0 once the wheel lifts off."""
+    normal = rigid.function("wheel_rail_normal_force")
+    g = 4.9e-8
+    delta = 1.2e-4
+    assert float(normal(-delta, 0.0, 0.0, g)[0]) == pytest.approx((delta / g) ** 1.5, rel=1e-12)
+    assert float(normal(+1e-5, 0.0, 0.0, g)[0]) == 0.0
+    # an irregularity raising the rail top compresses the contact like the wheel sinking
+    assert float(normal(0.0, 0.0, delta, g)[0]) == pytest.approx((delta / g) ** 1.5, rel=1e-12)
+
+
+def test_a_run_longer_than_the_irregularity_table_is_refused(rigid):
+    from runtime.errors import OptionError
+    p = Parameters.load("hx_locomotive")
+    with pytest.raises(OptionError, match="irregularity table"):
+        rigid.simulate(p, t_end=60.0, track="aar5")
