@@ -24,5 +24,15 @@ Angular positions in a bearing's radial plane, ``psi``, are measured from
 rotor angle of the unbalance, ``psi_rot``, is measured from ``+z`` towards
 ``+x`` (paper Eq. 14: ``X + e sin psi_rot``, ``Z + e cos psi_rot``).
 
+Vehicle and motor frames (``locomotive.py``): the vehicle frame runs with the
+unit, x in the running direction; a wheelset's ``pitch`` is its rotation about
++y beyond the nominal rolling V t / R_w. Each traction motor is described in
+its own **motor frame**, turned by 180 degrees about z against the vehicle
+frame (x_m = -x, y_m = -y, z_m = z), so that its rotor spins about +y_m, as on
+the test rig, while the wheels roll forwards; its bodies' coordinates
+(``rotor_<i>_*``, ``housing_<i>_*``) are in that frame. Couplings between the
+two frames are written as elongations (``linear_elements.py``) or as loads with
+``x_sign = -1`` (``system.Load``).
+
 Units are SI everywhere: m, kg, s, N, rad.
 """
