@@ -98,16 +98,24 @@ def assemble(elements: list, coordinate_names: list, translate, q, q_dot):
             else:
                 parametric[key] = parametric.get(key, 0) + coefficient
     g = _sparse_dm(numeric, n_e, n)
-    g_mx = ca.MX(g)
+    g_t = _sparse_dm({(c, r): v for (r, c), v in numeric.items()}, n, n_e)  # transposed at generation
+    g_par = None
     if parametric:
         keys = sorted(parametric, key=lambda rc: (rc[1], rc[0]))  # column-major, as CasADi stores nonzeros
         sparsity = ca.Sparsity.triplet(n_e, n, [r for r, _ in keys], [c for _, c in keys])
-        g_mx = g_mx + ca.MX(sparsity, ca.vertcat(*[ca.MX(translate(parametric[k])) for k in keys]))
+        g_par = ca.MX(sparsity, ca.vertcat(*[ca.MX(translate(parametric[k])) for k in keys]))
+
+    def times_g(x):
+        return ca.mtimes(g, x) if g_par is None else ca.mtimes(g, x) + ca.mtimes(g_par, x)
+
+    def times_g_transposed(f):
+        return ca.mtimes(g_t, f) if g_par is None else ca.mtimes(g_t, f) + ca.mtimes(g_par.T, f)
+
     k = ca.vertcat(*[ca.MX(translate(e.stiffness)) for e in elements])
     c = ca.vertcat(*[ca.MX(translate(e.damping)) for e in elements])
-    stretch = ca.mtimes(g_mx, q)
-    tension = k * stretch + c * ca.mtimes(g_mx, q_dot)
-    return -ca.mtimes(g_mx.T, tension), ca.dot(k, stretch ** 2) / 2
+    stretch = times_g(q)
+    tension = k * stretch + c * times_g(q_dot)
+    return -times_g_transposed(tension), ca.dot(k, stretch ** 2) / 2
 
 
 def _sparse_dm(entries: dict, rows: int, cols: int):

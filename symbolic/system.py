@@ -181,6 +181,61 @@ class MechanicalSystem:
                 known.update(sym if isinstance(sym, list) else [sym])
 
 
+def _laws_of(system: MechanicalSystem) -> list[Law]:
+    seen: dict[str, Law] = {}
+    for inter in system.interactions:
+        seen.setdefault(inter.law.name, inter.law)
+    return list(seen.values())
+
+
+def _lean_kernels(system: MechanicalSystem, kernels: dict, forces: list) -> dict:
+    """Each kernel restricted to the outputs that the generalized forces or interaction inputs read."""
+    used: set = set()
+    for f in forces:
+        used |= sp.sympify(f).free_symbols
+    for inter in system.interactions:
+        for expr in inter.inputs.values():
+            used |= sp.sympify(expr).free_symbols
+    needed: dict[str, set] = {}
+    for inter in system.interactions:
+        for port in inter.law.outputs:
+            sym = inter.output_symbol(port.name)
+            if set(sym if isinstance(sym, list) else [sym]) & used:
+                needed.setdefault(inter.law.name, set()).add(port.name)
+    lean = {}
+    for name, full in kernels.items():
+        keep = [i for i in range(full.n_out()) if full.name_out(i) in needed.get(name, set())]
+        if len(keep) == full.n_out():
+            lean[name] = full
+            continue
+        sx_in = full.sx_in()
+        sx_out = full.call(sx_in)
+        lean[name] = ca.Function(f"{name}_motion", sx_in, [sx_out[i] for i in keep],
+                                 [full.name_in(i) for i in range(full.n_in())], [full.name_out(i) for i in keep])
+    return lean
+
+
+def _translator(system: MechanicalSystem, bindings: dict, table, kernels: dict) -> Translator:
+    """A translator with every interaction's kernel called in order and its outputs bound."""
+    tr = Translator(bindings)
+    if system.excitation is not None:
+        _bind_excitation(system.excitation, tr, table)
+    for inter in system.interactions:
+        kernel = kernels[inter.law.name]
+        args = [tr(inter.inputs[port.name]) for port in inter.law.inputs]
+        results = dict(zip([kernel.name_out(i) for i in range(kernel.n_out())], kernel.call(args)))
+        for port in inter.law.outputs:
+            if port.name not in results:
+                continue
+            value, sym = results[port.name], inter.output_symbol(port.name)
+            if port.size == 1:
+                tr.bind(sym, value)
+            else:
+                for i, s in enumerate(sym):
+                    tr.bind(s, value[i])
+    return tr
+
+
 def _bind_excitation(excitation: Excitation, tr: Translator, table) -> None:
     """Bind each reading to a linear interpolation in the table (one index computation per position).
 
@@ -222,38 +277,28 @@ def build_functions(system: MechanicalSystem) -> CasadiSystem:
         bindings[s], bindings[r] = q[i], q_dot[i]
     for k, par in enumerate(system.parameters):
         bindings[par.symbol] = p[k]
-    tr = Translator(bindings)
-    if system.excitation is not None:
-        _bind_excitation(system.excitation, tr, p[n_p:])
-
-    kernels: dict[str, ca.Function] = {}
-    for inter in system.interactions:
-        if inter.law.name not in kernels:
-            kernels[inter.law.name] = inter.law.to_casadi()
-        kernel = kernels[inter.law.name]
-        args = [tr(inter.inputs[port.name]) for port in inter.law.inputs]
-        results = kernel.call(args)
-        for port, value in zip(inter.law.outputs, results):
-            sym = inter.output_symbol(port.name)
-            if port.size == 1:
-                tr.bind(sym, value)
-            else:
-                for i, s in enumerate(sym):
-                    tr.bind(s, value[i])
-
-    def vec(exprs):
-        return ca.vertcat(*[ca.MX(tr(e)) for e in exprs])
-
-    generalized = vec(system.generalized_forces())
-    element_forces, element_energy = assemble(system.linear_elements, [c.name for c in system.coordinates], tr,
-                                              q, q_dot)
-    acceleration = (generalized + element_forces) / vec(system.mass)
+    kernels = {law.name: law.to_casadi() for law in _laws_of(system)}
+    forces = system.generalized_forces()
+    # The equations of motion call lean kernels, pruned to the outputs the forces and the other
+    # interactions use (a bearing's film thickness or strain energy is computed for outputs only).
+    lean = _lean_kernels(system, kernels, forces)
+    tr_motion = _translator(system, bindings, p[n_p:], lean)
+    generalized = ca.vertcat(*[ca.MX(tr_motion(e)) for e in forces])
+    element_forces = assemble(system.linear_elements, [c.name for c in system.coordinates], tr_motion, q, q_dot)[0]
+    acceleration = (generalized + element_forces) / ca.vertcat(*[ca.MX(tr_motion(m)) for m in system.mass])
     args, names = [q, q_dot, t, p], ["q", "q_dot", "time", "parameters"]
     acceleration_function = ca.Function("acceleration", args, [acceleration], names, ["q_ddot"])
+
+    tr = _translator(system, bindings, p[n_p:], kernels)
     # outputs may name accelerations as <coordinate>_ddot: a call of the function, not a copy of its graph
     acceleration_call = acceleration_function(q, q_dot, t, p)
     for i, c in enumerate(system.coordinates):
         tr.bind(sp.Symbol(f"{c.name}_ddot", real=True), acceleration_call[i])
+
+    def vec(exprs):
+        return ca.vertcat(*[ca.MX(tr(e)) for e in exprs])
+
+    element_energy = assemble(system.linear_elements, [c.name for c in system.coordinates], tr, q, q_dot)[1]
     layout, pieces, offset = [], [], 0
     for out in system.outputs():
         exprs = out.expression if isinstance(out.expression, (list, tuple)) else [out.expression]
