@@ -57,6 +57,12 @@ def solve_static(model, p: np.ndarray, time: float = 0.0, guess=None):
         z[:n] = np.asarray(guess, float)
     elif groups:
         z = _settled_guess(model, p, rate_map)
+        # The cyclic angles drifted with the slip while settling; turn each group back together
+        # (a wheelset and its rotor by the gear ratio), which leaves the mesh as it is and keeps
+        # the rotor's angle, and so its unbalance phase, at the wind-up of its gear alone.
+        leads = [int(np.flatnonzero(rate_map[:, g])[0]) for g in range(groups)]
+        shift = np.array([z[i] / rate_map[i, g] for g, i in enumerate(leads)])
+        z[:n] -= rate_map @ shift
         try:
             return _newton_polish(model, residual, jacobian, z, split)
         except TmdynError:

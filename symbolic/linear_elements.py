@@ -47,6 +47,7 @@ class Element:
     gradient: dict  # coordinate name -> d elongation / d q (a number or a parameter expression)
     stiffness: object
     damping: object
+    preload: object = sp.Integer(0)  # tension at Delta = 0 (negative: a spring carrying weight in compression)
 
 
 @dataclass
@@ -60,17 +61,17 @@ class LinearElements:
         self._q = {c.symbol: c.name for c in self.coordinates}
         self._symbols = set(self._q)
 
-    def add(self, name: str, elongation, stiffness, damping=0) -> Element:
-        """A spring-damper whose elongation (linear and homogeneous in q) is given."""
+    def add(self, name: str, elongation, stiffness, damping=0, preload=0) -> Element:
+        """A spring-damper whose elongation (linear and homogeneous in q) is given; tension F0 + k D + c D_dot."""
         gradient = linear_coefficients(elongation, self._symbols)
         element = Element(name, {self._q[s]: c for s, c in gradient.items() if c != 0},
-                          sp.sympify(stiffness), sp.sympify(damping))
+                          sp.sympify(stiffness), sp.sympify(damping), sp.sympify(preload))
         self.elements.append(element)
         return element
 
-    def add_between(self, name: str, displacement_a, displacement_b, stiffness, damping=0) -> Element:
+    def add_between(self, name: str, displacement_a, displacement_b, stiffness, damping=0, preload=0) -> Element:
         """A spring-damper from a to b along one axis: elongation u_b - u_a."""
-        return self.add(name, sp.sympify(displacement_b) - sp.sympify(displacement_a), stiffness, damping)
+        return self.add(name, sp.sympify(displacement_b) - sp.sympify(displacement_a), stiffness, damping, preload)
 
     def elongation(self, element: Element):
         """Delta = g . q as a sympy expression (for outputs)."""
@@ -79,11 +80,11 @@ class LinearElements:
     def tension(self, element: Element):
         """k Delta + c Delta_dot as a sympy expression (for outputs)."""
         rate = sp.Add(*[c * sp.Symbol(f"{n}_dot", real=True) for n, c in element.gradient.items()])
-        return element.stiffness * self.elongation(element) + element.damping * rate
+        return element.preload + element.stiffness * self.elongation(element) + element.damping * rate
 
 
 def assemble(elements: list, coordinate_names: list, translate, q, q_dot):
-    """(Q, V): generalized forces -G'(k o Gq + c o Gq_dot) and the strain energy, as CasADi MX."""
+    """(Q, V): generalized forces -G'(F0 + k o Gq + c o Gq_dot) and the strain energy F0.D + k D^2/2, as MX."""
     import casadi as ca
     n_e, n = len(elements), len(coordinate_names)
     if n_e == 0:
@@ -115,7 +116,15 @@ def assemble(elements: list, coordinate_names: list, translate, q, q_dot):
     c = ca.vertcat(*[ca.MX(translate(e.damping)) for e in elements])
     stretch = times_g(q)
     tension = k * stretch + c * times_g(q_dot)
-    return -times_g_transposed(tension), ca.dot(k, stretch ** 2) / 2
+    energy = ca.dot(k, stretch ** 2) / 2
+    preloaded = [i for i, e in enumerate(elements) if e.preload != 0]
+    if preloaded:
+        f0 = ca.MX.zeros(n_e, 1)
+        for i in preloaded:
+            f0[i] = ca.MX(translate(elements[i].preload))
+        tension = tension + f0
+        energy = energy + ca.dot(f0, stretch)
+    return -times_g_transposed(tension), energy
 
 
 def _sparse_dm(entries: dict, rows: int, cols: int):

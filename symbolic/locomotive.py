@@ -98,9 +98,16 @@ def _add_motor_suspension(elements: LinearElements, i: int, m: MotorPlacement) -
     nose = (o_x + n_x, o_y, o_z + n_z)
     # the nose seen from the bogie centre, in the vehicle frame (x = -x_m)
     seat = (vehicle.axle_position_in_bogie(i) - (n_x - a_x),
-            0, vehicle.WHEEL_RADIUS.symbol + motor_suspension.AXIS_HEIGHT.symbol - vehicle.BOGIE_HEIGHT.symbol)
+            0, vehicle.WHEEL_RADIUS.symbol - vehicle.BOGIE_HEIGHT.symbol)
     elements.add(f"hung_rod_motor{i}", h.point_displacement(nose)[1] - frame.point_displacement(seat)[1],
-                 motor_suspension.HUNG_ROD_STIFFNESS.symbol, motor_suspension.HUNG_ROD_DAMPING.symbol)
+                 motor_suspension.HUNG_ROD_STIFFNESS.symbol, motor_suspension.HUNG_ROD_DAMPING.symbol,
+                 preload=-hung_rod_load())
+
+
+def hung_rod_load():
+    """The hung rod's static share of one motor's weight (``motor_suspension.hung_rod_load``)."""
+    return motor_suspension.hung_rod_load(housing.MASS.symbol, rotor.MASS.symbol, GRAVITY.symbol,
+                                          housing.AXIS_OFFSET_X.symbol)
 
 
 def wheel_position(j: int):
@@ -167,7 +174,7 @@ def locomotive(flexible: bool = False, rollers_per_bearing: int = 14, sleepers: 
     coordinates = [c.as_cyclic() if c.name in cyclic else c for c in coordinates]
 
     elements = LinearElements(coordinates)
-    vehicle.add_suspensions(elements)
+    vehicle.add_suspensions(elements, motors_per_bogie_load=2 * hung_rod_load())
     ring.add_elements(elements)
     for i, m in placements.items():
         _add_motor_suspension(elements, i, m)

@@ -4,9 +4,15 @@ The housing of motor i sits on wheelset i through two axle-hung (hugging)
 bearings, radial spring-dampers between the housing's bore and the axle centre,
 and hangs at its nose from the bogie frame by a vertical hung rod (Zhai 2020,
 Ch. 2; physics.md 3.1). Positions are in the motor frame of
-``symbolic/traction_motor.py``: the motor axis (pinion) lies the centre distance
-a = (R_p + R_g) / cos(alpha) from the axle, on the side given by Eq. 21's sign,
-and the hung rod the arm l_r farther out.
+``symbolic/traction_motor.py``: the motor axis (pinion) lies level with the axle,
+the centre distance a = (R_p + R_g) / cos(alpha) from it on the side given by
+Eq. 21's sign (so the line of centres is the x_m axis the mesh law assumes), and
+the hung rod the arm l_r farther out.
+
+The rod is preloaded with its share of the motor's weight at the design position,
+F_r = g (m_h (a + x_h) + m_r a) / (a + l_r) from the moments about the axle
+(x_h: housing centre of mass beyond the motor axis, away from the axle), so the
+motor hangs level instead of swinging about the axle as the springs take the load.
 """
 from __future__ import annotations
 
@@ -15,8 +21,6 @@ import sympy as sp
 from . import gear_mesh
 from .quantities import bounded, nonnegative, positive
 
-AXIS_HEIGHT = bounded("motor_axis_height_above_axle", "m", "Height of the motor axis above the axle centre",
-                      -1.0, 1.0)
 AXLE_BEARING_STIFFNESS = positive("axle_hung_bearing_stiffness", "N/m",
                                   "Radial stiffness of one axle-hung (hugging) bearing")
 AXLE_BEARING_DAMPING = nonnegative("axle_hung_bearing_damping", "N*s/m", "Radial damping of one axle-hung bearing")
@@ -30,7 +34,7 @@ HUNG_ROD_ARM = positive("hung_rod_arm", "m", "Distance from the motor axis to th
 HUNG_ROD_POSITION = bounded("hung_rod_axial_position", "m",
                             "Axial position (motor frame, from the NDB) of the hung rod", -3.0, 3.0)
 
-PARAMETERS = (AXIS_HEIGHT, AXLE_BEARING_STIFFNESS, AXLE_BEARING_DAMPING, *AXLE_BEARING_POSITIONS,
+PARAMETERS = (AXLE_BEARING_STIFFNESS, AXLE_BEARING_DAMPING, *AXLE_BEARING_POSITIONS,
               HUNG_ROD_STIFFNESS, HUNG_ROD_DAMPING, HUNG_ROD_ARM, HUNG_ROD_POSITION)
 
 
@@ -43,7 +47,13 @@ def centre_distance():
 
 def axle_from_motor_axis(mesh_side: int):
     """Axle centre minus motor axis in the motor frame (x_m, z_m): the gear on the +x_m side for side +1."""
-    return mesh_side * centre_distance(), -AXIS_HEIGHT.symbol
+    return mesh_side * centre_distance(), sp.Integer(0)
+
+
+def hung_rod_load(housing_mass, rotor_mass, gravity, housing_offset):
+    """F_r = g (m_h (a + x_h) + m_r a) / (a + l_r): the rod's share of the motor weight (moments about the axle)."""
+    a = centre_distance()
+    return gravity * (housing_mass * (a + housing_offset) + rotor_mass * a) / (a + HUNG_ROD_ARM.symbol)
 
 
 def nose_from_motor_axis(mesh_side: int):

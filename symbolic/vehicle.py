@@ -17,7 +17,7 @@ to the car body (a vertical spring-damper and a longitudinal traction link).
 """
 from __future__ import annotations
 
-from .body import RigidBody
+from .body import GRAVITY, RigidBody
 from .linear_elements import LinearElements
 from .quantities import bounded, nonnegative, positive
 
@@ -116,16 +116,28 @@ def _along(body: RigidBody, offset, axis: int):
     return body.point_displacement(offset)[axis]
 
 
-def add_suspensions(elements: LinearElements) -> None:
-    """Primary (axle box to bogie frame) and secondary (bogie frame to car body) spring-dampers."""
+def add_suspensions(elements: LinearElements, motors_per_bogie_load=0) -> None:
+    """Primary (axle box to bogie frame) and secondary (bogie frame to car body) spring-dampers.
+
+    The vertical springs carry their static loads at the design position (preloads, as a
+    spring set to its loaded length): a quarter of the car body's weight on each secondary
+    spring, and on each of a bogie's four axle boxes a quarter of half the car body, the
+    frame and the hung-rod loads of its motors (``motors_per_bogie_load``). The unit then
+    sits at its design heights and the coordinates stay small; the weight shares that the
+    geometry does not split evenly (traction, unequal motor moments) come out of the statics.
+    """
     r_w, h_b, h_c = WHEEL_RADIUS.symbol, BOGIE_HEIGHT.symbol, CARBODY_HEIGHT.symbol
+    g = GRAVITY.symbol
+    secondary_load = CARBODY_MASS.symbol * g / 4
+    primary_load = (CARBODY_MASS.symbol * g / 2 + BOGIE_MASS.symbol * g + motors_per_bogie_load) / 4
     for j in WHEELSETS:
         frame, axle = bogie(bogie_of(j)), wheelset(j)
         for side, sign in SIDES.items():
             box = (0, sign * PRIMARY_HALF_DISTANCE.symbol, 0)
             seat = (axle_position_in_bogie(j), sign * PRIMARY_HALF_DISTANCE.symbol, r_w - h_b)
             elements.add_between(f"primary_vertical_{side}_{j}", _along(axle, box, 1), _along(frame, seat, 1),
-                                 PRIMARY_VERTICAL_STIFFNESS.symbol, PRIMARY_VERTICAL_DAMPING.symbol)
+                                 PRIMARY_VERTICAL_STIFFNESS.symbol, PRIMARY_VERTICAL_DAMPING.symbol,
+                                 preload=-primary_load)
             elements.add_between(f"primary_longitudinal_{side}_{j}", _along(axle, box, 0), _along(frame, seat, 0),
                                  PRIMARY_LONGITUDINAL_STIFFNESS.symbol, PRIMARY_LONGITUDINAL_DAMPING.symbol)
     for b in BOGIES:
@@ -135,7 +147,8 @@ def add_suspensions(elements: LinearElements) -> None:
             body_seat = (bogie_position(b), sign * SECONDARY_HALF_DISTANCE.symbol, h_b - h_c)
             elements.add_between(f"secondary_vertical_{side}_{b}", _along(frame, bolster, 1),
                                  _along(CARBODY, body_seat, 1),
-                                 SECONDARY_VERTICAL_STIFFNESS.symbol, SECONDARY_VERTICAL_DAMPING.symbol)
+                                 SECONDARY_VERTICAL_STIFFNESS.symbol, SECONDARY_VERTICAL_DAMPING.symbol,
+                                 preload=-secondary_load)
             elements.add_between(f"secondary_longitudinal_{side}_{b}", _along(frame, bolster, 0),
                                  _along(CARBODY, body_seat, 0),
                                  SECONDARY_LONGITUDINAL_STIFFNESS.symbol, SECONDARY_LONGITUDINAL_DAMPING.symbol)

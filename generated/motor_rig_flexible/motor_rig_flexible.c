@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_flexible
  * Traction motor on a test rig with elastic shaft and bearings (the paper's FM)
- * symbolic source digest 56012c987de6698b12482b6f4d50d4ee8d4df52b80c1daff60163a902601745e, CasADi 3.8.2
+ * symbolic source digest dcce57334390695cc4709f46bc4281cbbd52af9c5fc7931f79bdad3e38fed00b, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]

@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest 56012c987de6698b12482b6f4d50d4ee8d4df52b80c1daff60163a902601745e, CasADi 3.8.2
+ * symbolic source digest dcce57334390695cc4709f46bc4281cbbd52af9c5fc7931f79bdad3e38fed00b, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
