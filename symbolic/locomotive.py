@@ -30,7 +30,8 @@ from .body import DOFS, GRAVITY, RigidBody
 from .linear_elements import LinearElements
 from .quantities import TIME, Relation, bounded, positive
 from .system import Excitation, Interaction, Load, MechanicalSystem, Output
-from .traction_motor import SHAFT_ITERATIONS, MotorPlacement, gear_base_radius, traction_motor
+from .traction_motor import (SHAFT_ITERATIONS, MotorPlacement, bearing_law, gear_base_radius, motor_laws,
+                             traction_motor)
 
 MOTORS = vehicle.WHEELSETS
 TRACK_START = bounded("track_start_distance", "m",
@@ -132,13 +133,12 @@ def _wheel_rail(j: int, rails: dict, laws: dict):
         point = contact_point(side)
         irregularity = sp.Symbol(f"irregularity_{side}_{j}", real=True)
         readings[irregularity] = (channel, x)
-        rail_point = None
         normal = Interaction(
             f"wheel_rail_{side}_{j}", laws["normal"],
             {"wheel_displacement_z": axle.point_displacement(point)[1],
-             "rail_displacement_z": rail.point_displacement(rail_point)[1], "irregularity_z": irregularity,
+             "rail_displacement_z": rail.point_displacement()[1], "irregularity_z": irregularity,
              wheel_rail.HERTZ_CONSTANT.name: wheel_rail.HERTZ_CONSTANT.symbol},
-            (Load(axle, point, +1), Load(rail, rail_point, -1)), {})
+            (Load(axle, point, +1), Load(rail, None, -1)), {})
         creep = Interaction(
             f"creep_{side}_{j}", laws["creep"],
             {"slip_velocity": axle.point_displacement(point, rates=True)[0],
@@ -148,7 +148,7 @@ def _wheel_rail(j: int, rails: dict, laws: dict):
             (Load(axle, point, +1),), {})
         interactions += [normal, creep]
         symbols[side] = {"normal": normal.output_symbol("normal_force"), "creep": creep.output_symbol("force_x"),
-                         "rail": rail.point_displacement(rail_point)[1], "irregularity": irregularity,
+                         "rail": rail.point_displacement()[1], "irregularity": irregularity,
                          "compression": normal.output_symbol("compression")}
     return interactions, readings, symbols
 
@@ -179,13 +179,11 @@ def locomotive(flexible: bool = False, rollers_per_bearing: int = 14, sleepers: 
     for i, m in placements.items():
         _add_motor_suspension(elements, i, m)
 
-    motor_laws = None
+    shared_laws = {**motor_laws(), "bearing": bearing_law(rollers_per_bearing, flexible)}  # one kernel each
     interactions, outputs, direct = [], [], dict(ring.modal_forces())
     motors = {}
     for i, m in placements.items():
-        from .traction_motor import motor_laws as make_laws
-        motor_laws = motor_laws or make_laws()
-        motor = traction_motor(m, rollers_per_bearing, flexible, motor_laws, shaft_iterations)
+        motor = traction_motor(m, rollers_per_bearing, flexible, shared_laws, shaft_iterations)
         motors[i] = motor
         interactions += motor.interactions
         outputs += motor.outputs
