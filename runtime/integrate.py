@@ -128,7 +128,7 @@ def _runaway_limits(model, overrides) -> np.ndarray:
 def simulate(model, params: Parameters, t_end: float, dt: float | None = None, method: str = "zhai",
              output_interval: float | None = None, initial_state="static", initial_velocity=None,
              progress: bool = False, allow_unstable_dt: bool = False, runaway_limits: dict | None = None,
-             track=None, seed: int = 0):
+             track=None, seed: int = 0, speed_kmh: float | None = None):
     """Integrate ``model`` from t = 0 to ``t_end`` [s] and return a :class:`runtime.result.Result`.
 
     dt [s]: time step; default 1/20 of the period of the fastest linear mode at
@@ -140,13 +140,19 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     track: for models that read a track irregularity (the locomotive), a
     :class:`runtime.irregularity.TrackIrregularity` or a case (1 'none',
     2 'measured', 3 'aar6', 4 'aar5'; default none), generated with ``seed``; the
-    profile is stored with the result.
+    profile is stored with the result. speed_kmh [km/h]: the running speed (sets
+    the parameter ``running_speed``), for the locomotive models.
     """
     from .result import Result
 
     if method not in METHODS:
         raise OptionError(f"method = {method!r}: allowed {list(METHODS)}")
     t_end = _positive_number("t_end", t_end, "s")
+    if speed_kmh is not None:
+        if "running_speed" not in model.parameter_names:
+            raise OptionError(f"model {model.name!r} does not run on a track; speed_kmh applies to the locomotive "
+                              f"models")
+        params = params.replace(running_speed=f"{_positive_number('speed_kmh', speed_kmh, 'km/h')} km/h")
     table, profile = None, None
     if model.excitation is not None:
         if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:

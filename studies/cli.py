@@ -67,6 +67,8 @@ def build_parser() -> argparse.ArgumentParser:
                         "sample), 3 aar6, 4 aar5, or a CSV file of distance_m,vertical_left_m,vertical_right_m "
                         "(default: none)")
     s.add_argument("--seed", type=int, default=0, help="seed of a generated irregularity profile (default: 0)")
+    s.add_argument("--speed-kmh", type=float, default=None,
+                   help="running speed of a locomotive model [km/h] (default: the parameter set's, 80 km/h)")
     s.add_argument("--out", type=Path, default=Path("results/run.nc"), help="netCDF result file")
     s.add_argument("--no-progress", action="store_true", help="hide the progress bar")
 
@@ -77,6 +79,20 @@ def build_parser() -> argparse.ArgumentParser:
                         "every kind the result's model computes)")
     p.add_argument("--out", type=Path, default=None,
                    help="output file (.png/.pdf) or directory (default: next to the result)")
+
+    st = sub.add_parser("study", help="run one of the paper's studies: runs (netCDF), figures, table and report")
+    st.add_argument("study", choices=["elasticity"], help="study: elasticity (RM vs FM, paper Section 3.1)")
+    st.add_argument("--quick", action="store_true", help="a short smoke version (the study file's [quick] table)")
+    st.add_argument("--out", type=Path, default=None, help="output folder (default: results/study_<name>[_quick])")
+    st.add_argument("--t-end", type=_seconds, default=None, help="simulated time per run [s] (default: study file)")
+    st.add_argument("--dt", type=_seconds, default=None, help="time step [s] (default: study file, else the model's)")
+    st.add_argument("--discard", type=float, default=None, help="initial settling time left out of statistics [s]")
+    st.add_argument("--seed", type=int, default=None, help="seed of the track irregularity (default: study file)")
+    st.add_argument("--set", dest="overrides", action="append", type=_assignment, default=[], metavar="NAME=VALUE",
+                    help="override a parameter in every run, e.g. --set 'rotor_initial_eccentricity=0.4 mm'")
+    st.add_argument("--study-file", type=Path, default=None, help="TOML study file (default: studies/study_files/)")
+    st.add_argument("--workers", type=int, default=None, help="parallel runs (default: min(2, CPUs))")
+    st.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     return parser
 
 
@@ -97,7 +113,7 @@ def _simulate(args) -> int:
         track = TrackIrregularity.load_csv(track)
     result = model.simulate(params, t_end=args.t_end, dt=args.dt, method=args.method,
                             output_interval=args.output_interval, initial_state=args.initial_state,
-                            progress=not args.no_progress, track=track, seed=args.seed)
+                            progress=not args.no_progress, track=track, seed=args.seed, speed_kmh=args.speed_kmh)
     path = result.save(args.out)
     ds = result.dataset
     print(f"{args.model}: {ds.sizes['time']} samples to t = {args.t_end:g} s, dt = {ds.attrs['dt']:g} s "
@@ -136,10 +152,28 @@ def _plot(args) -> int:
     return 0
 
 
+def _study(args) -> int:
+    from runtime.errors import OptionError
+    from studies import elasticity
+    config = elasticity.load_config(args.study_file, quick=args.quick)
+    for name, value in (("t_end_s", args.t_end), ("dt_s", args.dt), ("discard_s", args.discard), ("seed", args.seed)):
+        if value is not None:
+            setattr(config, name, value)
+    if config.discard_s < 0 or config.discard_s >= config.t_end_s:
+        raise OptionError(f"--discard {config.discard_s:g} s must be >= 0 and < t_end = {config.t_end_s:g} s")
+    if args.workers is not None and args.workers < 1:
+        raise OptionError(f"--workers must be >= 1, got {args.workers}")
+    config.overrides.update(dict(args.overrides))
+    out = args.out or Path("results") / f"study_{args.study}{'_quick' if args.quick else ''}"
+    done = elasticity.run_study(config, out, workers=args.workers, progress=not args.no_progress)
+    print(f"elasticity study: runs in {out / 'runs'}; table {done['table_md']}; report {done['report']}")
+    return 0
+
+
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     from runtime.errors import TmdynError
-    handlers = {"generate": _generate, "simulate": _simulate, "plot": _plot}
+    handlers = {"generate": _generate, "simulate": _simulate, "plot": _plot, "study": _study}
     warnings.simplefilter("default")
     try:
         return handlers[args.command](args)

@@ -182,3 +182,14 @@ def test_a_run_longer_than_the_irregularity_table_is_refused(rigid):
     p = Parameters.load("hx_locomotive")
     with pytest.raises(OptionError, match="irregularity table"):
         rigid.simulate(p, t_end=60.0, track="aar5")
+
+
+def test_speed_option_sets_the_running_speed(rigid):
+    """speed_kmh = 120 runs the unit at 33.3 m/s (the parameter the result records); a negative speed is refused."""
+    p = Parameters.load("hx_locomotive")
+    ds = rigid.simulate(p, t_end=0.002, dt=2e-5, track="aar5", seed=1, speed_kmh=120.0).dataset
+    speed = float(ds["parameter_value"].sel(parameter="running_speed"))
+    assert speed == pytest.approx(120 / 3.6, rel=1e-12)
+    from runtime.errors import OptionError
+    with pytest.raises(OptionError, match="speed_kmh"):
+        rigid.simulate(p, t_end=0.002, speed_kmh=-5.0)
