@@ -157,8 +157,9 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     if model.excitation is not None:
         if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
             raise OptionError(f"seed must be an integer >= 0, got {seed!r}")
-        table, profile = model.excitation_table(params, ("none" if track is None else track, int(seed)), t_end) \
-            if not hasattr(track, "table") else model.excitation_table(params, track, t_end)
+        from .irregularity import TrackIrregularity
+        chosen = track if isinstance(track, TrackIrregularity) else ("none" if track is None else track, int(seed))
+        table, profile = model.excitation_table(params, chosen, t_end)
     elif track is not None:
         raise OptionError(f"model {model.name!r} has no track; track = {track!r} applies to the locomotive models")
     p = model.parameter_vector(params, table)
