@@ -81,7 +81,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="output file (.png/.pdf) or directory (default: next to the result)")
 
     st = sub.add_parser("study", help="run one of the paper's studies: runs (netCDF), figures, table and report")
-    st.add_argument("study", choices=["elasticity"], help="study: elasticity (RM vs FM, paper Section 3.1)")
+    st.add_argument("study", choices=["elasticity", "track", "eccentricity", "paper"],
+                    help="study: elasticity (RM vs FM, paper Section 3.1), track (track cases 1-4, Section 3.2), "
+                         "eccentricity (initial eccentricity e0, Section 3.3), paper (all three in turn)")
     st.add_argument("--quick", action="store_true", help="a short smoke version (the study file's [quick] table)")
     st.add_argument("--out", type=Path, default=None, help="output folder (default: results/study_<name>[_quick])")
     st.add_argument("--t-end", type=_seconds, default=None, help="simulated time per run [s] (default: study file)")
@@ -90,7 +92,8 @@ def build_parser() -> argparse.ArgumentParser:
     st.add_argument("--seed", type=int, default=None, help="seed of the track irregularity (default: study file)")
     st.add_argument("--set", dest="overrides", action="append", type=_assignment, default=[], metavar="NAME=VALUE",
                     help="override a parameter in every run, e.g. --set 'rotor_initial_eccentricity=0.4 mm'")
-    st.add_argument("--study-file", type=Path, default=None, help="TOML study file (default: studies/study_files/)")
+    st.add_argument("--study-file", type=Path, default=None,
+                    help="TOML study file (default: studies/study_files/<study>.toml; not with `paper`)")
     st.add_argument("--workers", type=int, default=None, help="parallel runs (default: min(2, CPUs))")
     st.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     return parser
@@ -152,21 +155,36 @@ def _plot(args) -> int:
     return 0
 
 
-def _study(args) -> int:
+def _study_config(name, args):
     from runtime.errors import OptionError
-    from studies import elasticity
-    config = elasticity.load_config(args.study_file, quick=args.quick)
-    for name, value in (("t_end_s", args.t_end), ("dt_s", args.dt), ("discard_s", args.discard), ("seed", args.seed)):
+    from studies import eccentricity, elasticity, track
+    module = {"elasticity": elasticity, "track": track, "eccentricity": eccentricity}[name]
+    config = module.load_config(args.study_file, quick=args.quick)
+    for field, value in (("t_end_s", args.t_end), ("dt_s", args.dt), ("discard_s", args.discard), ("seed", args.seed)):
         if value is not None:
-            setattr(config, name, value)
+            setattr(config, field, value)
     if config.discard_s < 0 or config.discard_s >= config.t_end_s:
         raise OptionError(f"--discard {config.discard_s:g} s must be >= 0 and < t_end = {config.t_end_s:g} s")
+    config.overrides.update(dict(args.overrides))
+    return module, config
+
+
+def _study(args) -> int:
+    from runtime.errors import OptionError
     if args.workers is not None and args.workers < 1:
         raise OptionError(f"--workers must be >= 1, got {args.workers}")
-    config.overrides.update(dict(args.overrides))
+    if args.study == "paper" and args.study_file is not None:
+        raise OptionError("--study-file applies to one study, not to `paper`")
     out = args.out or Path("results") / f"study_{args.study}{'_quick' if args.quick else ''}"
-    done = elasticity.run_study(config, out, workers=args.workers, progress=not args.no_progress)
-    print(f"elasticity study: runs in {out / 'runs'}; table {done['table_md']}; report {done['report']}")
+    if args.study == "paper":
+        from studies import paper
+        configs = {name: _study_config(name, args)[1] for name in paper.STUDIES}  # all checked before any run
+        done = paper.run_paper(configs, out, workers=args.workers, progress=not args.no_progress)
+        print(f"paper studies: {', '.join(str(out / n) for n in configs)}; index {done['report']}")
+        return 0
+    module, config = _study_config(args.study, args)
+    done = module.run_study(config, out, workers=args.workers, progress=not args.no_progress)
+    print(f"{args.study} study: runs in {out / 'runs'}; table {done['table_md']}; report {done['report']}")
     return 0
 
 
