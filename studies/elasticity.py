@@ -16,13 +16,12 @@ signal with a large static part (e.g. the mesh force) it is close to the mean.
 from __future__ import annotations
 
 import csv
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from .runner import RunSpec, run_all
+from .runner import RunSpec, load_study_file, run_all
 
 STUDY_FILE = Path(__file__).parent / "study_files" / "elasticity.toml"
 MODELS = {"RM": "locomotive_rigid", "FM": "locomotive_flexible"}
@@ -283,22 +282,7 @@ class StudyConfig:
 
 def load_config(study_file=None, quick: bool = False) -> StudyConfig:
     """Read ``[study]``, ``[overrides]`` and (with ``quick``) ``[quick]`` of a study TOML file."""
-    path = Path(study_file) if study_file is not None else STUDY_FILE
-    from runtime.errors import OptionError
-    if not path.is_file():
-        raise OptionError(f"study file {str(path)!r} does not exist")
-    try:
-        data = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise OptionError(f"study file {str(path)!r}: {exc}") from None
-    settings = dict(data.get("study", {}))
-    if quick:
-        settings.update(data.get("quick", {}))
-    known = set(StudyConfig.__dataclass_fields__) - {"overrides"}
-    unknown = sorted(set(settings) - known)
-    if unknown:
-        raise OptionError(f"study file {str(path)!r}: unknown setting(s) {unknown}; allowed {sorted(known)}")
-    return StudyConfig(**settings, overrides=dict(data.get("overrides", {})))
+    return load_study_file(StudyConfig, study_file if study_file is not None else STUDY_FILE, quick)
 
 
 def specs(config: StudyConfig) -> list[RunSpec]:

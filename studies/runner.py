@@ -241,3 +241,25 @@ def _tick(bar, outcome: dict):
     if outcome["status"] != STATUS_OK:
         bar.write(f"run {outcome['name']}: {outcome['status']}: {outcome['error']}")
     bar.update(1)
+
+
+def load_study_file(cls, path, quick: bool):
+    """A study config ``cls`` (a dataclass with ``overrides``) from ``[study]``, ``[overrides]`` and, with
+    ``quick``, ``[quick]`` of a study TOML file; unknown settings are refused with the allowed ones."""
+    import tomllib
+    from runtime.errors import OptionError
+    path = Path(path)
+    if not path.is_file():
+        raise OptionError(f"study file {str(path)!r} does not exist")
+    try:
+        data = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise OptionError(f"study file {str(path)!r}: {exc}") from None
+    settings = dict(data.get("study", {}))
+    if quick:
+        settings.update(data.get("quick", {}))
+    known = set(cls.__dataclass_fields__) - {"overrides"}
+    unknown = sorted(set(settings) - known)
+    if unknown:
+        raise OptionError(f"study file {str(path)!r}: unknown setting(s) {unknown}; allowed {sorted(known)}")
+    return cls(**settings, overrides=dict(data.get("overrides", {})))

@@ -19,14 +19,13 @@ from __future__ import annotations
 import csv
 import math
 import os
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from . import elasticity as E
-from .runner import TRACK_CASES, RunSpec, run_all
+from .runner import TRACK_CASES, RunSpec, load_study_file, run_all
 
 STUDY_FILE = Path(__file__).parent / "study_files" / "track.toml"
 MODELS = E.MODELS
@@ -249,23 +248,9 @@ class TrackConfig:
 
 
 def load_toml_config(cls, path, quick: bool):
-    """Read ``[study]``, ``[overrides]`` and (with ``quick``) ``[quick]`` of a study file into ``cls``."""
+    """A sweep study's config from its study file (``runner.load_study_file``), with its models checked."""
     from runtime.errors import OptionError
-    path = Path(path)
-    if not path.is_file():
-        raise OptionError(f"study file {str(path)!r} does not exist")
-    try:
-        data = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise OptionError(f"study file {str(path)!r}: {exc}") from None
-    settings = dict(data.get("study", {}))
-    if quick:
-        settings.update(data.get("quick", {}))
-    known = set(cls.__dataclass_fields__) - {"overrides"}
-    unknown = sorted(set(settings) - known)
-    if unknown:
-        raise OptionError(f"study file {str(path)!r}: unknown setting(s) {unknown}; allowed {sorted(known)}")
-    config = cls(**settings, overrides=dict(data.get("overrides", {})))
+    config = load_study_file(cls, path, quick)
     bad = [m for m in config.models if m not in MODELS]
     if bad:
         raise OptionError(f"study file {str(path)!r}: models {bad}; allowed {list(MODELS)}")
