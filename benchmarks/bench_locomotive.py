@@ -53,6 +53,7 @@ for _path in (ROOT, ROOT / "benchmarks"):
         sys.path.insert(0, str(_path))
 
 import generated  # noqa: E402
+from bench_rig import cold_compile_seconds  # noqa: E402
 from numpy_locomotive import LocomotiveRigid, parameters_from  # noqa: E402
 from runtime import Model, Parameters, TmdynError  # noqa: E402
 from runtime import compiler  # noqa: E402
@@ -217,23 +218,7 @@ def best_times(cases: dict, repeats: int) -> dict:
     return best
 
 
-def cold_compile(variant: str) -> tuple[float, int]:
-    c_file = generated.variant_dir(variant) / f"{variant}.c"
-    old = os.environ.get("TMDYN_CACHE_DIR")
-    with tempfile.TemporaryDirectory(prefix="tmdyn-bench-") as cache:
-        os.environ["TMDYN_CACHE_DIR"] = cache
-        try:
-            t0 = time.perf_counter()
-            lib = compiler.compile_shared_library(c_file, variant)
-            seconds = time.perf_counter() - t0
-            assert lib.built and Path(lib.path).is_relative_to(cache)
-            size = Path(lib.path).stat().st_size
-        finally:
-            if old is None:
-                os.environ.pop("TMDYN_CACHE_DIR", None)
-            else:
-                os.environ["TMDYN_CACHE_DIR"] = old
-    return seconds, size
+cold_compile = cold_compile_seconds  # the rig benchmark's: compile into an empty temporary cache
 
 
 def generation(variant: str) -> dict:

@@ -279,14 +279,15 @@ def per_call_cost(f, n: int) -> float:
     return best
 
 
-def cold_compile_seconds() -> tuple[float, int]:
-    c_file = generated.variant_dir(VARIANT) / f"{VARIANT}.c"
+def cold_compile_seconds(variant: str = VARIANT) -> tuple[float, int]:
+    """(seconds, library bytes) of compiling ``variant`` into an empty temporary TMDYN_CACHE_DIR."""
+    c_file = generated.variant_dir(variant) / f"{variant}.c"
     old = os.environ.get("TMDYN_CACHE_DIR")
     with tempfile.TemporaryDirectory(prefix="tmdyn-bench-") as cache:
         os.environ["TMDYN_CACHE_DIR"] = cache
         try:
             t0 = time.perf_counter()
-            lib = compiler.compile_shared_library(c_file, VARIANT)
+            lib = compiler.compile_shared_library(c_file, variant)
             seconds = time.perf_counter() - t0
             assert lib.built and Path(lib.path).is_relative_to(cache)
             size = Path(lib.path).stat().st_size

@@ -76,7 +76,7 @@ class Excitation:
     """A table of excitation samples appended to the parameter vector, read by linear interpolation.
 
     The table holds ``channels`` values at each of ``samples`` points ``k * spacing``
-    (k = 0 ... samples - 1, interleaved point by point). ``readings`` maps placeholder
+    (k = 0 ... samples - 1, interleaved point by point). ``readings`` maps reading
     symbols to ``(channel, position)``: the symbol stands for the table's value of that
     channel at the position (an expression in time and parameters). Used for the track
     irregularity under each wheel.

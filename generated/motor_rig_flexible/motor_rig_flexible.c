@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_flexible
  * Traction motor on a test rig with elastic shaft and bearings (the paper's FM)
- * symbolic source digest dcce57334390695cc4709f46bc4281cbbd52af9c5fc7931f79bdad3e38fed00b, CasADi 3.8.2
+ * symbolic source digest 51f61a0c1580f5d8e992552f8a04383eeb69ae7025b0164ec8da357f0fd5e3b3, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
