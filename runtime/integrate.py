@@ -7,6 +7,7 @@ decimation to the requested output interval.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 
@@ -125,26 +126,26 @@ def _runaway_limits(model, overrides) -> np.ndarray:
     return np.array(angle + [limits.get(r["unit"], np.inf) for r in model.manifest["rates"]])
 
 
-def simulate(model, params: Parameters, t_end: float, dt: float | None = None, method: str = "zhai",
-             output_interval: float | None = None, initial_state="static", initial_velocity=None,
-             progress: bool = False, allow_unstable_dt: bool = False, runaway_limits: dict | None = None,
-             track=None, seed: int = 0, speed_kmh: float | None = None):
-    """Integrate ``model`` from t = 0 to ``t_end`` [s] and return a :class:`runtime.result.Result`.
+@dataclasses.dataclass
+class RunSetup:
+    """Everything a run starts from: checked options, the parameter vector, the initial state and the step."""
 
-    dt [s]: time step; default 1/20 of the period of the fastest linear mode at
-    the initial state, on a 1-2-5 grid. output_interval [s]: spacing of the
-    stored samples, a multiple of dt (default: the multiple closest to 1e-4 s).
-    initial_state: 'static' (equilibrium with the forcing frozen at t = 0),
-    'zero', an array, or a dict of state values. A dt beyond the estimated
-    stability bound raises UnstableStepError unless ``allow_unstable_dt``.
-    track: for models that read a track irregularity (the locomotive), a
-    :class:`runtime.irregularity.TrackIrregularity` or a case (1 'none',
-    2 'measured', 3 'aar6', 4 'aar5'; default none), generated with ``seed``; the
-    profile is stored with the result. speed_kmh [km/h]: the running speed (sets
-    the parameter ``running_speed``), for the locomotive models.
-    """
-    from .result import Result
+    params: Parameters
+    p: np.ndarray  # [parameters; excitation table]
+    profile: object  # the TrackIrregularity used, or None
+    q0: np.ndarray
+    v0: np.ndarray
+    dt: float  # s
+    dt_bound: float  # s
+    omega_max: float  # rad/s
+    t_end: float  # s
+    steps_per_sample: int
+    n_samples: int
 
+
+def prepare_run(model, params: Parameters, t_end, dt, method, output_interval, initial_state, initial_velocity,
+                allow_unstable_dt, track, seed, speed_kmh) -> RunSetup:
+    """Check the options of :func:`simulate` and compute what the run starts from (nothing is integrated)."""
     if method not in METHODS:
         raise OptionError(f"method = {method!r}: allowed {list(METHODS)}")
     t_end = _positive_number("t_end", t_end, "s")
@@ -174,7 +175,7 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
             f"(omega_max = {omega_max:.4g} rad/s at the initial state); use dt <= {nice_step(dt_bound):g} s")
     if dt > ACCURACY_FRACTION * dt_bound:
         warnings.warn(f"dt = {dt:g} s is {dt / dt_bound:.0%} of the stability bound {dt_bound:.3g} s; nonlinear "
-                      f"contact stiffening may still destabilise the run", StepSizeWarning, stacklevel=3)
+                      f"contact stiffening may still destabilise the run", StepSizeWarning, stacklevel=4)
     if output_interval is None:
         output_interval = dt * max(1, round(1e-4 / dt))
     output_interval = _positive_number("output_interval", output_interval, "s")
@@ -183,9 +184,36 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
         raise OptionError(f"output_interval = {output_interval:g} s must be a whole multiple of dt = {dt:g} s")
     n_samples = math.ceil(t_end / output_interval - 1e-9)
 
+    return RunSetup(params, p, profile, q0, v0, dt, dt_bound, omega_max, t_end, steps_per_sample, n_samples)
+
+
+def simulate(model, params: Parameters, t_end: float, dt: float | None = None, method: str = "zhai",
+             output_interval: float | None = None, initial_state="static", initial_velocity=None,
+             progress: bool = False, allow_unstable_dt: bool = False, runaway_limits: dict | None = None,
+             track=None, seed: int = 0, speed_kmh: float | None = None):
+    """Integrate ``model`` from t = 0 to ``t_end`` [s] and return a :class:`runtime.result.Result`.
+
+    dt [s]: time step; default 1/20 of the period of the fastest linear mode at
+    the initial state, on a 1-2-5 grid. output_interval [s]: spacing of the
+    stored samples, a multiple of dt (default: the multiple closest to 1e-4 s).
+    initial_state: 'static' (equilibrium with the forcing frozen at t = 0),
+    'zero', an array, or a dict of state values. A dt beyond the estimated
+    stability bound raises UnstableStepError unless ``allow_unstable_dt``.
+    track: for models that read a track irregularity (the locomotive), a
+    :class:`runtime.irregularity.TrackIrregularity` or a case (1 'none',
+    2 'measured', 3 'aar6', 4 'aar5'; default none), generated with ``seed``; the
+    profile is stored with the result. speed_kmh [km/h]: the running speed (sets
+    the parameter ``running_speed``), for the locomotive models.
+    """
+    from .result import Result
+
+    run = prepare_run(model, params, t_end, dt, method, output_interval, initial_state, initial_velocity,
+                      allow_unstable_dt, track, seed, speed_kmh)
+    params, p, q0, v0, dt, profile = run.params, run.p, run.q0, run.v0, run.dt, run.profile
+    n_samples, t_end = run.n_samples, run.t_end
     integ = model.manifest["integrators"]
-    decimation = max(d for d in integ["decimations"] if steps_per_sample % d == 0)
-    keep_every = steps_per_sample // decimation
+    decimation = max(d for d in integ["decimations"] if run.steps_per_sample % d == 0)
+    keep_every = run.steps_per_sample // decimation
     per_chunk = integ["samples_per_chunk"]
     chunk = model.function(f"chunk_{method}_{decimation}")
     limits = _runaway_limits(model, runaway_limits)
@@ -213,7 +241,7 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
             bar.close()
     data = np.concatenate(rows, axis=1)
     return Result.from_samples(model, params, data, method=method, dt=dt, t_end=t_end,
-                               dt_bound=dt_bound, omega_max=omega_max, track=profile)
+                               dt_bound=run.dt_bound, omega_max=run.omega_max, track=profile)
 
 
 def _check_divergence(model, kept, limits, n, rows, params, method, dt, profile=None):

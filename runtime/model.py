@@ -72,6 +72,14 @@ class Model:
         reader = ca.StringDeserializer(gzip.decompress(data).decode())
         return {name: reader.unpack() for name in self.manifest["bundle_order"]}
 
+    @cached_property
+    def _sensitivity_library(self):
+        """The compiled tangent functions (a second library, built on first use; None: the VM)."""
+        if self.library is None:
+            return None
+        c_file = generated.variant_dir(self.name) / self.manifest["sensitivity"]["c_file"]
+        return compiler.compile_shared_library(c_file, f"{self.name}_sensitivity")
+
     def function_names(self) -> list[str]:
         return list(self.manifest["functions"])
 
@@ -85,6 +93,9 @@ class Model:
             if "derived_from" in entry:
                 # from the serialized graph: compiled externals carry no derivatives
                 self._functions[name] = _jacobian_of(self._bundle[entry["derived_from"]], name)
+            elif entry.get("library") == "sensitivity":
+                library = self._sensitivity_library
+                self._functions[name] = ca.external(name, str(library.path)) if library else self._bundle[name]
             elif self.library is not None and entry.get("compiled", True):
                 self._functions[name] = ca.external(name, str(self.library.path))
             else:
@@ -233,6 +244,12 @@ class Model:
         """Integrate from ``initial_state`` to ``t_end``; see :func:`runtime.integrate.simulate`."""
         from .integrate import simulate
         return simulate(self, params, t_end, dt=dt, method=method, **options)
+
+    def sensitivity(self, params: Parameters, t_end: float, wrt, dt: float | None = None, **options):
+        """The run and the derivatives of every sample by the parameters ``wrt`` (forward-mode AD through the
+        compiled loop); see :func:`runtime.sensitivity.simulate_sensitivity`."""
+        from .sensitivity import simulate_sensitivity
+        return simulate_sensitivity(self, params, t_end, wrt, dt=dt, **options)
 
 
 def _jacobian_of(acceleration: ca.Function, name: str) -> ca.Function:

@@ -19,7 +19,7 @@ from pathlib import Path
 import casadi as ca
 
 import generated
-from . import integrators
+from . import integrators, sensitivity
 from .variants import VARIANTS, build
 
 # Called a few times per run (energy checks), not per step: kept out of the C, run from the bundle.
@@ -146,6 +146,14 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
                 f, f"{integrators.SAMPLES_PER_CHUNK} samples of {d} {method} steps each", units_int, units_int),
                 "kind": "chunk", "method": method, "decimation": d}
 
+    expand = bool(codegen.get("expand_system"))
+    for f in sensitivity.functions(acc, out, n, len(system.parameters), expand):
+        functions.append(f)
+        entries[f.name()] = {**_function_entry(f, _sensitivity_doc(f.name()), units_int, units_int),
+                             "kind": "sensitivity", "library": "sensitivity"}
+        if f.name().startswith("tangent_chunk_zhai_"):
+            entries[f.name()]["decimation"] = int(f.name().rsplit("_", 1)[1])
+
     outputs = [{"name": o.name, "unit": o.unit, "description": o.description, "offset": off,
                 "size": o.size, "dims": list(o.dims), **({"limit": o.limit, "limit_reason": o.limit_reason} if o.limit is not None else {})}
                for o, off in cs.output_layout]
@@ -175,13 +183,27 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
         "integrators": {"methods": list(integrators.METHODS), "decimations": list(integrators.DECIMATIONS),
                         "samples_per_chunk": integrators.SAMPLES_PER_CHUNK,
                         "zhai": {"psi": integrators.ZHAI_PSI, "phi": integrators.ZHAI_PHI}},
+        "sensitivity": {"directions": sensitivity.DIRECTIONS, "decimations": list(sensitivity.DECIMATIONS),
+                        "tangent_layout": ["dq", "dq_dot", "da_prev"], "c_file": f"{variant}_sensitivity.c",
+                        "sample_tangent_rows": ["dq", "dq_dot", "dy"]},
         "functions": entries,
         "aliases": dict(spec.get("aliases", {})),
     }
     return manifest, functions
 
 
-def _c_header(manifest: dict) -> str:
+def _sensitivity_doc(name: str) -> str:
+    if name in ("acceleration_tangent", "outputs_tangent"):
+        what = "q_ddot" if name.startswith("acceleration") else "y"
+        return (f"{what} and its forward derivative along m directions (dq, dq_dot, dparameters); the "
+                f"excitation table gets no tangent")
+    if name == "tangent_step_zhai":
+        return "One Zhai step of the carry and of its tangent [dq; dq_dot; da_prev] (m columns)"
+    return (f"{name.rsplit('_', 1)[1]} tangent Zhai steps per sample, {integrators.SAMPLES_PER_CHUNK} samples: "
+            f"rows [time; q; q_dot; y] and their tangents [dq; dq_dot; dy], m columns per sample")
+
+
+def _c_header(manifest: dict, library: str = "main") -> str:
     """A comment block documenting every function's argument order and units (PyDy-style)."""
     lines = [f"/* tmdyn generated model: {manifest['variant']}", f" * {manifest['description']}",
              f" * symbolic source digest {manifest['symbolic_source_digest']}, CasADi {manifest['casadi_version']}",
@@ -193,13 +215,18 @@ def _c_header(manifest: dict) -> str:
     lines += [f" *   {o['offset']:3d} {o['size']:3d} {o['name']} [{o['unit']}]" for o in manifest["outputs"]]
     lines += [" * functions:"]
     for name, e in manifest["functions"].items():
-        if (e["kind"] == "chunk" and e["decimation"] != 1) or not e.get("compiled", True):
+        if (e["kind"] in ("chunk", "sensitivity") and e.get("decimation", 1) != 1) or not e.get("compiled", True):
+            continue
+        if e.get("library", "main") != library:
             continue
         sig_in = ", ".join(f"{a['name']}{a['shape']}" for a in e["inputs"])
         sig_out = ", ".join(f"{a['name']}{a['shape']}" for a in e["outputs"])
         lines.append(f" *   {name}({sig_in}) -> ({sig_out})")
         lines.append(f" *       {e['doc'].replace('*/', '* /')}")
-    lines.append(" *   chunk_<method>_<d> for every d in the manifest: same signature as chunk_<method>_1")
+    if library == "main":
+        lines.append(" *   chunk_<method>_<d> for every d in the manifest: same signature as chunk_<method>_1")
+    else:
+        lines.append(" *   tangent_chunk_zhai_<d> for every d in the manifest: same signature as tangent_chunk_zhai_1")
     lines.append(f" *   not compiled (serialized only): {', '.join(VM_ONLY)}; derived at load time: "
                  f"{', '.join(DERIVED)}")
     lines.append(" */")
@@ -214,14 +241,15 @@ def write_variant(variant: str, out_root: Path = generated.GENERATED_DIR) -> Pat
     tmp = Path(tempfile.mkdtemp(prefix=f".tmp-{variant}-", dir=out_root))
     tmp.chmod(0o755)
     try:
-        c_name = f"{variant}.c"
-        cg = ca.CodeGenerator(c_name, {"with_header": False})
-        for f in functions:
-            if f.name() not in VM_ONLY:
-                cg.add(f)
-        cg.generate(str(tmp) + os.sep)
-        c_path = tmp / c_name
-        c_path.write_text(_c_header(manifest) + c_path.read_text())
+        for library, c_name in (("main", f"{variant}.c"), ("sensitivity", f"{variant}_sensitivity.c")):
+            cg = ca.CodeGenerator(c_name, {"with_header": False})
+            for f in functions:
+                entry = manifest["functions"].get(f.name(), {})
+                if f.name() not in VM_ONLY and entry.get("library", "main") == library:
+                    cg.add(f)
+            cg.generate(str(tmp) + os.sep)
+            c_path = tmp / c_name
+            c_path.write_text(_c_header(manifest, library) + c_path.read_text())
         bundle = ca.StringSerializer()
         for f in functions:
             bundle.pack(f)

@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_rigid
  * B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track
- * symbolic source digest b67c5c4331d20541d61c2f1c478055f4a7709d190ecb891c7aea642bcd83e6ec, CasADi 3.8.2
+ * symbolic source digest b9bb83770a47c6cd1516e3413f95269d58998328b68b5e0c98ed43d99d210c7a, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]

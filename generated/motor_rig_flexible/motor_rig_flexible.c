@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_flexible
  * Traction motor on a test rig with elastic shaft and bearings (the paper's FM)
- * symbolic source digest 51f61a0c1580f5d8e992552f8a04383eeb69ae7025b0164ec8da357f0fd5e3b3, CasADi 3.8.2
+ * symbolic source digest c998b29c24c7417dbf5caddcaee7dc4a92fc8b16a8143958ffb34e4f28733b0f, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]

@@ -1,0 +1,270 @@
+"""Forward sensitivities of a run: d(states, outputs)/d(parameters) along the whole time history.
+
+The generated ``tangent_chunk_zhai_<d>`` functions carry the tangent-linear Zhai
+integration (``symbolic/sensitivity.py``) beside the nominal one, for
+``m`` parameter directions per call, in compiled code. Here: the tangent of the
+initial state, batching of the requested parameters into calls of ``m``
+directions, and the labelled result.
+
+Initial state. A run from the static state starts at q0(p) with R(q0, p) = 0,
+R = q_ddot(q, v, 0, p), so by the implicit-function theorem
+``(dR/dq) dq0 = -(dR/dp) dp``. For a model that runs on creep the unknowns are
+q and the slip rates s (v = V(p) s), and the cyclic angles are fixed by the
+statics' gauge: each steady-state group's lead angle has zero tangent. Both
+Jacobian blocks come from the generated tangent function, a column batch at a time.
+
+>>> from runtime import Model, Parameters
+>>> model = Model.load("motor_rig_rigid")
+>>> sens = model.sensitivity(Parameters.load("hx_locomotive"), 0.002, ["bearing_radial_clearance_db"])
+>>> sens.derivative("mesh_force").dims
+('wrt', 'time')
+"""
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from .errors import OptionError, TmdynError
+from .integrate import _check_divergence, _progress, _runaway_limits, prepare_run
+from .parameters import Parameters
+from .result import NETCDF_ENGINE, Result, _dataset
+
+GROUP = "sensitivity"  # netCDF group of the tangents in a saved SensitivityResult
+
+
+class TangentChunk:
+    """A ``tangent_chunk_zhai_<d>`` evaluated straight into numpy memory (as integrate.BufferedChunk)."""
+
+    def __init__(self, chunk, carry, tangent, dt: float, p, dp):
+        self.carry_in = np.array(carry, dtype=float)
+        self.tangent_in = np.asfortranarray(tangent, dtype=float)
+        self.dt, self.p = np.array([dt], dtype=float), np.array(p, dtype=float)
+        self.dp = np.asfortranarray(dp, dtype=float)
+        self.carry_out, self.tangent_out = np.zeros_like(self.carry_in), np.zeros_like(self.tangent_in)
+        self.samples = np.zeros((chunk.size1_out(2), chunk.size2_out(2)), order="F")
+        self.sample_tangents = np.zeros((chunk.size1_out(3), chunk.size2_out(3)), order="F")
+        self._buffer, self._trigger = chunk.buffer()
+        for i, arr in enumerate((self.carry_in, self.tangent_in, self.dt, self.p, self.dp)):
+            self._buffer.set_arg(i, memoryview(arr.reshape(-1, order="F")))
+        for i, arr in enumerate((self.carry_out, self.tangent_out, self.samples, self.sample_tangents)):
+            self._buffer.set_res(i, memoryview(arr.reshape(-1, order="F")))
+
+    def advance(self):
+        """One chunk; the carry and its tangent move on; returns (samples, sample_tangents) (views)."""
+        self._trigger()
+        self.carry_in[:] = self.carry_out
+        self.tangent_in[:] = self.tangent_out
+        return self.samples, self.sample_tangents
+
+
+def _directions(model, wrt) -> list[int]:
+    if isinstance(wrt, str):
+        wrt = [w.strip() for w in wrt.split(",") if w.strip()]
+    wrt = list(wrt)
+    if not wrt:
+        raise OptionError("wrt: name at least one parameter")
+    names = model.parameter_names
+    unknown = [w for w in wrt if w not in names]
+    if unknown:
+        raise OptionError(f"wrt: {unknown} are not parameters of {model.name!r}; allowed: {names}")
+    if len(set(wrt)) != len(wrt):
+        raise OptionError(f"wrt: {wrt} names a parameter twice")
+    return [names.index(w) for w in wrt]
+
+
+def _tangent(model, q, v, p, dq, dv, dp):
+    """(q_ddot, d q_ddot) at time 0 for the columns of dq, dv, dp (batched by the model's m)."""
+    f = model.function("acceleration_tangent")
+    m = f.size2_in(4)
+    cols = dq.shape[1]
+    out = np.zeros((model.n, cols))
+    a = None
+    for start in range(0, cols, m):
+        sl = slice(start, min(start + m, cols))
+        pad = lambda x: np.pad(x[:, sl], ((0, 0), (0, m - (sl.stop - sl.start))))  # noqa: E731
+        a_, da = f(q, v, 0.0, p, pad(dq), pad(dv), pad(dp))
+        out[:, sl] = np.asarray(da)[:, : sl.stop - sl.start]
+        a = np.asarray(a_).ravel()
+    return a, out
+
+
+def initial_tangent(model, params: Parameters, p: np.ndarray, q0, v0, dp: np.ndarray, static: bool):
+    """(dq0, dv0) [per unit of each direction] of the start, by the implicit-function theorem (module docstring)."""
+    n, k = model.n, dp.shape[1]
+    if not static:
+        return np.zeros((n, k)), np.zeros((n, k))
+    zeros = np.zeros((n, k))
+    n_b = dp.shape[0]
+    _, r_p = _tangent(model, q0, v0, p, zeros, zeros, dp)
+    _, j_q = _tangent(model, q0, v0, p, np.eye(n), np.zeros((n, n)), np.zeros((n_b, n)))
+    groups = len(model.manifest.get("steady_state_groups") or [])
+    if not groups:
+        try:
+            dq0 = np.linalg.solve(j_q, -r_p)
+        except np.linalg.LinAlgError:
+            raise TmdynError(f"the static state of {model.name} is singular (a free direction); its tangent "
+                             f"is undefined, start from initial_state='zero' or an array instead") from None
+        return dq0, np.zeros((n, k))
+    import casadi as ca
+    velocity = model.function("steady_velocity")
+    rate_map = np.column_stack([np.asarray(velocity(e, p)).ravel() for e in np.eye(groups)])
+    rates = np.linalg.lstsq(rate_map, v0, rcond=None)[0]
+    # d(V s)/dp along each direction, by forward AD of the serialized steady_velocity
+    s_sym, p_sym = ca.MX.sym("s", groups), ca.MX.sym("p", p.size)
+    dp_full = np.vstack([dp, np.zeros((p.size - n_b, k))])
+    dv_rate = ca.Function("dv", [s_sym, p_sym], [ca.jacobian(velocity(s_sym, p_sym), p_sym)])
+    dv_fixed = np.asarray(dv_rate(rates, p)) @ dp_full  # n x k
+    _, j_v_map = _tangent(model, q0, v0, p, np.zeros((n, groups)), rate_map, np.zeros((n_b, groups)))
+    _, r_v = _tangent(model, q0, v0, p, zeros, dv_fixed, np.zeros((n_b, k)))
+    leads = [int(np.flatnonzero(rate_map[:, g])[0]) for g in range(groups)]
+    gauge = np.zeros((groups, n + groups))
+    gauge[np.arange(groups), leads] = 1.0
+    system = np.vstack([np.hstack([j_q, j_v_map]), gauge])
+    rhs = np.vstack([-(r_p + r_v), np.zeros((groups, k))])
+    solution = np.linalg.lstsq(system, rhs, rcond=None)[0]
+    dq0, ds = solution[:n], solution[n:]
+    return dq0, rate_map @ ds + dv_fixed
+
+
+def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float | None = None,
+                         output_interval: float | None = None, initial_state="static", progress: bool = False,
+                         allow_unstable_dt: bool = False, runaway_limits: dict | None = None, track=None,
+                         seed: int = 0, speed_kmh: float | None = None) -> "SensitivityResult":
+    """The run of :func:`runtime.integrate.simulate` (Zhai) and the derivatives of every sample by ``wrt``.
+
+    wrt: parameter names (a list or 'a,b,c'); the derivative is per SI unit of each
+    parameter. The nominal samples are bit-identical to ``simulate``'s with the
+    same options. Parameters beyond the generated number of directions run in
+    further passes.
+    """
+    index = _directions(model, wrt)
+    names = [model.parameter_names[i] for i in index]
+    run = prepare_run(model, params, t_end, dt, "zhai", output_interval, initial_state, None,
+                      allow_unstable_dt, track, seed, speed_kmh)
+    n, n_b = model.n, len(model.parameter_names)
+    static = isinstance(initial_state, str) and initial_state == "static"
+    dp_all = np.zeros((n_b, len(index)))
+    dp_all[index, np.arange(len(index))] = 1.0
+    dq0, dv0 = initial_tangent(model, run.params, run.p, run.q0, run.v0, dp_all, static)
+    integ = model.manifest["sensitivity"]
+    m = integ["directions"]
+    decimation = max(d for d in integ["decimations"] if run.steps_per_sample % d == 0)
+    keep_every = run.steps_per_sample // decimation
+    per_chunk = model.manifest["integrators"]["samples_per_chunk"]
+    chunk = model.function(f"tangent_chunk_zhai_{decimation}")
+    limits = _runaway_limits(model, runaway_limits)
+    a0, da0 = _tangent(model, run.q0, run.v0, run.p, dq0, dv0, dp_all)
+    y0, dy0 = model.function("outputs_tangent").call([run.q0, run.v0, 0.0, run.p, np.zeros((n, m)),
+                                                        np.zeros((n, m)), np.zeros((n_b, m))])
+    n_y = np.asarray(y0).size
+    rows = [np.concatenate([[0.0], run.q0, run.v0, np.asarray(y0).ravel()])[:, None]]
+    tangent_rows = np.zeros((len(index), 2 * n + n_y, run.n_samples + 1))
+    for start in range(0, len(index), m):
+        cols = list(range(start, min(start + m, len(index))))
+        pad = m - len(cols)
+        dp = np.pad(dp_all[:, cols], ((0, 0), (0, pad)))
+        tangent0 = np.pad(np.vstack([dq0[:, cols], dv0[:, cols], da0[:, cols]]), ((0, 0), (0, pad)))
+        _, dy_first = model.function("outputs_tangent")(run.q0, run.v0, 0.0, run.p, tangent0[:n], tangent0[n:2 * n], dp)
+        tangent_rows[cols, :, 0] = np.vstack([tangent0[:2 * n], np.asarray(dy_first)])[:, : len(cols)].T
+        runner = TangentChunk(chunk, np.concatenate([run.q0, run.v0, a0, [0.0]]), tangent0, run.dt, run.p, dp)
+        stored, raw_index, kept_rows = 0, 0, []
+        bar = _progress(progress, run.t_end, f"{model.name} d/d{','.join(names[c] for c in cols)}")
+        try:
+            while stored < run.n_samples:
+                samples, sample_tangents = runner.advance()
+                picks = [j for j in range(per_chunk) if (raw_index + j + 1) % keep_every == 0]
+                raw_index += per_chunk
+                picks = picks[: run.n_samples - stored]
+                kept = samples[:, picks]
+                if start == 0:
+                    _check_divergence(model, kept, limits, n, rows, run.params, "zhai", run.dt, run.profile)
+                    rows.append(kept.copy())
+                # columns are sample-major: sample j, direction i at column j m + i
+                block = sample_tangents.reshape(sample_tangents.shape[0], m, per_chunk, order="F")[:, : len(cols), picks]
+                if not np.all(np.isfinite(block)):
+                    raise TmdynError(f"the tangents of {[names[c] for c in cols]} are not finite near t = "
+                                     f"{kept[0, -1]:.6g} s (a non-differentiable point: a contact exactly at "
+                                     f"its onset, a clamp); perturb the parameters or shorten the run")
+                tangent_rows[cols, :, 1 + stored: 1 + stored + len(picks)] = np.transpose(block, (1, 0, 2))
+                stored += len(picks)
+                if bar is not None:
+                    bar.update(min(kept[0, -1], run.t_end) - bar.n)
+        finally:
+            if bar is not None:
+                bar.close()
+    data = np.concatenate(rows, axis=1)
+    nominal = Result.from_samples(model, run.params, data, method="zhai", dt=run.dt, t_end=run.t_end,
+                                  dt_bound=run.dt_bound, omega_max=run.omega_max, track=run.profile)
+    return SensitivityResult.from_tangents(model, run.params, nominal, data[0], names, tangent_rows)
+
+
+class SensitivityResult:
+    """A run and the derivatives of its samples: ``.result`` (the run), ``.tangents`` (xarray, dim ``wrt``).
+
+    ``derivative(name)`` is d(name)/d(parameter) per SI unit of the parameter.
+    ``.save(path)`` writes one netCDF file (the run at the root, the tangents in
+    group 'sensitivity'), atomically; ``.load(path)`` reads it back.
+    """
+
+    def __init__(self, result: Result, tangents: xr.Dataset):
+        self.result = result
+        self.tangents = tangents
+
+    @classmethod
+    def from_tangents(cls, model, params, nominal: Result, time, names, tangent_rows) -> "SensitivityResult":
+        manifest = model.manifest
+        vector = params.vector(model.parameter_names)
+        units = {p["name"]: p["unit"] for p in manifest["parameters"]}
+        per = []
+        for i, name in enumerate(names):
+            rows = np.vstack([time[None, :], tangent_rows[i]])
+            ds = _dataset(manifest, {}, vector, rows, {})
+            ds = ds.drop_vars(["parameter_value", "parameter_unit", "parameter"])
+            for var in ds.data_vars.values():
+                var.attrs["units"] = f"({var.attrs.get('units', '1')})/({units[name]})"
+                var.attrs["long_name"] = f"d({var.attrs.get('long_name', '')})/d({name})"
+            per.append(ds)
+        tangents = xr.concat(per, dim="wrt").assign_coords(wrt=("wrt", list(names)))
+        tangents.attrs = {"variant": model.name, "wrt_units": [units[n] for n in names],
+                          "method": "forward-mode AD through the compiled Zhai loop (discrete tangent)"}
+        return cls(nominal, tangents)
+
+    @property
+    def wrt(self) -> list[str]:
+        return [str(w) for w in self.tangents["wrt"].values]
+
+    def derivative(self, name: str) -> xr.DataArray:
+        if name not in self.tangents:
+            raise OptionError(f"no derivative of {name!r}; available: {sorted(self.tangents.data_vars)}")
+        return self.tangents[name]
+
+    def save(self, path) -> Path:
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        os.close(fd)
+        try:
+            self.result.dataset.to_netcdf(tmp, engine=NETCDF_ENGINE)
+            tangents = self.tangents.copy()
+            tangents.attrs["wrt_units"] = ",".join(tangents.attrs["wrt_units"])
+            tangents.to_netcdf(tmp, mode="a", group=GROUP, engine=NETCDF_ENGINE)
+            os.replace(tmp, path)
+        finally:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+        return path
+
+    @classmethod
+    def load(cls, path) -> "SensitivityResult":
+        path = Path(path)
+        if not path.is_file():
+            raise OptionError(f"sensitivity file {str(path)!r} does not exist")
+        result = Result.load(path)
+        with xr.open_dataset(path, group=GROUP, engine=NETCDF_ENGINE) as ds:
+            tangents = ds.load()
+        tangents.attrs["wrt_units"] = str(tangents.attrs["wrt_units"]).split(",")
+        return cls(result, tangents)

@@ -1,0 +1,97 @@
+"""Forward sensitivities through the compiled loop against central differences of the same runs.
+
+The tangents are the exact derivative of the discrete Zhai scheme (and of the
+static start, by the implicit-function theorem), so on a smooth case they agree
+with central differences up to the differences' own error: truncation
+O(h^2 f''') plus rounding eps |f| / h. With h = 1e-6 of each parameter both are
+far below 1e-5 of the derivative's range, the tolerance used here.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from runtime import Model, Parameters
+from runtime.errors import OptionError
+from runtime.sensitivity import SensitivityResult
+
+T_END, DT = 0.01, 1e-5
+WRT = ["bearing_radial_clearance_db", "rotor_initial_eccentricity", "air_gap", "mount_stiffness_z"]
+CHECKED = ("rotor_x", "rotor_z", "housing_z", "mesh_force", "air_gap_margin", "roller_contact_force_db")
+
+
+@pytest.fixture(scope="module")
+def rig():
+    return Model.load("motor_rig_rigid")
+
+
+@pytest.fixture(scope="module")
+def smooth():
+    """Constant mesh stiffness and no gear errors: a right-hand side without jumps in time."""
+    p = Parameters.load("hx_locomotive")
+    return p.replace(mesh_stiffness_double_pair=p["mesh_stiffness_single_pair"], gear_profile_error_amplitude=0.0,
+                     gear_back_profile_error_amplitude=0.0)
+
+
+@pytest.fixture(scope="module")
+def sens(rig, smooth):
+    return rig.sensitivity(smooth, T_END, WRT, dt=DT)
+
+
+@pytest.mark.parametrize("name", WRT)
+def test_tangents_match_central_differences(rig, smooth, sens, name):
+    value = smooth[name]
+    h = 1e-6 * abs(value)
+    plus = rig.simulate(smooth.replace(**{name: value + h}), T_END, dt=DT).dataset
+    minus = rig.simulate(smooth.replace(**{name: value - h}), T_END, dt=DT).dataset
+    for var in CHECKED:
+        fd = (plus[var].values - minus[var].values) / (2 * h)
+        ad = sens.derivative(var).sel(wrt=name).values
+        scale = np.max(np.abs(fd))
+        assert scale > 0, f"{var} does not depend on {name}: the check would be empty"
+        assert np.max(np.abs(ad - fd)) <= 1e-5 * scale, (name, var, np.max(np.abs(ad - fd)) / scale)
+
+
+def test_nominal_run_is_the_plain_run(rig, smooth, sens):
+    plain = rig.simulate(smooth, T_END, dt=DT).dataset
+    for var in ("rotor_x", "mesh_force", "roller_contact_force_ndb"):
+        np.testing.assert_array_equal(sens.result.dataset[var].values, plain[var].values)
+
+
+def test_static_start_tangent_is_the_statics_derivative(rig, smooth):
+    """At t = 0 the tangent is dq0/dp by the implicit-function theorem; compare with re-solved statics."""
+    name = "rotor_mass"
+    s = rig.sensitivity(smooth, 1e-4, [name], dt=DT)
+    h = 1e-6 * smooth[name]
+    q_plus = rig.static_equilibrium(smooth.replace(**{name: smooth[name] + h}))
+    q_minus = rig.static_equilibrium(smooth.replace(**{name: smooth[name] - h}))
+    fd = (q_plus - q_minus) / (2 * h)
+    ad = np.array([s.derivative(state).sel(wrt=name).values[0] for state in rig.state_names])
+    assert np.max(np.abs(fd)) > 0
+    np.testing.assert_allclose(ad, fd, rtol=0, atol=1e-6 * np.max(np.abs(fd)))
+
+
+def test_more_parameters_than_directions_give_the_same_columns(rig, smooth, sens):
+    """Five parameters run in two passes of four; each column is computed independently of its batch."""
+    five = ["rotor_mass", *WRT]
+    s = rig.sensitivity(smooth, T_END, five, dt=DT)
+    assert s.wrt == five
+    for name in WRT:
+        np.testing.assert_array_equal(s.derivative("rotor_z").sel(wrt=name).values,
+                                      sens.derivative("rotor_z").sel(wrt=name).values)
+
+
+def test_save_and_load_round_trip(sens, tmp_path):
+    path = sens.save(tmp_path / "sens.nc")
+    back = SensitivityResult.load(path)
+    assert back.wrt == WRT
+    np.testing.assert_array_equal(back.derivative("mesh_force").values, sens.derivative("mesh_force").values)
+    np.testing.assert_array_equal(back.result.dataset["rotor_x"].values, sens.result.dataset["rotor_x"].values)
+    assert back.derivative("mesh_force").attrs["units"] == "(N)/(m)"
+
+
+def test_bad_parameter_names_are_refused(rig, smooth):
+    with pytest.raises(OptionError, match="not_a_parameter"):
+        rig.sensitivity(smooth, T_END, ["not_a_parameter"], dt=DT)
+    with pytest.raises(OptionError, match="twice"):
+        rig.sensitivity(smooth, T_END, ["air_gap", "air_gap"], dt=DT)
