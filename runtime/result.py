@@ -17,6 +17,11 @@ import xarray as xr
 from .errors import OptionError
 
 NETCDF_ENGINE = "netcdf4"
+# Lossless zlib with byte shuffle on numeric variables. Level 1 measured on a 1 s motor_rig_rigid result:
+# 10.9 -> 5.1 MB (levels 2-6: at most 4 % smaller again, for up to twice the write time). Smaller variables
+# stay contiguous: a chunked variable costs about 2 kB more, which compression wins back from about 300 samples.
+COMPRESSION = {"zlib": True, "complevel": 1, "shuffle": True}
+COMPRESS_MIN_BYTES = 4096
 DIMENSION_BASE = {"wheelset": 1, "motor": 1, "bogie": 1}  # numbered from 1 as on the drawing; rollers from 0
 
 
@@ -69,13 +74,18 @@ class Result:
 
     # --- persistence -------------------------------------------------------------------
     def save(self, path) -> Path:
-        """Write netCDF atomically: a complete file or none."""
+        """Write netCDF atomically (a complete file or none), numeric variables compressed (:data:`COMPRESSION`)."""
         path = Path(path)
+        ds = self.dataset.copy(deep=False)  # own encodings to set; the data are shared, not copied
+        for variable in ds.variables.values():
+            if variable.dtype.kind in "fiub" and variable.nbytes >= COMPRESS_MIN_BYTES:  # not strings (variable size)
+                kept = {k: v for k, v in variable.encoding.items() if k != "contiguous"}  # (read from a plain file)
+                variable.encoding = {**kept, **COMPRESSION}
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
         os.close(fd)
         try:
-            self.dataset.to_netcdf(tmp, engine=NETCDF_ENGINE)
+            ds.to_netcdf(tmp, engine=NETCDF_ENGINE)
             umask = os.umask(0)
             os.umask(umask)
             os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; give it the usual mode

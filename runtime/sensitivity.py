@@ -31,7 +31,7 @@ import xarray as xr
 from .errors import OptionError, TmdynError
 from .integrate import _check_divergence, _progress, _runaway_limits, prepare_run
 from .parameters import Parameters
-from .result import NETCDF_ENGINE, Result, _dataset
+from .result import NETCDF_ENGINE, Result
 
 GROUP = "sensitivity"  # netCDF group of the tangents in a saved SensitivityResult
 
@@ -202,6 +202,35 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
     return SensitivityResult.from_tangents(model, run.params, nominal, data[0], names, tangent_rows)
 
 
+def _tangent_dataset(m: dict, time, names, rows) -> xr.Dataset:
+    units = {p["name"]: p["unit"] for p in m["parameters"]}
+    n = len(m["states"])
+    variables = {}
+
+    def per(entry, long_name):
+        return {"units": f"({entry['unit']})/(parameter unit, see wrt_units)", "long_name": f"d({long_name})/d(wrt)"}
+
+    for i, s in enumerate(m["states"]):
+        variables[s["name"]] = (("wrt", "time"), rows[:, i], per(s, s["description"]))
+    for i, r in enumerate(m["rates"]):
+        variables[r["name"]] = (("wrt", "time"), rows[:, n + i], per(r, r["description"]))
+    base, dims = 2 * n, {}
+    for o in m["outputs"]:
+        block = rows[:, base + o["offset"]: base + o["offset"] + o["size"]]
+        if o["size"] == 1:
+            variables[o["name"]] = (("wrt", "time"), block[:, 0], per(o, o["description"]))
+        else:
+            dims[o["dims"][0]] = o["size"]
+            variables[o["name"]] = (("wrt", "time", o["dims"][0]), np.transpose(block, (0, 2, 1)),
+                                    per(o, o["description"]))
+    from .result import DIMENSION_BASE
+    coords = {"time": ("time", time, {"units": "s"}), "wrt": ("wrt", names)}
+    coords.update({d: (d, np.arange(k) + DIMENSION_BASE.get(d, 0)) for d, k in dims.items()})
+    return xr.Dataset(variables, coords=coords, attrs={
+        "variant": m["variant"], "wrt_units": [units[w] for w in names],
+        "method": "forward-mode AD through the compiled Zhai loop (discrete tangent)"})
+
+
 class SensitivityResult:
     """A run and the derivatives of its samples: ``.result`` (the run), ``.tangents`` (xarray, dim ``wrt``).
 
@@ -216,22 +245,8 @@ class SensitivityResult:
 
     @classmethod
     def from_tangents(cls, model, params, nominal: Result, time, names, tangent_rows) -> "SensitivityResult":
-        manifest = model.manifest
-        vector = params.vector(model.parameter_names)
-        units = {p["name"]: p["unit"] for p in manifest["parameters"]}
-        per = []
-        for i, name in enumerate(names):
-            rows = np.vstack([time[None, :], tangent_rows[i]])
-            ds = _dataset(manifest, {}, vector, rows, {})
-            ds = ds.drop_vars(["parameter_value", "parameter_unit", "parameter"])
-            for var in ds.data_vars.values():
-                var.attrs["units"] = f"({var.attrs.get('units', '1')})/({units[name]})"
-                var.attrs["long_name"] = f"d({var.attrs.get('long_name', '')})/d({name})"
-            per.append(ds)
-        tangents = xr.concat(per, dim="wrt").assign_coords(wrt=("wrt", list(names)))
-        tangents.attrs = {"variant": model.name, "wrt_units": [units[n] for n in names],
-                          "method": "forward-mode AD through the compiled Zhai loop (discrete tangent)"}
-        return cls(nominal, tangents)
+        """Label tangent rows (wrt, [dq; dq_dot; dy], time) like the run's samples, with a ``wrt`` dimension."""
+        return cls(nominal, _tangent_dataset(model.manifest, time, list(names), tangent_rows))
 
     @property
     def wrt(self) -> list[str]:

@@ -38,6 +38,72 @@ def _seconds(text: str) -> float:
     return value
 
 
+_LENGTH_UNITS_MM = {"mm": 1.0, "um": 1e-3, "µm": 1e-3, "m": 1e3}
+
+
+def _length_mm(text: str) -> float:
+    """A length in mm from '0.005mm', '0.005 mm', '5 um', '5e-6 m' or a bare number (read as mm)."""
+    import re
+    match = re.fullmatch(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(mm|um|µm|m)?\s*", text)
+    if match is None:
+        raise argparse.ArgumentTypeError(f"expected a length such as '0.005mm', '0.005 mm' or 0.005 (mm), "
+                                         f"got {text!r}")
+    value = float(match.group(1)) * _LENGTH_UNITS_MM[match.group(2) or "mm"]
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {text!r}")
+    return value
+
+
+def _add_critical_parser(sub) -> None:
+    """The ``critical-eccentricity`` subcommand (studies.critical)."""
+    c = sub.add_parser("critical-eccentricity",
+                       help="the smallest initial rotor eccentricity e0 at which rub-impact occurs (min air-gap "
+                            "margin <= 0) within the window: parallel bracketing and refinement; resumes")
+    c.add_argument("--model", required=True,
+                   help="rigid (locomotive_rigid, RM), flexible (locomotive_flexible, FM) or a variant name "
+                        "(e.g. motor_rig_rigid)")
+    c.add_argument("--track", default=None,
+                   help="track case for the locomotive models: 1 none, 2 measured, 3 aar6, 4 aar5 "
+                        "(default: 2, measured, the paper's Sec. 3.3 condition); not for the rigs")
+    c.add_argument("--seed", type=int, default=0, help="seed of a generated track profile (default: 0)")
+    c.add_argument("--tol", type=_length_mm, default=0.005,
+                   help="width of the final bracket, e.g. 0.005mm, '5 um'; a bare number is in mm (default: 0.005mm)")
+    c.add_argument("--lower", type=_length_mm, default=0.0, help="lowest e0 searched; bare number in mm (default: 0mm)")
+    c.add_argument("--upper", type=_length_mm, default=2.0, help="highest e0 searched; bare number in mm (default: 2mm)")
+    c.add_argument("--t-end", type=_seconds, default=None,
+                   help="simulated time per run [s] (default: 1 s on the locomotive, i.e. 22 m at 80 km/h, past the "
+                        "10 m fade-in of the track irregularity into steady running; 0.5 s on a rig). Cost per run "
+                        "here: locomotive_rigid about 3.5 s per simulated s + 10 s statics, locomotive_flexible "
+                        "about 20 s per simulated s + 15 s statics")
+    c.add_argument("--dt", type=_seconds, default=None, help="time step [s] (default: the model's)")
+    c.add_argument("--output-interval", type=_seconds, default=None,
+                   help="spacing of the samples the margin is taken from [s] (default: about 1e-4 s)")
+    c.add_argument("--params", default="hx_locomotive", help="parameter set (default: hx_locomotive)")
+    c.add_argument("--set", dest="overrides", action="append", type=_assignment, default=[], metavar="NAME=VALUE",
+                   help="override a parameter in every run, e.g. --set 'air_gap=1.6 mm' (not "
+                        "rotor_initial_eccentricity: that is searched)")
+    c.add_argument("--out", type=Path, default=None,
+                   help="output folder: runs/, critical_eccentricity.json and .png (default: "
+                        "results/critical_<variant>[_<track>])")
+    c.add_argument("--workers", type=int, default=None,
+                   help="parallel runs, and evaluations per round (default: run_all's, min(2, CPUs); 2 per round)")
+    c.add_argument("--points-per-round", type=int, default=None,
+                   help="evaluations per refinement round (default: --workers, else 2); decides the points, keep "
+                        "it for a resume")
+    c.add_argument("--scan-points", type=int, default=None,
+                   help="points of the coarse scan over [lower, upper] (default: max(3, per round) rounded up to "
+                        "whole rounds)")
+    c.add_argument("--max-simulations", type=int, default=60, help="at most this many e0 values (default: 60)")
+    c.add_argument("--diverged", choices=["evidence", "rub", "exclude"], default="evidence",
+                   help="how a diverged run counts: evidence (rub if its samples reach margin <= 0, else no "
+                        "verdict; default), rub (always rub), exclude (never a verdict)")
+    c.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="run on the Dask cluster of this scheduler, e.g. tcp://host:8786 (default: local processes)")
+    c.add_argument("--json", action="store_true",
+                   help="print the result as JSON on stdout (nothing else on stdout); files are still written")
+    c.add_argument("--no-progress", action="store_true", help="hide the progress bars and round log (stderr)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="tmdyn", description="Locomotive traction-motor dynamics, compiled from symbolic laws.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -95,7 +161,13 @@ def build_parser() -> argparse.ArgumentParser:
     st.add_argument("--study-file", type=Path, default=None,
                     help="TOML study file (default: studies/study_files/<study>.toml; not with `paper`)")
     st.add_argument("--workers", type=int, default=None, help="parallel runs (default: min(2, CPUs))")
+    st.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="run on the Dask cluster of this scheduler, e.g. tcp://host:8786 (default: local processes)")
     st.add_argument("--no-progress", action="store_true", help="hide the progress bar")
+    _add_critical_parser(sub)
+    from . import optimise, sensitivity
+    sensitivity.add_parser(sub, _assignment, _seconds, _length_mm)
+    optimise.add_parser(sub, _assignment, _seconds, _length_mm)
     return parser
 
 
@@ -179,19 +251,71 @@ def _study(args) -> int:
     if args.study == "paper":
         from studies import paper
         configs = {name: _study_config(name, args)[1] for name in paper.STUDIES}  # all checked before any run
-        done = paper.run_paper(configs, out, workers=args.workers, progress=not args.no_progress)
+        done = paper.run_paper(configs, out, workers=args.workers, progress=not args.no_progress,
+                               scheduler=args.scheduler)
         print(f"paper studies: {', '.join(str(out / n) for n in configs)}; index {done['report']}")
         return 0
     module, config = _study_config(args.study, args)
-    done = module.run_study(config, out, workers=args.workers, progress=not args.no_progress)
+    done = module.run_study(config, out, workers=args.workers, progress=not args.no_progress,
+                            scheduler=args.scheduler)
     print(f"{args.study} study: runs in {out / 'runs'}; table {done['table_md']}; report {done['report']}")
     return 0
+
+
+def _critical(args) -> int:
+    import contextlib
+    import json
+
+    from runtime.errors import OptionError
+    from studies import critical
+    for name in ("workers", "points_per_round", "scan_points", "max_simulations"):
+        value = getattr(args, name)
+        if value is not None and value < (2 if name == "scan_points" else 1):
+            raise OptionError(f"--{name.replace('_', '-')} must be >= {2 if name == 'scan_points' else 1}, "
+                              f"got {value}")
+    variant = critical.resolve_model(args.model)
+    # with --json, anything the search prints (progress, round log, a failed run) goes to stderr
+    quiet = contextlib.redirect_stdout(sys.stderr) if args.json else contextlib.nullcontext()
+    with quiet:
+        result = critical.critical_eccentricity(
+            variant, track=args.track, seed=args.seed, t_end_s=args.t_end, dt_s=args.dt, lower_mm=args.lower,
+            upper_mm=args.upper, tol_mm=args.tol, overrides=dict(args.overrides), out_dir=args.out,
+            workers=args.workers, scheduler=args.scheduler, parameter_set=args.params,
+            output_interval_s=args.output_interval, points_per_round=args.points_per_round,
+            scan_points=args.scan_points, max_simulations=args.max_simulations, diverged_as=args.diverged,
+            progress=not args.no_progress)
+        out = Path(result.execution["out_dir"])
+        json_path = result.save(out / "critical_eccentricity.json")
+        figure_path = out / "critical_eccentricity.png"
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig = result.plot()
+        fig.savefig(figure_path, dpi=130)
+        plt.close(fig)
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=1))
+    else:
+        print(result.summary())
+        print(f"wrote {json_path}, {figure_path}; runs in {out / 'runs'}")
+    return 0
+
+
+def _sensitivity(args) -> int:
+    from .sensitivity import command
+    return command(args)
+
+
+def _optimise(args) -> int:
+    from .optimise import command
+    return command(args)
 
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     from runtime.errors import TmdynError
-    handlers = {"generate": _generate, "simulate": _simulate, "plot": _plot, "study": _study}
+    handlers = {"generate": _generate, "simulate": _simulate, "plot": _plot, "study": _study,
+                "critical-eccentricity": _critical, "sensitivity": _sensitivity, "optimise": _optimise}
     warnings.simplefilter("default")
     try:
         return handlers[args.command](args)

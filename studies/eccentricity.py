@@ -237,14 +237,15 @@ CAPTIONS = {
 }
 
 
-def run_study(config: EccentricityConfig, out_dir, workers=None, progress: bool = True) -> dict:
+def run_study(config: EccentricityConfig, out_dir, workers=None, progress: bool = True, scheduler=None) -> dict:
+    """Run (or reuse) every (e0, model), write table, figures and report; scheduler: see :func:`run_all`."""
     from runtime import Parameters
     from runtime.errors import TmdynError
 
     Parameters.load(config.parameter_set).replace(**config.overrides)  # fail fast on a bad --set
     out_dir = Path(out_dir)
     runs = plan_runs(config)
-    results = run_all([r.spec for r in runs], out_dir, workers=workers, progress=progress)
+    results = run_all([r.spec for r in runs], out_dir, workers=workers, progress=progress, scheduler=scheduler)
     T.collect(runs, results, config.discard_s, METRICS)
     failed = [r for r in runs if r.status == "failed"]
     if len(failed) == len(runs):

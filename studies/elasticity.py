@@ -293,15 +293,19 @@ def specs(config: StudyConfig) -> list[RunSpec]:
             for label, variant in MODELS.items()]
 
 
-def run_study(config: StudyConfig, out_dir, workers=None, progress: bool = True) -> dict:
-    """Run (or reuse) both models, write table, figures and report; returns paths and metrics."""
+def run_study(config: StudyConfig, out_dir, workers=None, progress: bool = True, scheduler=None) -> dict:
+    """Run (or reuse) both models, write table, figures and report; returns paths and metrics.
+
+    scheduler: a Dask scheduler address for the runs (None: local pool of ``workers``), see :func:`run_all`.
+    """
     from . import report
     from runtime.errors import TmdynError
 
     from runtime import Parameters
     Parameters.load(config.parameter_set).replace(**config.overrides)  # fail fast, in one line, on a bad --set
     out_dir = Path(out_dir)
-    results = dict(zip(MODELS, run_all(specs(config), out_dir, workers=workers, progress=progress)))
+    results = dict(zip(MODELS, run_all(specs(config), out_dir, workers=workers, progress=progress,
+                                       scheduler=scheduler)))
     failed = {k: r.dataset.attrs.get("run_error") for k, r in results.items()
               if r.dataset.attrs.get("run_status") == "failed"}
     if failed:

@@ -19,13 +19,17 @@ TITLES = {"elasticity": "Section 3.1: elasticity, RM vs FM",
           "eccentricity": "Section 3.3: initial eccentricity e0"}
 
 
-def run_paper(configs: dict, out_dir, workers=None, progress: bool = True) -> dict:
-    """Run each study of ``configs`` ({name: config}) into ``<out_dir>/<name>`` and write ``paper_report.md``."""
+def run_paper(configs: dict, out_dir, workers=None, progress: bool = True, scheduler=None) -> dict:
+    """Run each study of ``configs`` ({name: config}) into ``<out_dir>/<name>`` and write ``paper_report.md``.
+
+    scheduler: a Dask scheduler address for the runs (None: local pool of ``workers``).
+    """
     out_dir = Path(out_dir)
     done = {}
     for name in STUDIES:
         if name in configs:
-            done[name] = MODULES[name].run_study(configs[name], out_dir / name, workers=workers, progress=progress)
+            done[name] = MODULES[name].run_study(configs[name], out_dir / name, workers=workers, progress=progress,
+                                                 scheduler=scheduler)
     index = out_dir / "paper_report.md"
     lines = ["# Liu et al. (2022), Section 3: our three studies", ""]
     for name, result in done.items():

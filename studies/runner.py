@@ -1,4 +1,4 @@
-"""Independent simulation runs of a study: specified, cached, resumable, in a process pool.
+"""Independent simulation runs of a study: specified, cached, resumable, on an executor.
 
 A :class:`RunSpec` says everything that decides a run's outcome (model variant,
 parameter set and overrides, duration, step, track case and seed, output
@@ -10,18 +10,20 @@ the spec as canonical JSON. :func:`run_all` writes each run to
 with the same hash, and whose model has the same symbolic source digest, is not
 recomputed, so an interrupted study resumes where it stopped. Files are written
 atomically (:meth:`runtime.result.Result.save`), so an interruption never leaves
-a file that looks finished.
+a file that looks finished. The runs go through a :mod:`studies.executor`
+backend: this process, a local process pool (the default) or a Dask cluster.
 """
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import json
 import math
-import os
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
+
+from .executor import Executor, check_workers, default_workers, get_executor
 
 STATUS_OK = "ok"
 STATUS_DIVERGED = "diverged"  # a SimulationDiverged run: its partial result is kept (deterministic, not retried)
@@ -176,18 +178,24 @@ def _failed_result(spec: RunSpec, error: str):
                                     "run_error": error, "variant": spec.model}))
 
 
-def run_all(specs, out_dir, workers: int | None = None, progress: bool = True) -> list:
+def run_all(specs, out_dir, workers: int | None = None, progress: bool = True, *, scheduler=None,
+            executor: Executor | None = None) -> list:
     """Run every spec not already finished in ``out_dir``, and return their Results in spec order.
 
     Finished runs (same spec hash, see :func:`is_done`) are loaded, not recomputed.
-    The others run in a ``ProcessPoolExecutor`` of ``workers`` processes (default
-    ``min(2, os.cpu_count())``; 1 runs them in this process), each result written
-    to ``<out_dir>/runs/<name>.nc`` as soon as it completes. A run that fails
+    The others run through :func:`execute` on ``executor`` if given (reused, not
+    closed here), else on ``get_executor(scheduler, workers)``: without a
+    scheduler a local pool of ``workers`` processes (default ``min(2,
+    os.cpu_count())``, never more than the runs to do; 1 runs them in this
+    process), with one the Dask cluster at that address (``out_dir`` must then be
+    on a file system the workers share). Each result is written to
+    ``<out_dir>/runs/<name>.nc`` as soon as it completes. A run that fails
     returns a Result whose ``run_status`` attribute is ``'diverged'`` (partial
-    samples) or ``'failed'`` (no samples; ``run_error`` says why); the other runs
-    are unaffected. A tqdm bar counts runs.
+    samples) or ``'failed'`` (no samples; ``run_error`` says why, also when its
+    worker died); the other runs are unaffected. A tqdm bar counts runs.
     """
     from runtime import Result
+    from runtime.errors import OptionError
 
     specs = list(specs)
     names = [s.name for s in specs]
@@ -195,36 +203,35 @@ def run_all(specs, out_dir, workers: int | None = None, progress: bool = True) -
         raise ValueError(f"run names must be unique, got {names}")
     out_dir = Path(out_dir)
     (out_dir / "runs").mkdir(parents=True, exist_ok=True)
+    if workers is not None:
+        workers = check_workers(workers)
+    if executor is not None and scheduler is not None:
+        raise OptionError(f"scheduler = {scheduler!r} with an executor: give one of them, not both")
     done, todo = plan(specs, out_dir)
-    if workers is None:
-        workers = min(2, os.cpu_count() or 1)
-    workers = max(1, min(int(workers), max(1, len(todo))))
+    owned = executor is None and bool(todo)
+    if owned:
+        local_workers = min(workers or default_workers(), len(todo))  # no idle processes
+        executor = get_executor(scheduler, workers if scheduler is not None else local_workers)
     outcomes: dict[str, dict] = {}
     bar = None
     if progress:
         from tqdm import tqdm
         bar = tqdm(total=len(specs), initial=len(done), unit="run", desc=f"runs ({len(done)} cached)")
     try:
-        if todo and workers == 1:
-            for spec in todo:
-                outcomes[spec.name] = execute(spec, out_dir)
-                _tick(bar, outcomes[spec.name])
-        elif todo:
-            import multiprocessing
-            # spawn: fresh interpreters, no fork of a process holding threads or compiled libraries
-            with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-                futures = {pool.submit(execute, spec, out_dir): spec for spec in todo}
-                for future in as_completed(futures):
-                    spec = futures[future]
-                    try:
-                        outcomes[spec.name] = future.result()
-                    except Exception as exc:  # noqa: BLE001 - e.g. a worker killed by the OS
-                        outcomes[spec.name] = {"name": spec.name, "status": STATUS_FAILED,
-                                               "error": f"{type(exc).__name__}: {exc}", "seconds": math.nan}
-                    _tick(bar, outcomes[spec.name])
+        if todo:
+            job = functools.partial(execute, out_dir=out_dir.resolve())  # absolute: a worker's cwd may differ
+            for index, outcome in executor.map_unordered(job, todo):
+                spec = todo[index]
+                if isinstance(outcome, BaseException):  # e.g. a worker killed by the OS
+                    outcome = {"name": spec.name, "status": STATUS_FAILED,
+                               "error": f"{type(outcome).__name__}: {outcome}", "seconds": math.nan}
+                outcomes[spec.name] = outcome
+                _tick(bar, outcome)
     finally:
         if bar is not None:
             bar.close()
+        if owned:
+            executor.close()
     results = []
     for spec in specs:
         outcome = outcomes.get(spec.name)

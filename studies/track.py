@@ -351,15 +351,18 @@ def case_title(case) -> str:
     return f"case {case} ({TRACK_CASES[case]})"
 
 
-def run_study(config: TrackConfig, out_dir, workers=None, progress: bool = True) -> dict:
-    """Run (or reuse) every (case, model), write table, figures and ``track_report.md``."""
+def run_study(config: TrackConfig, out_dir, workers=None, progress: bool = True, scheduler=None) -> dict:
+    """Run (or reuse) every (case, model), write table, figures and ``track_report.md``.
+
+    scheduler: a Dask scheduler address for the runs (None: local pool of ``workers``), see :func:`run_all`.
+    """
     from runtime import Parameters
     from runtime.errors import TmdynError
 
     Parameters.load(config.parameter_set).replace(**config.overrides)  # fail fast on a bad --set
     out_dir = Path(out_dir)
     runs = plan_runs(config)
-    results = run_all([r.spec for r in runs], out_dir, workers=workers, progress=progress)
+    results = run_all([r.spec for r in runs], out_dir, workers=workers, progress=progress, scheduler=scheduler)
     collect(runs, results, config.discard_s, METRICS)
     failed = [r for r in runs if r.status == "failed"]
     if len(failed) == len(runs):

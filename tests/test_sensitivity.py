@@ -87,7 +87,8 @@ def test_save_and_load_round_trip(sens, tmp_path):
     assert back.wrt == WRT
     np.testing.assert_array_equal(back.derivative("mesh_force").values, sens.derivative("mesh_force").values)
     np.testing.assert_array_equal(back.result.dataset["rotor_x"].values, sens.result.dataset["rotor_x"].values)
-    assert back.derivative("mesh_force").attrs["units"] == "(N)/(m)"
+    assert back.derivative("mesh_force").attrs["units"].startswith("(N)/")
+    assert back.tangents.attrs["wrt_units"] == ["m", "m", "m", "N/m"]
 
 
 def test_bad_parameter_names_are_refused(rig, smooth):

@@ -1,0 +1,156 @@
+"""Metric derivatives, the critical-eccentricity sensitivity and the optimisation of limits, on the rig.
+
+Each derivative is checked against an independent computation on plain runs:
+central differences of the metric, a root found by Brent's method on the margin
+(scipy.optimize.brentq), or a scan of the design range.
+"""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from scipy import optimize
+
+from runtime import Model, Parameters
+from runtime.errors import OptionError
+from studies import metrics as M
+from studies import optimise as O
+from studies.cli import main
+from studies.sensitivity import critical_eccentricity_sensitivity, run_sensitivity
+
+MODEL, T_END, DT = "motor_rig_rigid", 0.01, 1e-5
+
+
+@pytest.fixture(scope="module")
+def rig():
+    return Model.load(MODEL)
+
+
+@pytest.fixture(scope="module")
+def base():
+    return Parameters.load("hx_locomotive")
+
+
+def _metric(rig, params, name):
+    ds = rig.simulate(params, T_END, dt=DT).dataset
+    return M.evaluate([name], ds)[name][0]
+
+
+@pytest.mark.parametrize("name", ["db_contact_force_rms", "mesh_force_rms", "db_loaded_zone", "eccentricity_peak",
+                                  "air_gap_margin_min"])
+def test_metric_derivatives_match_central_differences(rig, base, name):
+    """Chain rule through RMS, most-loaded roller, extreme samples and the loaded-zone formula (whose
+    clearance enters explicitly as well as through the run)."""
+    wrt = ["bearing_radial_clearance_db", "rotor_initial_eccentricity"]
+    _, analysis = run_sensitivity(MODEL, [name], wrt, T_END, DT)
+    for p in wrt:
+        h = 1e-6 * base[p]
+        fd = (_metric(rig, base.replace(**{p: base[p] + h}), name)
+              - _metric(rig, base.replace(**{p: base[p] - h}), name)) / (2 * h)
+        ad = analysis.metrics[name]["derivative"][p]
+        assert fd != 0
+        assert ad == pytest.approx(fd, rel=1e-4), (name, p)
+
+
+def test_critical_eccentricity_sensitivity_matches_the_moved_root(rig, base):
+    """de*/dp = -(dm/dp)/(dm/de0) at a level m(e*) = m*: compare with e* re-found by brentq at p +- h."""
+    e_star, p_name = 1.0e-3, "air_gap"
+    margin = lambda params: _metric(rig, params, "air_gap_margin_min")  # noqa: E731
+    level = margin(base.replace(rotor_initial_eccentricity=e_star))
+    ift = critical_eccentricity_sensitivity(MODEL, e_star, [p_name], T_END, DT)
+    assert ift["margin_m"] == pytest.approx(level, rel=1e-12)
+
+    def root(params):
+        return optimize.brentq(lambda e: margin(params.replace(rotor_initial_eccentricity=e)) - level,
+                               0.5e-3, 1.5e-3, xtol=1e-13, rtol=1e-13)
+
+    h = 1e-6 * base[p_name]
+    fd = (root(base.replace(**{p_name: base[p_name] + h})) - root(base.replace(**{p_name: base[p_name] - h}))) / (2 * h)
+    # the level set of the margin is what the critical eccentricity is for m* = 0
+    assert ift["derivatives"][p_name] == pytest.approx(fd, rel=1e-3)
+
+
+def test_admissible_eccentricity_is_the_root_of_the_margin(rig, base, tmp_path):
+    """SLSQP's optimum sits on the constraint m(e0) = margin, which brentq finds independently."""
+    required = 1.0e-3
+    problem = O.admissible_eccentricity_problem(MODEL, required, track_cases=(None,), upper_m=2e-3,
+                                                t_end_s=T_END, dt_s=DT)
+    result = O.optimise(problem, tmp_path, workers=1)
+    assert result.success
+    e_root = optimize.brentq(lambda e: _metric(rig, base.replace(rotor_initial_eccentricity=e),
+                                               "air_gap_margin_min") - required, 0.0, 2e-3, xtol=1e-12)
+    assert result.x["rotor_initial_eccentricity"] == pytest.approx(e_root, rel=1e-4)
+    assert any(a.startswith("air_gap_margin_min >=") for a in result.active)
+    again = O.optimise(problem, tmp_path, workers=1)  # resumes from the written evaluations
+    assert again.evaluations == 0 and again.cached > 0
+    assert again.x == result.x
+
+
+def test_best_clearance_is_no_worse_than_a_scan_of_the_catalogue_range(rig, base, tmp_path):
+    problem = O.best_clearance_problem(MODEL, "db", "rms", t_end_s=T_END, dt_s=DT)
+    result = O.optimise(problem, tmp_path, workers=1)
+    low, high = O.catalogue_range("db")
+    assert low == pytest.approx(15e-6) and high == pytest.approx(190e-6)  # ISO 5753-1, 120-140 mm bore: C2, C4
+    c = result.x["bearing_radial_clearance_db"]
+    assert low <= c <= high
+    scan = [_metric(rig, base.replace(bearing_radial_clearance_db=x), "db_contact_force_rms")
+            for x in np.linspace(low, high, 6)]
+    assert result.objective <= min(scan) * (1 + 1e-6)
+    for row in result.constraints:  # feasible
+        assert row["slack"] >= -1e-9 * max(abs(row["lower"] or 0), 1)
+
+
+def test_a_study_file_states_the_same_problem(base, tmp_path):
+    text = f"""
+[problem]
+model = "{MODEL}"
+t_end_s = {T_END}
+dt_s = {DT}
+
+[[variables]]
+name = "rotor_initial_eccentricity"
+lower = "0 mm"
+upper = "2 mm"
+initial = "0.5 mm"
+
+[objective]
+maximize = "rotor_initial_eccentricity"
+
+[[constraints]]
+metric = "air_gap_margin_min"
+lower = "1 mm"
+"""
+    path = tmp_path / "problem.toml"
+    path.write_text(text)
+    from_file = O.problem_from_file(path)
+    built_in = O.admissible_eccentricity_problem(MODEL, 1e-3, track_cases=(None,), upper_m=2e-3, t_end_s=T_END,
+                                                 dt_s=DT)
+    assert from_file == built_in
+
+
+def test_bad_problems_are_refused(tmp_path):
+    with pytest.raises(OptionError, match="allowed"):
+        M.metric("peak_temperature")
+    with pytest.raises(OptionError, match="lower"):
+        O.Variable("air_gap", 2e-3, 1e-3, 1.5e-3)
+    path = tmp_path / "bad.toml"
+    path.write_text('[problem]\nmodel = "motor_rig_rigid"\ncolour = "red"\n')
+    with pytest.raises(OptionError, match="colour"):
+        O.problem_from_file(path)
+
+
+def test_cli_json_names_quantities_and_units(tmp_path, capsys):
+    code = main(["sensitivity", "--model", MODEL, "--metric", "mesh_force_rms", "--params", "air_gap",
+                 "--t-end", str(T_END), "--dt", str(DT), "--out", str(tmp_path), "--json"])
+    assert code == 0
+    data = json.loads(capsys.readouterr().out)
+    metric = data["metrics"][0]
+    assert metric["metric"] == "mesh_force_rms" and metric["unit"] == "N"
+    assert metric["derivatives"][0]["derivative_unit"] == "N/m"
+    assert np.isfinite(metric["derivatives"][0]["elasticity"])
+    code = main(["sensitivity", "--model", MODEL, "--metric", "critical_eccentricity", "--at-eccentricity", "1",
+                 "--params", "air_gap", "--t-end", str(T_END), "--dt", str(DT), "--out", str(tmp_path), "--json"])
+    data = json.loads(capsys.readouterr().out)
+    assert data["critical_eccentricity_mm"] == pytest.approx(1.0)
+    assert data["derivatives"][0]["unit"] == "m/m"
