@@ -139,7 +139,8 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
     wrt: parameter names (a list or 'a,b,c'); the derivative is per SI unit of each
     parameter. The nominal samples are bit-identical to ``simulate``'s with the
     same options. Parameters beyond the generated number of directions run in
-    further passes.
+    further passes. An output that is not differentiable at a sample (a norm at
+    zero, such as ``shaft_balance_residual`` at convergence) has a NaN tangent there.
     """
     index = _directions(model, wrt)
     names = [model.parameter_names[i] for i in index]
@@ -185,9 +186,11 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
                     rows.append(kept.copy())
                 # columns are sample-major: sample j, direction i at column j m + i
                 block = sample_tangents.reshape(sample_tangents.shape[0], m, per_chunk, order="F")[:, : len(cols), picks]
-                if not np.all(np.isfinite(block)):
-                    raise TmdynError(f"the tangents of {[names[c] for c in cols]} are not finite near t = "
-                                     f"{kept[0, -1]:.6g} s (a non-differentiable point: a contact exactly at "
+                if not np.all(np.isfinite(block[: 2 * n])):  # an output may be non-differentiable (a norm at 0)
+                    bad = int(np.argmax(~np.isfinite(block[: 2 * n]).all(axis=(1, 2))))
+                    state = (model.state_names + [r["name"] for r in model.manifest["rates"]])[bad]
+                    raise TmdynError(f"the tangent of {state} by {[names[c] for c in cols]} is not finite near "
+                                     f"t = {kept[0, -1]:.6g} s (a non-differentiable point: a contact exactly at "
                                      f"its onset, a clamp); perturb the parameters or shorten the run")
                 tangent_rows[cols, :, 1 + stored: 1 + stored + len(picks)] = np.transpose(block, (1, 0, 2))
                 stored += len(picks)

@@ -186,14 +186,25 @@ class OptimisationResult:
     cached: int
 
     def to_dict(self) -> dict:
-        return dataclasses.asdict(self)
+        """All fields, and an ``optimum`` block naming each quantity with its unit."""
+        from runtime.parameters import catalogue
+        entries = catalogue()[0]
+        objective = self.problem["objective"]
+        unit = entries[objective]["unit"] if objective in entries else M.metric(objective).unit
+        return {"optimum": {"variables": [{"name": k, "value_si": v, "unit": entries[k]["unit"]}
+                                          for k, v in self.x.items()],
+                            "objective": {"name": objective, "sense": self.problem["sense"],
+                                          "value_si": self.objective, "unit": unit},
+                            "converged": self.success},
+                **dataclasses.asdict(self)}
 
     def save(self, path) -> Path:
         return write_json(path, self.to_dict())
 
     @classmethod
     def load(cls, path) -> "OptimisationResult":
-        return cls(**json.loads(Path(path).read_text()))
+        data = json.loads(Path(path).read_text())
+        return cls(**{f.name: data[f.name] for f in dataclasses.fields(cls)})
 
     def summary(self) -> str:
         lines = [f"optimum ({'converged' if self.success else 'NOT converged'}: {self.message})"]

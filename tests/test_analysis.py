@@ -154,3 +154,36 @@ def test_cli_json_names_quantities_and_units(tmp_path, capsys):
     data = json.loads(capsys.readouterr().out)
     assert data["critical_eccentricity_mm"] == pytest.approx(1.0)
     assert data["derivatives"][0]["unit"] == "m/m"
+
+
+def test_optimisation_through_a_dask_cluster_gives_the_same_optimum(tmp_path):
+    """The evaluations run on a real LocalCluster (separate worker processes) and give the same numbers."""
+    from dask.distributed import LocalCluster
+    problem = O.admissible_eccentricity_problem(MODEL, 1.0e-3, track_cases=(None,), upper_m=2e-3, t_end_s=T_END,
+                                                dt_s=DT)
+    local = O.optimise(problem, tmp_path / "local", workers=1)
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        remote = O.optimise(problem, tmp_path / "dask", scheduler=cluster.scheduler_address)
+    assert remote.evaluations > 0
+    assert remote.x == local.x
+    assert remote.history == local.history
+
+
+def test_the_shipped_example_study_file_is_a_valid_problem():
+    from pathlib import Path
+    problem = O.problem_from_file(Path(O.__file__).parent / "study_files" / "optimise_example.toml")
+    assert problem.sense == "max" and problem.track_cases == (2, 4)
+    assert {c.metric for c in problem.constraints} == {"air_gap_margin_min", "ndb_contact_force_peak"}
+    assert problem.constraints[1].upper == pytest.approx(40e3)
+
+
+def test_optimise_cli_json_and_saved_result(tmp_path, capsys):
+    code = main(["optimise", "admissible-eccentricity", "--model", MODEL, "--margin", "1mm", "--t-end", str(T_END),
+                 "--dt", str(DT), "--workers", "1", "--out", str(tmp_path), "--json"])
+    assert code == 0
+    data = json.loads(capsys.readouterr().out)
+    variable = data["optimum"]["variables"][0]
+    assert variable["name"] == "rotor_initial_eccentricity" and variable["unit"] == "m"
+    back = O.OptimisationResult.load(tmp_path / "optimum.json")
+    assert back.x["rotor_initial_eccentricity"] == variable["value_si"]
+    assert any("air_gap_margin_min" in a for a in back.active)

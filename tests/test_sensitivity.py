@@ -96,3 +96,26 @@ def test_bad_parameter_names_are_refused(rig, smooth):
         rig.sensitivity(smooth, T_END, ["not_a_parameter"], dt=DT)
     with pytest.raises(OptionError, match="twice"):
         rig.sensitivity(smooth, T_END, ["air_gap", "air_gap"], dt=DT)
+
+
+def test_flexible_motor_tangents_by_shaft_diameter_match_central_differences():
+    """The FM's elastic shaft (paper Eqs. 1-3) and elastic bearings, solved inside each step, differentiate too.
+
+    The tangent functions run in CasADi's virtual machine here (their C takes minutes to compile); the
+    differences use the compiled plain runs, so the check also covers the VM fallback of the tangents.
+    """
+    model = Model.load("motor_rig_flexible")
+    model.__dict__["_sensitivity_library"] = None  # the serialized tangent functions, not compiled
+    p = Parameters.load("hx_locomotive")
+    t_end, wrt = 0.002, ["shaft_diameter", "bearing_radial_clearance_ndb"]
+    sens = model.sensitivity(p, t_end, wrt)
+    for name in wrt:
+        h = 1e-6 * p[name]
+        plus = model.simulate(p.replace(**{name: p[name] + h}), t_end).dataset
+        minus = model.simulate(p.replace(**{name: p[name] - h}), t_end).dataset
+        for var in ("rotor_z", "rotor_shaft_deflection_z", "mesh_force", "roller_contact_force_ndb"):
+            fd = (plus[var].values - minus[var].values) / (2 * h)
+            ad = sens.derivative(var).sel(wrt=name).values
+            scale = np.max(np.abs(fd))
+            assert scale > 0
+            assert np.max(np.abs(ad - fd)) <= 1e-5 * scale, (name, var)
