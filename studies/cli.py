@@ -69,7 +69,8 @@ def _add_critical_parser(sub) -> None:
     c.add_argument("--tol", type=_length_mm, default=0.005,
                    help="width of the final bracket, e.g. 0.005mm, '5 um'; a bare number is in mm (default: 0.005mm)")
     c.add_argument("--lower", type=_length_mm, default=0.0, help="lowest e0 searched; bare number in mm (default: 0mm)")
-    c.add_argument("--upper", type=_length_mm, default=2.0, help="highest e0 searched; bare number in mm (default: 2mm)")
+    c.add_argument("--upper", type=_length_mm, default=2.0,
+                   help="highest e0 searched; bare number in mm (default: 2mm)")
     c.add_argument("--t-end", type=_seconds, default=None,
                    help="simulated time per run [s] (default: 1 s on the locomotive, i.e. 22 m at 80 km/h, past the "
                         "10 m fade-in of the track irregularity into steady running; 0.5 s on a rig). Cost per run "
@@ -94,9 +95,14 @@ def _add_critical_parser(sub) -> None:
                    help="points of the coarse scan over [lower, upper] (default: max(3, per round) rounded up to "
                         "whole rounds)")
     c.add_argument("--max-simulations", type=int, default=60, help="at most this many e0 values (default: 60)")
-    c.add_argument("--diverged", choices=["evidence", "rub", "exclude"], default="evidence",
-                   help="how a diverged run counts: evidence (rub if its samples reach margin <= 0, else no "
-                        "verdict; default), rub (always rub), exclude (never a verdict)")
+    c.add_argument("--diverged", choices=["evidence", "samples", "rub", "exclude"], default="evidence",
+                   help="how a diverged run counts: evidence (rub if its samples reach margin <= 0 or it stopped "
+                        "on a limit the model declares as the rotor pulled onto the stator, else no verdict; "
+                        "default), samples (rub only if its samples reach margin <= 0), rub (always rub), "
+                        "exclude (never a verdict)")
+    c.add_argument("--failed", choices=["unknown", "pull-in"], default="unknown",
+                   help="how a failed run counts: unknown (no verdict; default), pull-in (rub if the statics "
+                        "reports a static pull-in: its steady state ends in a fold short of this e0)")
     c.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="run on the Dask cluster of this scheduler, e.g. tcp://host:8786 (default: local processes)")
     c.add_argument("--json", action="store_true",
@@ -283,7 +289,7 @@ def _critical(args) -> int:
             workers=args.workers, scheduler=args.scheduler, parameter_set=args.params,
             output_interval_s=args.output_interval, points_per_round=args.points_per_round,
             scan_points=args.scan_points, max_simulations=args.max_simulations, diverged_as=args.diverged,
-            progress=not args.no_progress)
+            failed_as=args.failed, progress=not args.no_progress)
         out = Path(result.execution["out_dir"])
         json_path = result.save(out / "critical_eccentricity.json")
         figure_path = out / "critical_eccentricity.png"
