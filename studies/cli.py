@@ -105,6 +105,9 @@ def _add_critical_parser(sub) -> None:
                         "reports a static pull-in: its steady state ends in a fold short of this e0)")
     c.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="run on the Dask cluster of this scheduler, e.g. tcp://host:8786 (default: local processes)")
+    c.add_argument("--sensitivity", default=None, metavar="P1,P2,...",
+                   help="also the derivatives of the critical e0 by these parameters: the implicit-function "
+                        "theorem on the margin, from one tangent run at the no-rub end of the final bracket")
     c.add_argument("--json", action="store_true",
                    help="print the result as JSON on stdout (nothing else on stdout); files are still written")
     c.add_argument("--no-progress", action="store_true", help="hide the progress bars and round log (stderr)")
@@ -299,10 +302,23 @@ def _critical(args) -> int:
         fig = result.plot()
         fig.savefig(figure_path, dpi=130)
         plt.close(fig)
+    data = result.to_dict()
+    if args.sensitivity:
+        from studies.sensitivity import critical_sensitivity_of_search
+        with quiet:
+            data["critical_eccentricity_sensitivity"] = critical_sensitivity_of_search(result, args.sensitivity)
+        json_path = result.save(out / "critical_eccentricity.json")
+        from studies.sensitivity import write_json
+        write_json(json_path, data)
     if args.json:
-        print(json.dumps(result.to_dict(), indent=1))
+        print(json.dumps(data, indent=1))
     else:
         print(result.summary())
+        for row in data.get("critical_eccentricity_sensitivity", {}).get("derivatives", []):
+            print(f"  de_c/d{row['parameter']} = {row['dcritical_eccentricity_dp']:.6g} {row['unit']} "
+                  f"(elasticity {row['elasticity']:.4g})")
+        for note in data.get("critical_eccentricity_sensitivity", {}).get("notes", []):
+            print(f"  note: {note}")
         print(f"wrote {json_path}, {figure_path}; runs in {out / 'runs'}")
     return 0
 

@@ -201,6 +201,33 @@ def critical_eccentricity_sensitivity(model: str, critical_eccentricity_m: float
             "units": {p: per_unit("m", analysis.parameters[p]["unit"]) for p in wrt}}
 
 
+def critical_sensitivity_of_search(result, parameters) -> dict:
+    """de_c/dp for a :class:`studies.critical.CriticalEccentricityResult`, at the no-rub end of its bracket.
+
+    The implicit-function theorem needs a margin that crosses zero smoothly. Where the margin jumps
+    across the bracket instead (a pull-in, a fold of the statics), the derivative describes the
+    smooth margin below the jump; a note says so.
+    """
+    wrt = [p.strip() for p in parameters.split(",")] if isinstance(parameters, str) else list(parameters)
+    lo, hi = result.bracket_mm
+    if result.outcome != "found" or lo is None:
+        return {"error": f"no critical eccentricity to differentiate (outcome {result.outcome!r})", "derivatives": []}
+    overrides = {k: v for k, v in dict(result.overrides).items() if k != ECCENTRICITY}
+    ift = critical_eccentricity_sensitivity(result.model, lo * 1e-3, wrt, result.t_end_s, result.dt_s,
+                                            result.track, result.seed, overrides, result.parameter_set,
+                                            result.output_interval_s)
+    notes = []
+    smooth_step = abs(ift["dmargin_de0"]) * (hi - lo) * 1e-3
+    if ift["margin_m"] > 10 * smooth_step:
+        notes.append(f"the margin falls from {ift['margin_m'] * 1e3:.4g} mm to <= 0 across a bracket of "
+                     f"{(hi - lo):.3g} mm, far more than its slope explains ({smooth_step * 1e3:.3g} mm): a jump "
+                     f"(pull-in); the derivatives are those of the smooth margin at the bracket's lower end")
+    return {"at_eccentricity_mm": lo, "min_air_gap_margin_mm": ift["margin_m"] * 1e3,
+            "dmargin_de0": ift["dmargin_de0"], "notes": notes,
+            "derivatives": [{"parameter": p, "dcritical_eccentricity_dp": d, "unit": ift["units"][p],
+                             "elasticity": ift["elasticities"][p]} for p, d in ift["derivatives"].items()]}
+
+
 # --- command line -------------------------------------------------------------------------
 DEFAULT_T_END_S = {"locomotive": 0.5, "rig": 0.05}
 

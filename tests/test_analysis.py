@@ -187,3 +187,23 @@ def test_optimise_cli_json_and_saved_result(tmp_path, capsys):
     back = O.OptimisationResult.load(tmp_path / "optimum.json")
     assert back.x["rotor_initial_eccentricity"] == variable["value_si"]
     assert any("air_gap_margin_min" in a for a in back.active)
+
+
+def test_critical_eccentricity_derivative_matches_searches_at_shifted_parameters(tmp_path):
+    """de_c/d(air gap) by the implicit-function theorem against two searches with the air gap moved by +-h.
+
+    The bracket tolerance (1e-4 mm) is 0.3 % of the shift of e_c that h = 10 um causes (~16 um), and the
+    margin's curvature over that range is small, so the difference quotient is good to about 1 %.
+    """
+    from studies import critical
+    from studies.sensitivity import critical_sensitivity_of_search
+    settings = dict(t_end_s=0.03, lower_mm=1.0, upper_mm=1.3, tol_mm=1e-4, workers=1, progress=False)
+    found = critical.critical_eccentricity(MODEL, out_dir=tmp_path / "base", **settings)
+    assert found.outcome == "found"
+    ift = critical_sensitivity_of_search(found, ["air_gap"])
+    assert not ift["notes"], ift["notes"]  # a smooth crossing, where the theorem applies
+    h, gap = 1e-5, Parameters.load("hx_locomotive")["air_gap"]
+    shifted = [critical.critical_eccentricity(MODEL, out_dir=tmp_path / f"gap{k}", overrides={"air_gap": gap + k * h},
+                                              **settings).critical_mm for k in (-1, 1)]
+    fd = (shifted[1] - shifted[0]) * 1e-3 / (2 * h)
+    assert ift["derivatives"][0]["dcritical_eccentricity_dp"] == pytest.approx(fd, rel=0.03)
