@@ -8,9 +8,10 @@ directions, and the labelled result.
 
 Initial state. A run from the static state starts at q0(p) with R(q0, p) = 0,
 R = q_ddot(q, v, 0, p), so by the implicit-function theorem
-``(dR/dq) dq0 = -(dR/dp) dp``. For a model that runs on creep the unknowns are
-q and the slip rates s (v = V(p) s), and the cyclic angles are fixed by the
-statics' gauge: each steady-state group's lead angle has zero tangent. Both
+``(dR/dq) dq0 = -(dR/dp) dp``. For a model that runs on creep
+(:mod:`runtime.statics`) the unknowns are q, the slip rates s (v = V(p) s) and
+the unit's uniform acceleration a (R = q_ddot - a psi), and the statics' gauges
+(each rotor's spin deviation, an anchor x coordinate) have zero tangent. The
 Jacobian blocks come from the generated tangent function, a column batch at a time.
 
 >>> from runtime import Model, Parameters
@@ -110,23 +111,35 @@ def initial_tangent(model, params: Parameters, p: np.ndarray, q0, v0, dp: np.nda
                              f"is undefined, start from initial_state='zero' or an array instead") from None
         return dq0, np.zeros((n, k))
     import casadi as ca
+
+    from .statics import steady_state_gauges
     velocity = model.function("steady_velocity")
     rate_map = np.column_stack([np.asarray(velocity(e, p)).ravel() for e in np.eye(groups)])
     rates = np.linalg.lstsq(rate_map, v0, rcond=None)[0]
     # d(V s)/dp along each direction, by forward AD of the serialized steady_velocity
     s_sym, p_sym = ca.MX.sym("s", groups), ca.MX.sym("p", p.size)
-    dp_full = np.vstack([dp, np.zeros((p.size - n_b, k))])
-    dv_rate = ca.Function("dv", [s_sym, p_sym], [ca.jacobian(velocity(s_sym, p_sym), p_sym)])
-    dv_fixed = np.asarray(dv_rate(rates, p)) @ dp_full  # n x k
+    dp_full = ca.DM(np.vstack([dp, np.zeros((p.size - n_b, k))]))
+    dv_rate = ca.Function("dv", [s_sym, p_sym], [ca.jtimes(velocity(s_sym, p_sym), p_sym, dp_full)])
+    dv_fixed = np.asarray(dv_rate(rates, p)).reshape(n, k)
     _, j_v_map = _tangent(model, q0, v0, p, np.zeros((n, groups)), rate_map, np.zeros((n_b, groups)))
     _, r_v = _tangent(model, q0, v0, p, zeros, dv_fixed, np.zeros((n_b, k)))
-    leads = [int(np.flatnonzero(rate_map[:, g])[0]) for g in range(groups)]
-    gauge = np.zeros((groups, n + groups))
-    gauge[np.arange(groups), leads] = 1.0
-    system = np.vstack([np.hstack([j_q, j_v_map]), gauge])
-    rhs = np.vstack([-(r_p + r_v), np.zeros((groups, k))])
-    solution = np.linalg.lstsq(system, rhs, rcond=None)[0]
-    dq0, ds = solution[:n], solution[n:]
+    # the statics' gauges: each rotor's spin deviation, and (if the unit can translate) an anchor x
+    # coordinate, held fixed; the residual there is q_ddot - a psi with a uniform acceleration a
+    gauges = steady_state_gauges(model, p, q0, v0)
+    psi = np.asarray(gauges["psi"], dtype=float)
+    fixed = list(gauges["spin"]) + ([int(np.flatnonzero(psi)[0])] if np.any(psi) else [])
+    columns = [j_q, j_v_map] + ([-psi[:, None]] if np.any(psi) else [])
+    width = n + groups + (1 if np.any(psi) else 0)
+    gauge = np.zeros((len(fixed), width))
+    gauge[np.arange(len(fixed)), fixed] = 1.0
+    system = np.vstack([np.hstack(columns), gauge])
+    rhs = np.vstack([-(r_p + r_v), np.zeros((len(fixed), k))])
+    try:
+        solution = np.linalg.solve(system, rhs)
+    except np.linalg.LinAlgError:
+        raise TmdynError(f"the steady state of {model.name} is singular under its gauges; its tangent is "
+                         f"undefined") from None
+    dq0, ds = solution[:n], solution[n:n + groups]
     return dq0, rate_map @ ds + dv_fixed
 
 

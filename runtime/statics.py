@@ -1,17 +1,54 @@
-"""Static equilibrium: the q that makes q_ddot(q, 0, t) vanish.
+"""Static equilibrium: the q that makes q_ddot(q, 0, t) vanish; for a vehicle, its steady running.
 
-Contacts with clearance (roller gaps, gear backlash) make the Jacobian
-singular at an unloaded start, where Newton cannot tell how far to go. So the
-solve is pseudo-transient continuation (Kelley & Keyes, SIAM J. Numer. Anal.
-35, 1998): steps dq = (sigma I - J)^-1 a, a gradient-like step for large
-sigma that becomes Newton's as sigma falls with the residual (switched
-evolution relaxation), with the exact Jacobian of the compiled model; then
-MINPACK's hybrid method polishes the root.
+Rigs (no steady-state groups). Contacts with clearance (roller gaps, gear backlash)
+make the Jacobian singular at an unloaded start, where Newton cannot tell how far
+to go. So the solve is pseudo-transient continuation (Kelley & Keyes, SIAM J. Numer.
+Anal. 35, 1998): steps dq = (sigma I - J)^-1 a, a gradient-like step for large sigma
+that becomes Newton's as sigma falls with the residual (switched evolution
+relaxation), with the exact Jacobian of the compiled model; then MINPACK's hybrid
+method polishes the root.
+
+Vehicles (steady-state groups: a wheelset's rotation and its rotor's spin, which run
+on creep). The unknowns are q and one slip rate per group (q_dot = V s, the generated
+``steady_velocity``). Three directions need care (see :func:`_steady_running`):
+
+* each group's common rotation is free at e0 = 0 and sets the unbalance phase
+  otherwise: it is fixed by a gauge, the rotor's spin deviation = 0, so that the
+  unbalance sits at ``rotor_unbalance_phase`` at the solve's time, as that
+  parameter says;
+* the unit's longitudinal translation (every body's x together) changes no force:
+  it is fixed by a gauge, the mean x of the unit = 0;
+* its partner, the unit's total longitudinal force, is not balanced by anything:
+  the drawbar takes the tractive effort exactly, but the centrifugal force of Eq. 15
+  acts on the rotors alone, and with the rotor off-centre in its stator (X_rm, a few
+  um from the bearing clearance under the mesh force) it leaves a net force of
+  M Omega^2 sum X_rm (~ 190 N at e0 = 0; at e0 > 0 plus the x part of the unbalance
+  frozen at its phase) that no position can cancel. So there is no q with
+  q_ddot = 0; the steady state is the one where the whole unit accelerates
+  uniformly: q_ddot = a psi (psi = +1 on every x of the unit in the vehicle frame,
+  -1 in the motors' turned frames), a = net force / unit mass ~ 1e-3 to 1e-2 m/s^2
+  for the default locomotive, every other equation balanced to the tolerance. (Newton on q_ddot = 0 stalled there, spreading the imbalance over
+  the rotor tilts; where the unbalance could cancel it, it turned the rotors to
+  arbitrary phases instead, which jumped from one e0 to the next.)
+
+The start is the settling run (dynamic relaxation) at e0 = 0, where nothing rotates
+with the rotor, then Newton on this square system (Armijo backtracking; Dennis &
+Schnabel 1983, Sec. 6.3), then natural-parameter continuation in e0 (Allgower &
+Georg, *Introduction to Numerical Continuation Methods*, 2003, Ch. 2: secant
+predictor, Newton corrector, step halving) up to the requested eccentricity. The
+branch from e0 = 0 is followed, so the state is continuous in e0; where it ends in a
+fold (the air-gap forces' negative stiffness overtaking the rotor's support: static
+pull-in), there is no steady state and the error says where.
 """
 from __future__ import annotations
 
+import contextlib
+import ctypes
+import hashlib
+import warnings
+
 import numpy as np
-from scipy import optimize
+from scipy import linalg, optimize
 
 from .errors import TmdynError
 
@@ -20,103 +57,98 @@ AD_JACOBIAN_STATES = 60  # larger models: Jacobian by differences of the compile
 INITIAL_SHIFT = 1e6  # 1/s^2: the first steps move q by a/sigma, ~10 um per g
 MAX_ITERATIONS = 400
 
+ECCENTRICITY = "rotor_initial_eccentricity"  # continued from 0 in the steady-running solve
+CONTINUATION_STEP = 0.25e-3  # m: first step in e0
+CONTINUATION_MIN_STEP = 1e-6  # m: a step this short that still fails marks the end of the branch (a fold)
+DIFFERENCE_STEP = 1e-9  # m, rad, rad/s: forward differences of the steady-running Jacobian
+NEWTON_TOLERANCE = 1e-2 * RESIDUAL_TOLERANCE  # the solve aims below the tolerance, it need not reach it
+JACOBIANS_PER_STEP = 4  # fresh Jacobians a continuation step may use before its step is halved
+CHORD_CONTRACTION = 0.25  # a step that reduces the residual by less than this factor refreshes the Jacobian
+DRIFT_WARNING = 0.05  # m/s^2: warn above this uniform acceleration of the unit (net force ~ 5 kN)
+BASE_CACHE_SIZE = 8
+
+
+class SteadyStateWarning(UserWarning):
+    """The steady running state carries a notable uniform acceleration of the unit."""
+
 
 def solve_static(model, p: np.ndarray, time: float = 0.0, guess=None):
     """(q, q_dot) of the static (or steady-running) state.
 
-    Without steady-state groups q_dot = 0. With them (a vehicle that runs on creep), the
-    unknowns are q and one slip rate s_g per group, q_dot = V s (the generated
-    ``steady_velocity``), and the n equations q_ddot = 0 leave the cyclic angles free;
-    the steps are then least-squares (minimum-norm) steps of the same continuation.
+    Without steady-state groups q_dot = 0 and q_ddot(q, 0, time) = 0. With them (a
+    vehicle that runs on creep), q_dot = V s with one slip rate s_g per group, and
+    q_ddot(q, q_dot, time) = a psi: every equation balanced except a uniform
+    longitudinal acceleration a of the whole unit (module docstring), with the group
+    rotations and the unit's position fixed by gauges.
     """
+    groups = len(model.manifest.get("steady_state_groups") or [])
+    if groups:
+        with _single_threaded_blas():
+            return _steady_running(model, p, time, guess)
     acc = model.function("acceleration")
-    n, groups = model.n, len(model.manifest.get("steady_state_groups") or [])
+    n = model.n
     evaluate = _buffered(acc, n, time, p)
     jac = model.function("acceleration_jacobian") if n <= AD_JACOBIAN_STATES else None
-    if groups:
-        velocity = model.function("steady_velocity")
-        rate_map = np.column_stack([np.asarray(velocity(e, p)).ravel() for e in np.eye(groups)])
-    else:
-        rate_map = np.zeros((n, 0))
+    zero = np.zeros(n)
 
-    def split(z):
-        return z[:n], rate_map @ z[n:]
+    def residual(q):
+        return evaluate(q, zero)
 
-    def residual(z):
-        return evaluate(*split(z))
-
-    def jacobian(z):
-        q, v = split(z)
+    def jacobian(q):
         if jac is not None:
-            d_q, d_v = jac(q, v, time, p)
-            return np.hstack([np.asarray(d_q), np.asarray(d_v) @ rate_map])
-        return _difference_jacobian(residual, z)
+            return np.asarray(jac(q, zero, time, p)[0])
+        return _difference_jacobian(residual, q)
 
-    z = np.zeros(n + groups)
-    if guess is not None:
-        z[:n] = np.asarray(guess, float)
-    elif groups:
-        z = _settled_guess(model, p, rate_map)
-        # The cyclic angles drifted with the slip while settling; turn each group back together
-        # (a wheelset and its rotor by the gear ratio), which leaves the mesh as it is and keeps
-        # the rotor's angle, and so its unbalance phase, at the wind-up of its gear alone.
-        leads = [int(np.flatnonzero(rate_map[:, g])[0]) for g in range(groups)]
-        shift = np.array([z[i] / rate_map[i, g] for g, i in enumerate(leads)])
-        z[:n] -= rate_map @ shift
-        try:
-            return _newton_polish(model, residual, jacobian, z, split)
-        except TmdynError:
-            pass  # continue from the settled state (contacts at an edge, a pinion inside its backlash)
-    r = residual(z)
+    q = np.zeros(n) if guess is None else np.array(guess, float)
+    r = residual(q)
     sigma = INITIAL_SHIFT
-    shift = np.hstack([np.eye(n), np.zeros((n, groups))])
     for _ in range(MAX_ITERATIONS):
         norm = np.linalg.norm(r)
         if not np.isfinite(norm) or norm < RESIDUAL_TOLERANCE:
             break
-        dz = _minimum_norm_solve(sigma * shift - jacobian(z), r)
-        r_new = residual(z + dz)
+        dq = _minimum_norm_solve(sigma * np.eye(n) - jacobian(q), r)
+        r_new = residual(q + dq)
         norm_new = np.linalg.norm(r_new)
         if not np.isfinite(norm_new):
             sigma *= 10.0
             continue
-        z, r = z + dz, r_new
+        q, r = q + dq, r_new
         sigma = min(max(sigma * norm_new / norm, 0.0), 1e12)  # switched evolution relaxation
-    if groups:
-        for _ in range(20):  # Gauss-Newton polish, minimum-norm steps
-            if np.linalg.norm(r) < RESIDUAL_TOLERANCE * 1e-3:
-                break
-            z_new = z - _minimum_norm_solve(jacobian(z), r)
-            r_new = residual(z_new)
-            if not np.linalg.norm(r_new) < np.linalg.norm(r):
-                break
-            z, r = z_new, r_new
-    else:
-        sol = optimize.root(residual, z, jac=jacobian, method="hybr", options={"xtol": 1e-14})
-        if np.all(np.isfinite(sol.x)) and np.linalg.norm(residual(sol.x)) <= np.linalg.norm(r):
-            z = sol.x
-    r = residual(z)
+    sol = optimize.root(residual, q, jac=jacobian, method="hybr", options={"xtol": 1e-14})
+    if np.all(np.isfinite(sol.x)) and np.linalg.norm(residual(sol.x)) <= np.linalg.norm(r):
+        q = sol.x
+    r = residual(q)
     worst = int(np.argmax(np.abs(r)))
     if not np.all(np.isfinite(r)) or abs(r[worst]) > RESIDUAL_TOLERANCE:
         raise TmdynError(f"no static equilibrium found for {model.name}: residual acceleration of "
                          f"{model.state_names[worst]} is {r[worst]:.3g} (tolerance {RESIDUAL_TOLERANCE:g})")
-    return split(z)
+    return q, np.zeros(n)
 
 
 def _buffered(acc, n: int, time: float, p: np.ndarray):
     """q_ddot(q, q_dot) evaluated into numpy memory (no DM conversion of the long parameter vector)."""
-    q, v, t, pv, out = np.zeros(n), np.zeros(n), np.array([float(time)]), np.array(p, dtype=float), np.zeros(n)
-    buffer, trigger = acc.buffer()
-    for i, arr in enumerate((q, v, t, pv)):
-        buffer.set_arg(i, memoryview(arr))
-    buffer.set_res(0, memoryview(out))
+    return _Acceleration(acc, n, time, p)
 
-    def evaluate(q_new, v_new, _keep=(buffer, pv, t)):  # the buffer must outlive its trigger
-        q[:], v[:] = q_new, v_new
-        trigger()
-        return out.copy()
 
-    return evaluate
+class _Acceleration:
+    """q_ddot(q, q_dot) of the compiled model at a fixed time, through CasADi's Function.buffer.
+
+    ``parameters`` is the buffer's own parameter vector: changing an entry in place
+    (the eccentricity of a continuation) takes effect on the next call.
+    """
+
+    def __init__(self, acc, n: int, time: float, p: np.ndarray):
+        self.q, self.v, self.out = np.zeros(n), np.zeros(n), np.zeros(n)
+        self.time, self.parameters = np.array([float(time)]), np.array(p, dtype=float)
+        self._buffer, self._trigger = acc.buffer()  # the buffer must outlive its trigger
+        for i, arr in enumerate((self.q, self.v, self.time, self.parameters)):
+            self._buffer.set_arg(i, memoryview(arr))
+        self._buffer.set_res(0, memoryview(self.out))
+
+    def __call__(self, q, v):
+        self.q[:], self.v[:] = q, v
+        self._trigger()
+        return self.out.copy()
 
 
 def _difference_jacobian(residual, z: np.ndarray) -> np.ndarray:
@@ -193,24 +225,369 @@ def _omega_max(model, q, p) -> float:
     return float(np.sqrt(np.max(np.abs(np.linalg.eigvals(jac_q)))))
 
 
-def _newton_polish(model, residual, jacobian, z, split, iterations: int = 30):
-    """Newton with minimum-norm steps (cyclic angles stay where the guess left them), halving on failure."""
-    r = residual(z)
-    for _ in range(iterations):
-        if np.max(np.abs(r)) <= RESIDUAL_TOLERANCE:
-            break
-        step = _minimum_norm_solve(jacobian(z), r)
-        for _ in range(20):
-            z_new = z - step
-            r_new = residual(z_new)
-            if np.all(np.isfinite(r_new)) and np.linalg.norm(r_new) < np.linalg.norm(r):
+# --- steady running (models with steady-state groups) --------------------------------------
+
+def steady_state_gauges(model, p: np.ndarray, q, q_dot, time: float = 0.0) -> dict:
+    """The gauges of :func:`solve_static`'s steady state, for its tangent (runtime.sensitivity).
+
+    ``spin``: indices of the coordinates held fixed, one per steady-state group (its
+    rotor's spin deviation); ``psi``: the unit's translation (+-1 on its x coordinates,
+    0 if the model has none), whose mean is held at 0 and along which the residual is
+    the uniform acceleration a: R = q_ddot - a psi. A tangent of the steady state
+    solves [dR/dq, dR/ds, -psi; gauge rows] d(q, s, a) = -[dR/dp; 0].
+    """
+    with _single_threaded_blas():
+        problem = _SteadyProblem(model, p, time)
+        rates = np.linalg.lstsq(problem.rate_map, np.asarray(q_dot, float), rcond=None)[0]
+        problem.find_translation(np.concatenate([np.asarray(q, float), rates]))
+    return {"spin": list(problem.spin), "psi": problem.psi.copy()}
+
+
+_BASE_SOLUTIONS: dict = {}  # (model, base parameters, time) -> solution at e0 = 0, for repeated solves in e0
+
+
+def _steady_running(model, p: np.ndarray, time: float, guess):
+    """(q, q_dot) of steady running: a guess polished, or the settled state at e0 = 0 continued in e0."""
+    problem = _SteadyProblem(model, p, time)
+    if guess is not None:
+        try:
+            z = problem.gauged(np.concatenate([np.asarray(guess, float), np.zeros(problem.groups)]))
+            problem.find_translation(z)
+            z, _ = problem.newton(np.append(z, 0.0), NEWTON_TOLERANCE, iterations=40,
+                                  jacobians=2 * JACOBIANS_PER_STEP)
+            return problem.finish(z)
+        except TmdynError:
+            pass  # start over from the settled state
+    z = _base_solution(model, problem)
+    if problem.eccentricity is not None and problem.target_eccentricity != 0.0:
+        z = problem.continue_in_eccentricity(z)
+    return problem.finish(z)
+
+
+def _base_solution(model, problem):
+    """The steady state at e0 = 0 (settling run, gauges, Newton), cached per model, parameters and time."""
+    base = problem.parameters.copy()
+    if problem.eccentricity is not None:
+        base[problem.eccentricity] = 0.0
+    digest = hashlib.sha1(base.tobytes() + np.float64(problem.time).tobytes()).hexdigest()
+    key = (model.name, model.manifest.get("symbolic_source_digest"), digest)
+    if key in _BASE_SOLUTIONS:
+        z, psi = _BASE_SOLUTIONS[key]
+        problem.psi = psi.copy()
+        return z.copy()
+    problem.set_eccentricity(0.0)
+    z = problem.gauged(_settled_guess(model, base, problem.rate_map))
+    problem.find_translation(z)
+    z = np.append(z, 0.0)
+    try:
+        z, _ = problem.newton(z, NEWTON_TOLERANCE, iterations=40)
+    except TmdynError:  # contacts at an edge, a pinion inside its backlash: relax, then Newton again
+        z, _ = problem.newton(problem.relax(z), NEWTON_TOLERANCE, iterations=40)
+    if len(_BASE_SOLUTIONS) >= BASE_CACHE_SIZE:
+        _BASE_SOLUTIONS.pop(next(iter(_BASE_SOLUTIONS)))
+    _BASE_SOLUTIONS[key] = (z.copy(), problem.psi.copy())
+    return z
+
+
+class _SteadyProblem:
+    """The steady-running equations as a square system, and the solvers on it.
+
+    z = (q, s, a): states, slip rates, uniform acceleration of the unit. Unknowns are
+    z without the gauge coordinates (each group's rotor spin deviation, and the unit's
+    first x coordinate as the anchor of its translation); equations are
+    R(z) = q_ddot(q, V s) - a psi, one per state.
+    """
+
+    def __init__(self, model, p: np.ndarray, time: float):
+        self.model, self.time = model, float(time)
+        self.parameters = np.array(p, dtype=float)
+        self.n = n = model.n
+        velocity = model.function("steady_velocity")
+        self.groups = g = len(model.manifest["steady_state_groups"])
+        self.rate_map = np.column_stack([np.asarray(velocity(e, p)).ravel() for e in np.eye(g)])
+        # gauge of each group: its fastest member (the rotor), whose angle carries the unbalance phase
+        self.spin = [int(np.argmax(np.abs(self.rate_map[:, k]))) for k in range(g)]
+        self.acceleration = _Acceleration(model.function("acceleration"), n, time, p)
+        names = model.parameter_names
+        self.eccentricity = names.index(ECCENTRICITY) if ECCENTRICITY in names else None
+        self.target_eccentricity = float(p[self.eccentricity]) if self.eccentricity is not None else 0.0
+        self.longitudinal = [i for i, s in enumerate(model.manifest["states"])
+                             if s["name"].endswith("_x") and s["unit"] == "m"]
+        self.psi = np.zeros(n)
+        self._factors = None  # LU factors of the last Jacobian (chord steps)
+        self._jacobians_used = 0  # by the last Newton solve
+        self.names = model.state_names + [f"slip rate of group {k + 1}" for k in range(g)] + ["unit acceleration"]
+
+    # --- gauges --------------------------------------------------------------------------
+    def gauged(self, z: np.ndarray) -> np.ndarray:
+        """(q, s) turned along each group so that its rotor's spin deviation is 0 (the mesh is unchanged)."""
+        z = np.array(z, dtype=float)
+        shift = np.array([z[i] / self.rate_map[i, k] for k, i in enumerate(self.spin)])
+        z[:self.n] -= self.rate_map @ shift
+        return z
+
+    def find_translation(self, z: np.ndarray) -> None:
+        """psi: the translation of the whole unit, +-1 on its x coordinates (each body's frame).
+
+        The null vector of d q_ddot / d q_x by central differences (the x coordinates
+        of the vehicle bodies and of the motors, whose frames are turned by 180 degrees),
+        rounded to its signs and accepted if it changes no force.
+        """
+        self.psi = np.zeros(self.n)
+        x = self.longitudinal
+        if len(x) < 2:
+            return
+        h = 1e-8
+        columns = []
+        for i in x:
+            plus, minus = z.copy(), z.copy()
+            plus[i] += h
+            minus[i] -= h
+            columns.append((self.residual_qs(plus) - self.residual_qs(minus)) / (2 * h))
+        jx = np.column_stack(columns)
+        _, sv, vt = np.linalg.svd(jx, full_matrices=False)
+        w = np.sign(vt[-1] / vt[-1][0])
+        if sv[-1] < 1e-6 * sv[0] and np.linalg.norm(jx @ w) < 1e-6 * sv[0] * np.sqrt(len(x)):
+            self.psi[x] = w
+
+    @property
+    def fixed(self) -> list[int]:
+        """Indices into z of the gauge coordinates (rotor spins; the anchor of the translation)."""
+        return self.spin + ([self.longitudinal[0]] if np.any(self.psi) else [])
+
+    def free(self) -> np.ndarray:
+        fixed = set(self.fixed)
+        unknowns = [i for i in range(self.n + self.groups) if i not in fixed]
+        if np.any(self.psi):
+            unknowns.append(self.n + self.groups)  # a
+        return np.array(unknowns)
+
+    # --- equations -----------------------------------------------------------------------
+    def set_eccentricity(self, e0: float) -> None:
+        if self.eccentricity is not None:
+            self.acceleration.parameters[self.eccentricity] = e0
+
+    def residual_qs(self, z: np.ndarray) -> np.ndarray:
+        return self.acceleration(z[:self.n], self.rate_map @ z[self.n:self.n + self.groups])
+
+    def residual(self, z: np.ndarray) -> np.ndarray:
+        """R(z) = q_ddot(q, V s) - a psi."""
+        return self.residual_qs(z) - z[-1] * self.psi
+
+    def jacobian(self, z: np.ndarray, r0: np.ndarray, columns: np.ndarray) -> np.ndarray:
+        """dR/dz on the given columns of z, forward differences (the a column exactly, -psi)."""
+        out = np.empty((self.n, columns.size))
+        a_index = self.n + self.groups
+        for k, i in enumerate(columns):
+            if i == a_index:
+                out[:, k] = -self.psi
+                continue
+            h = DIFFERENCE_STEP * max(1.0, abs(z[i]))
+            z_h = z.copy()
+            z_h[i] += h
+            out[:, k] = (self.residual(z_h) - r0) / h
+        return out
+
+    # --- solvers -------------------------------------------------------------------------
+    def newton(self, z: np.ndarray, tolerance: float, iterations: int = 12, jacobians: int | None = None):
+        """Newton's method on the free unknowns with Armijo backtracking; (z, iterations) or TmdynError.
+
+        Chord steps (Kelley, *Solving Nonlinear Equations with Newton's Method*, 2003, Sec. 2.4):
+        the LU factors of the last Jacobian, kept across calls (continuation steps), are
+        reused while each step cuts the residual by CHORD_CONTRACTION; a poorer step, or one
+        the line search rejects, brings a fresh Jacobian. At most ``jacobians`` fresh ones.
+        Stops below ``tolerance`` (max norm) or, once below RESIDUAL_TOLERANCE, where the
+        rounding floor stops further progress.
+        """
+        free = self.free()
+        if self._factors is not None and self._factors[0].shape[0] != free.size:
+            self._factors = None
+        r = self.residual(z)
+        fresh, used = False, 0
+        self._jacobians_used = 0
+        for k in range(iterations + 1):
+            worst = float(np.max(np.abs(r)))
+            if not np.isfinite(worst):
                 break
-            step = step / 2
-        else:
-            break
-        z, r = z_new, r_new
-    worst = int(np.argmax(np.abs(r)))
-    if not np.all(np.isfinite(r)) or abs(r[worst]) > RESIDUAL_TOLERANCE:
-        raise TmdynError(f"no static equilibrium found for {model.name}: residual acceleration of "
-                         f"{model.state_names[worst]} is {r[worst]:.3g} (tolerance {RESIDUAL_TOLERANCE:g})")
-    return split(z)
+            if worst <= tolerance:
+                return z, k
+            if k == iterations:
+                break
+            if self._factors is None:
+                if jacobians is not None and used >= jacobians:
+                    break
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", linalg.LinAlgWarning)
+                    self._factors = linalg.lu_factor(self.jacobian(z, r, free), check_finite=False)
+                fresh, used = True, used + 1
+                self._jacobians_used = used
+            step = linalg.lu_solve(self._factors, r, check_finite=False)
+            if not np.all(np.isfinite(step)):  # a singular Jacobian
+                if fresh:
+                    break
+                self._factors = None
+                continue
+            norm, lam = np.linalg.norm(r), 1.0
+            while lam >= (1e-4 if fresh else 0.5):
+                trial = z.copy()
+                trial[free] -= lam * step
+                r_trial = self.residual(trial)
+                if np.all(np.isfinite(r_trial)) and np.linalg.norm(r_trial) <= (1 - 1e-4 * lam) * norm:
+                    break
+                lam /= 2
+            else:
+                if not fresh:
+                    self._factors = None  # retry from here with a fresh Jacobian
+                    continue
+                if worst <= RESIDUAL_TOLERANCE:
+                    return z, k  # at the rounding floor
+                break
+            if not fresh and np.linalg.norm(r_trial) > CHORD_CONTRACTION * norm:
+                self._factors = None
+            z, r, fresh = trial, r_trial, False
+        i = int(np.nanargmax(np.abs(r))) if np.any(np.isfinite(r)) else 0
+        raise TmdynError(f"no steady running state found for {self.model.name}: Newton stops with a residual "
+                         f"acceleration of {self.names[i]} of {r[i]:.3g} (tolerance {RESIDUAL_TOLERANCE:g})")
+
+    def relax(self, z: np.ndarray, iterations: int = 200) -> np.ndarray:
+        """Pseudo-transient continuation (Kelley & Keyes 1998) in the free states alone.
+
+        Slip rates, a and the gauges stay put, so every unknown is paired with its own
+        equation and the steps follow the model's (overdamped) dynamics across contacts
+        opening and closing; sigma halves at least on each accepted step, and grows
+        four-fold on a rejected one (residual doubled or not finite).
+        """
+        fixed = set(self.fixed)
+        states = np.array([i for i in range(self.n) if i not in fixed])
+        r = self.residual(z)[states]
+        sigma = 1e4
+        for _ in range(iterations):
+            norm = np.linalg.norm(r)
+            if np.max(np.abs(r)) < 1e-5:
+                break
+            jac = self.jacobian(z, self.residual(z), states)[states]
+            try:
+                dq = np.linalg.solve(sigma * np.eye(states.size) - jac, r)
+            except np.linalg.LinAlgError:
+                sigma *= 4.0
+                continue
+            trial = z.copy()
+            trial[states] += dq
+            r_trial = self.residual(trial)[states]
+            norm_trial = np.linalg.norm(r_trial)
+            if not np.isfinite(norm_trial) or norm_trial > 2.0 * norm:
+                sigma *= 4.0
+                continue
+            z, r = trial, r_trial
+            sigma = max(sigma * min(norm_trial / norm, 0.5), 1e-6)
+        return z
+
+    def continue_in_eccentricity(self, z: np.ndarray) -> np.ndarray:
+        """Natural-parameter continuation from e0 = 0 to the requested e0 (secant predictor, step halving)."""
+        target = self.target_eccentricity
+        e, step = 0.0, min(CONTINUATION_STEP, target)
+        previous = None  # (e0, z) of the point before, for the secant predictor
+        while e < target:
+            e_next = target if target - e <= 1.25 * step else e + step
+            final = e_next == target
+            self.set_eccentricity(e_next)
+            start = z if previous is None else z + (z - previous[1]) * (e_next - e) / (e - previous[0])
+            try:
+                z_next, _ = self.newton(start, NEWTON_TOLERANCE if final else 1e3 * NEWTON_TOLERANCE,
+                                        iterations=60 if final else 30,
+                                        jacobians=2 * JACOBIANS_PER_STEP if final else JACOBIANS_PER_STEP)
+            except TmdynError:
+                step /= 2
+                if step < CONTINUATION_MIN_STEP:
+                    raise TmdynError(self._fold_message(z, e)) from None
+                continue
+            previous, z, e = (e, z), z_next, e_next
+            if self._jacobians_used <= 2:
+                step *= 1.6
+        return z
+
+    def _fold_message(self, z: np.ndarray, e: float) -> str:
+        """Where the branch ends and, if the model reports it, how close the rotors are to the stator there."""
+        q, v = z[:self.n], self.rate_map @ z[self.n:self.n + self.groups]
+        p = self.parameters.copy()
+        if self.eccentricity is not None:
+            p[self.eccentricity] = e
+        y = np.asarray(self.model.function("outputs")(q, v, self.time, p)).ravel()
+        margins = {o["name"]: float(y[o["offset"]]) for o in self.model.manifest["outputs"]
+                   if o["name"].startswith("air_gap_margin") and o["size"] == 1}
+        where = ""
+        if margins:
+            closest = min(margins, key=margins.get)
+            where = f"; there the smallest {closest} is {margins[closest] * 1e3:.3g} mm"
+        return (f"no steady running state for {self.model.name} at {ECCENTRICITY} = "
+                f"{self.target_eccentricity * 1e3:.4g} mm: the steady state followed from e0 = 0 ends in a fold "
+                f"at e0 = {e * 1e3:.4f} mm{where}: the air-gap forces' negative stiffness overtakes the rotor's "
+                f"support (static pull-in towards the stator)")
+
+    # --- result --------------------------------------------------------------------------
+    def finish(self, z: np.ndarray):
+        """(q, q_dot) with the unit centred (mean x = 0), after the final checks."""
+        self.set_eccentricity(self.target_eccentricity)
+        if np.any(self.psi):
+            centred = z.copy()
+            x = self.longitudinal
+            centred[:self.n] -= self.psi * (self.psi[x] @ z[x]) / len(x)
+            if np.max(np.abs(self.residual(centred))) <= np.max(np.abs(self.residual(z))) + NEWTON_TOLERANCE:
+                z = centred
+        r = self.residual(z)
+        worst = int(np.argmax(np.abs(r)))
+        if not np.all(np.isfinite(r)) or abs(r[worst]) > RESIDUAL_TOLERANCE:
+            raise TmdynError(f"no steady running state found for {self.model.name}: residual acceleration of "
+                             f"{self.names[worst]} is {r[worst]:.3g} (tolerance {RESIDUAL_TOLERANCE:g})")
+        q, v = z[:self.n].copy(), self.rate_map @ z[self.n:self.n + self.groups]
+        _check_output_limits(self.model, q, v, self.time, self.parameters)
+        drift = float(z[-1])
+        if abs(drift) > DRIFT_WARNING:
+            warnings.warn(f"the steady running state of {self.model.name} accelerates the whole unit uniformly at "
+                          f"{drift:.3g} m/s^2: the centrifugal forces on the rotors, frozen at t = {self.time:g} s, "
+                          f"have a net longitudinal part that nothing reacts", SteadyStateWarning, stacklevel=5)
+        return q, v
+
+
+@contextlib.contextmanager
+def _single_threaded_blas():
+    """OpenBLAS on one thread while the steady state is solved (what threadpoolctl does, by ctypes).
+
+    The dense LU of a ~450-state Jacobian takes a few ms on one thread; on a machine
+    whose cores are busy, OpenBLAS's threads wait for each other and it takes 50 times
+    longer. Only the OpenBLAS builds numpy and scipy ship are touched, and restored after.
+    """
+    restore = []
+    try:
+        with open("/proc/self/maps") as maps:
+            paths = sorted({line.split()[-1] for line in maps if "openblas" in line.lower() and ".so" in line})
+        for path in paths:
+            lib = ctypes.CDLL(path)
+            for prefix, suffix in (("scipy_openblas", "64_"), ("scipy_openblas", ""), ("openblas", "64_"),
+                                   ("openblas", "")):
+                setter = getattr(lib, f"{prefix}_set_num_threads{suffix}", None)
+                getter = getattr(lib, f"{prefix}_get_num_threads{suffix}", None)
+                if setter is not None and getter is not None:
+                    restore.append((setter, int(getter())))
+                    setter(1)
+                    break
+    except (OSError, AttributeError, ValueError):
+        pass
+    try:
+        yield
+    finally:
+        for setter, threads in restore:
+            setter(threads)
+
+
+def _check_output_limits(model, q, v, time, p) -> None:
+    """Outputs with a declared limit (e.g. the FM's in-step shaft balance) must hold in the steady state."""
+    limited = [o for o in model.manifest["outputs"] if o.get("limit") is not None]
+    if not limited:
+        return
+    y = np.asarray(model.function("outputs")(q, v, time, p)).ravel()
+    for o in limited:
+        value = np.abs(y[o["offset"]:o["offset"] + o["size"]])
+        if not np.all(value <= o["limit"]):
+            raise TmdynError(f"no steady running state for {model.name}: {o['name']} = {np.max(value):.3g} "
+                             f"{o['unit']} exceeds its limit {o['limit']:g} ({o.get('limit_reason', '')})")

@@ -2,15 +2,15 @@
 
 ``rotor_initial_eccentricity`` takes each value of ``e0_mm`` (default 0, 0.2,
 ..., 1.0 mm) with both locomotive models on the study file's track (default
-case 2). The static equilibrium of the locomotive is not found at e0 = 0 or
-at small e0 (Newton stops with a residual in a rotor's yaw or roll),
-so e0 = 0 runs as ``zero_e0_mm`` (default 0.05 mm; 0.001 and 0.01 mm fail too),
-which the report states. Metrics: those of :mod:`studies.track` plus the loaded zone of each
+case 2). ``zero_e0_mm`` (default 0: the nominal value) can replace e0 = 0 by a
+small value, which the report states; :mod:`runtime.statics` finds the steady
+state at every e0 up to the static pull-in (1.36 mm RM, 0.89 mm FM with the
+default parameters), e0 = 0 included. Metrics: those of :mod:`studies.track` plus the loaded zone of each
 bearing (:func:`loaded_zone_width`). A run that diverges (e.g. the FM shaft
 balance failing at a large eccentricity) keeps its partial samples and is
 listed as diverged in the table, the figures (hollow marker) and the report. A
 run that fails before its first step (e.g. no static equilibrium: the FM at
-1 mm) has no samples: NaN metrics, status 'failed' in the table, listed in the
+1 mm, beyond its static pull-in) has no samples: NaN metrics, status 'failed' in the table, listed in the
 report (and, not being cached, retried on the next call); the study goes on.
 """
 from __future__ import annotations
@@ -91,7 +91,7 @@ class EccentricityConfig:
     seed: int = 1
     track: str = "measured"
     e0_mm: list = field(default_factory=lambda: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0])
-    zero_e0_mm: float = 0.05
+    zero_e0_mm: float = 0.0
     models: list = field(default_factory=lambda: ["RM", "FM"])
     output_interval_s: float | None = 2e-4
     parameter_set: str = "hx_locomotive"
@@ -272,8 +272,8 @@ def run_study(config: EccentricityConfig, out_dir, workers=None, progress: bool 
              "Paper: Liu et al., CJME 35 (2022) 90, Section 3.3 (Figs. 13-15).", ""]
     lines += T.settings_lines(config, [r.dataset.attrs for r in results],
                               f"- track `{config.track}`; e0 = {', '.join(f'{e:g}' for e in config.e0_mm)} mm"
-                              + (f" (**e0 = 0 simulated as {config.zero_e0_mm:g} mm**: the locomotive statics "
-                                 f"finds no equilibrium at 0 or 0.01 mm)" if 0 in config.e0_mm else "")
+                              + (f" (**e0 = 0 simulated as {config.zero_e0_mm:g} mm**, the study file's "
+                                 f"zero_e0_mm)" if 0 in config.e0_mm and config.zero_e0_mm != 0 else "")
                               + f"; loaded zone: contact force > {LOADED_FRACTION:.0%} of the bearing's peak, "
                                 f"1° sectors, pooled over the samples (and the instantaneous mean)")
     lines.append(f"- **diverged runs: {len(diverged)}**" + ("" if diverged else " (none)"))

@@ -119,3 +119,29 @@ def test_flexible_motor_tangents_by_shaft_diameter_match_central_differences():
             scale = np.max(np.abs(fd))
             assert scale > 0
             assert np.max(np.abs(ad - fd)) <= 1e-5 * scale, (name, var)
+
+
+def test_locomotive_tangents_from_the_steady_running_state_match_central_differences():
+    """The locomotive's start is steady running (slip rates, the unit's uniform acceleration, gauges of
+    runtime.statics); its tangent by the implicit-function theorem must match re-solved steady states.
+
+    Tangents in CasADi's VM (their C takes minutes to compile); the x coordinates are left out, the
+    anchor of the unit's free translation being arbitrary. h = 1e-4 of each parameter: the steady
+    states are solved to ~1e-9 m/s^2, whose noise a smaller h would amplify past the tolerance.
+    """
+    model = Model.load("locomotive_rigid")
+    model.__dict__["_sensitivity_library"] = None
+    p = Parameters.load("hx_locomotive")
+    t_end, wrt = 0.002, ["rotor_initial_eccentricity", "bearing_radial_clearance_db"]
+    sens = model.sensitivity(p, t_end, wrt)
+    for name in wrt:
+        h = 1e-4 * p[name]
+        plus = model.simulate(p.replace(**{name: p[name] + h}), t_end).dataset
+        minus = model.simulate(p.replace(**{name: p[name] - h}), t_end).dataset
+        for var in ("rotor_1_z", "housing_2_pitch", "mesh_force_motor1", "air_gap_margin_motor3",
+                    "wheel_rail_force_left", "roller_contact_force_db_motor4"):
+            fd = (plus[var].values - minus[var].values) / (2 * h)
+            ad = sens.derivative(var).sel(wrt=name).values
+            scale = np.max(np.abs(fd))
+            assert scale > 0, (name, var)
+            assert np.max(np.abs(ad - fd)) <= 1e-4 * scale, (name, var, np.max(np.abs(ad - fd)) / scale)

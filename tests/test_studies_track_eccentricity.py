@@ -50,7 +50,7 @@ def test_run_plans_and_config():
     ecfg = eccentricity.load_config()
     eruns = eccentricity.plan_runs(ecfg)
     assert len(eruns) == 12 and eruns[0].spec.name == "RM_e0000um" and eruns[-1].spec.name == "FM_e1000um"
-    assert eruns[0].spec.overrides["rotor_initial_eccentricity"] == "0.05 mm"  # e0 = 0 as 50 µm (statics)
+    assert eruns[0].spec.overrides["rotor_initial_eccentricity"] == "0.0 mm"  # e0 = 0 itself (zero_e0_mm = 0)
     assert eruns[-1].spec.overrides["rotor_initial_eccentricity"] == "1.0 mm"
     assert all(r.spec.track == "measured" for r in eruns)
     q = eccentricity.load_config(quick=True)
@@ -113,7 +113,7 @@ def test_quick_track_study(tmp_path):
 
 @pytest.mark.slow
 def test_quick_eccentricity_study(tmp_path):
-    """Quick eccentricity study: e0 = 0 (as 0.05 mm) and 1 mm, RM, 0.02 s: files, units, loaded zone."""
+    """Quick eccentricity study: e0 = 0 and 1 mm, RM, 0.02 s: files, units, loaded zone."""
     from studies.cli import main
     out = tmp_path / "ecc"
     assert main(["study", "eccentricity", "--quick", "--out", str(out), "--no-progress"]) == 0
@@ -127,13 +127,13 @@ def test_quick_eccentricity_study(tmp_path):
             assert ds.attrs["run_status"] == row["status"]
             assert ds["roller_azimuth_db_motor1"].dims == ("time", "roller")
             assert ds["roller_azimuth_db_motor1"].units == "rad"
-            expected = 5e-5 if e0 == 0 else 1e-3
+            expected = 0.0 if e0 == 0 else 1e-3
             assert float(ds["parameter_value"].sel(parameter="rotor_initial_eccentricity")) == pytest.approx(expected)
     for kind in eccentricity.FIGURES:
         for ext in ("png", "pdf"):
             assert (out / "figures" / f"eccentricity_{kind}.{ext}").stat().st_size > 1000
     text = (out / "eccentricity_report.md").read_text()
-    assert "diverged runs: 0" in text and "loaded zone" in text and "simulated as 0.05 mm" in text
+    assert "diverged runs: 0" in text and "loaded zone" in text and "simulated as" not in text
     for (e0, model), row in rows.items():  # a diverged run is named in the report and in the table
         if row["status"] == "diverged":
             assert f"{model}_e{round(e0 * 1000):04d}um" in text
@@ -148,7 +148,7 @@ def test_eccentricity_report_lists_diverged_and_failed_runs(tmp_path, monkeypatc
     from tests.test_studies import _synthetic
     ds, _ = _synthetic(discard_s=0.0)
 
-    def fake_run_all(specs, out_dir, workers=None, progress=True):
+    def fake_run_all(specs, out_dir, workers=None, progress=True, scheduler=None):
         out = []
         for spec in specs:
             attrs = {"variant": spec.model, "dt": 2e-5, "run_status": "ok", "run_error": ""}
@@ -183,7 +183,7 @@ def test_paper_index_and_cli_errors(tmp_path, monkeypatch, capsys):
     calls = []
 
     def fake(name):
-        def run_study(config, out_dir, workers=None, progress=True):
+        def run_study(config, out_dir, workers=None, progress=True, scheduler=None):
             calls.append((name, config.t_end_s))
             out_dir.mkdir(parents=True, exist_ok=True)
             report = out_dir / f"{name}_report.md"
