@@ -172,10 +172,9 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
     chunk = model.function(f"tangent_chunk_zhai_{decimation}")
     limits = _runaway_limits(model, runaway_limits)
     a0, da0 = _tangent(model, run.q0, run.v0, run.p, dq0, dv0, dp_all)
-    y0, dy0 = model.function("outputs_tangent").call([run.q0, run.v0, 0.0, run.p, np.zeros((n, m)),
-                                                        np.zeros((n, m)), np.zeros((n_b, m))])
-    n_y = np.asarray(y0).size
-    rows = [np.concatenate([[0.0], run.q0, run.v0, np.asarray(y0).ravel()])[:, None]]
+    y0 = np.asarray(model.function("outputs")(run.q0, run.v0, 0.0, run.p)).ravel()
+    n_y = y0.size
+    rows = [np.concatenate([[0.0], run.q0, run.v0, y0])[:, None]]
     tangent_rows = np.zeros((len(index), 2 * n + n_y, run.n_samples + 1))
     for start in range(0, len(index), m):
         cols = list(range(start, min(start + m, len(index))))
@@ -185,7 +184,7 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
         _, dy_first = model.function("outputs_tangent")(run.q0, run.v0, 0.0, run.p, tangent0[:n], tangent0[n:2 * n], dp)
         tangent_rows[cols, :, 0] = np.vstack([tangent0[:2 * n], np.asarray(dy_first)])[:, : len(cols)].T
         runner = TangentChunk(chunk, np.concatenate([run.q0, run.v0, a0, [0.0]]), tangent0, run.dt, run.p, dp)
-        stored, raw_index, kept_rows = 0, 0, []
+        stored, raw_index = 0, 0
         bar = _progress(progress, run.t_end, f"{model.name} d/d{','.join(names[c] for c in cols)}")
         try:
             while stored < run.n_samples:
