@@ -11,7 +11,10 @@ atomically to ``<out>/evaluations/<hash>.json`` as it finishes, so a killed
 optimisation resumes without recomputing.
 
 The optimiser is SLSQP (Kraft, DFVLR-FB 88-28, 1988; ``scipy.optimize.minimize``)
-on variables scaled to [0, 1] by their bounds, with exact gradients. Peak and
+on variables scaled to [0, 1] by their bounds, with exact gradients. A trial
+design that cannot be evaluated (no steady state beyond a static pull-in) halves
+the box between it and the last evaluated design, and SLSQP restarts from there;
+the restarts are reported, and a bound they set is named as such when active. Peak and
 minimum metrics are only piecewise differentiable (the extreme sample can
 switch), which SLSQP tolerates near a solution; the convergence history shows
 how it went.
@@ -46,6 +49,8 @@ from .sensitivity import ECCENTRICITY, variant_name, write_json
 CLEARANCE_CATALOGUE_UM = {(80, 100): (15, 140), (100, 120): (15, 165), (120, 140): (15, 190),
                           (140, 160): (20, 215)}
 BORE_MM = {"db": 130.0, "ndb": 90.0}
+MAX_RESTARTS = 40  # of SLSQP after designs that cannot be evaluated
+DOMAIN_TOLERANCE = 1e-3  # of each variable's range: how closely the edge of the evaluable designs is found
 MINIMUM_LOADED_ZONE_RAD = math.radians(90.0)  # [E] a quarter of the rollers loaded at least (skidding)
 
 
@@ -184,6 +189,7 @@ class OptimisationResult:
     history: list  # per iteration: x, objective, worst constraint violation
     evaluations: int  # tangent runs computed (not read from the cache)
     cached: int
+    restarts: list = dataclasses.field(default_factory=list)  # failed designs and the box shrunk after each
 
     def to_dict(self) -> dict:
         """All fields, and an ``optimum`` block naming each quantity with its unit."""
@@ -214,6 +220,10 @@ class OptimisationResult:
         for c in self.constraints:
             lines.append(f"  {c['metric']} on track {c['track']}: {c['value']:.6g} in "
                          f"[{c['lower']}, {c['upper']}], slack {c['slack']:.3g}")
+        if self.restarts:
+            failed = [r for r in self.restarts if r["kind"] == "failed"]
+            lines.append(f"  {len(self.restarts)} restarts: {len(failed)} failed designs (first: "
+                         f"{failed[0]['reason'] if failed else '-'})")
         lines.append(f"  {len(self.history)} iterations, {self.evaluations} tangent runs (+{self.cached} cached)")
         return "\n".join(lines)
 
@@ -230,6 +240,14 @@ class OptimisationResult:
         a2.set_xlabel("iteration")
         fig.tight_layout()
         return fig
+
+
+class EvaluationFailed(OptionError):
+    """A design could not be evaluated (e.g. no steady state beyond a static pull-in)."""
+
+    def __init__(self, message: str, x):
+        super().__init__(message)
+        self.x = [float(v) for v in x]
 
 
 class _Evaluator:
@@ -264,9 +282,13 @@ class _Evaluator:
                 self.computed += 1
             bad = [r for r in results if "error" in r]
             if bad:
-                raise OptionError(f"the design {dict(zip(self.key['variables'], x))} could not be evaluated on "
-                                  f"track {bad[0].get('track')}: {bad[0]['error']}")
-            self.memory[k] = results
+                self.memory[k] = EvaluationFailed(
+                    f"the design {dict(zip(self.key['variables'], x))} could not be evaluated on track "
+                    f"{bad[0].get('track')}: {bad[0]['error']}", x)
+            else:
+                self.memory[k] = results
+        if isinstance(self.memory[k], EvaluationFailed):
+            raise self.memory[k]
         return self.memory[k]
 
 
@@ -282,6 +304,7 @@ def optimise(problem: Problem, out_dir, scheduler=None, workers: int | None = No
     span = np.array([v.upper for v in problem.variables]) - low
     sign = 1.0 if problem.sense == "min" else -1.0
     history: list = []
+    restarts: list = []
     with get_executor(scheduler, workers) as executor:
         evaluate = _Evaluator(problem, out_dir, executor)
 
@@ -338,18 +361,50 @@ def optimise(problem: Problem, out_dir, scheduler=None, workers: int | None = No
         cons = []
         if problem.constraints:
             cons.append({"type": "ineq", "fun": lambda u: constraint_rows(u)[0], "jac": lambda u: constraint_rows(u)[1]})
-        solution = optimize.minimize(f, u0, jac=True, method="SLSQP", bounds=[(0.0, 1.0)] * len(names),
-                                     constraints=cons, callback=callback,
-                                     options={"maxiter": max_iterations, "ftol": tolerance})
-        x = design(np.clip(solution.x, 0, 1))
-        value, _ = objective(np.clip(solution.x, 0, 1))
-        g, _, labels = constraint_rows(np.clip(solution.x, 0, 1))
+        box = np.array([[0.0, 1.0]] * len(names))  # the bounds, shrunk where designs fail
+        failed = np.array([[-np.inf, np.inf]] * len(names))  # nearest failed design below / above, per variable
+        while True:
+            try:
+                solution = optimize.minimize(f, u0, jac=True, method="SLSQP", bounds=[tuple(b) for b in box],
+                                             constraints=cons, callback=callback,
+                                             options={"maxiter": max_iterations, "ftol": tolerance})
+            except EvaluationFailed as failure:
+                # No solution at the trial design (a static pull-in beyond it, say): the box ends halfway
+                # between the last accepted design and the failed one; SLSQP restarts from the former.
+                u_fail = (np.asarray(failure.x) - low) / span
+                u0 = (np.array([history[-1]["x"][v] for v in names]) - low) / span
+                for i in range(len(names)):
+                    if u_fail[i] > u0[i]:
+                        failed[i, 1] = min(failed[i, 1], u_fail[i])
+                        box[i, 1] = 0.5 * (u0[i] + u_fail[i])
+                    elif u_fail[i] < u0[i]:
+                        failed[i, 0] = max(failed[i, 0], u_fail[i])
+                        box[i, 0] = 0.5 * (u0[i] + u_fail[i])
+                _restart(restarts, "failed", failure, names, low, span, box, log)
+                continue
+            # Converged. Where the optimum sits on a bound set by a failure, bisect towards the failure.
+            u0 = np.clip(solution.x, box[:, 0], box[:, 1])
+            grown = False
+            for i in range(len(names)):
+                if box[i, 1] < failed[i, 1] - DOMAIN_TOLERANCE and u0[i] >= box[i, 1] - 1e-9 and failed[i, 1] <= 1:
+                    box[i, 1], grown = 0.5 * (box[i, 1] + failed[i, 1]), True
+                if box[i, 0] > failed[i, 0] + DOMAIN_TOLERANCE and u0[i] <= box[i, 0] + 1e-9 and failed[i, 0] >= 0:
+                    box[i, 0], grown = 0.5 * (box[i, 0] + failed[i, 0]), True
+            if not grown:
+                break
+            _restart(restarts, "grown", None, names, low, span, box, log)
+        u_opt = np.clip(solution.x, box[:, 0], box[:, 1])
+        x = design(u_opt)
+        value, _ = objective(u_opt)
+        g, _, labels = constraint_rows(u_opt)
     active = []
     for i, v in enumerate(problem.variables):
-        if abs(x[i] - v.lower) <= 1e-6 * (v.upper - v.lower):
-            active.append(f"{v.name} >= {v.lower:g} (bound)")
-        elif abs(x[i] - v.upper) <= 1e-6 * (v.upper - v.lower):
-            active.append(f"{v.name} <= {v.upper:g} (bound)")
+        lower, upper = low[i] + span[i] * box[i, 0], low[i] + span[i] * box[i, 1]
+        tight = 1e-6 * (v.upper - v.lower)
+        if abs(x[i] - lower) <= tight:
+            active.append(f"{v.name} >= {lower:g} ({'bound' if box[i, 0] == 0 else 'designs below fail'})")
+        elif abs(x[i] - upper) <= tight:
+            active.append(f"{v.name} <= {upper:g} ({'bound' if box[i, 1] == 1 else 'designs beyond fail'})")
     rows = []
     limits = {c.metric: c for c in problem.constraints}
     for value_g, label in zip(g, labels):
@@ -367,7 +422,20 @@ def optimise(problem: Problem, out_dir, scheduler=None, workers: int | None = No
                     "bounds": {v.name: [v.lower, v.upper] for v in problem.variables},
                     "constraints": [dataclasses.asdict(c) for c in problem.constraints]}
     return OptimisationResult(problem_dict, dict(zip(names, x.tolist())), float(sign * value), bool(solution.success),
-                              str(solution.message), active, rows, history, evaluate.computed, evaluate.cached)
+                              str(solution.message), active, rows, history, evaluate.computed, evaluate.cached,
+                              restarts)
+
+
+def _restart(restarts: list, kind: str, failure, names, low, span, box, log) -> None:
+    if len(restarts) >= MAX_RESTARTS:
+        raise OptionError(f"optimisation gave up after {len(restarts)} restarts on failed designs; last: "
+                          f"{restarts[-1]['reason']}")
+    restarts.append({"kind": kind, "failed_x": None if failure is None else dict(zip(names, failure.x)),
+                     "reason": "the optimum sits on a bound set by a failed design: the box grows halfway to it"
+                     if failure is None else str(failure),
+                     "box": {v: (low[i] + span[i] * box[i]).tolist() for i, v in enumerate(names)}})
+    if log is not None:
+        log(f"restart {len(restarts)} ({kind}): box {restarts[-1]['box']}")
 
 
 def admissible_eccentricity_problem(model: str, margin_m: float, track_cases=(1, 2, 3, 4), upper_m: float = 2e-3,

@@ -207,3 +207,27 @@ def test_critical_eccentricity_derivative_matches_searches_at_shifted_parameters
                                               **settings).critical_mm for k in (-1, 1)]
     fd = (shifted[1] - shifted[0]) * 1e-3 / (2 * h)
     assert ift["derivatives"][0]["dcritical_eccentricity_dp"] == pytest.approx(fd, rel=0.03)
+
+
+def test_designs_that_cannot_be_evaluated_bound_the_optimum(tmp_path, monkeypatch):
+    """Beyond a static pull-in a design has no steady state: the optimiser must find the edge, not stop.
+
+    A synthetic evaluation (margin = 2 mm - e0, exact gradient) that fails above e0 = 1.2 mm: the largest
+    e0 keeping a 0.5 mm margin would be 1.5 mm, so the answer is the edge of the evaluable designs,
+    found by bisection to DOMAIN_TOLERANCE of the range and reported as such.
+    """
+    def synthetic(task):
+        e0 = task["x"][0]
+        if e0 > 1.2e-3:
+            return {"error": "TmdynError: no steady running state (fold at 1.2 mm)", "x": task["x"],
+                    "track": task["track"]}
+        return {"x": task["x"], "track": task["track"],
+                "metrics": {"air_gap_margin_min": {"value": 2e-3 - e0, "gradient": [-1.0]}}}
+
+    monkeypatch.setattr(O, "evaluate_design", synthetic)
+    problem = O.admissible_eccentricity_problem(MODEL, 0.5e-3, track_cases=(None,), upper_m=2e-3, t_end_s=T_END)
+    result = O.optimise(problem, tmp_path, workers=1)
+    e0 = result.x["rotor_initial_eccentricity"]
+    assert 1.2e-3 - O.DOMAIN_TOLERANCE * 2e-3 <= e0 <= 1.2e-3
+    assert any("designs beyond fail" in a for a in result.active)
+    assert any(r["kind"] == "failed" for r in result.restarts)
