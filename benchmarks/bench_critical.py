@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import os
 import platform
 import sys
 import tempfile
@@ -34,23 +33,14 @@ ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
+from bench_rig import cpu_line  # noqa: E402
 from studies import critical as C  # noqa: E402
 
 MODELS = {"rigid": "locomotive_rigid", "flexible": "locomotive_flexible"}
 
 
 def environment() -> list[str]:
-    cpu = platform.processor() or "?"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    load = ", ".join(f"{x:.2f}" for x in os.getloadavg()) if hasattr(os, "getloadavg") else "?"
-    return [f"- CPU: {cpu}, {os.cpu_count()} logical CPUs; load average at start: {load}",
-            f"- Python {platform.python_version()}"]
+    return [cpu_line(), f"- Python {platform.python_version()}"]
 
 
 def run(label: str, args, out_root: Path) -> dict:

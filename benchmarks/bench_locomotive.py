@@ -33,18 +33,14 @@ import argparse
 import json
 import math
 import os
-import platform
 import resource
 import subprocess
 import sys
-import tempfile
 import time
 import warnings
 from pathlib import Path
 
-import casadi as ca
 import numpy as np
-import scipy
 from scipy.integrate import solve_ivp
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -53,10 +49,9 @@ for _path in (ROOT, ROOT / "benchmarks"):
         sys.path.insert(0, str(_path))
 
 import generated  # noqa: E402
-from bench_rig import cold_compile_seconds  # noqa: E402
+from bench_rig import cold_compile_seconds, fmt_ms as ms, machine  # noqa: E402
 from numpy_locomotive import LocomotiveRigid, parameters_from  # noqa: E402
 from runtime import Model, Parameters, TmdynError  # noqa: E402
-from runtime import compiler  # noqa: E402
 from runtime.errors import StepSizeWarning  # noqa: E402
 from runtime.integrate import BufferedChunk  # noqa: E402
 
@@ -273,32 +268,6 @@ def run_child(t_end: float) -> dict:
     if out.returncode != 0:
         return {"error": (out.stderr.strip().splitlines() or ["failed"])[-1]}
     return json.loads(out.stdout.strip().splitlines()[-1])
-
-
-def machine() -> list[str]:
-    cpu = platform.processor() or "?"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    try:
-        cc = compiler.find_compiler()
-        cc_version = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout.splitlines()[0]
-    except Exception as exc:  # noqa: BLE001 - report only
-        cc_version = f"? ({exc})"
-    load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
-    return [f"- CPU: {cpu}, {os.cpu_count()} logical CPUs; load average at start: {load}",
-            f"- C compiler: {cc_version}, flags {' '.join(compiler.FLAGS)}",
-            f"- Python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
-            f"casadi {ca.__version__}"]
-
-
-def ms(seconds: float) -> str:
-    v = seconds * 1e3
-    return f"{v:.3g}" if v < 1000 else f"{v:.0f}"
 
 
 def main(argv=None):

@@ -300,7 +300,8 @@ def cold_compile_seconds(variant: str = VARIANT) -> tuple[float, int]:
 
 
 # --- report --------------------------------------------------------------------------------------
-def machine() -> list[str]:
+def cpu_line() -> str:
+    """CPU model, logical CPUs and the load average now (the other benchmarks print it too)."""
     cpu = platform.processor() or "?"
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -309,14 +310,18 @@ def machine() -> list[str]:
                 break
     except OSError:
         pass
+    load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
+    return f"- CPU: {cpu}, {os.cpu_count()} logical CPUs (nproc); load average at start: {load}"
+
+
+def machine() -> list[str]:
     try:
         cc = compiler.find_compiler()
         cc_version = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout.splitlines()[0]
         flags = compiler.compiler_flags(cc)
     except Exception as exc:  # noqa: BLE001 - report only
         cc_version, flags = f"? ({exc})", compiler.FLAGS
-    load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
-    return [f"- CPU: {cpu}, {os.cpu_count()} logical CPUs (nproc); load average at start: {load}",
+    return [cpu_line(),
             f"- C compiler: {cc_version}, flags {' '.join(flags)} (and the exact pow prelude of runtime/compiler.py)",
             f"- Python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
             f"casadi {ca.__version__}"]
@@ -444,7 +449,7 @@ def main(argv=None):
             f"(ranges {pb.span[0] * 1e6:.3g} and {pb.span[1] * 1e6:.3g} µm)",
             f"- reference: solve_ivp DOP853, rtol 1e-12, atol 1e-18, numpy equations ({pb.ref_nfev} rhs calls); "
             f"compiled RK4 at dt = {check_dt:g} s differs from it by {check:.2g}",
-            f"- solve_ivp: atol = rtol × max|y_i| of the reference per state; rtol tried in half decades from 1e-2",
+            "- solve_ivp: atol = rtol × max|y_i| of the reference per state; rtol tried in half decades from 1e-2",
             ""]
     out += ["| method | setting | error | wall time [ms] | per step / rhs call | time / simulate(zhai) | "
             "time / chunks(zhai) |", "|---|---|---|---|---|---|---|"]

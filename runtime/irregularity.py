@@ -15,15 +15,14 @@ True
 from __future__ import annotations
 
 import math
-import os
 import re
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from .errors import TmdynError
+from .files import write_text_atomic
 
 TRACK_DATA_DIR = Path(__file__).resolve().parent / "track_data"
 SAMPLE_CSV = TRACK_DATA_DIR / "chinese_trunk_sample.csv"
@@ -278,19 +277,7 @@ class TrackIrregularity:
                 for d, left, right in zip(self.distance.tolist(), self.vertical_left.tolist(),
                                           self.vertical_right.tolist()))
         text = f"# label: {label}\n{','.join(CSV_HEADER)}\n" + "".join(rows)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as out:
-                out.write(text)
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-        return path
+        return write_text_atomic(path, text)
 
     @classmethod
     def load_csv(cls, path, case: str = "measured") -> "TrackIrregularity":

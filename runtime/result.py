@@ -7,14 +7,13 @@ values over ``parameter``. Units are in each variable's ``units`` attribute.
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
 from .errors import OptionError
+from .files import atomic_path
 
 NETCDF_ENGINE = "netcdf4"
 # Lossless zlib with byte shuffle on numeric variables. Level 1 measured on a 1 s motor_rig_rigid result:
@@ -23,6 +22,16 @@ NETCDF_ENGINE = "netcdf4"
 COMPRESSION = {"zlib": True, "complevel": 1, "shuffle": True}
 COMPRESS_MIN_BYTES = 4096
 DIMENSION_BASE = {"wheelset": 1, "motor": 1, "bogie": 1}  # numbered from 1 as on the drawing; rollers from 0
+
+
+def compressed(ds: xr.Dataset) -> xr.Dataset:
+    """A shallow copy of ``ds`` whose numeric variables of COMPRESS_MIN_BYTES or more carry COMPRESSION."""
+    ds = ds.copy(deep=False)  # own encodings to set; the data are shared, not copied
+    for variable in ds.variables.values():
+        if variable.dtype.kind in "fiub" and variable.nbytes >= COMPRESS_MIN_BYTES:  # not strings (variable size)
+            kept = {k: v for k, v in variable.encoding.items() if k != "contiguous"}  # (read from a plain file)
+            variable.encoding = {**kept, **COMPRESSION}
+    return ds
 
 
 def _with_track(ds: xr.Dataset, track) -> xr.Dataset:
@@ -75,25 +84,9 @@ class Result:
     # --- persistence -------------------------------------------------------------------
     def save(self, path) -> Path:
         """Write netCDF atomically (a complete file or none), numeric variables compressed (:data:`COMPRESSION`)."""
-        path = Path(path)
-        ds = self.dataset.copy(deep=False)  # own encodings to set; the data are shared, not copied
-        for variable in ds.variables.values():
-            if variable.dtype.kind in "fiub" and variable.nbytes >= COMPRESS_MIN_BYTES:  # not strings (variable size)
-                kept = {k: v for k, v in variable.encoding.items() if k != "contiguous"}  # (read from a plain file)
-                variable.encoding = {**kept, **COMPRESSION}
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        os.close(fd)
-        try:
-            ds.to_netcdf(tmp, engine=NETCDF_ENGINE)
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; give it the usual mode
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-        return path
+        with atomic_path(path) as tmp:
+            compressed(self.dataset).to_netcdf(tmp, engine=NETCDF_ENGINE)
+        return Path(path)
 
     @classmethod
     def load(cls, path) -> "Result":

@@ -22,8 +22,6 @@ Jacobian blocks come from the generated tangent function, a column batch at a ti
 """
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -32,7 +30,8 @@ import xarray as xr
 from .errors import OptionError, TmdynError
 from .integrate import _check_divergence, _progress, _runaway_limits, prepare_run
 from .parameters import Parameters
-from .result import NETCDF_ENGINE, Result
+from .files import atomic_path
+from .result import NETCDF_ENGINE, Result, compressed
 
 GROUP = "sensitivity"  # netCDF group of the tangents in a saved SensitivityResult
 
@@ -273,20 +272,12 @@ class SensitivityResult:
         return self.tangents[name]
 
     def save(self, path) -> Path:
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        os.close(fd)
-        try:
-            self.result.dataset.to_netcdf(tmp, engine=NETCDF_ENGINE)
-            tangents = self.tangents.copy()
-            tangents.attrs["wrt_units"] = ",".join(tangents.attrs["wrt_units"])
+        tangents = compressed(self.tangents)
+        tangents.attrs["wrt_units"] = ",".join(tangents.attrs["wrt_units"])
+        with atomic_path(path) as tmp:
+            compressed(self.result.dataset).to_netcdf(tmp, engine=NETCDF_ENGINE)
             tangents.to_netcdf(tmp, mode="a", group=GROUP, engine=NETCDF_ENGINE)
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-        return path
+        return Path(path)
 
     @classmethod
     def load(cls, path) -> "SensitivityResult":

@@ -291,6 +291,7 @@ def run_study(config: EccentricityConfig, out_dir, workers=None, progress: bool 
               "", "## Metrics", "", md_path.read_text(), "Full precision in `eccentricity_table.csv`.", "",
               "## Figures", ""]
     lines += T.figure_markdown(figures, CAPTIONS, report_path)
-    T.write_text_atomic(report_path, "\n".join(lines) + "\n")
+    from runtime.files import write_text_atomic
+    write_text_atomic(report_path, "\n".join(lines) + "\n")
     return {"runs": runs, "findings": findings, "table_csv": csv_path, "table_md": md_path, "figures": figures,
             "report": report_path}

@@ -137,7 +137,5 @@ def write_elasticity_report(path, rows, values, figures, config, results, notes=
         rel_png, rel_pdf = (os.path.relpath(p, path.parent) for p in (png, pdf))
         lines += [f"![{FIGURE_CAPTIONS.get(kind, kind)}]({rel_png})", "",
                   f"*{FIGURE_CAPTIONS.get(kind, kind)}* ([PDF]({rel_pdf}))", ""]
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text("\n".join(lines) + "\n")
-    os.replace(tmp, path)
-    return path
+    from runtime.files import write_text_atomic
+    return write_text_atomic(path, "\n".join(lines) + "\n")

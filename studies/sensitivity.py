@@ -117,21 +117,9 @@ class SensitivityAnalysis:
 
 
 def write_json(path, data: dict) -> Path:
-    """``data`` as indented JSON, written to a temporary file and renamed into place."""
-    import os
-    import tempfile
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w") as f:
-            json.dump(data, f, indent=2, sort_keys=False, default=float)
-            f.write("\n")
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-    return path
+    """``data`` as indented JSON, atomically."""
+    from runtime.files import write_text_atomic
+    return write_text_atomic(path, json.dumps(data, indent=2, default=float) + "\n")
 
 
 def analyse(run, metric_names, motor: int = 1, t_start_s: float = 0.0, model: str = "", settings=None):

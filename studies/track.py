@@ -223,12 +223,6 @@ def figure_markdown(figures: dict, captions: dict, report_path) -> list[str]:
     return lines
 
 
-def write_text_atomic(path, text: str) -> Path:
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
-    return path
 
 
 # --- configuration ----------------------------------------------------------------------
@@ -392,6 +386,7 @@ def run_study(config: TrackConfig, out_dir, workers=None, progress: bool = True,
               "'trend agrees' compares the first and the last case; 'monotonic' whether every step goes that way.", "",
               "## Metrics", "", md_path.read_text(), "Full precision in `track_table.csv`.", "", "## Figures", ""]
     lines += figure_markdown(figures, CAPTIONS, report_path)
+    from runtime.files import write_text_atomic
     write_text_atomic(report_path, "\n".join(lines) + "\n")
     return {"runs": runs, "findings": findings, "table_csv": csv_path, "table_md": md_path, "figures": figures,
             "report": report_path}

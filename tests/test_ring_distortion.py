@@ -8,7 +8,6 @@ reduced by u_j. Bearing data: DB of physics.md Sec. 3.4.
 """
 import math
 
-import casadi as ca
 import numpy as np
 import pytest
 import sympy as sp
