@@ -100,7 +100,7 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
     from .system import build_functions
     cs = build_functions(system)
     sources = source_closure(variant)
-    n, n_p = system.n, len(system.parameters)
+    n = system.n
     units_system = {"q": "see states", "q_dot": "see states (per second)", "time": "s",
                     "parameters": "see parameters", "q_ddot": "see states (per second squared)",
                     "kinetic_energy": "J", "potential_energy": "J", "y": "see outputs"}

@@ -67,26 +67,31 @@ def rk4_step(acceleration: ca.Function, n: int, n_p: int) -> ca.Function:
 def repeated(step: ca.Function, times: int) -> ca.Function:
     """``times`` steps as one function, built by repeated doubling (F_2k = F_k o F_k).
 
-    dt and the parameters are plain inputs handed to every call (by reference in the C),
-    so a long parameter vector (an excitation table) is never copied per step.
+    The step's outputs are its first inputs at the next step (the carry, and for a tangent
+    step its tangent); the remaining inputs (dt, the parameters, their tangents) are handed
+    to every call (by reference in the C), so a long parameter vector (an excitation
+    table) is never copied per step. ``step_<m>`` gives ``steps_<m>_<times>``.
     """
-    c, dt, p = (ca.MX.sym(step.name_in(i), step.sparsity_in(i)) for i in range(3))
-    method = step.name().removeprefix("step_")
+    args = [ca.MX.sym(step.name_in(i), step.sparsity_in(i)) for i in range(step.n_in())]
+    carried, passed = args[:step.n_out()], args[step.n_out():]
+    name = step.name().replace("step_", "steps_", 1)
+
+    def function(label, outputs):
+        return ca.Function(f"{name}_{label}", args, outputs, step.name_in(), step.name_out())
+
     powers, power, k = {1: step}, step, 1
     while 2 * k <= times:
-        mid = power(c, dt, p)
-        power = ca.Function(f"steps_{method}_{2 * k}", [c, dt, p], [power(mid, dt, p)],
-                            ["carry", "dt", "parameters"], ["carry_next"])
+        power = function(2 * k, power.call(power.call(carried + passed) + passed))
         k *= 2
         powers[k] = power
     if times == k:
         return power
-    out, left = c, times
+    out, left = carried, times
     for size in sorted(powers, reverse=True):
         while left >= size:
-            out = powers[size](out, dt, p)
+            out = powers[size].call(out + passed)
             left -= size
-    return ca.Function(f"steps_{method}_{times}", [c, dt, p], [out], ["carry", "dt", "parameters"], ["carry_next"])
+    return function(times, out)
 
 
 def chunk(step: ca.Function, outputs: ca.Function, n: int, decimation: int,

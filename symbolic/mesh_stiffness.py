@@ -204,7 +204,7 @@ class Tooth:
         a distance rho beyond the centre on the line from I (its normal passes through I).
         gamma = pi/2 is the root circle, gamma = alpha the junction with the involute.
         """
-        a, m, rho, rp = self.pressure_angle, self.module, self.cutter_tip_radius, self.pitch_radius
+        m, rho, rp = self.module, self.cutter_tip_radius, self.pitch_radius
         a1 = (ADDENDUM_COEFFICIENT + CLEARANCE_COEFFICIENT) * m - rho
         b1 = rp * self.root_half_angle
         cot = np.cos(gamma) / np.sin(gamma)

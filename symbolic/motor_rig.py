@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from . import bearing_elasticity, gear_mesh, housing, mesh_stiffness, rotor, shaft
+from . import bearing_elasticity, gear_mesh, housing, mesh_stiffness, shaft
 from .body import GRAVITY, RigidBody
 from .system import MechanicalSystem
 from .traction_motor import RIG, SHAFT_ITERATIONS, gear_base_radius, traction_motor

@@ -78,31 +78,10 @@ def _symbols_like(f: ca.Function):
     return [ca.MX.sym(f.name_in(i), f.sparsity_in(i)) for i in range(f.n_in())]
 
 
-def repeated(step: ca.Function, times: int) -> ca.Function:
-    """``times`` tangent steps as one function, by repeated doubling (as integrators.repeated)."""
-    c, tan, dt, p, dp = _symbols_like(step)
-    powers, power, k = {1: step}, step, 1
-    names_in, names_out = ["carry", "tangent", "dt", "parameters", "dparameters"], ["carry_next", "tangent_next"]
-    while 2 * k <= times:
-        mid, mid_t = power(c, tan, dt, p, dp)
-        power = ca.Function(f"tangent_steps_zhai_{2 * k}", [c, tan, dt, p, dp], list(power(mid, mid_t, dt, p, dp)),
-                            names_in, names_out)
-        k *= 2
-        powers[k] = power
-    if times == k:
-        return power
-    out, out_t, left = c, tan, times
-    for size in sorted(powers, reverse=True):
-        while left >= size:
-            out, out_t = powers[size](out, out_t, dt, p, dp)
-            left -= size
-    return ca.Function(f"tangent_steps_zhai_{times}", [c, tan, dt, p, dp], [out, out_t], names_in, names_out)
-
-
 def tangent_chunk(step: ca.Function, outputs_tangent: ca.Function, n: int, decimation: int,
                   samples: int = integrators.SAMPLES_PER_CHUNK) -> ca.Function:
     """``samples`` samples of ``decimation`` tangent steps each, with the tangents of every sample row."""
-    advance = repeated(step, decimation)
+    advance = integrators.repeated(step, decimation)
     c, tan, dt, p, dp = _symbols_like(step)
     c_next, tan_next = advance(c, tan, dt, p, dp)
     q, v, k = c_next[:n], c_next[n:2 * n], c_next[3 * n]

@@ -16,7 +16,6 @@ from dataclasses import dataclass, field
 import casadi as ca
 import sympy as sp
 
-from .body import RigidBody
 from .law import Law
 from .linear_elements import assemble
 from .quantities import TIME, Coordinate, Parameter, Relation

@@ -22,7 +22,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .law import Law, ports
-from .quantities import Port, nonnegative, positive
+from .quantities import Port, positive
 
 HERTZ_CONSTANT = positive("wheel_rail_hertz_constant", "m/N^(2/3)",
                           "Wheel-rail Hertzian contact constant G in P = (delta/G)^(3/2)")

@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_flexible
  * B0-B0 locomotive with four flexible traction motors (FM) on a ballasted track
- * symbolic source digest b9bb83770a47c6cd1516e3413f95269d58998328b68b5e0c98ed43d99d210c7a, CasADi 3.8.2
+ * symbolic source digest 03e9fd1258c0de1478f91202dfb1f9c68bbfe353f592321a8d5ceac6e850f732, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]
