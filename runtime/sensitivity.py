@@ -112,9 +112,11 @@ def initial_tangent(model, params: Parameters, p: np.ndarray, q0, v0, dp: np.nda
     import casadi as ca
 
     from .statics import steady_state_gauges
+    # the statics' gauges: each rotor's spin deviation, and (if the unit can translate) an anchor x
+    # coordinate, held fixed; the residual there is q_ddot - a psi with a uniform acceleration a
+    gauges = steady_state_gauges(model, p, q0, v0)
+    rate_map, rates = gauges["rate_map"], gauges["rates"]
     velocity = model.function("steady_velocity")
-    rate_map = np.column_stack([np.asarray(velocity(e, p)).ravel() for e in np.eye(groups)])
-    rates = np.linalg.lstsq(rate_map, v0, rcond=None)[0]
     # d(V s)/dp along each direction, by forward AD of the serialized steady_velocity
     s_sym, p_sym = ca.MX.sym("s", groups), ca.MX.sym("p", p.size)
     dp_full = ca.DM(np.vstack([dp, np.zeros((p.size - n_b, k))]))
@@ -122,11 +124,8 @@ def initial_tangent(model, params: Parameters, p: np.ndarray, q0, v0, dp: np.nda
     dv_fixed = np.asarray(dv_rate(rates, p)).reshape(n, k)
     _, j_v_map = _tangent(model, q0, v0, p, np.zeros((n, groups)), rate_map, np.zeros((n_b, groups)))
     _, r_v = _tangent(model, q0, v0, p, zeros, dv_fixed, np.zeros((n_b, k)))
-    # the statics' gauges: each rotor's spin deviation, and (if the unit can translate) an anchor x
-    # coordinate, held fixed; the residual there is q_ddot - a psi with a uniform acceleration a
-    gauges = steady_state_gauges(model, p, q0, v0)
     psi = np.asarray(gauges["psi"], dtype=float)
-    fixed = list(gauges["spin"]) + ([int(np.flatnonzero(psi)[0])] if np.any(psi) else [])
+    fixed = gauges["fixed"]
     columns = [j_q, j_v_map] + ([-psi[:, None]] if np.any(psi) else [])
     width = n + groups + (1 if np.any(psi) else 0)
     gauge = np.zeros((len(fixed), width))

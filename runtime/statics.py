@@ -231,7 +231,7 @@ def steady_state_gauges(model, p: np.ndarray, q, q_dot, time: float = 0.0) -> di
     """The gauges of :func:`solve_static`'s steady state, for its tangent (runtime.sensitivity).
 
     ``spin``: indices of the coordinates held fixed, one per steady-state group (its
-    rotor's spin deviation); ``psi``: the unit's translation (+-1 on its x coordinates,
+    rotor's spin deviation); ``fixed``: those and the translation's anchor; ``rate_map`` V and ``rates`` s with q_dot = V s; ``psi``: the unit's translation (+-1 on its x coordinates,
     0 if the model has none), whose mean is held at 0 and along which the residual is
     the uniform acceleration a: R = q_ddot - a psi. A tangent of the steady state
     solves [dR/dq, dR/ds, -psi; gauge rows] d(q, s, a) = -[dR/dp; 0].
@@ -240,7 +240,8 @@ def steady_state_gauges(model, p: np.ndarray, q, q_dot, time: float = 0.0) -> di
         problem = _SteadyProblem(model, p, time)
         rates = np.linalg.lstsq(problem.rate_map, np.asarray(q_dot, float), rcond=None)[0]
         problem.find_translation(np.concatenate([np.asarray(q, float), rates]))
-    return {"spin": list(problem.spin), "psi": problem.psi.copy()}
+    return {"spin": list(problem.spin), "fixed": list(problem.fixed), "psi": problem.psi.copy(),
+            "rate_map": problem.rate_map.copy(), "rates": rates}
 
 
 _BASE_SOLUTIONS: dict = {}  # (model, base parameters, time) -> solution at e0 = 0, for repeated solves in e0

@@ -41,7 +41,8 @@ import numpy as np
 from runtime.errors import OptionError
 
 from . import metrics as M
-from .sensitivity import ECCENTRICITY, variant_name, write_json
+from .critical import is_locomotive, resolve_model
+from .sensitivity import ECCENTRICITY, write_json
 
 #: ISO 5753-1:2009, radial internal clearance of cylindrical roller bearings with cylindrical bore [um]:
 #: (bore over, bore up to) -> (C2 min, C4 max). The drive-end NU 2326 has a 130 mm bore, the non-drive
@@ -137,7 +138,7 @@ class Problem:
 
     def key(self) -> dict:
         """Everything but the variable values that decides an evaluation (for the cache hash)."""
-        return {"model": variant_name(self.model), "variables": [v.name for v in self.variables],
+        return {"model": resolve_model(self.model), "variables": [v.name for v in self.variables],
                 "metrics": sorted(self.metric_names()), "t_end_s": self.t_end_s, "dt_s": self.dt_s,
                 "seed": self.seed, "overrides": {k: str(v) for k, v in sorted(self.overrides.items())},
                 "parameter_set": self.parameter_set, "motor": self.motor, "t_start_s": self.t_start_s,
@@ -507,7 +508,7 @@ PROBLEMS = ("admissible-eccentricity", "best-clearance", "study-file")
 
 
 def _tracks(text: str | None, variant: str):
-    if not variant.startswith("locomotive"):
+    if not is_locomotive(variant):
         if text:
             raise OptionError(f"--tracks {text!r}: model {variant!r} has no track")
         return (None,)
@@ -576,14 +577,14 @@ def command(args) -> int:
     else:
         if args.model is None:
             raise OptionError(f"optimise {args.problem} needs --model (rigid, flexible or a variant name)")
-        variant = variant_name(args.model)
-        t_end = args.t_end or DEFAULT_T_END_S["locomotive" if variant.startswith("locomotive") else "rig"]
+        variant = resolve_model(args.model)
+        t_end = args.t_end or DEFAULT_T_END_S["locomotive" if is_locomotive(variant) else "rig"]
         settings = {"t_end_s": t_end, "dt_s": args.dt, "seed": args.seed, "overrides": dict(args.overrides)}
         if args.problem == "admissible-eccentricity":
             problem = admissible_eccentricity_problem(variant, args.margin * 1e-3, _tracks(args.tracks, variant),
                                                       args.upper * 1e-3, **settings)
         else:
-            tracks = _tracks(args.tracks or ("2" if variant.startswith("locomotive") else None), variant)
+            tracks = _tracks(args.tracks or ("2" if is_locomotive(variant) else None), variant)
             problem = best_clearance_problem(variant, args.bearing, args.objective,
                                              math.radians(args.min_loaded_zone_deg), tracks, **settings)
     out_dir = args.out or Path("results") / f"optimise_{args.problem}"

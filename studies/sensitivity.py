@@ -25,8 +25,8 @@ import numpy as np
 from runtime.errors import OptionError
 
 from . import metrics as M
+from .critical import is_locomotive, resolve_model
 
-MODEL_ALIASES = {"rigid": "locomotive_rigid", "flexible": "locomotive_flexible"}
 ECCENTRICITY = "rotor_initial_eccentricity"
 
 
@@ -34,10 +34,6 @@ def per_unit(unit: str, parameter_unit: str) -> str:
     """'N' per 'N/m' -> 'N/(N/m)'."""
     wrap = (lambda u: f"({u})" if "/" in u or "*" in u else u)  # noqa: E731
     return f"{unit}/{wrap(parameter_unit)}"
-
-
-def variant_name(model: str) -> str:
-    return MODEL_ALIASES.get(model, model)
 
 
 def _parameters(parameter_set: str, overrides: dict | None):
@@ -146,7 +142,7 @@ def run_sensitivity(model: str, metric_names, wrt, t_end_s: float, dt_s=None, tr
     from runtime import Model
     for name in metric_names:
         M.metric(name)
-    variant = variant_name(model)
+    variant = resolve_model(model)
     m = Model.load(variant)
     params = _parameters(parameter_set, overrides)
     options = {"dt": dt_s, "output_interval": output_interval_s, "progress": progress}
@@ -257,13 +253,13 @@ def add_parser(sub, assignment, seconds, length_mm) -> None:
 def command(args) -> int:
     """Run ``tmdyn sensitivity``."""
     from runtime import Model
-    variant = variant_name(args.model)
+    variant = resolve_model(args.model)
     if variant not in Model.variants():
         raise OptionError(f"--model {args.model!r}: allowed rigid, flexible or one of {Model.variants()}")
     names = [m.strip() for m in args.metric.split(",") if m.strip()]
     wrt = [p.strip() for p in args.params.split(",") if p.strip()]
     overrides = dict(args.overrides)
-    t_end = args.t_end or DEFAULT_T_END_S["locomotive" if variant.startswith("locomotive") else "rig"]
+    t_end = args.t_end or DEFAULT_T_END_S["locomotive" if is_locomotive(variant) else "rig"]
     out_dir = args.out or Path("results") / f"sensitivity_{variant}"
     if "critical_eccentricity" in names:
         if names != ["critical_eccentricity"]:
