@@ -56,7 +56,6 @@ def cold_compile_seconds(model) -> float:
 
 def chunk_ratio(model, params, dt, repeats):
     from runtime.integrate import BufferedChunk
-    from runtime.sensitivity import TangentChunk
     n, m = model.n, model.manifest["sensitivity"]["directions"]
     d = 5
     p = model.parameter_vector(params)
@@ -66,7 +65,7 @@ def chunk_ratio(model, params, dt, repeats):
     plain = BufferedChunk(model.function(f"chunk_zhai_{d}"), carry, dt, p)
     dp = np.zeros((len(model.parameter_names), m))
     dp[[model.parameter_names.index(w) for w in WRT], range(m)] = 1.0
-    tangent = TangentChunk(model.function(f"tangent_chunk_zhai_{d}"), carry, np.zeros((3 * n, m)), dt, p, dp)
+    tangent = BufferedChunk(model.function(f"tangent_chunk_zhai_{d}"), carry, dt, p, np.zeros((3 * n, m)), dp)
     steps = d * model.manifest["integrators"]["samples_per_chunk"]
     t_plain = best(plain.advance, repeats) / steps
     t_tangent = best(tangent.advance, repeats) / steps

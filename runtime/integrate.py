@@ -38,26 +38,35 @@ class BufferedChunk:
 
     Avoids building DM objects and converting the sample matrix on every call,
     which otherwise costs about as much as the compiled integration itself.
+    A plain chunk takes (carry, dt, parameters) and gives (carry, samples); a tangent
+    chunk (``tangent`` and ``dp`` given) takes (carry, tangent, dt, parameters,
+    dparameters) and gives (carry, tangent, samples, sample_tangents). The carried
+    outputs are copied back into their inputs after each call.
     """
 
-    def __init__(self, chunk, carry: np.ndarray, dt: float, p: np.ndarray):
-        self.carry_in = np.array(carry, dtype=float)
-        self.dt = np.array([dt], dtype=float)
-        self.p = np.array(p, dtype=float)
-        self.carry_out = np.zeros_like(self.carry_in)
-        rows, cols = chunk.size1_out(1), chunk.size2_out(1)
-        self._flat = np.zeros(rows * cols)
-        self.samples = self._flat.reshape(cols, rows).T  # CasADi is column-major
+    def __init__(self, chunk, carry: np.ndarray, dt: float, p: np.ndarray, tangent=None, dp=None):
+        def own(x):
+            return np.array(x, dtype=float, order="F")  # CasADi is column-major
+
+        carried = [own(carry)] + ([] if tangent is None else [own(tangent)])
+        inputs = carried + [own([dt]), own(p)] + ([] if dp is None else [own(dp)])
+        outputs = [np.zeros_like(x) for x in carried] + [np.zeros(chunk.size_out(i), order="F")
+                                                        for i in range(len(carried), chunk.n_out())]
+        self._carried = list(zip(carried, outputs))
+        self.samples = outputs[len(carried)]
+        self.sample_tangents = outputs[len(carried) + 1] if tangent is not None else None
         self._buffer, self._trigger = chunk.buffer()
-        for i, arr in enumerate((self.carry_in, self.dt, self.p)):
-            self._buffer.set_arg(i, memoryview(arr))
-        self._buffer.set_res(0, memoryview(self.carry_out))
-        self._buffer.set_res(1, memoryview(self._flat))
+        for i, arr in enumerate(inputs):
+            self._buffer.set_arg(i, memoryview(arr.reshape(-1, order="F")))
+        for i, arr in enumerate(outputs):
+            self._buffer.set_res(i, memoryview(arr.reshape(-1, order="F")))
+        self._arrays = inputs + outputs  # the buffer reads and writes these: keep them alive
 
     def advance(self) -> np.ndarray:
         """Run one chunk from the current carry; the carry moves on; returns the samples (a view)."""
         self._trigger()
-        self.carry_in[:] = self.carry_out
+        for into, out in self._carried:
+            into[...] = out
         return self.samples
 
 

@@ -28,37 +28,12 @@ import numpy as np
 import xarray as xr
 
 from .errors import OptionError, TmdynError
-from .integrate import _check_divergence, _progress, _runaway_limits, prepare_run
+from .integrate import BufferedChunk, _check_divergence, _progress, _runaway_limits, prepare_run
 from .parameters import Parameters
 from .files import atomic_path
 from .result import NETCDF_ENGINE, Result, compressed
 
 GROUP = "sensitivity"  # netCDF group of the tangents in a saved SensitivityResult
-
-
-class TangentChunk:
-    """A ``tangent_chunk_zhai_<d>`` evaluated straight into numpy memory (as integrate.BufferedChunk)."""
-
-    def __init__(self, chunk, carry, tangent, dt: float, p, dp):
-        self.carry_in = np.array(carry, dtype=float)
-        self.tangent_in = np.asfortranarray(tangent, dtype=float)
-        self.dt, self.p = np.array([dt], dtype=float), np.array(p, dtype=float)
-        self.dp = np.asfortranarray(dp, dtype=float)
-        self.carry_out, self.tangent_out = np.zeros_like(self.carry_in), np.zeros_like(self.tangent_in)
-        self.samples = np.zeros((chunk.size1_out(2), chunk.size2_out(2)), order="F")
-        self.sample_tangents = np.zeros((chunk.size1_out(3), chunk.size2_out(3)), order="F")
-        self._buffer, self._trigger = chunk.buffer()
-        for i, arr in enumerate((self.carry_in, self.tangent_in, self.dt, self.p, self.dp)):
-            self._buffer.set_arg(i, memoryview(arr.reshape(-1, order="F")))
-        for i, arr in enumerate((self.carry_out, self.tangent_out, self.samples, self.sample_tangents)):
-            self._buffer.set_res(i, memoryview(arr.reshape(-1, order="F")))
-
-    def advance(self):
-        """One chunk; the carry and its tangent move on; returns (samples, sample_tangents) (views)."""
-        self._trigger()
-        self.carry_in[:] = self.carry_out
-        self.tangent_in[:] = self.tangent_out
-        return self.samples, self.sample_tangents
 
 
 def _directions(model, wrt) -> list[int]:
@@ -181,12 +156,12 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
         tangent0 = np.pad(np.vstack([dq0[:, cols], dv0[:, cols], da0[:, cols]]), ((0, 0), (0, pad)))
         _, dy_first = model.function("outputs_tangent")(run.q0, run.v0, 0.0, run.p, tangent0[:n], tangent0[n:2 * n], dp)
         tangent_rows[cols, :, 0] = np.vstack([tangent0[:2 * n], np.asarray(dy_first)])[:, : len(cols)].T
-        runner = TangentChunk(chunk, np.concatenate([run.q0, run.v0, a0, [0.0]]), tangent0, run.dt, run.p, dp)
+        runner = BufferedChunk(chunk, np.concatenate([run.q0, run.v0, a0, [0.0]]), run.dt, run.p, tangent0, dp)
         stored, raw_index = 0, 0
         bar = _progress(progress, run.t_end, f"{model.name} d/d{','.join(names[c] for c in cols)}")
         try:
             while stored < run.n_samples:
-                samples, sample_tangents = runner.advance()
+                samples, sample_tangents = runner.advance(), runner.sample_tangents
                 picks = [j for j in range(per_chunk) if (raw_index + j + 1) % keep_every == 0]
                 raw_index += per_chunk
                 picks = picks[: run.n_samples - stored]
