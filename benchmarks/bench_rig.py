@@ -96,8 +96,7 @@ class Problem:
         self.q0 = m.static_equilibrium(self.params)
         self.y0 = np.concatenate([self.q0, np.zeros(self.n)])
         self.acc = m.function("acceleration")
-        a0 = np.asarray(self.acc(self.q0, np.zeros(self.n), 0.0, self.pv)).ravel()
-        self.carry0 = np.concatenate([self.q0, np.zeros(self.n), a0, [0.0]])
+        self.carry0 = m.initial_carry(self.q0, np.zeros(self.n), self.pv)
         self.carry0_dm = ca.DM(self.carry0)
         self.error_rows = [m.state_names.index(s) for s in ERROR_STATES]
         self.numpy_rig = RigModel({k: self.params[k] for k in self.params})

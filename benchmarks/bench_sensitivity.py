@@ -60,8 +60,7 @@ def chunk_ratio(model, params, dt, repeats):
     d = 5
     p = model.parameter_vector(params)
     q0, v0 = model.steady_state(params)
-    a0 = np.asarray(model.function("acceleration")(q0, v0, 0.0, p)).ravel()
-    carry = np.concatenate([q0, v0, a0, [0.0]])
+    carry = model.initial_carry(q0, v0, p)
     plain = BufferedChunk(model.function(f"chunk_zhai_{d}"), carry, dt, p)
     dp = np.zeros((len(model.parameter_names), m))
     dp[[model.parameter_names.index(w) for w in WRT], range(m)] = 1.0

@@ -116,8 +116,7 @@ def measure(name: str, p: Parameters, repeats: int, t_end: float | None):
     pv = model.parameter_vector(p)
     q0 = model.static_equilibrium(p)
     n = model.n
-    a0 = np.asarray(model.function("acceleration")(q0, np.zeros(n), 0.0, pv)).ravel()
-    carry0 = np.concatenate([q0, np.zeros(n), a0, [0.0]])
+    carry0 = model.initial_carry(q0, np.zeros(n), pv)
     per_sample = max(1, round(1e-4 / dt))
     decimation = max(d for d in model.manifest["integrators"]["decimations"] if per_sample % d == 0)
     per_chunk = model.manifest["integrators"]["samples_per_chunk"] * decimation

@@ -228,8 +228,7 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     limits = _runaway_limits(model, runaway_limits)
     n = model.n
 
-    a0 = np.asarray(model.function("acceleration")(q0, v0, 0.0, p)).ravel()
-    runner = BufferedChunk(chunk, np.concatenate([q0, v0, a0, [0.0]]), dt, p)
+    runner = BufferedChunk(chunk, model.initial_carry(q0, v0, p), dt, p)
     first = np.concatenate([[0.0], q0, v0, np.asarray(model.function("outputs")(q0, v0, 0.0, p)).ravel()])
     rows = [first[:, None]]
     stored, raw_index = 0, 0

@@ -196,6 +196,24 @@ class Model:
         f = self.function("acceleration")
         return np.asarray(f(q, q_dot, time, self.parameter_vector(params))).ravel()
 
+    @property
+    def memory_size(self) -> int:
+        """n_z: the size of the solver memory the compiled loop carries (0 without iterative solves)."""
+        return self.manifest.get("solver_memory", {}).get("size", 0)
+
+    def initial_carry(self, q, q_dot, p: np.ndarray, acceleration=None) -> np.ndarray:
+        """The compiled loop's carry at a run's start (t = 0): [q; q_dot; a; 0; solver memory].
+
+        ``p`` is the full parameter vector (:meth:`parameter_vector`); ``acceleration`` the
+        q_ddot at the start if already known. The solver memory is that of the cold solves.
+        """
+        q, q_dot = np.asarray(q, float).ravel(), np.asarray(q_dot, float).ravel()
+        a = (np.asarray(self.function("acceleration")(q, q_dot, 0.0, p)).ravel() if acceleration is None
+             else np.asarray(acceleration, float).ravel())
+        memory = (np.asarray(self.function("solver_memory")(q, q_dot, 0.0, p)).ravel() if self.memory_size
+                  else np.zeros(0))
+        return np.concatenate([q, q_dot, a, [0.0], memory])
+
     def outputs(self, q, q_dot, time: float, params: Parameters) -> dict:
         y = np.asarray(self.function("outputs")(q, q_dot, time, self.parameter_vector(params))).ravel()
         return {o["name"]: (y[o["offset"]] if o["size"] == 1 else y[o["offset"]:o["offset"] + o["size"]])

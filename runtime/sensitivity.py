@@ -51,17 +51,26 @@ def _directions(model, wrt) -> list[int]:
     return [names.index(w) for w in wrt]
 
 
+def _memory(model, q, v, p) -> list:
+    """The solver memory at (q, v, t = 0) as the extra argument of the warm tangent functions ([] if none).
+
+    The warm solves start at the cold solves' roots there, so they return the same values and tangents.
+    """
+    return [model.initial_carry(q, v, p, np.zeros(model.n))[3 * model.n + 1:]] if model.memory_size else []
+
+
 def _tangent(model, q, v, p, dq, dv, dp):
     """(q_ddot, d q_ddot) at time 0 for the columns of dq, dv, dp (batched by the model's m)."""
     f = model.function("acceleration_tangent")
     m = f.size2_in(4)
+    memory = _memory(model, q, v, p)
     cols = dq.shape[1]
     out = np.zeros((model.n, cols))
     a = None
     for start in range(0, cols, m):
         sl = slice(start, min(start + m, cols))
         pad = lambda x: np.pad(x[:, sl], ((0, 0), (0, m - (sl.stop - sl.start))))  # noqa: E731
-        a_, da = f(q, v, 0.0, p, pad(dq), pad(dv), pad(dp))
+        a_, da = f(q, v, 0.0, p, pad(dq), pad(dv), pad(dp), *memory)[:2]
         out[:, sl] = np.asarray(da)[:, : sl.stop - sl.start]
         a = np.asarray(a_).ravel()
     return a, out
@@ -154,9 +163,10 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
         pad = m - len(cols)
         dp = np.pad(dp_all[:, cols], ((0, 0), (0, pad)))
         tangent0 = np.pad(np.vstack([dq0[:, cols], dv0[:, cols], da0[:, cols]]), ((0, 0), (0, pad)))
-        _, dy_first = model.function("outputs_tangent")(run.q0, run.v0, 0.0, run.p, tangent0[:n], tangent0[n:2 * n], dp)
+        _, dy_first = model.function("outputs_tangent")(run.q0, run.v0, 0.0, run.p, tangent0[:n], tangent0[n:2 * n], dp,
+                                                        *_memory(model, run.q0, run.v0, run.p))
         tangent_rows[cols, :, 0] = np.vstack([tangent0[:2 * n], np.asarray(dy_first)])[:, : len(cols)].T
-        runner = BufferedChunk(chunk, np.concatenate([run.q0, run.v0, a0, [0.0]]), run.dt, run.p, tangent0, dp)
+        runner = BufferedChunk(chunk, model.initial_carry(run.q0, run.v0, run.p, a0), run.dt, run.p, tangent0, dp)
         stored, raw_index = 0, 0
         bar = _progress(progress, run.t_end, f"{model.name} d/d{','.join(names[c] for c in cols)}")
         try:

@@ -199,9 +199,8 @@ def _settled_guess(model, p: np.ndarray, rate_map: np.ndarray) -> np.ndarray:
     samples = model.manifest["integrators"]["samples_per_chunk"]
     decimation = min(decimations, key=lambda d: abs(d * samples * dt - SETTLING_TIME / 12))
     chunks = max(3, int(np.ceil(SETTLING_TIME / (dt * decimation * samples))))
-    a0 = np.asarray(model.function("acceleration")(np.zeros(n), np.zeros(n), 0.0, level)).ravel()
-    runner = BufferedChunk(model.function(f"chunk_zhai_{decimation}"), np.concatenate([np.zeros(2 * n), a0, [0.0]]),
-                           dt, level)
+    runner = BufferedChunk(model.function(f"chunk_zhai_{decimation}"),
+                           model.initial_carry(np.zeros(n), np.zeros(n), level), dt, level)
     kept = []
     for k in range(chunks):
         rows = runner.advance()

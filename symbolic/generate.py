@@ -50,8 +50,12 @@ SYSTEM_DOCS = {
     "steady_velocity": "q_dot of steady running: group_rates[g] times a factor on the coordinates of group g "
                        "(a wheelset's rotation and its rotor's spin under creep), 0 elsewhere",
     "excitation_positions": "Distances along the excitation table at which the model reads it (time, parameters)",
-    "step_zhai": "One step of Zhai's explicit two-step method on carry [q; q_dot; a_prev; step_count]",
-    "step_rk4": "One classical Runge-Kutta step on carry [q; q_dot; a_prev; step_count]",
+    "acceleration_warm": "(q_ddot, solver_memory_next) = acceleration with every iterative solve started at the "
+                         "solver memory (the last step's roots); layout in manifest 'solver_memory'",
+    "outputs_warm": "y with every iterative solve started at the solver memory",
+    "solver_memory": "The solver memory of the cold solves at (q, q_dot, time): where a run's warm chain starts",
+    "step_zhai": "One step of Zhai's explicit two-step method on carry [q; q_dot; a_prev; step_count; solver_memory]",
+    "step_rk4": "One classical Runge-Kutta step on carry [q; q_dot; a_prev; step_count; solver_memory]",
 }
 
 
@@ -117,7 +121,7 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
     if codegen.get("expand_system"):
         cs.functions = {name: f.expand() for name, f in cs.functions.items()}
     for name in ("acceleration", "outputs", "mechanical_energy", "acceleration_jacobian", "steady_velocity",
-                 "excitation_positions"):
+                 "excitation_positions", "acceleration_warm", "outputs_warm", "solver_memory"):
         if name not in cs.functions:
             continue
         f = cs.functions[name]
@@ -128,11 +132,15 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
         functions.append(f)
         if name in VM_ONLY:
             entries[name]["compiled"] = False
-    acc, out = cs.functions["acceleration"], cs.functions["outputs"]
+    # the time loop carries the solver memory, if there is one, and calls the warm functions
+    warm = "acceleration_warm" in cs.functions
+    acc = cs.functions["acceleration_warm" if warm else "acceleration"]
+    out = cs.functions["outputs_warm" if warm else "outputs"]
     n_p_vector = acc.size1_in(3)  # the parameters, then the excitation table if the system has one
     steps = {"zhai": integrators.zhai_step(acc, n, n_p_vector), "rk4": integrators.rk4_step(acc, n, n_p_vector)}
-    units_int = {"carry": "[q; q_dot; a; step_count]", "carry_next": "[q; q_dot; a; step_count]", "dt": "s",
-                 "parameters": "see parameters", "carry_end": "[q; q_dot; a; step_count]",
+    carry_text = "[q; q_dot; a; step_count" + ("; solver_memory]" if warm else "]")
+    units_int = {"carry": carry_text, "carry_next": carry_text, "dt": "s",
+                 "parameters": "see parameters", "carry_end": carry_text,
                  "samples": "rows [time; q; q_dot; y], one column per sample"}
     for method in integrators.METHODS:
         f = steps[method]
@@ -178,7 +186,12 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
         "inputs": [{"name": "time", "unit": "s", "description": "Time"}],
         "outputs": outputs,
         "output_size": sum(o["size"] for o in outputs),
-        "carry": {"layout": ["q", "q_dot", "a", "step_count"], "size": 3 * n + 1},
+        "carry": {"layout": ["q", "q_dot", "a", "step_count"] + (["solver_memory"] if warm else []),
+                  "size": integrators.carry_size(n, cs.memory_size)},
+        "solver_memory": {"size": cs.memory_size,
+                          "layout": [{"interaction": inter, "name": port.name, "unit": port.unit, "offset": offset,
+                                      "size": port.size, "description": port.description}
+                                     for inter, port, offset in cs.memory_layout]},
         "sample_rows": {"layout": ["time", "q", "q_dot", "y"], "size": 1 + 2 * n + sum(o["size"] for o in outputs)},
         "integrators": {"methods": list(integrators.METHODS), "decimations": list(integrators.DECIMATIONS),
                         "samples_per_chunk": integrators.SAMPLES_PER_CHUNK,

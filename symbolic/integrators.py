@@ -1,8 +1,12 @@
 """Time integrators compiled with the model: step functions and output chunks.
 
-The carry of every integrator is ``c = [q; q_dot; a; k]`` (3n + 1 numbers),
-``a`` being the acceleration at the start of the last step (Zhai's A_{n-1})
-and ``k`` the step count, so that t = k dt carries no accumulated rounding.
+The carry of every integrator is ``c = [q; q_dot; a; k; z]`` (3n + 1 + n_z numbers),
+``a`` being the acceleration at the start of the last step (Zhai's A_{n-1}),
+``k`` the step count, so that t = k dt carries no accumulated rounding, and
+``z`` the solver memory of the laws that solve an equation by iteration (none
+for most models): the acceleration is then ``acceleration_warm``, which starts
+each solve at the last step's root and returns the next memory
+(:mod:`symbolic.law`).
 
 * Zhai's explicit two-step method (Zhai, IJNME 39, 1996, 4199-4214), with
   psi = phi = 1/2::
@@ -29,38 +33,69 @@ DECIMATIONS = (1, 2, 5, 10, 20, 50, 100, 200, 500)
 SAMPLES_PER_CHUNK = 50
 
 
+def memory_size(function: ca.Function) -> int:
+    """n_z of an acceleration or outputs function: the size of its solver-memory input (0 if none)."""
+    return function.size1_in(4) if function.n_in() > 4 else 0
+
+
+def carry_size(n: int, n_memory: int = 0) -> int:
+    return 3 * n + 1 + n_memory
+
+
 def _split(carry, n):
     return carry[:n], carry[n:2 * n], carry[2 * n:3 * n], carry[3 * n]
+
+
+def _memory(carry, n):
+    return carry[3 * n + 1:]
 
 
 def _time(step_count, dt):
     return step_count * dt
 
 
+def accelerate(acceleration: ca.Function, q, v, t, p, z):
+    """(q_ddot, next solver memory): a warm acceleration call, or a plain one that leaves z (empty) as is."""
+    if memory_size(acceleration):
+        a, z_next = acceleration(q, v, t, p, z)
+        return a, z_next
+    return acceleration(q, v, t, p), z
+
+
+def evaluate_outputs(outputs: ca.Function, q, v, t, p, z):
+    return outputs(q, v, t, p, z) if memory_size(outputs) else outputs(q, v, t, p)
+
+
+def _carry_symbols(acceleration: ca.Function, n: int, n_p: int):
+    size = carry_size(n, memory_size(acceleration))
+    return ca.MX.sym("carry", size), ca.MX.sym("dt"), ca.MX.sym("parameters", n_p)
+
+
 def zhai_step(acceleration: ca.Function, n: int, n_p: int) -> ca.Function:
-    c, dt, p = ca.MX.sym("carry", 3 * n + 1), ca.MX.sym("dt"), ca.MX.sym("parameters", n_p)
+    c, dt, p = _carry_symbols(acceleration, n, n_p)
     q, v, a_prev, k = _split(c, n)
-    a = acceleration(q, v, _time(k, dt), p)
+    a, z = accelerate(acceleration, q, v, _time(k, dt), p, _memory(c, n))
     q_next = q + v * dt + (0.5 + ZHAI_PSI) * a * dt ** 2 - ZHAI_PSI * a_prev * dt ** 2
     v_next = v + (1 + ZHAI_PHI) * a * dt - ZHAI_PHI * a_prev * dt
-    return ca.Function("step_zhai", [c, dt, p], [ca.vertcat(q_next, v_next, a, k + 1)],
+    return ca.Function("step_zhai", [c, dt, p], [ca.vertcat(q_next, v_next, a, k + 1, z)],
                        ["carry", "dt", "parameters"], ["carry_next"])
 
 
 def rk4_step(acceleration: ca.Function, n: int, n_p: int) -> ca.Function:
-    c, dt, p = ca.MX.sym("carry", 3 * n + 1), ca.MX.sym("dt"), ca.MX.sym("parameters", n_p)
+    """Each stage's solves start warm from the previous stage's; the carry keeps the last stage's memory."""
+    c, dt, p = _carry_symbols(acceleration, n, n_p)
     q, v, _, k = _split(c, n)
     t = _time(k, dt)
-    a1 = acceleration(q, v, t, p)
+    a1, z = accelerate(acceleration, q, v, t, p, _memory(c, n))
     q2, v2 = q + dt / 2 * v, v + dt / 2 * a1
-    a2 = acceleration(q2, v2, t + dt / 2, p)
+    a2, z = accelerate(acceleration, q2, v2, t + dt / 2, p, z)
     q3, v3 = q + dt / 2 * v2, v + dt / 2 * a2
-    a3 = acceleration(q3, v3, t + dt / 2, p)
+    a3, z = accelerate(acceleration, q3, v3, t + dt / 2, p, z)
     q4, v4 = q + dt * v3, v + dt * a3
-    a4 = acceleration(q4, v4, t + dt, p)
+    a4, z = accelerate(acceleration, q4, v4, t + dt, p, z)
     q_next = q + dt / 6 * (v + 2 * v2 + 2 * v3 + v4)
     v_next = v + dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
-    return ca.Function("step_rk4", [c, dt, p], [ca.vertcat(q_next, v_next, a1, k + 1)],
+    return ca.Function("step_rk4", [c, dt, p], [ca.vertcat(q_next, v_next, a1, k + 1, z)],
                        ["carry", "dt", "parameters"], ["carry_next"])
 
 
@@ -96,14 +131,19 @@ def repeated(step: ca.Function, times: int) -> ca.Function:
 
 def chunk(step: ca.Function, outputs: ca.Function, n: int, decimation: int,
           samples: int = SAMPLES_PER_CHUNK) -> ca.Function:
-    """``samples`` output samples, each ``decimation`` steps apart, from one call."""
+    """``samples`` output samples, each ``decimation`` steps apart, from one call.
+
+    ``outputs`` is ``outputs_warm`` for a model with a solver memory: each sample's solves
+    start from the carried memory of the step before it.
+    """
     method = step.name().removeprefix("step_")
     advance = repeated(step, decimation)
-    c, dt, p = ca.MX.sym("carry", 3 * n + 1), ca.MX.sym("dt"), ca.MX.sym("parameters", step.sparsity_in(2))
+    c, dt, p = ca.MX.sym("carry", step.size1_in(0)), ca.MX.sym("dt"), ca.MX.sym("parameters", step.sparsity_in(2))
     c_next = advance(c, dt, p)
     q, v, _, k = _split(c_next, n)
     t = _time(k, dt)
-    sample = ca.Function(f"sample_{method}_{decimation}", [c, dt, p], [c_next, ca.vertcat(t, q, v, outputs(q, v, t, p))],
+    y = evaluate_outputs(outputs, q, v, t, p, _memory(c_next, n))
+    sample = ca.Function(f"sample_{method}_{decimation}", [c, dt, p], [c_next, ca.vertcat(t, q, v, y)],
                          ["carry", "dt", "parameters"], ["carry_next", "row"])
     carry, rows = c, []
     for _ in range(samples):

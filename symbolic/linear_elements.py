@@ -16,12 +16,27 @@ keeps the generated code small for the track's hundreds of elements.
 
 Working from the elongation lets the two ends live in different frames (a motor
 frame against the vehicle frame): only Delta has to be written in one frame.
+
+Rail pads: an element may say that its elongation contains sign * w_i, the ring rail's
+displacement at sleeper i (a :class:`~symbolic.rail_transform.RailSeat`). Those gradient
+entries (a dense row over the rail's 2K + 1 modes) are then left out of G and applied for
+all the seats on one rail at once by the fast transform of ``rail_transform.py``::
+
+    Delta = G_0 q + P Psi q_r,   T = F0 + k o Delta + c o Delta_dot,   Q = -G_0' T - E Psi' P' T
+
+with G_0 the rest of G, P (elements x sleepers) the seats' signs, Psi (sleepers x modes) the
+mode shapes at the sleepers (``rail_transform.sleeper_values_function``; Psi' is
+``modal_sums_function``) and E the rail's columns among the coordinates. If all the seats
+of a rail have the same stiffness and damping expressions, k and c, then
+k Psi q_r + c Psi q_r_dot = Psi (k q_r + c q_r_dot), which is transformed once.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
 import sympy as sp
+
+from .rail_transform import RailSeat
 
 
 def linear_coefficients(expr, symbols) -> dict:
@@ -48,6 +63,7 @@ class Element:
     stiffness: object
     damping: object
     preload: object = sp.Integer(0)  # tension at Delta = 0 (negative: a spring carrying weight in compression)
+    rail_seat: RailSeat | None = None  # the part of the gradient that is sign * (mode shapes at a sleeper)
 
 
 @dataclass
@@ -61,17 +77,24 @@ class LinearElements:
         self._q = {c.symbol: c.name for c in self.coordinates}
         self._symbols = set(self._q)
 
-    def add(self, name: str, elongation, stiffness, damping=0, preload=0) -> Element:
-        """A spring-damper whose elongation (linear and homogeneous in q) is given; tension F0 + k D + c D_dot."""
+    def add(self, name: str, elongation, stiffness, damping=0, preload=0, rail_seat: RailSeat | None = None) -> Element:
+        """A spring-damper whose elongation (linear and homogeneous in q) is given; tension F0 + k D + c D_dot.
+
+        ``rail_seat``: the elongation contains sign * w_i of a ring rail (checked against the gradient).
+        """
         gradient = linear_coefficients(elongation, self._symbols)
         element = Element(name, {self._q[s]: c for s, c in gradient.items() if c != 0},
-                          sp.sympify(stiffness), sp.sympify(damping), sp.sympify(preload))
+                          sp.sympify(stiffness), sp.sympify(damping), sp.sympify(preload), rail_seat)
+        if rail_seat is not None:
+            check_rail_seat(element)
         self.elements.append(element)
         return element
 
-    def add_between(self, name: str, displacement_a, displacement_b, stiffness, damping=0, preload=0) -> Element:
+    def add_between(self, name: str, displacement_a, displacement_b, stiffness, damping=0, preload=0,
+                    rail_seat: RailSeat | None = None) -> Element:
         """A spring-damper from a to b along one axis: elongation u_b - u_a."""
-        return self.add(name, sp.sympify(displacement_b) - sp.sympify(displacement_a), stiffness, damping, preload)
+        return self.add(name, sp.sympify(displacement_b) - sp.sympify(displacement_a), stiffness, damping, preload,
+                        rail_seat)
 
     def elongation(self, element: Element):
         """Delta = g . q as a sympy expression (for outputs)."""
@@ -83,8 +106,41 @@ class LinearElements:
         return element.preload + element.stiffness * self.elongation(element) + element.damping * rate
 
 
+SEAT_TOLERANCE = 1e-15  # a few units in the last place of mode values |psi| <= 1 rounded by two routes
+
+
+def check_rail_seat(element: Element) -> None:
+    """The gradient's entries on the seat's rail modes must be sign * psi_j(theta_i), the transform's row."""
+    seat = element.rail_seat
+    for name, value in zip(seat.modes.coordinates, seat.modes.values_at(seat.sleeper)):
+        coefficient = sp.sympify(element.gradient.get(name, 0))
+        if not coefficient.is_number or abs(float(coefficient) - seat.sign * value) > SEAT_TOLERANCE:
+            raise ValueError(f"{element.name}: d elongation / d {name} = {coefficient}, but the rail seat at "
+                             f"sleeper {seat.sleeper} says {seat.sign * value!r}")
+
+
+def rail_seat_groups(elements: list) -> dict:
+    """Rows of the elements seated on each rail (SleeperModes -> rows), in order of first appearance."""
+    groups: dict = {}
+    for row, e in enumerate(elements):
+        if e.rail_seat is not None:
+            groups.setdefault(e.rail_seat.modes, []).append(row)
+    return groups
+
+
+def shared_stiffness_and_damping(elements: list, rows: list):
+    """(k, c) if every element of ``rows`` has the same stiffness and damping expressions, else None."""
+    first = elements[rows[0]]
+    if all(elements[r].stiffness == first.stiffness and elements[r].damping == first.damping for r in rows):
+        return first.stiffness, first.damping
+    return None
+
+
 def assemble(elements: list, coordinate_names: list, translate, q, q_dot):
-    """(Q, V): generalized forces -G'(F0 + k o Gq + c o Gq_dot) and the strain energy F0.D + k D^2/2, as MX."""
+    """(Q, V): generalized forces -G'(F0 + k o Gq + c o Gq_dot) and the strain energy F0.D + k D^2/2, as MX.
+
+    Rail seats (``Element.rail_seat``) enter through the rail transform instead of dense rows of G.
+    """
     import casadi as ca
     n_e, n = len(elements), len(coordinate_names)
     if n_e == 0:
@@ -92,7 +148,10 @@ def assemble(elements: list, coordinate_names: list, translate, q, q_dot):
     index = {name: i for i, name in enumerate(coordinate_names)}
     numeric, parametric = {}, {}
     for row, e in enumerate(elements):
+        on_transform = set(e.rail_seat.modes.coordinates) if e.rail_seat is not None else set()
         for name, coefficient in e.gradient.items():
+            if name in on_transform:
+                continue
             key = (row, index[name])
             if coefficient.is_number:
                 numeric[key] = numeric.get(key, 0.0) + float(coefficient)
@@ -116,6 +175,18 @@ def assemble(elements: list, coordinate_names: list, translate, q, q_dot):
     c = ca.vertcat(*[ca.MX(translate(e.damping)) for e in elements])
     stretch = times_g(q)
     tension = k * stretch + c * times_g(q_dot)
+    seats = [RailSeatGroup.of(modes, rows, elements, index) for modes, rows in rail_seat_groups(elements).items()]
+    for group in seats:
+        rail_q, rail_q_dot = q[group.columns], q_dot[group.columns]
+        rail = group.on_rows(group.modes.at_sleepers(rail_q))
+        stretch = _add_at(stretch, group.rows, rail)
+        shared = shared_stiffness_and_damping(elements, group.rows)
+        if shared is not None:  # k Psi q_r + c Psi q_r_dot = Psi (k q_r + c q_r_dot): one transform
+            k_seat, c_seat = (ca.MX(translate(x)) for x in shared)
+            seated = group.on_rows(group.modes.at_sleepers(k_seat * rail_q + c_seat * rail_q_dot))
+        else:
+            seated = k[group.rows] * rail + c[group.rows] * group.on_rows(group.modes.at_sleepers(rail_q_dot))
+        tension = _add_at(tension, group.rows, seated)
     energy = ca.dot(k, stretch ** 2) / 2
     preloaded = [i for i, e in enumerate(elements) if e.preload != 0]
     if preloaded:
@@ -124,7 +195,56 @@ def assemble(elements: list, coordinate_names: list, translate, q, q_dot):
             f0[i] = ca.MX(translate(elements[i].preload))
         tension = tension + f0
         energy = energy + ca.dot(f0, stretch)
-    return -times_g_transposed(tension), energy
+    forces = -times_g_transposed(tension)
+    for group in seats:
+        forces = _add_at(forces, group.columns, -group.modes.loads(group.at_sleepers(tension[group.rows])))
+    return forces, energy
+
+
+@dataclass(frozen=True)
+class RailSeatGroup:
+    """The elements seated on one rail: their rows, sleepers and signs, and the rail's coordinate columns.
+
+    on_rows(w) = sign_r w_(i_r) for the rows r; at_sleepers(t) = sum_r sign_r t_r at each sleeper i
+    (P' t, P the rows-by-sleepers matrix of the signs): plain indexing when every sleeper has one
+    seat of sign +1, a small constant product otherwise.
+    """
+
+    modes: object  # rail_transform.SleeperModes
+    rows: list
+    sleepers: list
+    signs: list
+    columns: list
+
+    @classmethod
+    def of(cls, modes, rows: list, elements: list, index: dict) -> "RailSeatGroup":
+        return cls(modes, list(rows), [elements[r].rail_seat.sleeper for r in rows],
+                   [elements[r].rail_seat.sign for r in rows], [index[name] for name in modes.coordinates])
+
+    def one_positive_seat_per_sleeper(self) -> bool:
+        return sorted(self.sleepers) == list(range(self.modes.sleepers)) and all(s == 1 for s in self.signs)
+
+    def on_rows(self, at_sleepers):
+        import casadi as ca
+        picked = at_sleepers[self.sleepers]
+        return picked if all(s == 1 for s in self.signs) else ca.DM(self.signs) * picked
+
+    def at_sleepers(self, on_rows):
+        import casadi as ca
+        if self.one_positive_seat_per_sleeper():
+            position = {sleeper: j for j, sleeper in enumerate(self.sleepers)}
+            return on_rows[[position[i] for i in range(self.modes.sleepers)]]
+        signs = _sparse_dm({(i, j): float(s) for j, (i, s) in enumerate(zip(self.sleepers, self.signs))},
+                           self.modes.sleepers, len(self.rows))
+        return ca.mtimes(signs, on_rows)
+
+
+def _add_at(vector, indices: list, values):
+    """``vector`` with ``values`` added at ``indices`` (CasADi updates the work vector in place)."""
+    import casadi as ca
+    out = ca.MX(vector)
+    out[indices] = vector[indices] + values
+    return out
 
 
 def _sparse_dm(entries: dict, rows: int, cols: int):

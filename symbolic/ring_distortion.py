@@ -47,6 +47,17 @@ g(a) = a - sum N_k b_k is, along the load
 direction, increasing and concave (N(free) convex), so Newton from a = 0
 approaches the root from below without overshoot.
 
+Warm start across time steps (the law's ``memory``, see :mod:`symbolic.law`): the
+time loop carries the amplitudes a of the last call and each roller's last
+solve (s, slope, margin, free approach). The warm kernel starts the coupling
+at the carried a and every roller at its Newton predictor from the carried
+root, and takes :data:`WARM_COUPLING_STEPS` coupling steps with
+:data:`WARM_ROLLER_STEPS` roller steps per pass instead of the cold solve's
+``newton_steps`` and :data:`ROLLER_STEPS_PER_PASS`. Between two time steps the
+rings move by a small fraction of the rollers' deflection, so the carried root
+is within the quadratic range of Newton's method; the warm solve then agrees
+with the cold one to its residual (tests/test_warm_start.py).
+
 Everything in the iteration is built under ``sp.evaluate(False)`` as in
 bearing_flexible: every iterate and every pivot is one shared node of the
 expression DAG, which the CasADi translation (memoized per node) keeps.
@@ -78,6 +89,10 @@ NEWTON_STEPS = 3  # default number of outer (coupling) Newton steps
 # and a 49-state grid to 40 kN): with 3 or 4 coupling steps the worst coupled residuals equal those
 # of 5 steps in every pass (tests/test_ring_distortion.py); 4, 4, ... or 5, 5, 3, ... do not.
 ROLLER_STEPS_PER_PASS = (bf.NEWTON_STEPS - 1, bf.NEWTON_STEPS, 4, 2)
+# The warm solve (module docstring): coupling steps from the carried amplitudes, and roller
+# Newton steps per pass, every pass starting at the predictor from the last root.
+WARM_COUPLING_STEPS = 3
+WARM_ROLLER_STEPS = (1,)
 AMPLITUDES = ("S0", "C1", "S1", "C2", "S2")
 DISTORTION_KEYS = tuple(f"{ring}_ring_distortion_k{k}" for ring in ("outer", "inner") for k in (0, 1, 2))
 
@@ -154,12 +169,30 @@ def solve_linear(matrix, rhs):
     return x
 
 
+def memory_ports(roller_count: int) -> tuple[Port, ...]:
+    """The solver memory of the distorted bearing: the coupling amplitudes and each roller's last solve."""
+    z = roller_count
+    return (Port("coupling_amplitudes", "N", "Load amplitudes a = sum N_k (1, cos, sin, cos 2, sin 2) psi_k of the "
+                 "last solve", 5),
+            Port("roller_deflection_root", "m", "Inner-contact deflection s of each roller at the last solve", z,
+                 (ROLLER_DIMENSION,)),
+            Port("roller_newton_slope", "1", "d residual/ds of each roller's series equation at the last solve", z,
+                 (ROLLER_DIMENSION,)),
+            Port("roller_contact_margin", "m", "Free approach beyond contact onset of each roller at the last solve "
+                 "(> 0: in contact)", z, (ROLLER_DIMENSION,)),
+            Port("roller_free_approach", "m", "Free approach of each roller at the last solve", z, (ROLLER_DIMENSION,)))
+
+
 def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS,
-                          roller_steps: tuple[int, ...] = ROLLER_STEPS_PER_PASS) -> Law:
-    if newton_steps < 0:
-        raise ValueError("newton_steps must be >= 0")
-    if not roller_steps or min(roller_steps) < 0:
-        raise ValueError("roller_steps must be a non-empty tuple of step counts >= 0")
+                          roller_steps: tuple[int, ...] = ROLLER_STEPS_PER_PASS,
+                          warm_newton_steps: int = WARM_COUPLING_STEPS,
+                          warm_roller_steps: tuple[int, ...] = WARM_ROLLER_STEPS) -> Law:
+    if newton_steps < 0 or warm_newton_steps < 0:
+        raise ValueError("newton_steps and warm_newton_steps must be >= 0")
+    for steps in (roller_steps, warm_roller_steps):
+        if not steps or min(steps) < 0:
+            raise ValueError("roller_steps and warm_roller_steps must be non-empty tuples of step counts >= 0")
+    memory = memory_ports(roller_count)
     flexible = bf.flexible_bearing_law(roller_count)
     distortion = distortion_parameters("db")
     distortion_ports = ports(list(distortion.values()), {p.name: key for key, p in distortion.items()})
@@ -220,20 +253,26 @@ def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS,
                     return list(offset)
                 return [sum((kb * ai for kb, ai in zip(kb_j, a)), off) for kb_j, off in zip(weighted, offset)]
 
-            states = [None] * z  # each roller's last solve, for the warm start of the next pass
+            warm = memory[0].name in v
+            if warm:  # start from the last call's solve (module docstring)
+                a = list(v["coupling_amplitudes"])
+                states = [tuple(v[port.name][j] for port in memory[1:]) for j in range(z)]
+                coupling_steps, pass_steps = warm_newton_steps, warm_roller_steps
+            else:
+                a, states = None, [None] * z  # states: each roller's last solve, for the next pass's start
+                coupling_steps, pass_steps = newton_steps, roller_steps
             passes = []
 
             def loads_at(a):
                 dist = distortions(a)
                 free = [f - d for f, d in zip(rigid_free, dist)]
-                steps = roller_steps[min(len(passes), len(roller_steps) - 1)]
+                steps = pass_steps[min(len(passes), len(pass_steps) - 1)]
                 passes.append(steps)
                 solved = [solve_with_slope(roller, f, prev, steps) for f, prev in zip(free, states)]
                 states[:] = [state for _, _, state in solved]
                 return dist, free, [n for n, _, _ in solved], [c for _, c, _ in solved]
 
-            a = None
-            for _ in range(newton_steps):
+            for _ in range(coupling_steps):
                 _, _, loads, slopes = loads_at(a)
                 current = a if a is not None else [sp.Integer(0)] * 5
                 residual = [current[i] - sum(n * b[i] for n, b in zip(loads, basis)) for i in range(5)]
@@ -258,15 +297,20 @@ def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS,
                 energy = energy + roller.potential(n_i, fr)
                 outer.append(n_i + f_c)
                 film_inner.append(bf.film(films[0], n_i, q_f))
+        remembered = {"coupling_amplitudes": list(a) if a is not None else [sp.Integer(0)] * 5}
+        for k, port in enumerate(memory[1:]):
+            remembered[port.name] = [state[k] for state in states]
         return {"force_x": f_x, "force_z": f_z, "roller_load": loads, "roller_outer_load": outer,
                 "roller_azimuth": azimuths, "potential_energy": energy,
                 "film_thickness_inner": film_inner, "inner_ring_expansion": expansion,
-                "ring_distortion": dist}
+                "ring_distortion": dist, **remembered}
 
     return Law("bearing_forces_flexible",
                flexible.doc + "; with ring distortion (paper Eqs. 11, 24): free_j reduced by "
                "u_j = sum_k N_k [K0 + K1 cos(psi_j - psi_k) + K2 cos 2(psi_j - psi_k)] (inner + outer K) "
                "+ F_c Z K0_outer, coupled through the load amplitudes a = sum N_k (1, cos, sin, cos 2, sin 2) psi_k, "
                f"solved by {newton_steps} unrolled Newton steps from a = 0 (roller solves warm started after the "
-               f"first pass, {', '.join(map(str, roller_steps))} roller Newton steps per pass); potential adds N^T C N / 2",
-               flexible.inputs + distortion_ports, outputs, build)
+               f"first pass, {', '.join(map(str, roller_steps))} roller Newton steps per pass; warm from the last "
+               f"call: {warm_newton_steps} coupling steps, {', '.join(map(str, warm_roller_steps))} roller steps per "
+               f"pass); potential adds N^T C N / 2",
+               flexible.inputs + distortion_ports, outputs, build, memory)

@@ -43,31 +43,46 @@ def _inlined(f: ca.Function, args):
 
 
 def tangent_function(f: ca.Function, name: str, n_base: int, m: int = DIRECTIONS, expand: bool = False) -> ca.Function:
-    """(f(q, v, t, p), J_q dq + J_v dv + J_p [dp; 0]) for m directions, by forward AD."""
-    q, v, t, p = (ca.MX.sym(f.name_in(i), f.sparsity_in(i)) for i in range(4))
+    """(f(q, v, t, p), J_q dq + J_v dv + J_p [dp; 0]) for m directions, by forward AD.
+
+    For a warm function (a fifth input, the solver memory z) the memory is an input that gets
+    no tangent and the next memory an extra output: z only sets where the solves start, and
+    at their convergence the solution, and so its tangent, does not depend on it.
+    """
+    warm = integrators.memory_size(f) > 0
+    x = [ca.MX.sym(f.name_in(i), f.sparsity_in(i)) for i in range(5 if warm else 4)]
+    q, v, t, p = x[:4]
     n, n_p = f.size1_in(0), f.size1_in(3)
     dq, dv, dp = ca.MX.sym("dq", n, m), ca.MX.sym("dq_dot", n, m), ca.MX.sym("dparameters", n_base, m)
-    value = _inlined(f, (q, v, t, p))[0]
+    values = _inlined(f, x)
     seed_p = dp if n_p == n_base else ca.vertcat(dp, ca.MX(n_p - n_base, m))
-    tangent = ca.jtimes(value, ca.vertcat(q, v, p), ca.vertcat(dq, dv, seed_p))
+    tangent = ca.jtimes(values[0], ca.vertcat(q, v, p), ca.vertcat(dq, dv, seed_p))
     out = f.name_out(0)
-    g = ca.Function(name, [q, v, t, p, dq, dv, dp], [value, tangent],
-                    [f.name_in(0), f.name_in(1), f.name_in(2), f.name_in(3), "dq", "dq_dot", "dparameters"],
-                    [out, f"d{out}"], {"cse": True})
+    in_names = [f.name_in(i) for i in range(4)] + ["dq", "dq_dot", "dparameters"]
+    g = ca.Function(name, [q, v, t, p, dq, dv, dp] + x[4:], [values[0], tangent] + list(values[1:]),
+                    in_names + [f.name_in(i) for i in range(4, len(x))],
+                    [out, f"d{out}"] + [f.name_out(i) for i in range(1, f.n_out())], {"cse": True})
     return g.expand(name, {"cse": True}) if expand else g
+
+
+def _tangent_call(f: ca.Function, q, v, t, p, dq, dv, dp, z):
+    """(value, tangent, next memory) of a tangent function; z passes unchanged where f returns none."""
+    results = f(q, v, t, p, dq, dv, dp, z) if f.n_in() > 7 else f(q, v, t, p, dq, dv, dp)
+    return results[0], results[1], results[2] if len(results) > 2 else z
 
 
 def tangent_step_zhai(acceleration_tangent: ca.Function, n: int, m: int = DIRECTIONS) -> ca.Function:
     """One Zhai step of the carry and of its m tangents (module docstring)."""
     n_p, n_base = acceleration_tangent.size1_in(3), acceleration_tangent.size1_in(6)
-    c, tan = ca.MX.sym("carry", 3 * n + 1), ca.MX.sym("tangent", 3 * n, m)
+    n_z = acceleration_tangent.size1_in(7) if acceleration_tangent.n_in() > 7 else 0
+    c, tan = ca.MX.sym("carry", integrators.carry_size(n, n_z)), ca.MX.sym("tangent", 3 * n, m)
     dt, p, dp = ca.MX.sym("dt"), ca.MX.sym("parameters", n_p), ca.MX.sym("dparameters", n_base, m)
     q, v, a_prev, k = c[:n], c[n:2 * n], c[2 * n:3 * n], c[3 * n]
     dq, dv, da_prev = tan[:n, :], tan[n:2 * n, :], tan[2 * n:, :]
-    a, da = acceleration_tangent(q, v, k * dt, p, dq, dv, dp)
+    a, da, z = _tangent_call(acceleration_tangent, q, v, k * dt, p, dq, dv, dp, c[3 * n + 1:])
     psi, phi = integrators.ZHAI_PSI, integrators.ZHAI_PHI
     c_next = ca.vertcat(q + v * dt + (0.5 + psi) * a * dt ** 2 - psi * a_prev * dt ** 2,
-                        v + (1 + phi) * a * dt - phi * a_prev * dt, a, k + 1)
+                        v + (1 + phi) * a * dt - phi * a_prev * dt, a, k + 1, z)
     tan_next = ca.vertcat(dq + dv * dt + (0.5 + psi) * da * dt ** 2 - psi * da_prev * dt ** 2,
                           dv + (1 + phi) * da * dt - phi * da_prev * dt, da)
     return ca.Function("tangent_step_zhai", [c, tan, dt, p, dp], [c_next, tan_next],
@@ -87,7 +102,7 @@ def tangent_chunk(step: ca.Function, outputs_tangent: ca.Function, n: int, decim
     q, v, k = c_next[:n], c_next[n:2 * n], c_next[3 * n]
     t = k * dt
     dq, dv = tan_next[:n, :], tan_next[n:2 * n, :]
-    y, dy = outputs_tangent(q, v, t, p, dq, dv, dp)
+    y, dy, _ = _tangent_call(outputs_tangent, q, v, t, p, dq, dv, dp, c_next[3 * n + 1:])
     sample = ca.Function(f"tangent_sample_zhai_{decimation}", [c, tan, dt, p, dp],
                          [c_next, tan_next, ca.vertcat(t, q, v, y), ca.vertcat(dq, dv, dy)],
                          ["carry", "tangent", "dt", "parameters", "dparameters"],

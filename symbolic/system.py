@@ -187,8 +187,10 @@ def _laws_of(system: MechanicalSystem) -> list[Law]:
     return list(seen.values())
 
 
-def _lean_kernels(system: MechanicalSystem, kernels: dict, forces: list) -> dict:
-    """Each kernel restricted to the outputs that the generalized forces or interaction inputs read."""
+def _lean_kernels(system: MechanicalSystem, kernels: dict, forces: list, purpose: str = "motion") -> dict:
+    """Each kernel restricted to the outputs that ``forces`` (expressions: the generalized forces, and
+    for the outputs function the outputs too) or the interaction inputs read (and, for a warm kernel,
+    its next solver memory)."""
     used: set = set()
     for f in forces:
         used |= sp.sympify(f).free_symbols
@@ -201,6 +203,7 @@ def _lean_kernels(system: MechanicalSystem, kernels: dict, forces: list) -> dict
             sym = inter.output_symbol(port.name)
             if set(sym if isinstance(sym, list) else [sym]) & used:
                 needed.setdefault(inter.law.name, set()).add(port.name)
+        needed.setdefault(inter.law.name, set()).update(f"{port.name}_next" for port in inter.law.memory)
     lean = {}
     for name, full in kernels.items():
         keep = [i for i in range(full.n_out()) if full.name_out(i) in needed.get(name, set())]
@@ -209,20 +212,31 @@ def _lean_kernels(system: MechanicalSystem, kernels: dict, forces: list) -> dict
             continue
         sx_in = full.sx_in()
         sx_out = full.call(sx_in)
-        lean[name] = ca.Function(f"{name}_motion", sx_in, [sx_out[i] for i in keep],
+        lean[name] = ca.Function(f"{name}_{purpose}", sx_in, [sx_out[i] for i in keep],
                                  [full.name_in(i) for i in range(full.n_in())], [full.name_out(i) for i in keep])
     return lean
 
 
-def _translator(system: MechanicalSystem, bindings: dict, table, kernels: dict) -> Translator:
-    """A translator with every interaction's kernel called in order and its outputs bound."""
+def _translator(system: MechanicalSystem, bindings: dict, table, kernels: dict, memory: dict | None = None):
+    """A translator with every interaction's kernel called in order and its outputs bound.
+
+    With ``memory`` (interaction name -> {memory port: MX slice of the solver memory}), the
+    laws with a solver memory are called warm (``kernels`` holds their warm kernels) and
+    the translator's ``remembered`` lists their next memory, in the layout's order.
+    """
     tr = Translator(bindings)
+    tr.remembered = []
     if system.excitation is not None:
         _bind_excitation(system.excitation, tr, table)
     for inter in system.interactions:
         kernel = kernels[inter.law.name]
         args = [tr(inter.inputs[port.name]) for port in inter.law.inputs]
+        warm = memory is not None and bool(inter.law.memory)
+        if warm:
+            args += [memory[inter.name][port.name] for port in inter.law.memory]
         results = dict(zip([kernel.name_out(i) for i in range(kernel.n_out())], kernel.call(args)))
+        if warm:
+            tr.remembered += [results[f"{port.name}_next"] for port in inter.law.memory]
         for port in inter.law.outputs:
             if port.name not in results:
                 continue
@@ -255,11 +269,26 @@ def _bind_excitation(excitation: Excitation, tr: Translator, table) -> None:
             tr.bind(symbol, left + fraction * (right - left))
 
 
+def memory_layout(system: MechanicalSystem) -> list:
+    """(interaction name, memory port, offset) of every solver memory slot, in interaction order."""
+    layout, offset = [], 0
+    for inter in system.interactions:
+        for port in inter.law.memory:
+            layout.append((inter.name, port, offset))
+            offset += port.size
+    return layout
+
+
 @dataclass
 class CasadiSystem:
     functions: dict  # name -> ca.Function
     kernels: dict  # law name -> ca.Function (SX)
     output_layout: list  # (Output, offset)
+    memory_layout: list = field(default_factory=list)  # (interaction name, Port, offset)
+
+    @property
+    def memory_size(self) -> int:
+        return sum(port.size for _, port, _ in self.memory_layout)
 
 
 def build_functions(system: MechanicalSystem) -> CasadiSystem:
@@ -289,22 +318,12 @@ def build_functions(system: MechanicalSystem) -> CasadiSystem:
     acceleration_function = ca.Function("acceleration", args, [acceleration], names, ["q_ddot"])
 
     tr = _translator(system, bindings, p[n_p:], kernels)
-    # outputs may name accelerations as <coordinate>_ddot: a call of the function, not a copy of its graph
-    acceleration_call = acceleration_function(q, q_dot, t, p)
-    for i, c in enumerate(system.coordinates):
-        tr.bind(sp.Symbol(f"{c.name}_ddot", real=True), acceleration_call[i])
-
-    def vec(exprs):
-        return ca.vertcat(*[ca.MX(tr(e)) for e in exprs])
+    # the outputs call kernels pruned to what the outputs and the forces read (no strain energy)
+    reported = forces + _output_expressions(system)
+    tr_out = _translator(system, bindings, p[n_p:], _lean_kernels(system, kernels, reported, "outputs"))
+    y, layout = _outputs_vector(system, tr_out, _acceleration(system, tr_out, forces, element_forces))
 
     element_energy = assemble(system.linear_elements, [c.name for c in system.coordinates], tr, q, q_dot)[1]
-    layout, pieces, offset = [], [], 0
-    for out in system.outputs():
-        exprs = out.expression if isinstance(out.expression, (list, tuple)) else [out.expression]
-        pieces.append(vec(exprs))
-        layout.append((out, offset))
-        offset += out.size
-    y = ca.vertcat(*pieces)
     kinetic = ca.MX(tr(system.kinetic_energy()))
     potential = ca.MX(tr(system.potential_energy())) + element_energy
     functions = {
@@ -316,6 +335,10 @@ def build_functions(system: MechanicalSystem) -> CasadiSystem:
             "acceleration_jacobian", args, [ca.jacobian(acceleration, q), ca.jacobian(acceleration, q_dot)],
             names, ["d_q_ddot_d_q", "d_q_ddot_d_q_dot"]),
     }
+    memory = memory_layout(system)
+    if memory:
+        functions.update(_warm_functions(system, bindings, p[n_p:], kernels, forces, element_forces, tr, memory,
+                                         args, names))
     if system.steady_rates:
         functions["steady_velocity"] = _steady_velocity(system, tr, p)
     if system.excitation is not None:
@@ -323,7 +346,73 @@ def build_functions(system: MechanicalSystem) -> CasadiSystem:
         functions["excitation_positions"] = ca.Function(
             "excitation_positions", [t, p], [ca.vertcat(*[ca.MX(tr(x)) for x in positions])],
             ["time", "parameters"], ["positions"])
-    return CasadiSystem(functions, kernels, layout)
+    return CasadiSystem(functions, kernels, layout, memory)
+
+
+def _output_expressions(system: MechanicalSystem) -> list:
+    exprs = []
+    for out in system.outputs():
+        exprs += out.expression if isinstance(out.expression, (list, tuple)) else [out.expression]
+    return exprs
+
+
+def _acceleration(system: MechanicalSystem, tr: Translator, forces: list, element_forces):
+    """q_ddot = (Q + element forces) / m from the kernel calls bound in ``tr``.
+
+    For the outputs, which may name accelerations as <coordinate>_ddot: their translator calls the
+    full kernels, whose forces are those of the lean ones, so the accelerations come with no
+    second evaluation of the kernels (a call of the acceleration function would be one).
+    """
+    generalized = ca.vertcat(*[ca.MX(tr(e)) for e in forces])
+    return (generalized + element_forces) / ca.vertcat(*[ca.MX(tr(m)) for m in system.mass])
+
+
+def _outputs_vector(system: MechanicalSystem, tr: Translator, acceleration):
+    """(y, layout): every output stacked, with <coordinate>_ddot bound to ``acceleration``."""
+    for i, c in enumerate(system.coordinates):
+        tr.bind(sp.Symbol(f"{c.name}_ddot", real=True), acceleration[i])
+    layout, pieces, offset = [], [], 0
+    for out in system.outputs():
+        exprs = out.expression if isinstance(out.expression, (list, tuple)) else [out.expression]
+        pieces.append(ca.vertcat(*[ca.MX(tr(e)) for e in exprs]))
+        layout.append((out, offset))
+        offset += out.size
+    return ca.vertcat(*pieces), layout
+
+
+def _warm_functions(system, bindings, table, kernels, forces, element_forces, tr_cold, memory, args, names) -> dict:
+    """The functions of a system whose laws carry a solver memory z (symbolic.law):
+
+    * ``acceleration_warm(q, q_dot, time, parameters, solver_memory) -> (q_ddot, solver_memory_next)``
+    * ``outputs_warm(q, q_dot, time, parameters, solver_memory) -> y``
+    * ``solver_memory(q, q_dot, time, parameters) -> solver_memory``: the cold solves' memory.
+
+    The time loop carries z from step to step, so each solve starts at the last root.
+    """
+    q, q_dot, t, p = args
+    z = ca.MX.sym("solver_memory", sum(port.size for _, port, _ in memory))
+    slices: dict = {}
+    for inter_name, port, offset in memory:
+        slices.setdefault(inter_name, {})[port.name] = z[offset:offset + port.size]
+    laws = {inter.law.name: inter.law for inter in system.interactions if inter.law.memory}
+    warm = {**kernels, **{name: law.to_casadi_warm() for name, law in laws.items()}}
+    tr_motion = _translator(system, bindings, table, _lean_kernels(system, warm, forces), slices)
+    generalized = ca.vertcat(*[ca.MX(tr_motion(e)) for e in forces])
+    q_ddot = (generalized + element_forces) / ca.vertcat(*[ca.MX(tr_motion(m)) for m in system.mass])
+    acceleration = ca.Function("acceleration_warm", [*args, z], [q_ddot, ca.vertcat(*tr_motion.remembered)],
+                               [*names, "solver_memory"], ["q_ddot", "solver_memory_next"])
+    tr = _translator(system, bindings, table,
+                     _lean_kernels(system, warm, forces + _output_expressions(system), "outputs"), slices)
+    y, _ = _outputs_vector(system, tr, _acceleration(system, tr, forces, element_forces))
+    start = {name: law.to_casadi_memory() for name, law in laws.items()}
+    pieces = []
+    for inter in system.interactions:
+        if inter.law.memory:
+            pieces += start[inter.law.name].call([tr_cold(inter.inputs[port.name]) for port in inter.law.inputs])
+    return {"acceleration_warm": acceleration,
+            "outputs_warm": ca.Function("outputs_warm", [*args, z], [y], [*names, "solver_memory"], ["y"]),
+            "solver_memory": ca.Function("solver_memory", list(args), [ca.vertcat(*pieces)], names,
+                                         ["solver_memory"])}
 
 
 def _steady_velocity(system: MechanicalSystem, tr: Translator, p) -> ca.Function:

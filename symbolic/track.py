@@ -38,6 +38,7 @@ from .body import RigidBody
 from .law import Law
 from .linear_elements import LinearElements
 from .quantities import Coordinate, Port, bounded, nonnegative, positive
+from .rail_transform import RailSeat, SleeperModes
 
 RAILS = ("left", "right")  # left at y = +b, right at y = -b (conventions.py: y to the left)
 RAIL_SIDE_SIGN = {"left": 1, "right": -1}
@@ -161,6 +162,10 @@ class Rail:
         values = mode_values_at_sleeper(where[1], self.sleepers, self.pairs)
         return sp.Integer(0), self.displacement(values, rates)
 
+    def sleeper_modes(self) -> SleeperModes:
+        """The rail's modes sampled at the sleepers: the pads' coupling, applied by the fast transform."""
+        return SleeperModes(tuple(self.mode_names), self.sleepers, self.pairs)
+
     def at(self, mode_values) -> RailPoint:
         return RailPoint(self, tuple(mode_values))
 
@@ -232,15 +237,23 @@ class Track:
         return out
 
     def add_elements(self, elements: LinearElements) -> None:
-        """Pads (rail to sleeper), ballast (sleeper to block), subgrade (block to ground), shear (block to block)."""
+        """Pads (rail to sleeper), ballast (sleeper to block), subgrade (block to ground), shear (block to block).
+
+        A pad's elongation w_i - (z_i + y roll_i) holds the rail's displacement at sleeper i, a dense
+        row over the rail's modes: marked as a rail seat, it is applied by the fast transform
+        (``rail_transform.py``) for all sleepers at once.
+        """
         b = RAIL_HALF_GAUGE.symbol
+        rails = self.rails
+        modes = {side: rail.sleeper_modes() for side, rail in rails.items()}
         for i in range(self.sleepers):
             body = sleeper(i)
-            for side, rail in self.rails.items():
+            for side, rail in rails.items():
                 seat = (0, RAIL_SIDE_SIGN[side] * b, 0)
                 w = rail.point_displacement((("sleeper", i), RAIL_SIDE_SIGN[side] * b, 0))[1]
                 s = body.point_displacement(seat)[1]
-                elements.add_between(f"pad_{side}_{i}", s, w, PAD_STIFFNESS.symbol, PAD_DAMPING.symbol)
+                elements.add_between(f"pad_{side}_{i}", s, w, PAD_STIFFNESS.symbol, PAD_DAMPING.symbol,
+                                     rail_seat=RailSeat(modes[side], i, +1))
                 block = ballast(side, i)
                 elements.add_between(f"ballast_{side}_{i}", block.q("z"), s, BALLAST_STIFFNESS.symbol,
                                      BALLAST_DAMPING.symbol)

@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest 84fc16b22aa005d882aca9d29c60990ce6701a89e0e8c9a81a3fafe23063e993, CasADi 3.8.2
+ * symbolic source digest ea5d3b274a82ba6e854d9765ebaa37751fe035e474248d951288384cd371a86a, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
@@ -140,9 +140,9 @@
  *   outputs(q[10, 1], q_dot[10, 1], time[1, 1], parameters[65, 1]) -> (y[114, 1])
  *       y(q, q_dot, time, parameters): stacked outputs, layout in manifest 'outputs'
  *   step_zhai(carry[31, 1], dt[1, 1], parameters[65, 1]) -> (carry_next[31, 1])
- *       One step of Zhai's explicit two-step method on carry [q; q_dot; a_prev; step_count]
+ *       One step of Zhai's explicit two-step method on carry [q; q_dot; a_prev; step_count; solver_memory]
  *   step_rk4(carry[31, 1], dt[1, 1], parameters[65, 1]) -> (carry_next[31, 1])
- *       One classical Runge-Kutta step on carry [q; q_dot; a_prev; step_count]
+ *       One classical Runge-Kutta step on carry [q; q_dot; a_prev; step_count; solver_memory]
  *   chunk_zhai_1(carry[31, 1], dt[1, 1], parameters[65, 1]) -> (carry_end[31, 1], samples[135, 50])
  *       50 samples of 1 zhai steps each
  *   chunk_rk4_1(carry[31, 1], dt[1, 1], parameters[65, 1]) -> (carry_end[31, 1], samples[135, 50])

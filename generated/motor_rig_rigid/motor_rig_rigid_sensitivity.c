@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest 84fc16b22aa005d882aca9d29c60990ce6701a89e0e8c9a81a3fafe23063e993, CasADi 3.8.2
+ * symbolic source digest ea5d3b274a82ba6e854d9765ebaa37751fe035e474248d951288384cd371a86a, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
