@@ -25,7 +25,7 @@ from .errors import TmdynError
 
 BASE_FLAGS = ("-O3", "-fPIC", "-shared")
 # Both keep IEEE semantics and every result bit for bit (no -ffast-math, no FMA contraction on
-# the default x86-64 target): -fno-semantic-interposition lets the compiler inline CasADi's
+# the default x86-64 target; pow is the prelude's, below): -fno-semantic-interposition lets the compiler inline CasADi's
 # small helpers (casadi_sq, casadi_fmax, ...), which -fPIC otherwise calls through the PLT;
 # -fno-math-errno drops the errno side effect of the math functions, so sqrt is one instruction
 # and repeated sin/cos/pow calls of the same argument are computed once.
@@ -33,13 +33,21 @@ OPTIONAL_FLAGS = ("-fno-semantic-interposition", "-fno-math-errno")
 FLAGS = BASE_FLAGS + OPTIONAL_FLAGS  # what a compiler that accepts them all gets
 SUFFIX = ".dylib" if sys.platform == "darwin" else ".so"
 
-# Put in front of every generated source before compiling. An exact shortcut: C99 Annex F
-# (F.9.4.4) fixes pow(+-0, y) = +0 for y > 0 not an odd integer, which the library reaches only
-# through its special-case path; a rigid roller out of contact evaluates pow(max(delta, 0), 10/9)
-# at 0 every step. For a constant y (all the generated exponents) the test on y folds away.
-PRELUDE = b"""/* tmdyn compile prelude (runtime/compiler.py): exact fast path of pow at a zero base */
+# Put in front of every generated source before compiling: pow of the generated code (every
+# exponent is a constant, so the tests on y fold away at compile time).
+# * x > 0, y not an integer (the contact laws' 10/9, 9/10, the films' -0.13, ...): exp(y log x),
+#   30 % cheaper than glibc's correctly rounded pow; its relative error is about |y ln x| eps
+#   (log's rounding, amplified by exp): at most 5e-15 (23 eps) in a sweep of the models' exponents
+#   over their argument ranges (contact deflections 1e-9..1e-3 m, loads 1..1e7 N), far below any
+#   modelling or integration error. The virtual machine (no compiler) keeps the correctly rounded pow.
+# * x = 0, y > 0 not an odd integer: +0 exactly (C99 Annex F.9.4.4), which the library reaches only
+#   through its special-case path; a rigid roller out of contact evaluates pow(max(delta, 0), 10/9)
+#   at 0 every step.
+PRELUDE = b"""/* tmdyn compile prelude (runtime/compiler.py): pow by exp(y log x) for x > 0 and a
+   non-integer y, and exactly 0 at a zero base */
 #include <math.h>
 static inline double tmdyn_pow(double x, double y) {
+  if (x > 0.0 && isfinite(y) && y != floor(y)) return exp(y * log(x));
   if (x == 0.0 && y > 0.0 && fmod(y, 2.0) != 1.0) return 0.0;
   return pow(x, y);
 }

@@ -48,10 +48,12 @@ direction, increasing and concave (N(free) convex), so Newton from a = 0
 approaches the root from below without overshoot.
 
 Warm start across time steps (the law's ``memory``, see :mod:`symbolic.law`): the
-time loop carries the amplitudes a of the last call and each roller's last
+time loop carries the amplitudes a of the last two calls and each roller's last
 solve (s, slope, margin, free approach). The warm kernel starts the coupling
-at the carried a and every roller at its Newton predictor from the carried
-root, and takes :data:`WARM_COUPLING_STEPS` coupling steps with
+at the linear extrapolation 2 a_n - a_(n-1) of the carried amplitudes (the
+calls come at equal steps of time, so the start is second-order close) and
+every roller at its Newton predictor from the carried root, and takes
+:data:`WARM_COUPLING_STEPS` coupling steps with
 :data:`WARM_ROLLER_STEPS` roller steps per pass instead of the cold solve's
 ``newton_steps`` and :data:`ROLLER_STEPS_PER_PASS`. Between two time steps the
 rings move by a small fraction of the rollers' deflection, so the carried root
@@ -91,7 +93,7 @@ NEWTON_STEPS = 3  # default number of outer (coupling) Newton steps
 ROLLER_STEPS_PER_PASS = (bf.NEWTON_STEPS - 1, bf.NEWTON_STEPS, 4, 2)
 # The warm solve (module docstring): coupling steps from the carried amplitudes, and roller
 # Newton steps per pass, every pass starting at the predictor from the last root.
-WARM_COUPLING_STEPS = 3
+WARM_COUPLING_STEPS = 2
 WARM_ROLLER_STEPS = (1,)
 AMPLITUDES = ("S0", "C1", "S1", "C2", "S2")
 DISTORTION_KEYS = tuple(f"{ring}_ring_distortion_k{k}" for ring in ("outer", "inner") for k in (0, 1, 2))
@@ -174,6 +176,7 @@ def memory_ports(roller_count: int) -> tuple[Port, ...]:
     z = roller_count
     return (Port("coupling_amplitudes", "N", "Load amplitudes a = sum N_k (1, cos, sin, cos 2, sin 2) psi_k of the "
                  "last solve", 5),
+            Port("coupling_amplitudes_before", "N", "The load amplitudes of the solve before the last", 5),
             Port("roller_deflection_root", "m", "Inner-contact deflection s of each roller at the last solve", z,
                  (ROLLER_DIMENSION,)),
             Port("roller_newton_slope", "1", "d residual/ds of each roller's series equation at the last solve", z,
@@ -254,9 +257,9 @@ def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS,
                 return [sum((kb * ai for kb, ai in zip(kb_j, a)), off) for kb_j, off in zip(weighted, offset)]
 
             warm = memory[0].name in v
-            if warm:  # start from the last call's solve (module docstring)
-                a = list(v["coupling_amplitudes"])
-                states = [tuple(v[port.name][j] for port in memory[1:]) for j in range(z)]
+            if warm:  # start from the last calls' solves (module docstring)
+                a = [2 * last - before for last, before in zip(v["coupling_amplitudes"], v["coupling_amplitudes_before"])]
+                states = [tuple(v[port.name][j] for port in memory[2:]) for j in range(z)]
                 coupling_steps, pass_steps = warm_newton_steps, warm_roller_steps
             else:
                 a, states = None, [None] * z  # states: each roller's last solve, for the next pass's start
@@ -297,8 +300,10 @@ def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS,
                 energy = energy + roller.potential(n_i, fr)
                 outer.append(n_i + f_c)
                 film_inner.append(bf.film(films[0], n_i, q_f))
-        remembered = {"coupling_amplitudes": list(a) if a is not None else [sp.Integer(0)] * 5}
-        for k, port in enumerate(memory[1:]):
+        solved = list(a) if a is not None else [sp.Integer(0)] * 5
+        remembered = {"coupling_amplitudes": solved,
+                      "coupling_amplitudes_before": list(v["coupling_amplitudes"]) if warm else solved}
+        for k, port in enumerate(memory[2:]):
             remembered[port.name] = [state[k] for state in states]
         return {"force_x": f_x, "force_z": f_z, "roller_load": loads, "roller_outer_load": outer,
                 "roller_azimuth": azimuths, "potential_energy": energy,
@@ -310,7 +315,7 @@ def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS,
                "u_j = sum_k N_k [K0 + K1 cos(psi_j - psi_k) + K2 cos 2(psi_j - psi_k)] (inner + outer K) "
                "+ F_c Z K0_outer, coupled through the load amplitudes a = sum N_k (1, cos, sin, cos 2, sin 2) psi_k, "
                f"solved by {newton_steps} unrolled Newton steps from a = 0 (roller solves warm started after the "
-               f"first pass, {', '.join(map(str, roller_steps))} roller Newton steps per pass; warm from the last "
-               f"call: {warm_newton_steps} coupling steps, {', '.join(map(str, warm_roller_steps))} roller steps per "
+               f"first pass, {', '.join(map(str, roller_steps))} roller Newton steps per pass; warm from the last two "
+               f"calls, extrapolated: {warm_newton_steps} coupling steps, {', '.join(map(str, warm_roller_steps))} roller steps per "
                f"pass); potential adds N^T C N / 2",
                flexible.inputs + distortion_ports, outputs, build, memory)

@@ -55,13 +55,14 @@ def warm_call(warm, p, memory, x, z, time):
 
 def test_memory_ports_are_the_coupling_and_each_rollers_last_solve(law):
     assert [(p.name, p.size) for p in law.memory] == [
-        ("coupling_amplitudes", 5), ("roller_deflection_root", Z), ("roller_newton_slope", Z),
+        ("coupling_amplitudes", 5), ("coupling_amplitudes_before", 5), ("roller_deflection_root", Z),
+        ("roller_newton_slope", Z),
         ("roller_contact_margin", Z), ("roller_free_approach", Z)]
     warm = law.to_casadi_warm()
     assert warm.name_in()[-len(law.memory):] == [p.name for p in law.memory]
     assert warm.name_out()[-len(law.memory):] == [f"{p.name}_next" for p in law.memory]
-    # fewer Newton steps than the cold solve: that is the point (3 coupling steps, 1 roller step each)
-    assert (WARM_COUPLING_STEPS, WARM_ROLLER_STEPS) == (3, (1,))
+    # fewer Newton steps than the cold solve: that is the point (2 coupling steps, 1 roller step each)
+    assert (WARM_COUPLING_STEPS, WARM_ROLLER_STEPS) == (2, (1,))
     assert warm.n_instructions() < 0.6 * law.to_casadi().n_instructions()
 
 
@@ -81,16 +82,19 @@ def test_warm_chain_along_a_fast_orbit_solves_the_coupled_equations(law):
     warm = law.to_casadi_warm()
     x, z, time = orbit(0)
     memory = call(law.to_casadi_memory(), P_DISTORTED, x, z, SPEED, time)
-    worst = [0.0, 0.0]
-    loads_seen = []
+    residuals, loads_seen = [], []
     for k in range(1, 41):
         x, z, time = orbit(k)
         out, memory = warm_call(warm, P_DISTORTED, memory, x, z, time)
         loads_seen.append(np.max(out["roller_load"]))
-        worst = np.maximum(worst, coupled_residuals(out, P_DISTORTED, x, z))
+        residuals.append(max(coupled_residuals(out, P_DISTORTED, x, z)))
     assert np.ptp(loads_seen) > 0.05 * np.max(loads_seen)  # the orbit really moves the loads (~6 %)
-    # the cold kernel with 4 coupling steps meets 1e-10 at one state (test_ring_distortion)
-    assert worst[0] < 1e-10 and worst[1] < 1e-10, worst
+    # The first call has one solve behind it, no extrapolation of the amplitudes yet: Newton from
+    # the last root, as tight as the cold kernel's 1e-8 with its default 3 coupling steps
+    # (test_ring_distortion). From the second call on, the start is second-order close and two
+    # coupling steps reach rounding (1e-15 measured).
+    assert residuals[0] < 1e-9, residuals[0]
+    assert max(residuals[1:]) < 1e-13, max(residuals[1:])
 
 
 @pytest.fixture(scope="module")
@@ -101,7 +105,7 @@ def flexible_rig():
 
 def test_compiled_warm_loop_follows_the_cold_equations(flexible_rig, params):
     model = flexible_rig
-    assert model.memory_size == 2 * (5 + 4 * model.manifest["structure"]["rollers_per_bearing"])
+    assert model.memory_size == 2 * (10 + 4 * model.manifest["structure"]["rollers_per_bearing"])
     t_end = 0.01
     result = model.simulate(params, t_end, dt=DT, output_interval=DT)
     ds = result.dataset

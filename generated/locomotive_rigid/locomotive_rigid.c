@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_rigid
  * B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track
- * symbolic source digest 30a3af2b4204ac6bc98e57b0899565d23631748bdb1478a3a4fb246145bfa6ef, CasADi 3.8.2
+ * symbolic source digest 4c3ac453958e13907c6c6b236d330b18f80dd1ff1387b3cd5a3bb763b2633adb, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]

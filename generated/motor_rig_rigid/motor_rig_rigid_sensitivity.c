@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest ea5d3b274a82ba6e854d9765ebaa37751fe035e474248d951288384cd371a86a, CasADi 3.8.2
+ * symbolic source digest 664973b1c6eea0805a3389bbd92d60cf748537c9fc35b90151c963ff9a3e2af5, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
