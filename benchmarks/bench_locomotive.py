@@ -115,15 +115,16 @@ class Compiled:
         d = max(x for x in self.decimations if k % x == 0)
         keep = k // d
         n_samples = math.ceil(t_end / SAMPLE_INTERVAL - 1e-9)
-        calls = math.ceil(n_samples * keep / self.per_chunk)
+        # a chunk's row j is the state at step (raw index) * d: sample m is raw row m * keep
+        calls = math.ceil((n_samples * keep + 1) / self.per_chunk)
         chunk = self.model.function(f"chunk_{method}_{d}")
-        carry0 = np.concatenate([self.q0, self.v0, self.a0, [0.0]])
+        carry0 = self.model.initial_carry(self.q0, self.v0, self.pv, self.a0)
         rows = 1 + 2 * self.n
 
         def run():
             runner = BufferedChunk(chunk, carry0, dt, self.pv)
             out = [runner.advance()[:rows].copy() for _ in range(calls)]
-            data = np.concatenate(out, axis=1)[:, keep - 1::keep][:, :n_samples]
+            data = np.concatenate(out, axis=1)[:, keep::keep][:, :n_samples]
             return np.concatenate([self.y0[:, None], data[1:]], axis=1)
         return run, calls * self.per_chunk * d
 

@@ -153,7 +153,8 @@ class Problem:
         d = max(x for x in integ["decimations"] if k % x == 0)
         keep = k // d
         n_samples = math.ceil(t_end / SAMPLE_INTERVAL - 1e-9)
-        n_calls = math.ceil(n_samples * keep / integ["samples_per_chunk"])
+        # a chunk's row j is the state at step (raw index) * d: sample m is raw row m * keep
+        n_calls = math.ceil((n_samples * keep + 1) / integ["samples_per_chunk"])
         chunk = self.model.function(f"chunk_{method}_{d}")
         dt_dm, pv_dm, c0 = ca.DM(dt), self.pv_dm, self.carry0_dm
 
@@ -167,7 +168,7 @@ class Problem:
 
     def chunk_states(self, raw) -> np.ndarray:
         keep, out = raw
-        data = np.concatenate(out, axis=1)[:, keep - 1::keep][:, : self.n_samples]
+        data = np.concatenate(out, axis=1)[:, keep::keep][:, : self.n_samples]
         return np.concatenate([self.y0[:, None], data[1:1 + 2 * self.n]], axis=1)
 
     # --- 2. Python loop over the compiled step ----------------------------------------------

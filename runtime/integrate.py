@@ -236,7 +236,9 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     try:
         while stored < n_samples:
             samples = runner.advance()
-            picks = [j for j in range(per_chunk) if (raw_index + j + 1) % keep_every == 0]
+            # row j is the state at step (raw_index + j) * decimation (a sample starts its steps);
+            # raw index 0, t = 0, is the first row above
+            picks = [j for j in range(per_chunk) if (raw_index + j) % keep_every == 0 and raw_index + j > 0]
             raw_index += per_chunk
             kept = samples[:, picks][:, : n_samples - stored]
             _check_divergence(model, kept, limits, n, rows, params, method, dt, profile)

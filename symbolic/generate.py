@@ -135,7 +135,7 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
     # the time loop carries the solver memory, if there is one, and calls the warm functions
     warm = "acceleration_warm" in cs.functions
     acc = cs.functions["acceleration_warm" if warm else "acceleration"]
-    out = cs.functions["outputs_warm" if warm else "outputs"]
+    sampler = cs.functions["acceleration_outputs_warm" if warm else "acceleration_outputs"]
     n_p_vector = acc.size1_in(3)  # the parameters, then the excitation table if the system has one
     steps = {"zhai": integrators.zhai_step(acc, n, n_p_vector), "rk4": integrators.rk4_step(acc, n, n_p_vector)}
     carry_text = "[q; q_dot; a; step_count" + ("; solver_memory]" if warm else "]")
@@ -148,14 +148,16 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
         entries[f.name()] = {**_function_entry(f, SYSTEM_DOCS[f.name()], units_int, units_int), "kind": "step"}
     for method in integrators.METHODS:
         for d in integrators.DECIMATIONS:
-            f = integrators.chunk(steps[method], out, n, d)
+            f = integrators.chunk(steps[method], sampler, acc, n, d)
             functions.append(f)
             entries[f.name()] = {**_function_entry(
-                f, f"{integrators.SAMPLES_PER_CHUNK} samples of {d} {method} steps each", units_int, units_int),
+                f, f"{integrators.SAMPLES_PER_CHUNK} samples of {d} {method} steps each, each sample taken at the "
+                   f"start of its steps (rows: the carry's state, then every {d} steps)", units_int, units_int),
                 "kind": "chunk", "method": method, "decimation": d}
 
     expand = bool(codegen.get("expand_system"))
-    for f in sensitivity.functions(acc, out, n, len(system.parameters), expand):
+    outputs_function = cs.functions["outputs_warm" if warm else "outputs"]
+    for f in sensitivity.functions(acc, outputs_function, n, len(system.parameters), expand):
         functions.append(f)
         entries[f.name()] = {**_function_entry(f, _sensitivity_doc(f.name()), units_int, units_int),
                              "kind": "sensitivity", "library": "sensitivity"}

@@ -20,7 +20,12 @@ each solve at the last step's root and returns the next memory
 
 A chunk function ``chunk_<method>_<d>`` advances ``S`` output samples of
 ``d`` steps each and returns every sample row ``[t; q; q_dot; y]``; the time
-loop lives in the generated C, Python only loops over chunks.
+loop lives in the generated C, Python only loops over chunks. A sample is
+taken at the start of its ``d`` steps, from the evaluation that gives the
+first step its acceleration (``acceleration_outputs[_warm]``: the outputs and
+the acceleration from the same kernel calls), so sampling costs no second
+evaluation of the model: the rows of a chunk from step k0 are the states
+k0, k0 + d, ..., k0 + (S - 1) d, and it returns the carry at k0 + S d.
 """
 from __future__ import annotations
 
@@ -62,22 +67,24 @@ def accelerate(acceleration: ca.Function, q, v, t, p, z):
     return acceleration(q, v, t, p), z
 
 
-def evaluate_outputs(outputs: ca.Function, q, v, t, p, z):
-    return outputs(q, v, t, p, z) if memory_size(outputs) else outputs(q, v, t, p)
-
-
 def _carry_symbols(acceleration: ca.Function, n: int, n_p: int):
     size = carry_size(n, memory_size(acceleration))
     return ca.MX.sym("carry", size), ca.MX.sym("dt"), ca.MX.sym("parameters", n_p)
 
 
-def zhai_step(acceleration: ca.Function, n: int, n_p: int) -> ca.Function:
-    c, dt, p = _carry_symbols(acceleration, n, n_p)
+def _zhai_from(acceleration, c, a, z, dt, p, n):
+    """Zhai's update of carry c given the acceleration a (and next memory z) at its state."""
     q, v, a_prev, k = _split(c, n)
-    a, z = accelerate(acceleration, q, v, _time(k, dt), p, _memory(c, n))
     q_next = q + v * dt + (0.5 + ZHAI_PSI) * a * dt ** 2 - ZHAI_PSI * a_prev * dt ** 2
     v_next = v + (1 + ZHAI_PHI) * a * dt - ZHAI_PHI * a_prev * dt
-    return ca.Function("step_zhai", [c, dt, p], [ca.vertcat(q_next, v_next, a, k + 1, z)],
+    return ca.vertcat(q_next, v_next, a, k + 1, z)
+
+
+def zhai_step(acceleration: ca.Function, n: int, n_p: int) -> ca.Function:
+    c, dt, p = _carry_symbols(acceleration, n, n_p)
+    q, v, _, k = _split(c, n)
+    a, z = accelerate(acceleration, q, v, _time(k, dt), p, _memory(c, n))
+    return ca.Function("step_zhai", [c, dt, p], [_zhai_from(acceleration, c, a, z, dt, p, n)],
                        ["carry", "dt", "parameters"], ["carry_next"])
 
 
@@ -85,8 +92,15 @@ def rk4_step(acceleration: ca.Function, n: int, n_p: int) -> ca.Function:
     """Each stage's solves start warm from the previous stage's; the carry keeps the last stage's memory."""
     c, dt, p = _carry_symbols(acceleration, n, n_p)
     q, v, _, k = _split(c, n)
+    a1, z = accelerate(acceleration, q, v, _time(k, dt), p, _memory(c, n))
+    return ca.Function("step_rk4", [c, dt, p], [_rk4_from(acceleration, c, a1, z, dt, p, n)],
+                       ["carry", "dt", "parameters"], ["carry_next"])
+
+
+def _rk4_from(acceleration, c, a1, z, dt, p, n):
+    """The classical RK4 step of carry c given its first stage a1 (and the memory after it)."""
+    q, v, _, k = _split(c, n)
     t = _time(k, dt)
-    a1, z = accelerate(acceleration, q, v, t, p, _memory(c, n))
     q2, v2 = q + dt / 2 * v, v + dt / 2 * a1
     a2, z = accelerate(acceleration, q2, v2, t + dt / 2, p, z)
     q3, v3 = q + dt / 2 * v2, v + dt / 2 * a2
@@ -95,8 +109,10 @@ def rk4_step(acceleration: ca.Function, n: int, n_p: int) -> ca.Function:
     a4, z = accelerate(acceleration, q4, v4, t + dt, p, z)
     q_next = q + dt / 6 * (v + 2 * v2 + 2 * v3 + v4)
     v_next = v + dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
-    return ca.Function("step_rk4", [c, dt, p], [ca.vertcat(q_next, v_next, a1, k + 1, z)],
-                       ["carry", "dt", "parameters"], ["carry_next"])
+    return ca.vertcat(q_next, v_next, a1, k + 1, z)
+
+
+UPDATES = {"zhai": _zhai_from, "rk4": _rk4_from}
 
 
 def repeated(step: ca.Function, times: int) -> ca.Function:
@@ -129,20 +145,25 @@ def repeated(step: ca.Function, times: int) -> ca.Function:
     return function(times, out)
 
 
-def chunk(step: ca.Function, outputs: ca.Function, n: int, decimation: int,
+def chunk(step: ca.Function, sampler: ca.Function, acceleration: ca.Function, n: int, decimation: int,
           samples: int = SAMPLES_PER_CHUNK) -> ca.Function:
-    """``samples`` output samples, each ``decimation`` steps apart, from one call.
+    """``samples`` output samples, each ``decimation`` steps apart, from one call (module docstring).
 
-    ``outputs`` is ``outputs_warm`` for a model with a solver memory: each sample's solves
-    start from the carried memory of the step before it.
+    ``sampler`` is ``acceleration_outputs`` (q, v, t, p) -> (q_ddot, y), or for a model with a
+    solver memory ``acceleration_outputs_warm`` (q, v, t, p, z) -> (q_ddot, z_next, y); it gives
+    each sample's first step its acceleration, exactly the one the plain step would compute.
     """
     method = step.name().removeprefix("step_")
-    advance = repeated(step, decimation)
     c, dt, p = ca.MX.sym("carry", step.size1_in(0)), ca.MX.sym("dt"), ca.MX.sym("parameters", step.sparsity_in(2))
-    c_next = advance(c, dt, p)
-    q, v, _, k = _split(c_next, n)
+    q, v, _, k = _split(c, n)
     t = _time(k, dt)
-    y = evaluate_outputs(outputs, q, v, t, p, _memory(c_next, n))
+    if memory_size(sampler):
+        a, z, y = sampler(q, v, t, p, _memory(c, n))
+    else:
+        (a, y), z = sampler(q, v, t, p), _memory(c, n)
+    c_next = UPDATES[method](acceleration, c, a, z, dt, p, n)
+    if decimation > 1:
+        c_next = repeated(step, decimation - 1)(c_next, dt, p)
     sample = ca.Function(f"sample_{method}_{decimation}", [c, dt, p], [c_next, ca.vertcat(t, q, v, y)],
                          ["carry", "dt", "parameters"], ["carry_next", "row"])
     carry, rows = c, []

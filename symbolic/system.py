@@ -321,7 +321,8 @@ def build_functions(system: MechanicalSystem) -> CasadiSystem:
     # the outputs call kernels pruned to what the outputs and the forces read (no strain energy)
     reported = forces + _output_expressions(system)
     tr_out = _translator(system, bindings, p[n_p:], _lean_kernels(system, kernels, reported, "outputs"))
-    y, layout = _outputs_vector(system, tr_out, _acceleration(system, tr_out, forces, element_forces))
+    sampled_acceleration = _acceleration(system, tr_out, forces, element_forces)
+    y, layout = _outputs_vector(system, tr_out, sampled_acceleration)
 
     element_energy = assemble(system.linear_elements, [c.name for c in system.coordinates], tr, q, q_dot)[1]
     kinetic = ca.MX(tr(system.kinetic_energy()))
@@ -334,6 +335,9 @@ def build_functions(system: MechanicalSystem) -> CasadiSystem:
         "acceleration_jacobian": ca.Function(
             "acceleration_jacobian", args, [ca.jacobian(acceleration, q), ca.jacobian(acceleration, q_dot)],
             names, ["d_q_ddot_d_q", "d_q_ddot_d_q_dot"]),
+        # for the time loop's sample steps: the outputs and the step's acceleration from one evaluation
+        "acceleration_outputs": ca.Function("acceleration_outputs", args, [sampled_acceleration, y], names,
+                                            ["q_ddot", "y"]),
     }
     memory = memory_layout(system)
     if memory:
@@ -403,7 +407,8 @@ def _warm_functions(system, bindings, table, kernels, forces, element_forces, tr
                                [*names, "solver_memory"], ["q_ddot", "solver_memory_next"])
     tr = _translator(system, bindings, table,
                      _lean_kernels(system, warm, forces + _output_expressions(system), "outputs"), slices)
-    y, _ = _outputs_vector(system, tr, _acceleration(system, tr, forces, element_forces))
+    sampled_acceleration = _acceleration(system, tr, forces, element_forces)
+    y, _ = _outputs_vector(system, tr, sampled_acceleration)
     start = {name: law.to_casadi_memory() for name, law in laws.items()}
     pieces = []
     for inter in system.interactions:
@@ -411,6 +416,9 @@ def _warm_functions(system, bindings, table, kernels, forces, element_forces, tr
             pieces += start[inter.law.name].call([tr_cold(inter.inputs[port.name]) for port in inter.law.inputs])
     return {"acceleration_warm": acceleration,
             "outputs_warm": ca.Function("outputs_warm", [*args, z], [y], [*names, "solver_memory"], ["y"]),
+            "acceleration_outputs_warm": ca.Function(
+                "acceleration_outputs_warm", [*args, z], [sampled_acceleration, ca.vertcat(*tr.remembered), y],
+                [*names, "solver_memory"], ["q_ddot", "solver_memory_next", "y"]),
             "solver_memory": ca.Function("solver_memory", list(args), [ca.vertcat(*pieces)], names,
                                          ["solver_memory"])}
 

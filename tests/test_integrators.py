@@ -16,7 +16,7 @@ OMEGA, ZETA = 2 * np.pi * 5.0, 0.02
 def oscillator():
     q, v, t, p = ca.MX.sym("q"), ca.MX.sym("q_dot"), ca.MX.sym("time"), ca.MX.sym("parameters", 2)
     acc = -p[0] ** 2 * q - 2 * p[1] * p[0] * v
-    return ca.Function("acceleration", [q, v, t, p], [acc]), ca.Function("outputs", [q, v, t, p], [q])
+    return ca.Function("acceleration", [q, v, t, p], [acc]), ca.Function("acceleration_outputs", [q, v, t, p], [acc, q])
 
 
 def exact(t, x0=1.0):
@@ -25,9 +25,9 @@ def exact(t, x0=1.0):
 
 
 def run(method, dt, t_end=0.4, decimation=10):
-    acc, out = oscillator()
+    acc, sampler = oscillator()
     step = {"zhai": integrators.zhai_step, "rk4": integrators.rk4_step}[method](acc, 1, 2)
-    chunk = integrators.chunk(step, out, 1, decimation, samples=20)
+    chunk = integrators.chunk(step, sampler, acc, 1, decimation, samples=20)
     p = np.array([OMEGA, ZETA])
     a0 = float(acc(1.0, 0.0, 0.0, p))
     carry = np.array([1.0, 0.0, a0, 0.0])
