@@ -322,7 +322,7 @@ def machine() -> list[str]:
     except Exception as exc:  # noqa: BLE001 - report only
         cc_version, flags = f"? ({exc})", compiler.FLAGS
     return [cpu_line(),
-            f"- C compiler: {cc_version}, flags {' '.join(flags)} (and the exact pow prelude of runtime/compiler.py)",
+            f"- C compiler: {cc_version}, flags {' '.join(flags)} (and the pow prelude of runtime/compiler.py: exp(y log x) for x > 0)",
             f"- Python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
             f"casadi {ca.__version__}"]
 

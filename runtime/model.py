@@ -23,6 +23,7 @@ from .parameters import Parameters
 
 LEAD_IN = 10.0  # m over which a track irregularity fades in ahead of the leading wheel
 STABILITY_LIMIT = {"zhai": 2.0, "rk4": 2.0 * np.sqrt(2.0)}  # omega_max * dt, undamped
+READING_RESOLUTION = 1e-12  # m: excitation samples in the cache keys of statics and step bounds
 
 
 class Model:
@@ -227,11 +228,31 @@ class Model:
         """
         return self.steady_state(params, time, guess, excitation)[0]
 
+    def _evaluation_key(self, p: np.ndarray, time: float) -> bytes:
+        """What the equations read at ``time``: the parameters and, of an excitation table, only the
+        samples the interpolation takes at the positions read then (two per channel and position).
+
+        So statics and step bounds are shared by runs on different tracks that agree there (every
+        generated profile fades in ahead of the leading wheel: below 1e-30 m under the wheels at
+        t = 0). The samples are rounded to READING_RESOLUTION, far below what the statics resolve.
+        """
+        table = self.excitation
+        n_base = len(self.parameter_names)
+        if table is None or p.size == n_base:
+            return p.tobytes() + np.float64(time).tobytes()
+        positions = np.asarray(self.function("excitation_positions")(time, p)).ravel()
+        spacing = p[self.parameter_names.index(table["spacing_parameter"])]
+        nodes = np.clip(np.floor(positions / spacing), 0, table["samples"] - 2).astype(int)
+        channels = len(table["channels"])
+        rows = (np.concatenate([nodes, nodes + 1])[:, None] * channels + np.arange(channels)).ravel()
+        readings = np.round(p[n_base:][rows] / READING_RESOLUTION) + 0.0  # + 0.0: -0 and +0 alike
+        return p[:n_base].tobytes() + np.float64(time).tobytes() + readings.tobytes()
+
     def steady_state(self, params: Parameters, time: float = 0.0, guess=None, excitation=None):
         """(q, q_dot): static equilibrium, with steady slip rates where the model declares them."""
         from .statics import solve_static
         p = self.parameter_vector(params, excitation)
-        key = p.tobytes() + np.float64(time).tobytes() + (b"" if guess is None else np.asarray(guess, float).tobytes())
+        key = self._evaluation_key(p, time) + (b"" if guess is None else np.asarray(guess, float).tobytes())
         if key not in self._statics:
             if len(self._statics) >= 64:
                 self._statics.pop(next(iter(self._statics)))
@@ -249,14 +270,24 @@ class Model:
             q, q_dot = self.steady_state(params, time, excitation=excitation)
         q = np.asarray(q, float)
         q_dot = np.zeros(self.n) if q_dot is None else np.asarray(q_dot, float)
-        key = p.tobytes() + np.float64(time).tobytes() + q.tobytes() + q_dot.tobytes()
+        key = self._evaluation_key(p, time) + q.tobytes() + q_dot.tobytes()
         if key not in self._bounds:  # omega_max only; the method's limit is applied below
             if len(self._bounds) >= 64:
                 self._bounds.pop(next(iter(self._bounds)))
-            jac_q, _ = self.function("acceleration_jacobian")(q, q_dot, time, p)
-            self._bounds[key] = float(np.sqrt(np.max(np.abs(np.linalg.eigvals(np.asarray(jac_q))))))
+            self._bounds[key] = float(np.sqrt(np.max(np.abs(np.linalg.eigvals(self._position_jacobian(
+                q, q_dot, time, p))))))
         omega_max = self._bounds[key]
         return STABILITY_LIMIT[method] / omega_max, omega_max
+
+    def _position_jacobian(self, q, q_dot, time: float, p: np.ndarray) -> np.ndarray:
+        """d q_ddot / d q: by AD for small models; for large ones (the locomotive, 447 states) by forward
+        differences of the compiled acceleration (n + 1 calls, ~0.1 s, where the AD Jacobian runs in
+        CasADi's virtual machine for seconds); for the step bound, an estimate either way."""
+        from .statics import AD_JACOBIAN_STATES, _buffered, _difference_jacobian
+        if self.n <= AD_JACOBIAN_STATES:
+            return np.asarray(self.function("acceleration_jacobian")(q, q_dot, time, p)[0])
+        evaluate = _buffered(self.function("acceleration"), self.n, time, p)
+        return _difference_jacobian(lambda x: evaluate(x, q_dot), q)
 
     def simulate(self, params: Parameters, t_end: float, dt: float | None = None, method: str = "zhai", **options):
         """Integrate from ``initial_state`` to ``t_end``; see :func:`runtime.integrate.simulate`."""
