@@ -73,7 +73,10 @@ def _carry_symbols(acceleration: ca.Function, n: int, n_p: int):
 
 
 def _zhai_from(acceleration, c, a, z, dt, p, n):
-    """Zhai's update of carry c given the acceleration a (and next memory z) at its state."""
+    """Zhai's update of carry c given the acceleration a (and next memory z) at its state.
+
+    The signature is that of :func:`_rk4_from`, which needs ``acceleration`` and ``p`` for its stages.
+    """
     q, v, a_prev, k = _split(c, n)
     q_next = q + v * dt + (0.5 + ZHAI_PSI) * a * dt ** 2 - ZHAI_PSI * a_prev * dt ** 2
     v_next = v + (1 + ZHAI_PHI) * a * dt - ZHAI_PHI * a_prev * dt

@@ -363,9 +363,10 @@ def _output_expressions(system: MechanicalSystem) -> list:
 def _acceleration(system: MechanicalSystem, tr: Translator, forces: list, element_forces):
     """q_ddot = (Q + element forces) / m from the kernel calls bound in ``tr``.
 
-    For the outputs, which may name accelerations as <coordinate>_ddot: their translator calls the
-    full kernels, whose forces are those of the lean ones, so the accelerations come with no
-    second evaluation of the kernels (a call of the acceleration function would be one).
+    For the outputs, which may name accelerations as <coordinate>_ddot, and for the time loop's
+    sample steps: the outputs' kernels give the forces too (the same SX nodes as the motion's lean
+    kernels), so the accelerations come with no second evaluation of the kernels (a call of the
+    acceleration function would be one).
     """
     generalized = ca.vertcat(*[ca.MX(tr(e)) for e in forces])
     return (generalized + element_forces) / ca.vertcat(*[ca.MX(tr(m)) for m in system.mass])

@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_rigid
  * B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track
- * symbolic source digest 84312ec53603c1fc2a5821587084aa7ad01382a24e30467bcfcbef62c83a8b49, CasADi 3.8.2
+ * symbolic source digest b7aab88c4bceb653df5f282dd55abcc235abe6539e43456056fa856f088d4c90, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]
