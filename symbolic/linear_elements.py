@@ -1,4 +1,4 @@
-"""Linear spring-dampers between body points, assembled as sparse matrix products.
+"""Linear spring-dampers between body points, assembled in one expanded SX function.
 
 A spring-damper of stiffness k and damping c whose elongation is a linear,
 homogeneous function Delta = g . q of the coordinates stores V = k Delta^2 / 2
@@ -8,11 +8,30 @@ Analytical Dynamics*, 1970, Sec. 4.5)::
 
     Q = -(k Delta + c Delta_dot) g,   Delta_dot = g . q_dot
 
-Stacking the gradients g_e of all elements as the rows of G, the whole set is
-Q = -G' (k o G q + c o G q_dot), which the CasADi graph evaluates as two sparse
-matrix products (the numeric part of G is a constant sparse matrix, the part
-that depends on parameters, such as lever arms, a small parametric one). This
-keeps the generated code small for the track's hundreds of elements.
+Stacking the gradients g_e of all elements as the rows of G, with preloads F0 (the
+tension at Delta = 0), the whole set is::
+
+    D = G q,   T = F0 + k o D + c o G q_dot,   Q = -G' T,   V = F0 . D + k . D^2 / 2
+
+:func:`assemble` writes these products out entry by entry, over the nonzeros of G only,
+as two CasADi SX functions that the MX graph calls once each::
+
+    linear_element_forces(q, q_dot, coefficients) -> Q,   linear_element_energy(q, coefficients) -> V
+
+``coefficients`` holds the distinct parameter expressions among the stiffnesses, dampings,
+preloads and gradient entries (each up to its sign), evaluated by the caller's translator in
+the MX graph, so every physical number stays a runtime parameter; the numbers of G (mostly
++-1) are constants of the SX network, where a +-1 costs no multiplication. Expanded to one
+straight sequence of scalar operations, the assembly runs without CasADi's generic sparse
+products (a few times faster for the track's hundreds of elements).
+
+Every sum is taken in the order of CasADi's sparse product (``casadi_mtimes``: a row's terms
+by increasing column, a column's by increasing row; the numeric and the parametric part of G
+each summed apart, then added), so the network rounds exactly as the sparse products did.
+Signs are carried symbolically: a value is a pair (sign, magnitude), so a negative gradient
+entry, or the minus of Q = -G' T, costs no negation (rounding to nearest is symmetric in the
+sign, so no result changes); a value is negated only where it must be a plain number (an
+output, or the input of a rail transform whose entries have mixed signs).
 
 Working from the elongation lets the two ends live in different frames (a motor
 frame against the vehicle frame): only Delta has to be written in one frame.
@@ -33,10 +52,11 @@ k Psi q_r + c Psi q_r_dot = Psi (k q_r + c q_r_dot), which is transformed once.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import sympy as sp
 
-from .rail_transform import RailSeat
+from .rail_transform import ZERO, RailSeat, _is_zero, negate, scale, sx_column
 
 
 def linear_coefficients(expr, symbols) -> dict:
@@ -136,119 +156,290 @@ def shared_stiffness_and_damping(elements: list, rows: list):
     return None
 
 
-def assemble(elements: list, coordinate_names: list, translate, q, q_dot):
-    """(Q, V): generalized forces -G'(F0 + k o Gq + c o Gq_dot) and the strain energy F0.D + k D^2/2, as MX.
+# --- the structure: G's nonzeros, the coefficients, the rail seats --------------------------------
 
-    Rail seats (``Element.rail_seat``) enter through the rail transform instead of dense rows of G.
-    """
-    import casadi as ca
-    n_e, n = len(elements), len(coordinate_names)
-    if n_e == 0:
-        return ca.MX.zeros(n, 1), ca.MX(0)
-    index = {name: i for i, name in enumerate(coordinate_names)}
-    numeric, parametric = {}, {}
-    for row, e in enumerate(elements):
-        on_transform = set(e.rail_seat.modes.coordinates) if e.rail_seat is not None else set()
-        for name, coefficient in e.gradient.items():
-            if name in on_transform:
-                continue
-            key = (row, index[name])
-            if coefficient.is_number:
-                numeric[key] = numeric.get(key, 0.0) + float(coefficient)
-            else:
-                parametric[key] = parametric.get(key, 0) + coefficient
-    g = _sparse_dm(numeric, n_e, n)
-    g_t = _sparse_dm({(c, r): v for (r, c), v in numeric.items()}, n, n_e)  # transposed at generation
-    g_par = None
-    if parametric:
-        keys = sorted(parametric, key=lambda rc: (rc[1], rc[0]))  # column-major, as CasADi stores nonzeros
-        sparsity = ca.Sparsity.triplet(n_e, n, [r for r, _ in keys], [c for _, c in keys])
-        g_par = ca.MX(sparsity, ca.vertcat(*[ca.MX(translate(parametric[k])) for k in keys]))
 
-    def times_g(x):
-        return ca.mtimes(g, x) if g_par is None else ca.mtimes(g, x) + ca.mtimes(g_par, x)
+@dataclass(frozen=True)
+class Coefficient:
+    """The number ``value`` (``slot`` None), or sign * coefficients[slot] for a parameter expression."""
 
-    def times_g_transposed(f):
-        return ca.mtimes(g_t, f) if g_par is None else ca.mtimes(g_t, f) + ca.mtimes(g_par.T, f)
+    value: float = 0.0
+    slot: int | None = None
+    sign: int = 1
 
-    k = ca.vertcat(*[ca.MX(translate(e.stiffness)) for e in elements])
-    c = ca.vertcat(*[ca.MX(translate(e.damping)) for e in elements])
-    stretch = times_g(q)
-    tension = k * stretch + c * times_g(q_dot)
-    seats = [RailSeatGroup.of(modes, rows, elements, index) for modes, rows in rail_seat_groups(elements).items()]
-    for group in seats:
-        rail_q, rail_q_dot = q[group.columns], q_dot[group.columns]
-        rail = group.on_rows(group.modes.at_sleepers(rail_q))
-        stretch = _add_at(stretch, group.rows, rail)
-        shared = shared_stiffness_and_damping(elements, group.rows)
-        if shared is not None:  # k Psi q_r + c Psi q_r_dot = Psi (k q_r + c q_r_dot): one transform
-            k_seat, c_seat = (ca.MX(translate(x)) for x in shared)
-            seated = group.on_rows(group.modes.at_sleepers(k_seat * rail_q + c_seat * rail_q_dot))
-        else:
-            seated = k[group.rows] * rail + c[group.rows] * group.on_rows(group.modes.at_sleepers(rail_q_dot))
-        tension = _add_at(tension, group.rows, seated)
-    energy = ca.dot(k, stretch ** 2) / 2
-    preloaded = [i for i, e in enumerate(elements) if e.preload != 0]
-    if preloaded:
-        f0 = ca.MX.zeros(n_e, 1)
-        for i in preloaded:
-            f0[i] = ca.MX(translate(elements[i].preload))
-        tension = tension + f0
-        energy = energy + ca.dot(f0, stretch)
-    forces = -times_g_transposed(tension)
-    for group in seats:
-        forces = _add_at(forces, group.columns, -group.modes.loads(group.at_sleepers(tension[group.rows])))
-    return forces, energy
+
+class CoefficientSlots:
+    """The distinct parameter expressions behind the coefficients, each up to its sign, in order of first use."""
+
+    def __init__(self):
+        self.expressions: list = []
+        self._slots: dict = {}
+
+    def of(self, expr) -> Coefficient:
+        """A number as itself; e as +-coefficients[slot] of e or -e (whichever sympy writes without a minus)."""
+        expr = sp.sympify(expr)
+        if expr.is_number:
+            return Coefficient(float(expr))
+        sign = -1 if expr.could_extract_minus_sign() else 1
+        key = -expr if sign < 0 else expr
+        if key not in self._slots:
+            self._slots[key] = len(self.expressions)
+            self.expressions.append(key)
+        return Coefficient(slot=self._slots[key], sign=sign)
+
+
+@dataclass(frozen=True)
+class Row:
+    """One element: its gradient entries (column, coefficient) outside the rail transform, and k, c, F0."""
+
+    terms: tuple
+    stiffness: Coefficient
+    damping: Coefficient
+    preload: Coefficient
 
 
 @dataclass(frozen=True)
 class RailSeatGroup:
     """The elements seated on one rail: their rows, sleepers and signs, and the rail's coordinate columns.
 
-    on_rows(w) = sign_r w_(i_r) for the rows r; at_sleepers(t) = sum_r sign_r t_r at each sleeper i
-    (P' t, P the rows-by-sleepers matrix of the signs): plain indexing when every sleeper has one
-    seat of sign +1, a small constant product otherwise.
+    ``shared``: every seat has the same stiffness and damping expressions (one transform of
+    k q_r + c q_r_dot instead of two).
     """
 
     modes: object  # rail_transform.SleeperModes
-    rows: list
-    sleepers: list
-    signs: list
-    columns: list
+    rows: tuple
+    sleepers: tuple
+    signs: tuple
+    columns: tuple
+    shared: bool
 
     @classmethod
     def of(cls, modes, rows: list, elements: list, index: dict) -> "RailSeatGroup":
-        return cls(modes, list(rows), [elements[r].rail_seat.sleeper for r in rows],
-                   [elements[r].rail_seat.sign for r in rows], [index[name] for name in modes.coordinates])
-
-    def one_positive_seat_per_sleeper(self) -> bool:
-        return sorted(self.sleepers) == list(range(self.modes.sleepers)) and all(s == 1 for s in self.signs)
-
-    def on_rows(self, at_sleepers):
-        import casadi as ca
-        picked = at_sleepers[self.sleepers]
-        return picked if all(s == 1 for s in self.signs) else ca.DM(self.signs) * picked
-
-    def at_sleepers(self, on_rows):
-        import casadi as ca
-        if self.one_positive_seat_per_sleeper():
-            position = {sleeper: j for j, sleeper in enumerate(self.sleepers)}
-            return on_rows[[position[i] for i in range(self.modes.sleepers)]]
-        signs = _sparse_dm({(i, j): float(s) for j, (i, s) in enumerate(zip(self.sleepers, self.signs))},
-                           self.modes.sleepers, len(self.rows))
-        return ca.mtimes(signs, on_rows)
+        return cls(modes, tuple(rows), tuple(elements[r].rail_seat.sleeper for r in rows),
+                   tuple(elements[r].rail_seat.sign for r in rows), tuple(index[name] for name in modes.coordinates),
+                   shared_stiffness_and_damping(elements, rows) is not None)
 
 
-def _add_at(vector, indices: list, values):
-    """``vector`` with ``values`` added at ``indices`` (CasADi updates the work vector in place)."""
-    import casadi as ca
-    out = ca.MX(vector)
-    out[indices] = vector[indices] + values
+@dataclass(frozen=True)
+class ElementLayout:
+    """Everything :func:`element_functions` needs: G's nonzeros by row, the seats, the coefficient expressions."""
+
+    coordinates: int
+    rows: tuple
+    seats: tuple
+    expressions: tuple  # coefficients[slot] = translate(expressions[slot])
+
+
+def element_layout(elements: list, coordinate_names: list) -> ElementLayout:
+    """The rows of G (in element order, entries by column; a seat's rail entries left to the transform)."""
+    index = {name: i for i, name in enumerate(coordinate_names)}
+    slots = CoefficientSlots()
+    rows = []
+    for e in elements:
+        on_transform = set(e.rail_seat.modes.coordinates) if e.rail_seat is not None else set()
+        entries = sorted(((index[name], c) for name, c in e.gradient.items() if name not in on_transform),
+                         key=lambda entry: entry[0])
+        terms = tuple((column, slots.of(c)) for column, c in entries)
+        rows.append(Row(terms, slots.of(e.stiffness), slots.of(e.damping), slots.of(e.preload)))
+    seats = tuple(RailSeatGroup.of(modes, group, elements, index) for modes, group in rail_seat_groups(elements).items())
+    return ElementLayout(len(coordinate_names), tuple(rows), seats, tuple(slots.expressions))
+
+
+# --- signed scalar arithmetic: (sign, magnitude), magnitude an SX scalar, a float > 0 or ZERO ------------
+#
+# Round-to-nearest is symmetric in the sign, so fl(s a + t b) = s fl(a + t s b) and fl((s a)(t b)) = s t fl(a b):
+# carrying the signs changes no result, it only saves the negations.
+
+
+def _is_zero_sx(x) -> bool:
+    return _is_zero(x) or (not isinstance(x, (int, float)) and x.is_zero())
+
+
+def signed(x) -> tuple:
+    """+x (constant zeros, SX or structural, become ZERO)."""
+    return 1, ZERO if _is_zero_sx(x) else x
+
+
+def flip(v: tuple) -> tuple:
+    """-v, for free."""
+    return -v[0], v[1]
+
+
+def coefficient_value(c: Coefficient, coefficients: list) -> tuple:
+    """The signed value of a coefficient: +-|number|, or sign * coefficients[slot]."""
+    if c.slot is not None:
+        return c.sign, coefficients[c.slot]
+    if c.value == 0.0:
+        return 1, ZERO
+    return (1 if c.value > 0 else -1), abs(c.value)
+
+
+def number(value) -> tuple:
+    """A constant as a signed value."""
+    return coefficient_value(Coefficient(float(value)), [])
+
+
+def signed_product(a: tuple, b: tuple) -> tuple:
+    """a b; a factor 1.0 costs nothing."""
+    x, y = a[1], b[1]
+    if _is_zero(x) or _is_zero(y):
+        return 1, ZERO
+    if isinstance(x, float):
+        x, y = y, x
+    magnitude = scale(y, x) if isinstance(y, float) else x * y
+    return a[0] * b[0], magnitude
+
+
+def signed_sum(values) -> tuple:
+    """((v_1 + v_2) + v_3) + ..., in the given order (structural zeros skipped): each term is added to
+    or subtracted from the running magnitude as its sign agrees with the running sign or not."""
+    sign, out = 1, ZERO
+    for s, m in values:
+        if _is_zero(m):
+            continue
+        if _is_zero(out):
+            sign, out = s, m
+        else:
+            out = out + m if s == sign else out - m
+    return sign, out
+
+
+def plain(v: tuple):
+    """sign * magnitude as a number (one negation if the sign is -1)."""
+    return v[1] if v[0] > 0 else negate(v[1])
+
+
+def linear_map(function, values: list) -> list:
+    """function(values) for a linear SX ``function`` of a column (a rail transform), as signed values.
+
+    If every nonzero value has the same sign s, function(s |v|) = s function(|v|) exactly (the
+    network only adds, subtracts and scales by constants), so no input is negated.
+    """
+    signs = {s for s, m in values if not _is_zero(m)}
+    if len(signs) == 1:
+        s = signs.pop()
+        inputs = [m for _, m in values]
+    else:
+        s, inputs = 1, [plain(v) for v in values]
+    result = function(sx_column(inputs))
+    return [(s, ZERO if _is_zero_sx(result[i]) else result[i]) for i in range(result.numel())]
+
+
+# --- the element network (sums in the sparse products' order, module docstring) -------------------
+
+
+def split_sum(pairs: list, coefficients: list) -> tuple:
+    """sum_i g_i x_i for (coefficient g_i, signed x_i) in order: the numeric g_i's sum plus the parametric ones'."""
+    products = [(g.slot is None, signed_product(coefficient_value(g, coefficients), x)) for g, x in pairs]
+    return signed_sum([signed_sum([p for numeric, p in products if numeric]),
+                       signed_sum([p for numeric, p in products if not numeric])])
+
+
+def row_sums(layout: ElementLayout, x: list, coefficients: list) -> list:
+    """(G_0 x)_e = sum_j g_ej x_j for every row e (columns in increasing order), signed."""
+    return [split_sum([(g, signed(x[j])) for j, g in row.terms], coefficients) for row in layout.rows]
+
+
+def rail_values(group: RailSeatGroup, x: list) -> list:
+    """w = Psi x_r: the rail's values at its sleepers, from the modal entries of x."""
+    return linear_map(group.modes.at_sleepers, [signed(x[j]) for j in group.columns])
+
+
+def seat_terms(group: RailSeatGroup, at_sleepers: list) -> dict:
+    """{row: sign_r w_(i_r)}: (P w)_r for the group's rows."""
+    return {r: signed_product(number(s), at_sleepers[i]) for r, i, s in zip(group.rows, group.sleepers, group.signs)}
+
+
+def seated_tensions(layout: ElementLayout, group: RailSeatGroup, q: list, q_dot: list, coefficients: list) -> dict:
+    """{row: k (P Psi q_r)_r + c (P Psi q_r_dot)_r}, as (P Psi (k q_r + c q_r_dot))_r if the group shares k and c."""
+    def k_and_c(row):
+        return (coefficient_value(x, coefficients) for x in (layout.rows[row].stiffness, layout.rows[row].damping))
+
+    if group.shared:
+        k, c = k_and_c(group.rows[0])
+        combined = [signed_sum([signed_product(k, signed(q[j])), signed_product(c, signed(q_dot[j]))])
+                    for j in group.columns]
+        return seat_terms(group, linear_map(group.modes.at_sleepers, combined))
+    w, w_dot = seat_terms(group, rail_values(group, q)), seat_terms(group, rail_values(group, q_dot))
+    out = {}
+    for r in group.rows:
+        k, c = k_and_c(r)
+        out[r] = signed_sum([signed_product(k, w[r]), signed_product(c, w_dot[r])])
     return out
 
 
-def _sparse_dm(entries: dict, rows: int, cols: int):
+def tensions(layout: ElementLayout, q: list, q_dot: list, coefficients: list) -> list:
+    """T = (k o D_0 + c o D_0_dot) + k o P Psi q_r + c o P Psi q_r_dot + F0, D_0 = G_0 q, signed."""
+    stretch, rate = row_sums(layout, q, coefficients), row_sums(layout, q_dot, coefficients)
+    out = [signed_sum([signed_product(coefficient_value(row.stiffness, coefficients), s),
+                       signed_product(coefficient_value(row.damping, coefficients), r)])
+           for row, s, r in zip(layout.rows, stretch, rate)]
+    for group in layout.seats:
+        for r, seated in seated_tensions(layout, group, q, q_dot, coefficients).items():
+            out[r] = signed_sum([out[r], seated])
+    return [signed_sum([t, coefficient_value(row.preload, coefficients)]) for row, t in zip(layout.rows, out)]
+
+
+def generalized_forces(layout: ElementLayout, tension: list, coefficients: list) -> list:
+    """Q = -G_0' T - E Psi' P' T (rows in increasing order), as plain scalars (ZERO where no element acts)."""
+    columns: list = [[] for _ in range(layout.coordinates)]
+    for row, t in zip(layout.rows, tension):
+        for j, g in row.terms:
+            columns[j].append((g, t))
+    forces = [flip(split_sum(pairs, coefficients)) for pairs in columns]
+    for group in layout.seats:
+        at_sleepers = [[] for _ in range(group.modes.sleepers)]
+        for r, i, s in zip(group.rows, group.sleepers, group.signs):
+            at_sleepers[i].append(signed_product(number(s), tension[r]))
+        loads = linear_map(group.modes.loads, [signed_sum(v) for v in at_sleepers])
+        for j, load in zip(group.columns, loads):
+            forces[j] = signed_sum([forces[j], flip(load)])
+    return [plain(f) for f in forces]
+
+
+def strain_energy(layout: ElementLayout, q: list, coefficients: list):
+    """V = (sum_e k_e D_e^2) / 2 + sum_e F0_e D_e, D = G_0 q + P Psi q_r."""
+    stretch = row_sums(layout, q, coefficients)
+    for group in layout.seats:
+        for r, w in seat_terms(group, rail_values(group, q)).items():
+            stretch[r] = signed_sum([stretch[r], w])
+    squares = [(1, ZERO if _is_zero(d[1]) else d[1] * d[1]) for d in stretch]
+    elastic = signed_sum([signed_product(coefficient_value(row.stiffness, coefficients), d2)
+                          for row, d2 in zip(layout.rows, squares)])
+    preloaded = signed_sum([signed_product(coefficient_value(row.preload, coefficients), d)
+                            for row, d in zip(layout.rows, stretch)])
+    half = (elastic[0], ZERO if _is_zero(elastic[1]) else elastic[1] / 2)
+    return plain(signed_sum([half, preloaded]))
+
+
+@lru_cache(maxsize=None)
+def element_functions(layout: ElementLayout):
+    """(forces, energy): SX functions (q, q_dot, coefficients) -> Q and (q, coefficients) -> V."""
     import casadi as ca
-    keys = sorted((rc for rc, v in entries.items() if v != 0.0), key=lambda rc: (rc[1], rc[0]))
-    sparsity = ca.Sparsity.triplet(rows, cols, [r for r, _ in keys], [c for _, c in keys])
-    return ca.DM(sparsity, [entries[rc] for rc in keys])
+    n, m = layout.coordinates, len(layout.expressions)
+    q, q_dot, p = ca.SX.sym("q", n), ca.SX.sym("q_dot", n), ca.SX.sym("coefficients", m)
+    q_list, q_dot_list, p_list = ([x[i] for i in range(x.numel())] for x in (q, q_dot, p))
+    forces = generalized_forces(layout, tensions(layout, q_list, q_dot_list, p_list), p_list)
+    energy = strain_energy(layout, q_list, p_list)
+    return (ca.Function("linear_element_forces", [q, q_dot, p], [sx_column(forces)],
+                        ["q", "q_dot", "coefficients"], ["generalized_forces"]),
+            ca.Function("linear_element_energy", [q, p], [sx_column([energy])], ["q", "coefficients"],
+                        ["strain_energy"]))
+
+
+def assemble(elements: list, coordinate_names: list, translate, q, q_dot):
+    """(Q, V): generalized forces -G'(F0 + k o Gq + c o Gq_dot) and the strain energy F0.D + k D^2/2, as MX.
+
+    One call each of the SX functions of :func:`element_functions`, with the coefficient
+    expressions translated by ``translate`` (MX of the parameters). Rail seats
+    (``Element.rail_seat``) enter through the rail transform instead of dense rows of G.
+    """
+    import casadi as ca
+    n = len(coordinate_names)
+    if not elements:
+        return ca.MX.zeros(n, 1), ca.MX(0)
+    layout = element_layout(elements, coordinate_names)
+    coefficients = ca.vertcat(*[ca.MX(translate(x)) for x in layout.expressions]) if layout.expressions \
+        else ca.MX(0, 1)
+    forces, energy = element_functions(layout)
+    return forces(q, q_dot, coefficients), energy(q, coefficients)

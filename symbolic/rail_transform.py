@@ -26,7 +26,8 @@ principle: reverse-mode differentiation of the linear network (Griewank and Walt
 *Evaluating Derivatives*, 2nd ed., 2008), which gives the transposed network with as many
 operations and the same constants. The constants are pure numbers of the structure
 (N_s, K), every physical quantity stays outside these functions. Both are CasADi SX
-functions, called once per rail from the MX graph.
+functions; ``linear_elements.py`` calls them with SX arguments, so they are inlined, once
+per rail, into its expanded element network.
 """
 from __future__ import annotations
 

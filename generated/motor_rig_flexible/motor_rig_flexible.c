@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_flexible
  * Traction motor on a test rig with elastic shaft and bearings (the paper's FM)
- * symbolic source digest af741747c9570b650f470bcb39fe50d876bf7bede2c55a9c2f7785acb7d1666b, CasADi 3.8.2
+ * symbolic source digest e4c7d2579c4a33a29cac303c26979ef3aa509924300e58c0669053a1e3b18206, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
