@@ -211,9 +211,13 @@ class Model:
         q, q_dot = np.asarray(q, float).ravel(), np.asarray(q_dot, float).ravel()
         a = (np.asarray(self.function("acceleration")(q, q_dot, 0.0, p)).ravel() if acceleration is None
              else np.asarray(acceleration, float).ravel())
-        memory = (np.asarray(self.function("solver_memory")(q, q_dot, 0.0, p)).ravel() if self.memory_size
-                  else np.zeros(0))
-        return np.concatenate([q, q_dot, a, [0.0], memory])
+        return np.concatenate([q, q_dot, a, [0.0], self.solver_memory(q, q_dot, p)])
+
+    def solver_memory(self, q, q_dot, p: np.ndarray, time: float = 0.0) -> np.ndarray:
+        """The memory of the cold solves at (q, q_dot, time): where a warm chain starts (empty if none)."""
+        if not self.memory_size:
+            return np.zeros(0)
+        return np.asarray(self.function("solver_memory")(q, q_dot, time, p)).ravel()
 
     def outputs(self, q, q_dot, time: float, params: Parameters) -> dict:
         y = np.asarray(self.function("outputs")(q, q_dot, time, self.parameter_vector(params))).ravel()

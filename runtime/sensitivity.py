@@ -56,7 +56,7 @@ def _memory(model, q, v, p) -> list:
 
     The warm solves start at the cold solves' roots there, so they return the same values and tangents.
     """
-    return [model.initial_carry(q, v, p, np.zeros(model.n))[3 * model.n + 1:]] if model.memory_size else []
+    return [model.solver_memory(q, v, p)] if model.memory_size else []
 
 
 def _tangent(model, q, v, p, dq, dv, dp):

@@ -57,8 +57,10 @@ every roller at its Newton predictor from the carried root, and takes
 :data:`WARM_ROLLER_STEPS` roller steps per pass instead of the cold solve's
 ``newton_steps`` and :data:`ROLLER_STEPS_PER_PASS`. Between two time steps the
 rings move by a small fraction of the rollers' deflection, so the carried root
-is within the quadratic range of Newton's method; the warm solve then agrees
-with the cold one to its residual (tests/test_warm_start.py).
+is within the quadratic range of Newton's method: from the second call on the
+coupled residuals are at rounding in smooth motion; after a roller's contact
+onset the solve leaves ~1e-8 of the force range for some steps
+(tests/test_warm_start.py).
 
 Everything in the iteration is built under ``sp.evaluate(False)`` as in
 bearing_flexible: every iterate and every pivot is one shared node of the

@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_rigid
  * B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track
- * symbolic source digest 3d193cb2ac0e28a0a12e6932664cdc7c52a6070aaa67a8171e62f0e7df887a4d, CasADi 3.8.2
+ * symbolic source digest 3dc940663038d300e33676d129130221692d6f8f8d78f5bfa6888f9857a83c8b, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]

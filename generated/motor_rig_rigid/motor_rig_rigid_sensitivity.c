@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest e4c7d2579c4a33a29cac303c26979ef3aa509924300e58c0669053a1e3b18206, CasADi 3.8.2
+ * symbolic source digest ba9bd10e38594ca39a5c9b529ab6060f58670ca530d29d6b00d9e7558cc176b7, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
