@@ -192,7 +192,10 @@ def prepare_run(model, params: Parameters, t_end, dt, method, output_interval, i
     if steps_per_sample < 1 or abs(steps_per_sample * dt - output_interval) > 1e-9 * output_interval:
         raise OptionError(f"output_interval = {output_interval:g} s must be a whole multiple of dt = {dt:g} s")
     n_samples = math.ceil(t_end / output_interval - 1e-9)
-
+    # the equations as the method steps them: Zhai's steps average the mesh stiffness over their
+    # weight (symbolic.gear_mesh.averaged_square_wave_mesh_stiffness); RK4 takes point values
+    p = p.copy()
+    p[-1] = dt if method == "zhai" else 0.0
     return RunSetup(params, p, profile, q0, v0, dt, dt_bound, omega_max, t_end, steps_per_sample, n_samples)
 
 
@@ -229,7 +232,7 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     n = model.n
 
     runner = BufferedChunk(chunk, model.initial_carry(q0, v0, p), dt, p)
-    first = np.concatenate([[0.0], q0, v0, np.asarray(model.function("outputs")(q0, v0, 0.0, p)).ravel()])
+    first = np.concatenate([[0.0], q0, v0, model.evaluate("outputs", q0, v0, 0.0, p)[0]])
     rows = [first[:, None]]
     stored, raw_index = 0, 0
     bar = _progress(progress, t_end, model.name)

@@ -9,6 +9,7 @@
 from __future__ import annotations
 
 import gzip
+import math
 import os
 import warnings
 from functools import cached_property
@@ -103,6 +104,28 @@ class Model:
                 self._functions[name] = self._bundle[name]
         return self._functions[name]
 
+    def evaluate(self, name: str, *args) -> list[np.ndarray]:
+        """The named function at numpy (or scalar) inputs, through CasADi's Function.buffer.
+
+        For one-off calls with the long parameter vector of a model that reads an excitation
+        table: no DM conversion of the inputs and outputs. Outputs are flat copies.
+        """
+        f = self.function(name)
+        if len(args) != f.n_in():
+            raise OptionError(f"{name} takes {f.n_in()} inputs {f.name_in()}, got {len(args)}")
+        inputs = [np.array(np.ravel(x), dtype=float) for x in args]
+        for i, x in enumerate(inputs):
+            if x.size != f.numel_in(i):
+                raise OptionError(f"{name}: input {f.name_in(i)!r} needs {f.numel_in(i)} values, got {x.size}")
+        outputs = [np.zeros(f.numel_out(i)) for i in range(f.n_out())]
+        buffer, trigger = f.buffer()
+        for i, x in enumerate(inputs):
+            buffer.set_arg(i, memoryview(x))
+        for i, x in enumerate(outputs):
+            buffer.set_res(i, memoryview(x))
+        trigger()
+        return outputs
+
     def describe(self, name: str) -> str:
         """Signature and documentation of a generated function, with units."""
         name = self.manifest.get("aliases", {}).get(name, name)
@@ -133,23 +156,32 @@ class Model:
         """The excitation table the model reads (track irregularity), or None."""
         return self.manifest.get("excitation")
 
-    def parameter_vector(self, params: Parameters, excitation=None) -> np.ndarray:
-        """[parameters in manifest order; excitation table (zeros if not given)]."""
+    def parameter_vector(self, params: Parameters, excitation=None, time_step: float = 0.0) -> np.ndarray:
+        """[parameters in manifest order; excitation table (zeros if not given); time step].
+
+        ``time_step`` [s]: the step of the fixed-step integrator the vector is for (``simulate``
+        sets it: dt for Zhai's method, 0 for RK4). Coefficients that jump in time (the
+        mesh stiffness) are then averaged over the step's weight; 0 (the default) gives the
+        equations themselves, point values (manifest ``parameter_vector``).
+        """
         if not isinstance(params, Parameters):
             raise OptionError(f"params must be a runtime.Parameters, got {type(params).__name__}")
+        if isinstance(time_step, bool) or not isinstance(time_step, (int, float, np.floating, np.integer)) \
+                or not math.isfinite(time_step) or time_step < 0:
+            raise OptionError(f"time_step must be a finite number of seconds >= 0, got {time_step!r}")
         base = params.vector(self.parameter_names)
         spec = self.excitation
         if spec is None:
             if excitation is not None:
                 raise OptionError(f"model {self.name!r} reads no excitation table; got one")
-            return base
+            return np.concatenate([base, [float(time_step)]])
         if excitation is None:
-            return np.concatenate([base, np.zeros(spec["size"])])
+            return np.concatenate([base, np.zeros(spec["size"]), [float(time_step)]])
         table = np.asarray(excitation, dtype=float).ravel()
         if table.shape != (spec["size"],) or not np.all(np.isfinite(table)):
             raise OptionError(f"excitation table {spec['name']!r} must be {spec['size']} finite values "
                               f"({spec['samples']} points x channels {spec['channels']}), got shape {table.shape}")
-        return np.concatenate([base, table])
+        return np.concatenate([base, table, [float(time_step)]])
 
     def excitation_table(self, params: Parameters, track, t_end: float, lead_in: float = LEAD_IN):
         """(table, TrackIrregularity) covering every reading position over 0 ... t_end.
@@ -163,10 +195,9 @@ class Model:
         from .irregularity import TrackIrregularity, irregularity_case
         spec = self.excitation
         spacing = params[spec["spacing_parameter"]]
-        positions = self.function("excitation_positions")
         p = self.parameter_vector(params)
-        start = np.asarray(positions(0.0, p)).ravel()
-        end = np.asarray(positions(t_end, p)).ravel()
+        start = self.evaluate("excitation_positions", 0.0, p)[0]
+        end = self.evaluate("excitation_positions", t_end, p)[0]
         lowest, highest = float(min(start.min(), end.min())), float(max(start.max(), end.max()))
         reach = (spec["samples"] - 2) * spacing
         if lowest < 0 or highest > reach:
@@ -194,8 +225,7 @@ class Model:
 
     # --- evaluation helpers ------------------------------------------------------------
     def acceleration(self, q, q_dot, time: float, params: Parameters) -> np.ndarray:
-        f = self.function("acceleration")
-        return np.asarray(f(q, q_dot, time, self.parameter_vector(params))).ravel()
+        return self.evaluate("acceleration", q, q_dot, time, self.parameter_vector(params))[0]
 
     @property
     def memory_size(self) -> int:
@@ -209,7 +239,7 @@ class Model:
         q_ddot at the start if already known. The solver memory is that of the cold solves.
         """
         q, q_dot = np.asarray(q, float).ravel(), np.asarray(q_dot, float).ravel()
-        a = (np.asarray(self.function("acceleration")(q, q_dot, 0.0, p)).ravel() if acceleration is None
+        a = (self.evaluate("acceleration", q, q_dot, 0.0, p)[0] if acceleration is None
              else np.asarray(acceleration, float).ravel())
         return np.concatenate([q, q_dot, a, [0.0], self.solver_memory(q, q_dot, p)])
 
@@ -217,10 +247,10 @@ class Model:
         """The memory of the cold solves at (q, q_dot, time): where a warm chain starts (empty if none)."""
         if not self.memory_size:
             return np.zeros(0)
-        return np.asarray(self.function("solver_memory")(q, q_dot, time, p)).ravel()
+        return self.evaluate("solver_memory", q, q_dot, time, p)[0]
 
     def outputs(self, q, q_dot, time: float, params: Parameters) -> dict:
-        y = np.asarray(self.function("outputs")(q, q_dot, time, self.parameter_vector(params))).ravel()
+        y = self.evaluate("outputs", q, q_dot, time, self.parameter_vector(params))[0]
         return {o["name"]: (y[o["offset"]] if o["size"] == 1 else y[o["offset"]:o["offset"] + o["size"]])
                 for o in self.manifest["outputs"]}
 
@@ -242,9 +272,10 @@ class Model:
         """
         table = self.excitation
         n_base = len(self.parameter_names)
-        if table is None or p.size == n_base:
-            return p.tobytes() + np.float64(time).tobytes()
-        positions = np.asarray(self.function("excitation_positions")(time, p)).ravel()
+        p = np.asarray(p, float)
+        if table is None:  # without the time step: statics and bounds are of the equations
+            return p[:-1].tobytes() + np.float64(time).tobytes()
+        positions = self.evaluate("excitation_positions", time, p)[0]
         spacing = p[self.parameter_names.index(table["spacing_parameter"])]
         nodes = np.clip(np.floor(positions / spacing), 0, table["samples"] - 2).astype(int)
         channels = len(table["channels"])

@@ -145,7 +145,9 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
     static = isinstance(initial_state, str) and initial_state == "static"
     dp_all = np.zeros((n_b, len(index)))
     dp_all[index, np.arange(len(index))] = 1.0
-    dq0, dv0 = initial_tangent(model, run.params, run.p, run.q0, run.v0, dp_all, static)
+    equations = run.p.copy()
+    equations[-1] = 0.0  # the static state is of the equations themselves (point values)
+    dq0, dv0 = initial_tangent(model, run.params, equations, run.q0, run.v0, dp_all, static)
     integ = model.manifest["sensitivity"]
     m = integ["directions"]
     decimation = max(d for d in integ["decimations"] if run.steps_per_sample % d == 0)
@@ -154,7 +156,7 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
     chunk = model.function(f"tangent_chunk_zhai_{decimation}")
     limits = _runaway_limits(model, runaway_limits)
     a0, da0 = _tangent(model, run.q0, run.v0, run.p, dq0, dv0, dp_all)
-    y0 = np.asarray(model.function("outputs")(run.q0, run.v0, 0.0, run.p)).ravel()
+    y0 = model.evaluate("outputs", run.q0, run.v0, 0.0, run.p)[0]
     n_y = y0.size
     rows = [np.concatenate([[0.0], run.q0, run.v0, y0])[:, None]]
     tangent_rows = np.zeros((len(index), 2 * n + n_y, run.n_samples + 1))

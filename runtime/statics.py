@@ -585,7 +585,7 @@ def _check_output_limits(model, q, v, time, p) -> None:
     limited = [o for o in model.manifest["outputs"] if o.get("limit") is not None]
     if not limited:
         return
-    y = np.asarray(model.function("outputs")(q, v, time, p)).ravel()
+    y = model.evaluate("outputs", q, v, time, p)[0]
     for o in limited:
         value = np.abs(y[o["offset"]:o["offset"] + o["size"]])
         if not np.all(value <= o["limit"]):

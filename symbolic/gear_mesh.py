@@ -10,6 +10,14 @@ backlash b0 and the gear error (assembly offset plus a profile error at mesh
 frequency). The stiffness is a square wave between the single- and
 double-pair levels, which ``symbolic/mesh_stiffness.py`` computes from the
 tooth geometry by the potential-energy method (physics.md Sec. 6).
+
+The square wave jumps in time. A fixed-step method that samples it at its
+steps converges at first order only (each jump falls somewhere inside a step),
+so the law takes the integrator's step (``time_step``, the system's
+:data:`symbolic.quantities.TIME_STEP`) and returns the stiffness averaged
+over the weight with which Zhai's method integrates a time-dependent force
+(:func:`averaged_square_wave_mesh_stiffness`); with ``time_step = 0`` it is
+the point value, the equations themselves.
 """
 from __future__ import annotations
 
@@ -63,6 +71,56 @@ def square_wave_mesh_stiffness(time, mesh_frequency, k_single, k_double, contact
     return sp.Piecewise((k_double, fraction < contact_ratio - 1), (k_single, True))
 
 
+# Below this averaging window [mesh cycles] the window is a point: it keeps the division finite
+# in the (discarded) averaged branch of time_step = 0.
+_TINY_WINDOW = 1e-200
+
+
+def hat_cdf(y):
+    """W(y) = int_-1^y (1 - |s|) ds for y in [-1, 1] (clamped outside): 1/2 + y - y |y| / 2."""
+    y = sp.Min(sp.Max(y, -1), 1)
+    return sp.Rational(1, 2) + y - y * sp.Abs(y) / 2
+
+
+def ramp_cdf(y):
+    """R(y) = int_0^y 2 (1 - s) ds for y in [0, 1] (clamped outside): max(2 W(y) - 1, 0)."""
+    y = sp.Min(sp.Max(y, -1), 1)
+    return sp.Max(2 * y - y * sp.Abs(y), 0)
+
+
+def averaged_square_wave_mesh_stiffness(time, time_step, mesh_frequency, k_single, k_double, contact_ratio, phase):
+    """The square wave k(t) averaged over the weight of the Zhai step of length h = time_step at t.
+
+    Zhai's method with psi = phi = 1/2 is, in q, the central difference
+    q_(n+1) - 2 q_n + q_(n-1) = h^2 a_n, and for q'' = f(t) the exact second difference
+    is h^2 times the average of f over [t_n - h, t_n + h] with the hat weight
+    (1 - |s|/h)/h (the Peano kernel of the second difference). Its start step at t = 0
+    (a_(-1) = a_0: q_1 = q_0 + v_0 h + a_0 h^2/2, v_1 = v_0 + a_0 h) is exact for the
+    ramp weight 2 (1 - s/h)/h over [0, h]. So: for h > 0 the hat average, the ramp
+    average at t = 0 (where every run starts), and for h = 0 (or a standing mesh,
+    omega_m = 0) the point value (:func:`square_wave_mesh_stiffness`). In mesh cycles (u: position in the cycle,
+    w = h omega_m / 2 pi, r = epsilon - 1 the double-pair fraction) the double-pair
+    share of the weight is
+
+        sum_(j = -1, 0, 1) C((j + r - u) / w) - C((j - u) / w),
+
+    C the weight's CDF (:func:`hat_cdf`, :func:`ramp_cdf`): exact for w <= 1 (a step
+    no longer than a mesh period); a longer window is cut to one period. With it the
+    time loop converges at second order across the jumps (tests/test_mesh_averaging.py).
+    """
+    cycle = mesh_frequency * time / (2 * sp.pi) + phase
+    position = cycle - sp.floor(cycle)
+    window = time_step * sp.Abs(mesh_frequency) / (2 * sp.pi)  # in mesh cycles
+    width = sp.Min(sp.Max(window, _TINY_WINDOW), 1)
+    double = contact_ratio - 1
+    hat = sum(hat_cdf((j + double - position) / width) - hat_cdf((j - position) / width) for j in (-1, 0, 1))
+    ramp = sum(ramp_cdf((j + double - position) / width) - ramp_cdf((j - position) / width) for j in (-1, 0, 1))
+    share = sp.Piecewise((ramp, sp.Eq(time, 0)), (hat, True))
+    point = square_wave_mesh_stiffness(time, mesh_frequency, k_single, k_double, contact_ratio, phase)
+    # a standing mesh (omega_m = 0) has no window: the point value, also exactly at a switch
+    return sp.Piecewise((k_single + (k_double - k_single) * share, window > 0), (point, True))
+
+
 def line_of_action(pressure_angle):
     """Unit vector n (x, z) with ds = n . d(r_p - r_g) (paper Eq. 21, i = 1, forward flank)."""
     return sp.sin(pressure_angle), -sp.cos(pressure_angle)
@@ -111,6 +169,8 @@ def mesh_law() -> Law:
         Port("rotational_transmission_error_rate", "m/s", "Rate of the rotational part of s"),
         Port("rotor_speed", "rad/s", "Pinion (rotor) spin speed"),
         Port("time", "s", "Time (sets the mesh-cycle position)"),
+        Port("time_step", "s", "Step of the integrator evaluating the law (Zhai's method: dt, the stiffness "
+             "averaged over the step's weight); 0: the point value k(t)"),
         Port("series_compliance", "m/N", "Compliance in series with the teeth along the line of action "
              "(elastic shaft at the pinion; 0 for a rigid shaft)"),
     )
@@ -118,7 +178,8 @@ def mesh_law() -> Law:
         Port("mesh_force", "N", "Dynamic mesh force, forward flank minus back flank"),
         Port("force_x", "N", "Mesh force on the pinion, x"),
         Port("force_z", "N", "Mesh force on the pinion, z"),
-        Port("mesh_stiffness", "N/m", "Time-varying mesh stiffness k(t)"),
+        Port("mesh_stiffness", "N/m", "Time-varying mesh stiffness k(t) (averaged over the integrator's step, "
+             "see time_step)"),
         Port("transmission_error", "m", "Dynamic transmission error (forward-flank approach), "
              "shaft deflection from this force included"),
         Port("potential_energy", "J", "Strain energy of the teeth (and series compliance), sum of k_s d^2/2"),
@@ -127,8 +188,8 @@ def mesh_law() -> Law:
 
     def build(v):
         omega_m = mesh_angular_frequency(v["pinion_teeth"], v["rotor_speed"])
-        k = square_wave_mesh_stiffness(v["time"], omega_m, v["mesh_stiffness_single_pair"],
-                                       v["mesh_stiffness_double_pair"], v["contact_ratio"], v["mesh_phase"])
+        k = averaged_square_wave_mesh_stiffness(v["time"], v["time_step"], omega_m, v["mesh_stiffness_single_pair"],
+                                                v["mesh_stiffness_double_pair"], v["contact_ratio"], v["mesh_phase"])
         k_series = series_stiffness(k, v["series_compliance"])
         b0 = v["gear_half_backlash"]
         r = (v["pinion_displacement_x"], v["pinion_displacement_z"])

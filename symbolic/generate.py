@@ -136,7 +136,7 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
     warm = "acceleration_warm" in cs.functions
     acc = cs.functions["acceleration_warm" if warm else "acceleration"]
     sampler = cs.functions["acceleration_outputs_warm" if warm else "acceleration_outputs"]
-    n_p_vector = acc.size1_in(3)  # the parameters, then the excitation table if the system has one
+    n_p_vector = acc.size1_in(3)  # the parameters, the excitation table if the system has one, the time step
     steps = {"zhai": integrators.zhai_step(acc, n, n_p_vector), "rk4": integrators.rk4_step(acc, n, n_p_vector)}
     carry_text = "[q; q_dot; a; step_count" + ("; solver_memory]" if warm else "]")
     units_int = {"carry": carry_text, "carry_next": carry_text, "dt": "s",
@@ -182,8 +182,14 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
                   for c in system.coordinates],
         "parameters": [p.manifest_entry() for p in system.parameters],
         "relations": [r.manifest_entry() for r in system.relations],
-        # the parameter vector of every function is [parameters; excitation table]
         "excitation": None if system.excitation is None else system.excitation.manifest_entry(),
+        "parameter_vector": {
+            "layout": ["parameters", "excitation_table", "time_step"],
+            "size": len(system.parameters) + (0 if system.excitation is None else system.excitation.size) + 1,
+            "time_step": {"unit": "s", "description": "Step of the fixed-step integrator the equations are evaluated "
+                          "for: coefficients that jump in time (the mesh stiffness) are averaged over the step's "
+                          "weight (Zhai: the hat over t +- dt, at t = 0 the ramp over [0, dt]); 0: the equations "
+                          "themselves, point values. simulate sets dt for Zhai's method, 0 for RK4"}},
         "steady_state_groups": [sorted(g) for g in system.steady_rates],
         "inputs": [{"name": "time", "unit": "s", "description": "Time"}],
         "outputs": outputs,
@@ -226,6 +232,7 @@ def _c_header(manifest: dict, library: str = "main") -> str:
     lines += [f" *   {i:3d} {s['name']} [{s['unit']}]" for i, s in enumerate(manifest["states"])]
     lines += [" * parameters (in order):"]
     lines += [f" *   {i:3d} {p['name']} [{p['unit']}]" for i, p in enumerate(manifest["parameters"])]
+    lines += [" *   then the excitation table (if any) and the time step [s] (manifest parameter_vector)"]
     lines += [" * outputs y (offset, size):"]
     lines += [f" *   {o['offset']:3d} {o['size']:3d} {o['name']} [{o['unit']}]" for o in manifest["outputs"]]
     lines += [" * functions:"]

@@ -118,3 +118,7 @@ class Port:
 
 
 TIME = sp.Symbol("time", real=True)
+# The step of the fixed-step integrator that evaluates the equations [s], or 0 for the equations
+# themselves: laws with coefficients that jump in time average them over the step's weight
+# (symbolic.gear_mesh.averaged_square_wave_mesh_stiffness); the last entry of the parameter vector.
+TIME_STEP = sp.Symbol("time_step", real=True)

@@ -18,7 +18,7 @@ import sympy as sp
 
 from .law import Law
 from .linear_elements import assemble
-from .quantities import TIME, Coordinate, Parameter, Relation
+from .quantities import TIME, TIME_STEP, Coordinate, Parameter, Relation
 from .to_casadi import Translator
 
 
@@ -163,8 +163,9 @@ class MechanicalSystem:
         return sum(m * v ** 2 for m, v in zip(self.mass, self.q_dot_symbols())) / 2
 
     def check_parameters(self):
-        """Every free symbol must be a coordinate, a rate, time, a parameter or a law output symbol."""
-        known = set(self.q_symbols()) | set(self.q_dot_symbols()) | {TIME} | {p.symbol for p in self.parameters}
+        """Every free symbol must be a coordinate, a rate, time (or the time step), a parameter or a law output."""
+        known = (set(self.q_symbols()) | set(self.q_dot_symbols()) | {TIME, TIME_STEP}
+                 | {p.symbol for p in self.parameters})
         if self.excitation is not None:
             known |= set(self.excitation.readings)
         for inter in self.interactions:  # in order: an interaction may use the outputs of earlier ones
@@ -292,15 +293,21 @@ class CasadiSystem:
 
 
 def build_functions(system: MechanicalSystem) -> CasadiSystem:
-    """CasADi MX functions of the system: acceleration, outputs, energy, Jacobian."""
+    """CasADi MX functions of the system: acceleration, outputs, energy, Jacobian.
+
+    Their ``parameters`` input is [model parameters (n_p); excitation table (n_table); time step]:
+    the last entry is :data:`symbolic.quantities.TIME_STEP`, 0 for the equations themselves, set
+    by the compiled integrators to the step they take (symbolic.integrators).
+    """
     system.check_parameters()
     n, n_p = system.n, len(system.parameters)
     n_table = 0 if system.excitation is None else system.excitation.size
     q = ca.MX.sym("q", n)
     q_dot = ca.MX.sym("q_dot", n)
     t = ca.MX.sym("time")
-    p = ca.MX.sym("parameters", n_p + n_table)
-    bindings = {TIME: t}
+    p = ca.MX.sym("parameters", n_p + n_table + 1)
+    table = p[n_p:n_p + n_table]
+    bindings = {TIME: t, TIME_STEP: p[n_p + n_table]}
     for i, (s, r) in enumerate(zip(system.q_symbols(), system.q_dot_symbols())):
         bindings[s], bindings[r] = q[i], q_dot[i]
     for k, par in enumerate(system.parameters):
@@ -310,17 +317,17 @@ def build_functions(system: MechanicalSystem) -> CasadiSystem:
     # The equations of motion call lean kernels, pruned to the outputs the forces and the other
     # interactions use (a bearing's film thickness or strain energy is computed for outputs only).
     lean = _lean_kernels(system, kernels, forces)
-    tr_motion = _translator(system, bindings, p[n_p:], lean)
+    tr_motion = _translator(system, bindings, table, lean)
     generalized = ca.vertcat(*[ca.MX(tr_motion(e)) for e in forces])
     element_forces = assemble(system.linear_elements, [c.name for c in system.coordinates], tr_motion, q, q_dot)[0]
     acceleration = (generalized + element_forces) / ca.vertcat(*[ca.MX(tr_motion(m)) for m in system.mass])
     args, names = [q, q_dot, t, p], ["q", "q_dot", "time", "parameters"]
     acceleration_function = ca.Function("acceleration", args, [acceleration], names, ["q_ddot"])
 
-    tr = _translator(system, bindings, p[n_p:], kernels)
+    tr = _translator(system, bindings, table, kernels)
     # the outputs call kernels pruned to what the outputs and the forces read (no strain energy)
     reported = forces + _output_expressions(system)
-    tr_out = _translator(system, bindings, p[n_p:], _lean_kernels(system, kernels, reported, "outputs"))
+    tr_out = _translator(system, bindings, table, _lean_kernels(system, kernels, reported, "outputs"))
     sampled_acceleration = _acceleration(system, tr_out, forces, element_forces)
     y, layout = _outputs_vector(system, tr_out, sampled_acceleration)
 
@@ -341,7 +348,7 @@ def build_functions(system: MechanicalSystem) -> CasadiSystem:
     }
     memory = memory_layout(system)
     if memory:
-        functions.update(_warm_functions(system, bindings, p[n_p:], kernels, forces, element_forces, tr, memory,
+        functions.update(_warm_functions(system, bindings, table, kernels, forces, element_forces, tr, memory,
                                          args, names))
     if system.steady_rates:
         functions["steady_velocity"] = _steady_velocity(system, tr, p)

@@ -24,7 +24,7 @@ from . import (bearing, bearing_elasticity, bearing_flexible, gear_mesh, housing
                ring_distortion, rotor, shaft)
 from .body import GRAVITY, RigidBody
 from .law import Law, with_stiffness
-from .quantities import TIME, Port, Relation
+from .quantities import TIME, TIME_STEP, Port, Relation
 from .system import Interaction, Load, Output
 
 BEARING_ENDS = ("ndb", "db")
@@ -157,7 +157,7 @@ def mesh_interaction(m: MotorPlacement, law, name="mesh", pinion_deflection=(0, 
               "pinion_velocity_z": side * (v_z - m.gear_centre_rate[1]),
               "rotational_transmission_error": r_p * m.pinion_rotation() + r_g * m.gear_rotation,
               "rotational_transmission_error_rate": r_p * m.pinion_rotation(True) + r_g * m.gear_rotation_rate,
-              "rotor_speed": m.speed, "time": TIME, "series_compliance": series_compliance,
+              "rotor_speed": m.speed, "time": TIME, "time_step": TIME_STEP, "series_compliance": series_compliance,
               **bound_parameters(law, gear_mesh.MESH_LAW_PARAMETERS)}
     outputs = {"mesh_force": "mesh_force", "mesh_stiffness": "mesh_stiffness",
                "transmission_error": "transmission_error"}

@@ -109,8 +109,9 @@ def test_compiled_warm_loop_follows_the_cold_equations(flexible_rig, params):
     t_end = 0.01
     result = model.simulate(params, t_end, dt=DT, output_interval=DT)
     ds = result.dataset
-    # reference: Zhai's update (symbolic/integrators.py) in Python over the cold acceleration
-    p = model.parameter_vector(params)
+    # reference: Zhai's update (symbolic/integrators.py) in Python over the cold acceleration, for the
+    # same step (its mesh stiffness averaged over the step's weight, as the compiled loop's)
+    p = model.parameter_vector(params, time_step=DT)
     acceleration = model.function("acceleration")
     n = model.n
     q, v = model.steady_state(params)

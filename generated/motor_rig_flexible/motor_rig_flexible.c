@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_flexible
  * Traction motor on a test rig with elastic shaft and bearings (the paper's FM)
- * symbolic source digest ba9bd10e38594ca39a5c9b529ab6060f58670ca530d29d6b00d9e7558cc176b7, CasADi 3.8.2
+ * symbolic source digest 5ac008eb58e8436cccd99afab022e3e2e3aca070f75b47563c1594930b73795b, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
@@ -103,6 +103,7 @@
  *    86 gear_back_profile_error_amplitude [m]
  *    87 gear_back_profile_error_phase [rad]
  *    88 gravitational_acceleration [m/s^2]
+ *   then the excitation table (if any) and the time step [s] (manifest parameter_vector)
  * outputs y (offset, size):
  *     0   1 bearing_force_x_ndb [N]
  *     1   1 bearing_force_z_ndb [N]
@@ -162,7 +163,7 @@
  *       delta_rot = |(X_rm + e sin psi, Z_rm + e cos psi)|, F_c = M_rot omega^2 delta_rot along it (paper Eqs. 14-15); T_g = M g delta_rot sin psi (Eq. 16); with its force Jacobian
  *   film_thickness(roller_load[1, 1], inner_ring_speed[1, 1], roller_diameter[1, 1], pitch_diameter[1, 1], roller_length[1, 1], roller_mass[1, 1], bearing_youngs_modulus[1, 1], bearing_poisson_ratio[1, 1], lubricant_viscosity[1, 1], lubricant_pressure_viscosity[1, 1]) -> (film_thickness_inner[1, 1], film_thickness_outer[1, 1], entrainment_speed[1, 1])
  *       EHL central film thickness h_c = 3.533 l^0.13 R^0.43 alpha^0.54 (eta0 u)^0.7 / (E'^0.03 Q^0.13) (paper Eq. 12 = 4/3 Dowson-Higginson minimum), u = (d_m/4)(1 - gamma^2)|omega_i|; outer contact load N_i + m_r omega_c^2 d_m/2 (paper Eq. 22)
- *   mesh_force(pinion_displacement_x[1, 1], pinion_displacement_z[1, 1], pinion_velocity_x[1, 1], pinion_velocity_z[1, 1], rotational_transmission_error[1, 1], rotational_transmission_error_rate[1, 1], rotor_speed[1, 1], time[1, 1], series_compliance[1, 1], pinion_teeth[1, 1], pressure_angle[1, 1], mesh_stiffness_single_pair[1, 1], mesh_stiffness_double_pair[1, 1], contact_ratio[1, 1], mesh_damping[1, 1], gear_half_backlash[1, 1], mesh_phase[1, 1], gear_assembly_error[1, 1], gear_profile_error_amplitude[1, 1], gear_profile_error_phase[1, 1], gear_back_profile_error_amplitude[1, 1], gear_back_profile_error_phase[1, 1]) -> (mesh_force[1, 1], force_x[1, 1], force_z[1, 1], mesh_stiffness[1, 1], transmission_error[1, 1], potential_energy[1, 1], contact_stiffness[1, 1])
+ *   mesh_force(pinion_displacement_x[1, 1], pinion_displacement_z[1, 1], pinion_velocity_x[1, 1], pinion_velocity_z[1, 1], rotational_transmission_error[1, 1], rotational_transmission_error_rate[1, 1], rotor_speed[1, 1], time[1, 1], time_step[1, 1], series_compliance[1, 1], pinion_teeth[1, 1], pressure_angle[1, 1], mesh_stiffness_single_pair[1, 1], mesh_stiffness_double_pair[1, 1], contact_ratio[1, 1], mesh_damping[1, 1], gear_half_backlash[1, 1], mesh_phase[1, 1], gear_assembly_error[1, 1], gear_profile_error_amplitude[1, 1], gear_profile_error_phase[1, 1], gear_back_profile_error_amplitude[1, 1], gear_back_profile_error_phase[1, 1]) -> (mesh_force[1, 1], force_x[1, 1], force_z[1, 1], mesh_stiffness[1, 1], transmission_error[1, 1], potential_energy[1, 1], contact_stiffness[1, 1])
  *       Gear mesh, two flanks (paper Eq. 21, i = 1): forward approach s_f = s_rot + n_f.(r_p - r_g), n_f = (sin a, -cos a); back approach -(s_rot + n_b.(r_p - r_g)), n_b = (-sin a, -cos a); flank deflection max(approach - b0 - e(t), 0), e = e_a + e_p sin(omega_m t + phi); F = k_s d + C_m d_dot in contact, k_s = k(t)/(1 + k(t) c_s); mesh_force = F_f - F_b; force on pinion -F_f n_f + F_b n_b
  *   mesh_stiffness(time[1, 1], rotor_speed[1, 1], pinion_teeth[1, 1], mesh_phase[1, 1], mesh_stiffness_mean[1, 1], mesh_stiffness_cos_1[1, 1], mesh_stiffness_cos_2[1, 1], mesh_stiffness_cos_3[1, 1], mesh_stiffness_cos_4[1, 1], mesh_stiffness_cos_5[1, 1], mesh_stiffness_cos_6[1, 1], mesh_stiffness_cos_7[1, 1], mesh_stiffness_cos_8[1, 1], mesh_stiffness_cos_9[1, 1], mesh_stiffness_cos_10[1, 1], mesh_stiffness_sin_1[1, 1], mesh_stiffness_sin_2[1, 1], mesh_stiffness_sin_3[1, 1], mesh_stiffness_sin_4[1, 1], mesh_stiffness_sin_5[1, 1], mesh_stiffness_sin_6[1, 1], mesh_stiffness_sin_7[1, 1], mesh_stiffness_sin_8[1, 1], mesh_stiffness_sin_9[1, 1], mesh_stiffness_sin_10[1, 1]) -> (mesh_stiffness[1, 1])
  *       k(t) = k0 + sum_(n=1..10) a_n cos(2 pi n phi) + b_n sin(2 pi n phi), phi = z_p omega t / (2 pi) + mesh_phase; coefficients from the potential-energy mesh cycle
@@ -176,23 +177,23 @@
  *       One limited Newton step for the core deflection w of the elastic shaft.
  *   ump(eccentricity_x[1, 1], eccentricity_z[1, 1], time[1, 1], rotor_speed[1, 1], air_gap[1, 1], rotor_radius[1, 1], rotor_core_length[1, 1], mmf_amplitude[1, 1], mmf_phase[1, 1], vacuum_permeability[1, 1]) -> (force_x[1, 1], force_z[1, 1], f1[1, 1], f3c[1, 1], f3s[1, 1], f4c[1, 1], f4s[1, 1], d_force_x_d_eccentricity_x[1, 1], d_force_x_d_eccentricity_z[1, 1], d_force_z_d_eccentricity_x[1, 1], d_force_z_d_eccentricity_z[1, 1])
  *       UMP of a 2-pole-pair motor, paper Eqs. 17-18 (force_z = Eq. 17, force_x = Eq. 18, gamma from +z towards +x), f1 = pi R L F_j^2 C_1/(4 mu0), f3/f4 = pi R L F_j^2 C_3/C_5 (cos 2phi, sin 2phi)/(8 mu0), C_k from the permeance series truncated at N = 10, omega_e = p omega_rot (Guo, Chu & Chen 2002); with its force Jacobian
- *   acceleration(q[10, 1], q_dot[10, 1], time[1, 1], parameters[89, 1]) -> (q_ddot[10, 1])
+ *   acceleration(q[10, 1], q_dot[10, 1], time[1, 1], parameters[90, 1]) -> (q_ddot[10, 1])
  *       q_ddot = M^-1 Q(q, q_dot, time, parameters): the equations of motion
- *   outputs(q[10, 1], q_dot[10, 1], time[1, 1], parameters[89, 1]) -> (y[181, 1])
+ *   outputs(q[10, 1], q_dot[10, 1], time[1, 1], parameters[90, 1]) -> (y[181, 1])
  *       y(q, q_dot, time, parameters): stacked outputs, layout in manifest 'outputs'
- *   acceleration_warm(q[10, 1], q_dot[10, 1], time[1, 1], parameters[89, 1], solver_memory[132, 1]) -> (q_ddot[10, 1], solver_memory_next[132, 1])
+ *   acceleration_warm(q[10, 1], q_dot[10, 1], time[1, 1], parameters[90, 1], solver_memory[132, 1]) -> (q_ddot[10, 1], solver_memory_next[132, 1])
  *       (q_ddot, solver_memory_next) = acceleration with every iterative solve started at the solver memory (the last step's roots); layout in manifest 'solver_memory'
- *   outputs_warm(q[10, 1], q_dot[10, 1], time[1, 1], parameters[89, 1], solver_memory[132, 1]) -> (y[181, 1])
+ *   outputs_warm(q[10, 1], q_dot[10, 1], time[1, 1], parameters[90, 1], solver_memory[132, 1]) -> (y[181, 1])
  *       y with every iterative solve started at the solver memory
- *   solver_memory(q[10, 1], q_dot[10, 1], time[1, 1], parameters[89, 1]) -> (solver_memory[132, 1])
+ *   solver_memory(q[10, 1], q_dot[10, 1], time[1, 1], parameters[90, 1]) -> (solver_memory[132, 1])
  *       The solver memory of the cold solves at (q, q_dot, time): where a run's warm chain starts
- *   step_zhai(carry[163, 1], dt[1, 1], parameters[89, 1]) -> (carry_next[163, 1])
+ *   step_zhai(carry[163, 1], dt[1, 1], parameters[90, 1]) -> (carry_next[163, 1])
  *       One step of Zhai's explicit two-step method on carry [q; q_dot; a_prev; step_count; solver_memory]
- *   step_rk4(carry[163, 1], dt[1, 1], parameters[89, 1]) -> (carry_next[163, 1])
+ *   step_rk4(carry[163, 1], dt[1, 1], parameters[90, 1]) -> (carry_next[163, 1])
  *       One classical Runge-Kutta step on carry [q; q_dot; a_prev; step_count; solver_memory]
- *   chunk_zhai_1(carry[163, 1], dt[1, 1], parameters[89, 1]) -> (carry_end[163, 1], samples[202, 50])
+ *   chunk_zhai_1(carry[163, 1], dt[1, 1], parameters[90, 1]) -> (carry_end[163, 1], samples[202, 50])
  *       50 samples of 1 zhai steps each, each sample taken at the start of its steps (rows: the carry's state, then every 1 steps)
- *   chunk_rk4_1(carry[163, 1], dt[1, 1], parameters[89, 1]) -> (carry_end[163, 1], samples[202, 50])
+ *   chunk_rk4_1(carry[163, 1], dt[1, 1], parameters[90, 1]) -> (carry_end[163, 1], samples[202, 50])
  *       50 samples of 1 rk4 steps each, each sample taken at the start of its steps (rows: the carry's state, then every 1 steps)
  *   chunk_<method>_<d> for every d in the manifest: same signature as chunk_<method>_1
  *   not compiled (serialized only): mechanical_energy, steady_velocity, excitation_positions; derived at load time: acceleration_jacobian
@@ -420,8 +421,6 @@ casadi_real casadi_fmax(casadi_real x, casadi_real y) {
 #endif
 }
 
-casadi_real casadi_sign(casadi_real x) { return x<0 ? -1 : x>0 ? 1 : x;}
-
 casadi_real casadi_fmin(casadi_real x, casadi_real y) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
@@ -430,6 +429,8 @@ casadi_real casadi_fmin(casadi_real x, casadi_real y) {
   return fmin(x, y);
 #endif
 }
+
+casadi_real casadi_sign(casadi_real x) { return x<0 ? -1 : x>0 ? 1 : x;}
 
 void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
@@ -454,7 +455,7 @@ CASADI_SYMBOL_EXPORT int motor_rig_flexible_casadi_real_size(void) { return (int
 static const casadi_int casadi_s0[3] = {1, 1, 1};
 static const casadi_int casadi_s1[3] = {14, 1, 1};
 static const casadi_int casadi_s2[3] = {10, 1, 1};
-static const casadi_int casadi_s3[3] = {89, 1, 1};
+static const casadi_int casadi_s3[3] = {90, 1, 1};
 static const casadi_int casadi_s4[3] = {181, 1, 1};
 static const casadi_int casadi_s5[3] = {132, 1, 1};
 static const casadi_int casadi_s6[3] = {163, 1, 1};
@@ -18856,29 +18857,31 @@ CASADI_SYMBOL_EXPORT int film_thickness_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* mesh_force:(pinion_displacement_x,pinion_displacement_z,pinion_velocity_x,pinion_velocity_z,rotational_transmission_error,rotational_transmission_error_rate,rotor_speed,time,series_compliance,pinion_teeth,pressure_angle,mesh_stiffness_single_pair,mesh_stiffness_double_pair,contact_ratio,mesh_damping,gear_half_backlash,mesh_phase,gear_assembly_error,gear_profile_error_amplitude,gear_profile_error_phase,gear_back_profile_error_amplitude,gear_back_profile_error_phase)->(mesh_force,force_x,force_z,mesh_stiffness,transmission_error,potential_energy,contact_stiffness) */
+/* mesh_force:(pinion_displacement_x,pinion_displacement_z,pinion_velocity_x,pinion_velocity_z,rotational_transmission_error,rotational_transmission_error_rate,rotor_speed,time,time_step,series_compliance,pinion_teeth,pressure_angle,mesh_stiffness_single_pair,mesh_stiffness_double_pair,contact_ratio,mesh_damping,gear_half_backlash,mesh_phase,gear_assembly_error,gear_profile_error_amplitude,gear_profile_error_phase,gear_back_profile_error_amplitude,gear_back_profile_error_phase)->(mesh_force,force_x,force_z,mesh_stiffness,transmission_error,potential_energy,contact_stiffness) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44;
   a00=0.;
   a01=arg[4]? arg[4][0] : 0;
-  a02=arg[17]? arg[17][0] : 0;
+  a02=arg[18]? arg[18][0] : 0;
   a03=(a01-a02);
-  a04=arg[15]? arg[15][0] : 0;
+  a04=arg[16]? arg[16][0] : 0;
   a03=(a03-a04);
   a05=arg[0]? arg[0][0] : 0;
-  a06=arg[10]? arg[10][0] : 0;
+  a06=arg[11]? arg[11][0] : 0;
   a07=sin(a06);
   a05=(a05*a07);
   a03=(a03+a05);
-  a08=arg[18]? arg[18][0] : 0;
-  a09=arg[19]? arg[19][0] : 0;
-  a10=arg[9]? arg[9][0] : 0;
+  a08=arg[19]? arg[19][0] : 0;
+  a09=arg[20]? arg[20][0] : 0;
+  a10=arg[10]? arg[10][0] : 0;
   a11=arg[6]? arg[6][0] : 0;
   a12=(a10*a11);
   a13=arg[7]? arg[7][0] : 0;
-  a12=(a12*a13);
-  a09=(a09+a12);
+  a14=(a12*a13);
+  a09=(a09+a14);
   a09=sin(a09);
   a08=(a08*a09);
   a03=(a03-a08);
@@ -18888,99 +18891,224 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a03=(a03-a08);
   a03=casadi_fmax(a00,a03);
   a09=(a00<a03);
-  a14=arg[14]? arg[14][0] : 0;
-  a15=arg[5]? arg[5][0] : 0;
-  a16=arg[2]? arg[2][0] : 0;
-  a16=(a16*a07);
-  a17=(a15+a16);
-  a18=arg[3]? arg[3][0] : 0;
-  a18=(a18*a06);
-  a17=(a17-a18);
-  a17=(a14*a17);
-  a19=(a09?a17:0);
-  a20=1.;
-  a21=arg[16]? arg[16][0] : 0;
-  a22=(a20+a21);
-  a23=5.0000000000000000e-01;
-  a10=(a23*a10);
+  a15=arg[15]? arg[15][0] : 0;
+  a16=arg[5]? arg[5][0] : 0;
+  a17=arg[2]? arg[2][0] : 0;
+  a17=(a17*a07);
+  a18=(a16+a17);
+  a19=arg[3]? arg[3][0] : 0;
+  a19=(a19*a06);
+  a18=(a18-a19);
+  a18=(a15*a18);
+  a20=(a09?a18:0);
+  a21=arg[8]? arg[8][0] : 0;
+  a12=casadi_fabs(a12);
+  a22=(a21*a12);
+  a23=3.1415926535897931e+00;
+  a22=(a22/a23);
+  a22=(a00<a22);
+  a24=arg[12]? arg[12][0] : 0;
+  a25=arg[13]? arg[13][0] : 0;
+  a26=(a25-a24);
+  a27=(a13==a00);
+  a28=1.;
+  a29=-1.;
+  a30=arg[14]? arg[14][0] : 0;
+  a31=arg[17]? arg[17][0] : 0;
+  a32=(a30-a31);
+  a33=-5.0000000000000000e-01;
+  a34=(a33*a10);
+  a34=(a34*a11);
+  a34=(a34*a13);
+  a34=(a34/a23);
+  a32=(a32+a34);
+  a35=5.0000000000000000e-01;
+  a10=(a35*a10);
   a10=(a10*a11);
   a10=(a10*a13);
-  a13=3.1415926535897931e+00;
-  a10=(a10/a13);
-  a21=(a21+a10);
-  a21=floor(a21);
-  a22=(a22-a21);
-  a22=(a22+a10);
-  a10=arg[13]? arg[13][0] : 0;
-  a22=(a22<a10);
-  a10=arg[12]? arg[12][0] : 0;
-  a10=(a22?a10:0);
+  a10=(a10/a23);
+  a13=(a31+a10);
+  a13=floor(a13);
+  a32=(a32+a13);
+  a11=9.9999999999999998e-201;
+  a21=(a35*a21);
+  a21=(a21*a12);
+  a21=(a21/a23);
+  a11=casadi_fmax(a11,a21);
+  a11=casadi_fmin(a28,a11);
+  a32=(a32/a11);
+  a32=casadi_fmax(a29,a32);
+  a32=casadi_fmin(a28,a32);
+  a21=(2.*a32);
+  a23=casadi_fabs(a32);
+  a12=(a23*a32);
+  a21=(a21-a12);
+  a21=casadi_fmax(a00,a21);
+  a12=(a34-a31);
+  a12=(a12+a13);
+  a12=(a12/a11);
+  a12=casadi_fmax(a29,a12);
+  a12=casadi_fmin(a28,a12);
+  a36=(2.*a12);
+  a37=casadi_fabs(a12);
+  a38=(a37*a12);
+  a36=(a36-a38);
+  a36=casadi_fmax(a00,a36);
+  a38=(a28-a31);
+  a38=(a38+a34);
+  a38=(a38+a13);
+  a38=(a38/a11);
+  a38=casadi_fmax(a29,a38);
+  a38=casadi_fmin(a28,a38);
+  a39=(2.*a38);
+  a40=casadi_fabs(a38);
+  a41=(a40*a38);
+  a39=(a39-a41);
+  a39=casadi_fmax(a00,a39);
+  a36=(a36+a39);
+  a39=(a29-a31);
+  a39=(a39+a34);
+  a39=(a39+a13);
+  a39=(a39/a11);
+  a39=casadi_fmax(a29,a39);
+  a39=casadi_fmin(a28,a39);
+  a41=(2.*a39);
+  a42=casadi_fabs(a39);
+  a43=(a42*a39);
+  a41=(a41-a43);
+  a41=casadi_fmax(a00,a41);
+  a36=(a36+a41);
+  a21=(a21-a36);
+  a36=(a29+a30);
+  a36=(a36-a31);
+  a36=(a36+a34);
+  a36=(a36+a13);
+  a36=(a36/a11);
+  a36=casadi_fmax(a29,a36);
+  a36=casadi_fmin(a28,a36);
+  a41=(2.*a36);
+  a43=casadi_fabs(a36);
+  a44=(a43*a36);
+  a41=(a41-a44);
+  a41=casadi_fmax(a00,a41);
+  a21=(a21+a41);
+  a41=-2.;
+  a41=(a41+a30);
+  a41=(a41-a31);
+  a41=(a41+a34);
+  a41=(a41+a13);
+  a41=(a41/a11);
+  a29=casadi_fmax(a29,a41);
+  a29=casadi_fmin(a28,a29);
+  a41=(2.*a29);
+  a11=casadi_fabs(a29);
+  a34=(a11*a29);
+  a41=(a41-a34);
+  a41=casadi_fmax(a00,a41);
+  a21=(a21+a41);
+  a21=(a27?a21:0);
+  a27=(!a27);
+  a37=(a35*a37);
+  a37=(a37*a12);
+  a12=(a12+a38);
+  a12=(a12+a39);
+  a37=(a37-a12);
+  a40=(a35*a40);
+  a40=(a40*a38);
+  a37=(a37+a40);
+  a42=(a35*a42);
+  a42=(a42*a39);
+  a37=(a37+a42);
+  a23=(a33*a23);
+  a23=(a23*a32);
+  a37=(a37+a23);
+  a43=(a33*a43);
+  a43=(a43*a36);
+  a37=(a37+a43);
+  a33=(a33*a11);
+  a33=(a33*a29);
+  a37=(a37+a33);
+  a37=(a37+a32);
+  a37=(a37+a36);
+  a37=(a37+a29);
+  a27=(a27?a37:0);
+  a21=(a21+a27);
+  a26=(a26*a21);
+  a26=(a24+a26);
+  a26=(a22?a26:0);
   a22=(!a22);
-  a21=arg[11]? arg[11][0] : 0;
-  a22=(a22?a21:0);
-  a10=(a10+a22);
-  a22=(a03*a10);
-  a21=arg[8]? arg[8][0] : 0;
-  a13=(a21*a10);
-  a20=(a20+a13);
-  a22=(a22/a20);
-  a19=(a19+a22);
+  a31=(a28+a31);
+  a31=(a31-a13);
+  a31=(a31+a10);
+  a31=(a31<a30);
+  a25=(a31?a25:0);
+  a31=(!a31);
+  a31=(a31?a24:0);
+  a25=(a25+a31);
+  a22=(a22?a25:0);
+  a26=(a26+a22);
+  a22=(a03*a26);
+  a25=arg[9]? arg[9][0] : 0;
+  a31=(a25*a26);
+  a28=(a28+a31);
+  a22=(a22/a28);
+  a20=(a20+a22);
   a02=(a02+a04);
   a02=(a02+a01);
   a02=(a05-a02);
   a02=(a02+a08);
-  a04=arg[20]? arg[20][0] : 0;
-  a13=arg[21]? arg[21][0] : 0;
-  a13=(a13+a12);
-  a13=sin(a13);
-  a04=(a04*a13);
+  a04=arg[21]? arg[21][0] : 0;
+  a31=arg[22]? arg[22][0] : 0;
+  a31=(a31+a14);
+  a31=sin(a31);
+  a04=(a04*a31);
   a02=(a02-a04);
   a02=casadi_fmax(a00,a02);
   a00=(a00<a02);
-  a16=(a16-a15);
-  a16=(a16+a18);
-  a14=(a14*a16);
-  a16=(-a14);
-  a16=(a00?a16:0);
-  a19=(a19+a16);
-  a16=(a02*a10);
-  a16=(a16/a20);
-  a19=(a19-a16);
-  if (res[0]!=0) res[0][0]=a19;
-  a17=(-a17);
-  a17=(a09?a17:0);
-  a17=(a17-a22);
-  a22=(a17*a07);
-  a00=(a00?a14:0);
-  a00=(a00+a16);
+  a17=(a17-a16);
+  a17=(a17+a19);
+  a15=(a15*a17);
+  a17=(-a15);
+  a17=(a00?a17:0);
+  a20=(a20+a17);
+  a17=(a02*a26);
+  a17=(a17/a28);
+  a20=(a20-a17);
+  if (res[0]!=0) res[0][0]=a20;
+  a18=(-a18);
+  a18=(a09?a18:0);
+  a18=(a18-a22);
+  a22=(a18*a07);
+  a00=(a00?a15:0);
+  a00=(a00+a17);
   a07=(a00*a07);
   a22=(a22-a07);
   if (res[1]!=0) res[1][0]=a22;
   a00=(a00*a06);
-  a17=(a17*a06);
-  a00=(a00+a17);
+  a18=(a18*a06);
+  a00=(a00+a18);
   a00=(-a00);
   if (res[2]!=0) res[2][0]=a00;
-  if (res[3]!=0) res[3][0]=a10;
+  if (res[3]!=0) res[3][0]=a26;
   a01=(a01+a05);
   a01=(a01-a08);
-  a21=(a21*a03);
-  a21=(a21*a10);
-  a21=(a21/a20);
-  a01=(a01-a21);
+  a25=(a25*a03);
+  a25=(a25*a26);
+  a25=(a25/a28);
+  a01=(a01-a25);
   if (res[4]!=0) res[4][0]=a01;
   a03=casadi_sq(a03);
-  a03=(a23*a03);
-  a03=(a03*a10);
-  a03=(a03/a20);
+  a03=(a35*a03);
+  a03=(a03*a26);
+  a03=(a03/a28);
   a02=casadi_sq(a02);
-  a23=(a23*a02);
-  a23=(a23*a10);
-  a23=(a23/a20);
-  a03=(a03+a23);
+  a35=(a35*a02);
+  a35=(a35*a26);
+  a35=(a35/a28);
+  a03=(a03+a35);
   if (res[5]!=0) res[5][0]=a03;
-  a09=(a09?a10:0);
-  a09=(a09/a20);
+  a09=(a09?a26:0);
+  a09=(a09/a28);
   if (res[6]!=0) res[6][0]=a09;
   return 0;
 }
@@ -19002,7 +19130,7 @@ CASADI_SYMBOL_EXPORT void mesh_force_incref(void) {
 CASADI_SYMBOL_EXPORT void mesh_force_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int mesh_force_n_in(void) { return 22;}
+CASADI_SYMBOL_EXPORT casadi_int mesh_force_n_in(void) { return 23;}
 
 CASADI_SYMBOL_EXPORT casadi_int mesh_force_n_out(void) { return 7;}
 
@@ -19022,20 +19150,21 @@ CASADI_SYMBOL_EXPORT const char* mesh_force_name_in(casadi_int i) {
     case 5: return "rotational_transmission_error_rate";
     case 6: return "rotor_speed";
     case 7: return "time";
-    case 8: return "series_compliance";
-    case 9: return "pinion_teeth";
-    case 10: return "pressure_angle";
-    case 11: return "mesh_stiffness_single_pair";
-    case 12: return "mesh_stiffness_double_pair";
-    case 13: return "contact_ratio";
-    case 14: return "mesh_damping";
-    case 15: return "gear_half_backlash";
-    case 16: return "mesh_phase";
-    case 17: return "gear_assembly_error";
-    case 18: return "gear_profile_error_amplitude";
-    case 19: return "gear_profile_error_phase";
-    case 20: return "gear_back_profile_error_amplitude";
-    case 21: return "gear_back_profile_error_phase";
+    case 8: return "time_step";
+    case 9: return "series_compliance";
+    case 10: return "pinion_teeth";
+    case 11: return "pressure_angle";
+    case 12: return "mesh_stiffness_single_pair";
+    case 13: return "mesh_stiffness_double_pair";
+    case 14: return "contact_ratio";
+    case 15: return "mesh_damping";
+    case 16: return "gear_half_backlash";
+    case 17: return "mesh_phase";
+    case 18: return "gear_assembly_error";
+    case 19: return "gear_profile_error_amplitude";
+    case 20: return "gear_profile_error_phase";
+    case 21: return "gear_back_profile_error_amplitude";
+    case 22: return "gear_back_profile_error_phase";
     default: return 0;
   }
 }
@@ -19077,6 +19206,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mesh_force_sparsity_in(casadi_int i) {
     case 19: return casadi_s0;
     case 20: return casadi_s0;
     case 21: return casadi_s0;
+    case 22: return casadi_s0;
     default: return 0;
   }
 }
@@ -19095,7 +19225,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mesh_force_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int mesh_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 22;
+  if (sz_arg) *sz_arg = 23;
   if (sz_res) *sz_res = 7;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -19103,7 +19233,7 @@ CASADI_SYMBOL_EXPORT int mesh_force_work(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 CASADI_SYMBOL_EXPORT int mesh_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 22*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 23*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 7*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
@@ -39785,29 +39915,31 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* mesh_force_motion:(pinion_displacement_x,pinion_displacement_z,pinion_velocity_x,pinion_velocity_z,rotational_transmission_error,rotational_transmission_error_rate,rotor_speed,time,series_compliance,pinion_teeth,pressure_angle,mesh_stiffness_single_pair,mesh_stiffness_double_pair,contact_ratio,mesh_damping,gear_half_backlash,mesh_phase,gear_assembly_error,gear_profile_error_amplitude,gear_profile_error_phase,gear_back_profile_error_amplitude,gear_back_profile_error_phase)->(mesh_force,force_x,force_z,contact_stiffness) */
+/* mesh_force_motion:(pinion_displacement_x,pinion_displacement_z,pinion_velocity_x,pinion_velocity_z,rotational_transmission_error,rotational_transmission_error_rate,rotor_speed,time,time_step,series_compliance,pinion_teeth,pressure_angle,mesh_stiffness_single_pair,mesh_stiffness_double_pair,contact_ratio,mesh_damping,gear_half_backlash,mesh_phase,gear_assembly_error,gear_profile_error_amplitude,gear_profile_error_phase,gear_back_profile_error_amplitude,gear_back_profile_error_phase)->(mesh_force,force_x,force_z,contact_stiffness) */
 static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44;
   a00=0.;
   a01=arg[4]? arg[4][0] : 0;
-  a02=arg[17]? arg[17][0] : 0;
+  a02=arg[18]? arg[18][0] : 0;
   a03=(a01-a02);
-  a04=arg[15]? arg[15][0] : 0;
+  a04=arg[16]? arg[16][0] : 0;
   a03=(a03-a04);
   a05=arg[0]? arg[0][0] : 0;
-  a06=arg[10]? arg[10][0] : 0;
+  a06=arg[11]? arg[11][0] : 0;
   a07=sin(a06);
   a05=(a05*a07);
   a03=(a03+a05);
-  a08=arg[18]? arg[18][0] : 0;
-  a09=arg[19]? arg[19][0] : 0;
-  a10=arg[9]? arg[9][0] : 0;
+  a08=arg[19]? arg[19][0] : 0;
+  a09=arg[20]? arg[20][0] : 0;
+  a10=arg[10]? arg[10][0] : 0;
   a11=arg[6]? arg[6][0] : 0;
   a12=(a10*a11);
   a13=arg[7]? arg[7][0] : 0;
-  a12=(a12*a13);
-  a09=(a09+a12);
+  a14=(a12*a13);
+  a09=(a09+a14);
   a09=sin(a09);
   a08=(a08*a09);
   a03=(a03-a08);
@@ -39817,81 +39949,206 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a03=(a03-a08);
   a03=casadi_fmax(a00,a03);
   a09=(a00<a03);
-  a14=arg[14]? arg[14][0] : 0;
-  a15=arg[5]? arg[5][0] : 0;
-  a16=arg[2]? arg[2][0] : 0;
-  a16=(a16*a07);
-  a17=(a15+a16);
-  a18=arg[3]? arg[3][0] : 0;
-  a18=(a18*a06);
-  a17=(a17-a18);
-  a17=(a14*a17);
-  a19=(a09?a17:0);
-  a20=1.;
-  a21=arg[16]? arg[16][0] : 0;
-  a22=(a20+a21);
-  a23=5.0000000000000000e-01;
-  a23=(a23*a10);
-  a23=(a23*a11);
-  a23=(a23*a13);
-  a13=3.1415926535897931e+00;
-  a23=(a23/a13);
-  a21=(a21+a23);
-  a21=floor(a21);
-  a22=(a22-a21);
-  a22=(a22+a23);
-  a23=arg[13]? arg[13][0] : 0;
-  a22=(a22<a23);
-  a23=arg[12]? arg[12][0] : 0;
-  a23=(a22?a23:0);
+  a15=arg[15]? arg[15][0] : 0;
+  a16=arg[5]? arg[5][0] : 0;
+  a17=arg[2]? arg[2][0] : 0;
+  a17=(a17*a07);
+  a18=(a16+a17);
+  a19=arg[3]? arg[3][0] : 0;
+  a19=(a19*a06);
+  a18=(a18-a19);
+  a18=(a15*a18);
+  a20=(a09?a18:0);
+  a21=arg[8]? arg[8][0] : 0;
+  a12=casadi_fabs(a12);
+  a22=(a21*a12);
+  a23=3.1415926535897931e+00;
+  a22=(a22/a23);
+  a22=(a00<a22);
+  a24=arg[12]? arg[12][0] : 0;
+  a25=arg[13]? arg[13][0] : 0;
+  a26=(a25-a24);
+  a27=(a13==a00);
+  a28=1.;
+  a29=-1.;
+  a30=arg[14]? arg[14][0] : 0;
+  a31=arg[17]? arg[17][0] : 0;
+  a32=(a30-a31);
+  a33=-5.0000000000000000e-01;
+  a34=(a33*a10);
+  a34=(a34*a11);
+  a34=(a34*a13);
+  a34=(a34/a23);
+  a32=(a32+a34);
+  a35=5.0000000000000000e-01;
+  a10=(a35*a10);
+  a10=(a10*a11);
+  a10=(a10*a13);
+  a10=(a10/a23);
+  a13=(a31+a10);
+  a13=floor(a13);
+  a32=(a32+a13);
+  a11=9.9999999999999998e-201;
+  a21=(a35*a21);
+  a21=(a21*a12);
+  a21=(a21/a23);
+  a11=casadi_fmax(a11,a21);
+  a11=casadi_fmin(a28,a11);
+  a32=(a32/a11);
+  a32=casadi_fmax(a29,a32);
+  a32=casadi_fmin(a28,a32);
+  a21=(2.*a32);
+  a23=casadi_fabs(a32);
+  a12=(a23*a32);
+  a21=(a21-a12);
+  a21=casadi_fmax(a00,a21);
+  a12=(a34-a31);
+  a12=(a12+a13);
+  a12=(a12/a11);
+  a12=casadi_fmax(a29,a12);
+  a12=casadi_fmin(a28,a12);
+  a36=(2.*a12);
+  a37=casadi_fabs(a12);
+  a38=(a37*a12);
+  a36=(a36-a38);
+  a36=casadi_fmax(a00,a36);
+  a38=(a28-a31);
+  a38=(a38+a34);
+  a38=(a38+a13);
+  a38=(a38/a11);
+  a38=casadi_fmax(a29,a38);
+  a38=casadi_fmin(a28,a38);
+  a39=(2.*a38);
+  a40=casadi_fabs(a38);
+  a41=(a40*a38);
+  a39=(a39-a41);
+  a39=casadi_fmax(a00,a39);
+  a36=(a36+a39);
+  a39=(a29-a31);
+  a39=(a39+a34);
+  a39=(a39+a13);
+  a39=(a39/a11);
+  a39=casadi_fmax(a29,a39);
+  a39=casadi_fmin(a28,a39);
+  a41=(2.*a39);
+  a42=casadi_fabs(a39);
+  a43=(a42*a39);
+  a41=(a41-a43);
+  a41=casadi_fmax(a00,a41);
+  a36=(a36+a41);
+  a21=(a21-a36);
+  a36=(a29+a30);
+  a36=(a36-a31);
+  a36=(a36+a34);
+  a36=(a36+a13);
+  a36=(a36/a11);
+  a36=casadi_fmax(a29,a36);
+  a36=casadi_fmin(a28,a36);
+  a41=(2.*a36);
+  a43=casadi_fabs(a36);
+  a44=(a43*a36);
+  a41=(a41-a44);
+  a41=casadi_fmax(a00,a41);
+  a21=(a21+a41);
+  a41=-2.;
+  a41=(a41+a30);
+  a41=(a41-a31);
+  a41=(a41+a34);
+  a41=(a41+a13);
+  a41=(a41/a11);
+  a29=casadi_fmax(a29,a41);
+  a29=casadi_fmin(a28,a29);
+  a41=(2.*a29);
+  a11=casadi_fabs(a29);
+  a34=(a11*a29);
+  a41=(a41-a34);
+  a41=casadi_fmax(a00,a41);
+  a21=(a21+a41);
+  a21=(a27?a21:0);
+  a27=(!a27);
+  a37=(a35*a37);
+  a37=(a37*a12);
+  a12=(a12+a38);
+  a12=(a12+a39);
+  a37=(a37-a12);
+  a40=(a35*a40);
+  a40=(a40*a38);
+  a37=(a37+a40);
+  a35=(a35*a42);
+  a35=(a35*a39);
+  a37=(a37+a35);
+  a23=(a33*a23);
+  a23=(a23*a32);
+  a37=(a37+a23);
+  a43=(a33*a43);
+  a43=(a43*a36);
+  a37=(a37+a43);
+  a33=(a33*a11);
+  a33=(a33*a29);
+  a37=(a37+a33);
+  a37=(a37+a32);
+  a37=(a37+a36);
+  a37=(a37+a29);
+  a27=(a27?a37:0);
+  a21=(a21+a27);
+  a26=(a26*a21);
+  a26=(a24+a26);
+  a26=(a22?a26:0);
   a22=(!a22);
-  a21=arg[11]? arg[11][0] : 0;
-  a22=(a22?a21:0);
-  a23=(a23+a22);
-  a03=(a03*a23);
-  a22=arg[8]? arg[8][0] : 0;
-  a22=(a22*a23);
-  a20=(a20+a22);
-  a03=(a03/a20);
-  a19=(a19+a03);
+  a31=(a28+a31);
+  a31=(a31-a13);
+  a31=(a31+a10);
+  a31=(a31<a30);
+  a25=(a31?a25:0);
+  a31=(!a31);
+  a31=(a31?a24:0);
+  a25=(a25+a31);
+  a22=(a22?a25:0);
+  a26=(a26+a22);
+  a03=(a03*a26);
+  a22=arg[9]? arg[9][0] : 0;
+  a22=(a22*a26);
+  a28=(a28+a22);
+  a03=(a03/a28);
+  a20=(a20+a03);
   a02=(a02+a04);
   a02=(a02+a01);
   a05=(a05-a02);
   a05=(a05+a08);
-  a08=arg[20]? arg[20][0] : 0;
-  a02=arg[21]? arg[21][0] : 0;
-  a02=(a02+a12);
+  a08=arg[21]? arg[21][0] : 0;
+  a02=arg[22]? arg[22][0] : 0;
+  a02=(a02+a14);
   a02=sin(a02);
   a08=(a08*a02);
   a05=(a05-a08);
   a05=casadi_fmax(a00,a05);
   a00=(a00<a05);
-  a16=(a16-a15);
-  a16=(a16+a18);
-  a14=(a14*a16);
-  a16=(-a14);
-  a16=(a00?a16:0);
-  a19=(a19+a16);
-  a05=(a05*a23);
-  a05=(a05/a20);
-  a19=(a19-a05);
-  if (res[0]!=0) res[0][0]=a19;
-  a17=(-a17);
-  a17=(a09?a17:0);
-  a17=(a17-a03);
-  a03=(a17*a07);
-  a00=(a00?a14:0);
+  a17=(a17-a16);
+  a17=(a17+a19);
+  a15=(a15*a17);
+  a17=(-a15);
+  a17=(a00?a17:0);
+  a20=(a20+a17);
+  a05=(a05*a26);
+  a05=(a05/a28);
+  a20=(a20-a05);
+  if (res[0]!=0) res[0][0]=a20;
+  a18=(-a18);
+  a18=(a09?a18:0);
+  a18=(a18-a03);
+  a03=(a18*a07);
+  a00=(a00?a15:0);
   a00=(a00+a05);
   a07=(a00*a07);
   a03=(a03-a07);
   if (res[1]!=0) res[1][0]=a03;
   a00=(a00*a06);
-  a17=(a17*a06);
-  a00=(a00+a17);
+  a18=(a18*a06);
+  a00=(a00+a18);
   a00=(-a00);
   if (res[2]!=0) res[2][0]=a00;
-  a09=(a09?a23:0);
-  a09=(a09/a20);
+  a09=(a09?a26:0);
+  a09=(a09/a28);
   if (res[3]!=0) res[3][0]=a09;
   return 0;
 }
@@ -39947,7 +40204,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* acceleration:(q[10],q_dot[10],time,parameters[89])->(q_ddot[10]) */
+/* acceleration:(q[10],q_dot[10],time,parameters[90])->(q_ddot[10]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+1, *rr, *w00=w+298, w01, w02, w03, w04, w06, w07, w08, w09, w10;
@@ -39958,7 +40215,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_real w59, w60, w61, w62, w63, w64, w65, w66, w67, w68, w69, w70;
   casadi_real w71, w72, w73, w74, w75, w76, w77, w78, w79, w80, w81, w82;
   casadi_real w83, w84, w85, w86, w87, w88, w89, w90, w91, w92, w93, w94;
-  casadi_real w95, w96, w97, w98;
+  casadi_real w95, w96, w97, w98, w99;
   const casadi_real **arg1=arg+4, *cs, *wr00, *wr05, *wr23;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -40498,53 +40755,55 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   w79 *= w77;
   /* #218: @79 = (@79/@78) */
   w79 /= w78;
-  /* #219: @80 = 21.3333 */
-  w80 = 2.1333333333333332e+01;
-  /* #220: @81 = sq(@54) */
-  w81 = casadi_sq( w54 );
-  /* #221: @80 = (@80*@81) */
-  w80 *= w81;
-  /* #222: @82 = (@6+@54) */
-  w82  = (w06+w54);
-  /* #223: @80 = (@80*@82) */
-  w80 *= w82;
-  /* #224: @82 = 3.14159 */
-  w82 = 3.1415926535897931e+00;
-  /* #225: @83 = 4 */
-  w83 = 4.;
-  /* #226: @83 = pow(@75,@83) */
-  w83  = pow(w75,w83);
-  /* #227: @82 = (@82*@83) */
-  w82 *= w83;
-  /* #228: @82 = (@82*@76) */
-  w82 *= w76;
-  /* #229: @80 = (@80/@82) */
-  w80 /= w82;
-  /* #230: @82 = @5[73] */
-  w82 = wr05[73];
-  /* #231: @83 = @5[75] */
-  w83 = wr05[75];
-  /* #232: @84 = @5[76] */
-  w84 = wr05[76];
-  /* #233: @85 = @5[77] */
-  w85 = wr05[77];
-  /* #234: @86 = @5[78] */
-  w86 = wr05[78];
-  /* #235: @87 = @5[79] */
-  w87 = wr05[79];
-  /* #236: @88 = @5[81] */
-  w88 = wr05[81];
-  /* #237: @89 = @5[83] */
-  w89 = wr05[83];
-  /* #238: @90 = @5[84] */
-  w90 = wr05[84];
-  /* #239: @91 = @5[85] */
-  w91 = wr05[85];
-  /* #240: @92 = @5[86] */
-  w92 = wr05[86];
-  /* #241: @93 = @5[87] */
-  w93 = wr05[87];
-  /* #242: {NULL, @94, @95, @96} = mesh_force_motion(@28, @42, @22, @30, @67, @79, @8, @36, @80, @78, @82, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93) */
+  /* #219: @80 = @5[89] */
+  w80 = wr05[89];
+  /* #220: @81 = 21.3333 */
+  w81 = 2.1333333333333332e+01;
+  /* #221: @82 = sq(@54) */
+  w82 = casadi_sq( w54 );
+  /* #222: @81 = (@81*@82) */
+  w81 *= w82;
+  /* #223: @83 = (@6+@54) */
+  w83  = (w06+w54);
+  /* #224: @81 = (@81*@83) */
+  w81 *= w83;
+  /* #225: @83 = 3.14159 */
+  w83 = 3.1415926535897931e+00;
+  /* #226: @84 = 4 */
+  w84 = 4.;
+  /* #227: @84 = pow(@75,@84) */
+  w84  = pow(w75,w84);
+  /* #228: @83 = (@83*@84) */
+  w83 *= w84;
+  /* #229: @83 = (@83*@76) */
+  w83 *= w76;
+  /* #230: @81 = (@81/@83) */
+  w81 /= w83;
+  /* #231: @83 = @5[73] */
+  w83 = wr05[73];
+  /* #232: @84 = @5[75] */
+  w84 = wr05[75];
+  /* #233: @85 = @5[76] */
+  w85 = wr05[76];
+  /* #234: @86 = @5[77] */
+  w86 = wr05[77];
+  /* #235: @87 = @5[78] */
+  w87 = wr05[78];
+  /* #236: @88 = @5[79] */
+  w88 = wr05[79];
+  /* #237: @89 = @5[81] */
+  w89 = wr05[81];
+  /* #238: @90 = @5[83] */
+  w90 = wr05[83];
+  /* #239: @91 = @5[84] */
+  w91 = wr05[84];
+  /* #240: @92 = @5[85] */
+  w92 = wr05[85];
+  /* #241: @93 = @5[86] */
+  w93 = wr05[86];
+  /* #242: @94 = @5[87] */
+  w94 = wr05[87];
+  /* #243: {NULL, @95, @96, @97} = mesh_force_motion(@28, @42, @22, @30, @67, @79, @8, @36, @80, @81, @78, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93, @94) */
   arg1[0]=(&w28);
   arg1[1]=(&w42);
   arg1[2]=(&w22);
@@ -40554,8 +40813,8 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w08);
   arg1[7]=(&w36);
   arg1[8]=(&w80);
-  arg1[9]=(&w78);
-  arg1[10]=(&w82);
+  arg1[9]=(&w81);
+  arg1[10]=(&w78);
   arg1[11]=(&w83);
   arg1[12]=(&w84);
   arg1[13]=(&w85);
@@ -40567,16 +40826,17 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w91);
   arg1[20]=(&w92);
   arg1[21]=(&w93);
+  arg1[22]=(&w94);
   res1[0]=0;
-  res1[1]=(&w94);
-  res1[2]=(&w95);
-  res1[3]=(&w96);
+  res1[1]=(&w95);
+  res1[2]=(&w96);
+  res1[3]=(&w97);
   if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
-  /* #243: {@28, @42} = shaft_deflection_motion(@45, @46, @94, @95, @13, @6, @54, @75, @76) */
+  /* #244: {@28, @42} = shaft_deflection_motion(@45, @46, @95, @96, @13, @6, @54, @75, @76) */
   arg1[0]=(&w45);
   arg1[1]=(&w46);
-  arg1[2]=(&w94);
-  arg1[3]=(&w95);
+  arg1[2]=(&w95);
+  arg1[3]=(&w96);
   arg1[4]=(&w13);
   arg1[5]=(&w06);
   arg1[6]=(&w54);
@@ -40585,81 +40845,81 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=(&w28);
   res1[1]=(&w42);
   if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
-  /* #244: @47 = (@47+@55) */
+  /* #245: @47 = (@47+@55) */
   w47 += w55;
-  /* #245: @47 = (@47+@69) */
+  /* #246: @47 = (@47+@69) */
   w47 += w69;
-  /* #246: @48 = (@48+@60) */
+  /* #247: @48 = (@48+@60) */
   w48 += w60;
-  /* #247: @48 = (@48+@70) */
+  /* #248: @48 = (@48+@70) */
   w48 += w70;
-  /* #248: @49 = (@49+@61) */
+  /* #249: @49 = (@49+@61) */
   w49 += w61;
-  /* #249: @49 = (@49+@71) */
+  /* #250: @49 = (@49+@71) */
   w49 += w71;
-  /* #250: @41 = (@41+@62) */
+  /* #251: @41 = (@41+@62) */
   w41 += w62;
-  /* #251: @41 = (@41+@72) */
+  /* #252: @41 = (@41+@72) */
   w41 += w72;
-  /* #252: @72 = 21.3333 */
+  /* #253: @72 = 21.3333 */
   w72 = 2.1333333333333332e+01;
-  /* #253: @62 = sq(@13) */
+  /* #254: @62 = sq(@13) */
   w62 = casadi_sq( w13 );
-  /* #254: @72 = (@72*@62) */
+  /* #255: @72 = (@72*@62) */
   w72 *= w62;
-  /* #255: @71 = sq(@14) */
+  /* #256: @71 = sq(@14) */
   w71 = casadi_sq( w14 );
-  /* #256: @72 = (@72*@71) */
+  /* #257: @72 = (@72*@71) */
   w72 *= w71;
-  /* #257: @61 = 3.14159 */
+  /* #258: @61 = 3.14159 */
   w61 = 3.1415926535897931e+00;
-  /* #258: @61 = (@61*@6) */
+  /* #259: @61 = (@61*@6) */
   w61 *= w06;
-  /* #259: @70 = 4 */
+  /* #260: @70 = 4 */
   w70 = 4.;
-  /* #260: @70 = pow(@75,@70) */
+  /* #261: @70 = pow(@75,@70) */
   w70  = pow(w75,w70);
-  /* #261: @61 = (@61*@70) */
+  /* #262: @61 = (@61*@70) */
   w61 *= w70;
-  /* #262: @61 = (@61*@76) */
+  /* #263: @61 = (@61*@76) */
   w61 *= w76;
-  /* #263: @72 = (@72/@61) */
+  /* #264: @72 = (@72/@61) */
   w72 /= w61;
-  /* #264: @61 = 113.778 */
+  /* #265: @61 = 113.778 */
   w61 = 1.1377777777777777e+02;
-  /* #265: @61 = (@61*@81) */
-  w61 *= w81;
-  /* #266: @61 = (@61*@62) */
+  /* #266: @61 = (@61*@82) */
+  w61 *= w82;
+  /* #267: @61 = (@61*@62) */
   w61 *= w62;
-  /* #267: @62 = sq(@73) */
+  /* #268: @62 = sq(@73) */
   w62 = casadi_sq( w73 );
-  /* #268: @61 = (@61*@62) */
+  /* #269: @61 = (@61*@62) */
   w61 *= w62;
-  /* #269: @61 = (@61*@71) */
+  /* #270: @61 = (@61*@71) */
   w61 *= w71;
-  /* #270: @71 = 9.8696 */
+  /* #271: @71 = 9.8696 */
   w71 = 9.8696044010893580e+00;
-  /* #271: @62 = sq(@6) */
+  /* #272: @62 = sq(@6) */
   w62 = casadi_sq( w06 );
-  /* #272: @71 = (@71*@62) */
+  /* #273: @71 = (@71*@62) */
   w71 *= w62;
-  /* #273: @62 = 8 */
+  /* #274: @62 = 8 */
   w62 = 8.;
-  /* #274: @62 = pow(@75,@62) */
+  /* #275: @62 = pow(@75,@62) */
   w62  = pow(w75,w62);
-  /* #275: @71 = (@71*@62) */
+  /* #276: @71 = (@71*@62) */
   w71 *= w62;
-  /* #276: @62 = sq(@76) */
+  /* #277: @62 = sq(@76) */
   w62 = casadi_sq( w76 );
-  /* #277: @71 = (@71*@62) */
+  /* #278: @71 = (@71*@62) */
   w71 *= w62;
-  /* #278: @61 = (@61/@71) */
+  /* #279: @61 = (@61/@71) */
   w61 /= w71;
-  /* #279: @71 = 0.25 */
+  /* #280: @71 = 0.25 */
   w71 = 2.5000000000000000e-01;
-  /* #280: @71 = (@71*@43) */
+  /* #281: @71 = (@71*@43) */
   w71 *= w43;
-  /* #281: {@62, @81} = shaft_newton_step(@17, @25, @28, @42, @47, @48, @49, @41, @96, @72, @61, @82, @71) */
+  /* #282: {@62, @82} = shaft_newton_step(@17, @25, @28, @42, @47, @48, @49, @41, @97, @72, @61, @83, @71) */
   arg1[0]=(&w17);
   arg1[1]=(&w25);
   arg1[2]=(&w28);
@@ -40668,31 +40928,31 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w48);
   arg1[6]=(&w49);
   arg1[7]=(&w41);
-  arg1[8]=(&w96);
+  arg1[8]=(&w97);
   arg1[9]=(&w72);
   arg1[10]=(&w61);
-  arg1[11]=(&w82);
+  arg1[11]=(&w83);
   arg1[12]=(&w71);
   res1[0]=(&w62);
-  res1[1]=(&w81);
+  res1[1]=(&w82);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #282: @17 = (@1+@62) */
+  /* #283: @17 = (@1+@62) */
   w17  = (w01+w62);
-  /* #283: @17 = (@17-@2) */
+  /* #284: @17 = (@17-@2) */
   w17 -= w02;
-  /* #284: @17 = (@17+@32) */
+  /* #285: @17 = (@17+@32) */
   w17 += w32;
-  /* #285: @17 = (@17-@11) */
+  /* #286: @17 = (@17-@11) */
   w17 -= w11;
-  /* #286: @25 = (@15+@81) */
-  w25  = (w15+w81);
-  /* #287: @25 = (@25-@16) */
+  /* #287: @25 = (@15+@82) */
+  w25  = (w15+w82);
+  /* #288: @25 = (@25-@16) */
   w25 -= w16;
-  /* #288: @25 = (@25+@19) */
+  /* #289: @25 = (@25+@19) */
   w25 += w19;
-  /* #289: @25 = (@25-@33) */
+  /* #290: @25 = (@25-@33) */
   w25 -= w33;
-  /* #290: {@28, @42, @47, @48, @49, @41} = centrifugal_force_motion(@17, @25, @38, @39, @8, @40, @43, @44) */
+  /* #291: {@28, @42, @47, @48, @49, @41} = centrifugal_force_motion(@17, @25, @38, @39, @8, @40, @43, @44) */
   arg1[0]=(&w17);
   arg1[1]=(&w25);
   arg1[2]=(&w38);
@@ -40708,43 +40968,43 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=(&w49);
   res1[5]=(&w41);
   if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #291: @17 = (@1+@62) */
+  /* #292: @17 = (@1+@62) */
   w17  = (w01+w62);
-  /* #292: @17 = (@17-@2) */
+  /* #293: @17 = (@17-@2) */
   w17 -= w02;
-  /* #293: @17 = (@17+@32) */
+  /* #294: @17 = (@17+@32) */
   w17 += w32;
-  /* #294: @17 = (@17+@37) */
+  /* #295: @17 = (@17+@37) */
   w17 += w37;
-  /* #295: @17 = (@17-@11) */
+  /* #296: @17 = (@17-@11) */
   w17 -= w11;
-  /* #296: @25 = (@15+@81) */
-  w25  = (w15+w81);
-  /* #297: @25 = (@25-@16) */
+  /* #297: @25 = (@15+@82) */
+  w25  = (w15+w82);
+  /* #298: @25 = (@25-@16) */
   w25 -= w16;
-  /* #298: @25 = (@25+@19) */
+  /* #299: @25 = (@25+@19) */
   w25 += w19;
-  /* #299: @25 = (@25+@50) */
+  /* #300: @25 = (@25+@50) */
   w25 += w50;
-  /* #300: @25 = (@25-@33) */
+  /* #301: @25 = (@25-@33) */
   w25 -= w33;
-  /* #301: {@96, @70, @60, @69, @55, @45} = rub_force_motion(@17, @25, @8, @43, @51, @52) */
+  /* #302: {@97, @70, @60, @69, @55, @45} = rub_force_motion(@17, @25, @8, @43, @51, @52) */
   arg1[0]=(&w17);
   arg1[1]=(&w25);
   arg1[2]=(&w08);
   arg1[3]=(&w43);
   arg1[4]=(&w51);
   arg1[5]=(&w52);
-  res1[0]=(&w96);
+  res1[0]=(&w97);
   res1[1]=(&w70);
   res1[2]=(&w60);
   res1[3]=(&w69);
   res1[4]=(&w55);
   res1[5]=(&w45);
   if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
-  /* #302: @28 = (@28+@96) */
-  w28 += w96;
-  /* #303: {@96, @46, @94, @95, @97, @98} = ump_motion(@17, @25, @36, @8, @43, @53, @63, @64, @65, @66) */
+  /* #303: @28 = (@28+@97) */
+  w28 += w97;
+  /* #304: {@97, @46, @95, @96, @98, @99} = ump_motion(@17, @25, @36, @8, @43, @53, @63, @64, @65, @66) */
   arg1[0]=(&w17);
   arg1[1]=(&w25);
   arg1[2]=(&w36);
@@ -40755,82 +41015,82 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w64);
   arg1[8]=(&w65);
   arg1[9]=(&w66);
-  res1[0]=(&w96);
+  res1[0]=(&w97);
   res1[1]=(&w46);
-  res1[2]=(&w94);
-  res1[3]=(&w95);
-  res1[4]=(&w97);
-  res1[5]=(&w98);
+  res1[2]=(&w95);
+  res1[3]=(&w96);
+  res1[4]=(&w98);
+  res1[5]=(&w99);
   if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
-  /* #304: @28 = (@28+@96) */
-  w28 += w96;
-  /* #305: @42 = (@42+@70) */
+  /* #305: @28 = (@28+@97) */
+  w28 += w97;
+  /* #306: @42 = (@42+@70) */
   w42 += w70;
-  /* #306: @42 = (@42+@46) */
+  /* #307: @42 = (@42+@46) */
   w42 += w46;
-  /* #307: @42 = (@42-@68) */
+  /* #308: @42 = (@42-@68) */
   w42 -= w68;
-  /* #308: @46 = (@1-@12) */
+  /* #309: @46 = (@1-@12) */
   w46  = (w01-w12);
-  /* #309: @70 = -10.6667 */
+  /* #310: @70 = -10.6667 */
   w70 = -1.0666666666666666e+01;
-  /* #310: @70 = (@70*@54) */
+  /* #311: @70 = (@70*@54) */
   w70 *= w54;
-  /* #311: @70 = (@70*@13) */
+  /* #312: @70 = (@70*@13) */
   w70 *= w13;
-  /* #312: @70 = (@70*@73) */
+  /* #313: @70 = (@70*@73) */
   w70 *= w73;
-  /* #313: @70 = (@70*@14) */
+  /* #314: @70 = (@70*@14) */
   w70 *= w14;
-  /* #314: @70 = (@70*@28) */
+  /* #315: @70 = (@70*@28) */
   w70 *= w28;
-  /* #315: @96 = 3.14159 */
-  w96 = 3.1415926535897931e+00;
-  /* #316: @96 = (@96*@6) */
-  w96 *= w06;
-  /* #317: @17 = 4 */
+  /* #316: @97 = 3.14159 */
+  w97 = 3.1415926535897931e+00;
+  /* #317: @97 = (@97*@6) */
+  w97 *= w06;
+  /* #318: @17 = 4 */
   w17 = 4.;
-  /* #318: @17 = pow(@75,@17) */
+  /* #319: @17 = pow(@75,@17) */
   w17  = pow(w75,w17);
-  /* #319: @96 = (@96*@17) */
-  w96 *= w17;
-  /* #320: @96 = (@96*@76) */
-  w96 *= w76;
-  /* #321: @70 = (@70/@96) */
-  w70 /= w96;
-  /* #322: @46 = (@46+@70) */
+  /* #320: @97 = (@97*@17) */
+  w97 *= w17;
+  /* #321: @97 = (@97*@76) */
+  w97 *= w76;
+  /* #322: @70 = (@70/@97) */
+  w70 /= w97;
+  /* #323: @46 = (@46+@70) */
   w46 += w70;
-  /* #323: @70 = (@15+@20) */
+  /* #324: @70 = (@15+@20) */
   w70  = (w15+w20);
-  /* #324: @96 = -10.6667 */
-  w96 = -1.0666666666666666e+01;
-  /* #325: @96 = (@96*@54) */
-  w96 *= w54;
-  /* #326: @96 = (@96*@13) */
-  w96 *= w13;
-  /* #327: @96 = (@96*@73) */
-  w96 *= w73;
-  /* #328: @96 = (@96*@14) */
-  w96 *= w14;
-  /* #329: @96 = (@96*@42) */
-  w96 *= w42;
-  /* #330: @17 = 3.14159 */
+  /* #325: @97 = -10.6667 */
+  w97 = -1.0666666666666666e+01;
+  /* #326: @97 = (@97*@54) */
+  w97 *= w54;
+  /* #327: @97 = (@97*@13) */
+  w97 *= w13;
+  /* #328: @97 = (@97*@73) */
+  w97 *= w73;
+  /* #329: @97 = (@97*@14) */
+  w97 *= w14;
+  /* #330: @97 = (@97*@42) */
+  w97 *= w42;
+  /* #331: @17 = 3.14159 */
   w17 = 3.1415926535897931e+00;
-  /* #331: @17 = (@17*@6) */
+  /* #332: @17 = (@17*@6) */
   w17 *= w06;
-  /* #332: @25 = 4 */
+  /* #333: @25 = 4 */
   w25 = 4.;
-  /* #333: @25 = pow(@75,@25) */
+  /* #334: @25 = pow(@75,@25) */
   w25  = pow(w75,w25);
-  /* #334: @17 = (@17*@25) */
+  /* #335: @17 = (@17*@25) */
   w17 *= w25;
-  /* #335: @17 = (@17*@76) */
+  /* #336: @17 = (@17*@76) */
   w17 *= w76;
-  /* #336: @96 = (@96/@17) */
-  w96 /= w17;
-  /* #337: @70 = (@70+@96) */
-  w70 += w96;
-  /* #338: {NULL, @96, @17, @25} = mesh_force_motion(@46, @70, @22, @30, @67, @79, @8, @36, @80, @78, @82, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93) */
+  /* #337: @97 = (@97/@17) */
+  w97 /= w17;
+  /* #338: @70 = (@70+@97) */
+  w70 += w97;
+  /* #339: {NULL, @97, @17, @25} = mesh_force_motion(@46, @70, @22, @30, @67, @79, @8, @36, @80, @81, @78, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93, @94) */
   arg1[0]=(&w46);
   arg1[1]=(&w70);
   arg1[2]=(&w22);
@@ -40840,8 +41100,8 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w08);
   arg1[7]=(&w36);
   arg1[8]=(&w80);
-  arg1[9]=(&w78);
-  arg1[10]=(&w82);
+  arg1[9]=(&w81);
+  arg1[10]=(&w78);
   arg1[11]=(&w83);
   arg1[12]=(&w84);
   arg1[13]=(&w85);
@@ -40853,15 +41113,16 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w91);
   arg1[20]=(&w92);
   arg1[21]=(&w93);
+  arg1[22]=(&w94);
   res1[0]=0;
-  res1[1]=(&w96);
+  res1[1]=(&w97);
   res1[2]=(&w17);
   res1[3]=(&w25);
   if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
-  /* #339: {@46, @70} = shaft_deflection_motion(@28, @42, @96, @17, @13, @6, @54, @75, @76) */
+  /* #340: {@46, @70} = shaft_deflection_motion(@28, @42, @97, @17, @13, @6, @54, @75, @76) */
   arg1[0]=(&w28);
   arg1[1]=(&w42);
-  arg1[2]=(&w96);
+  arg1[2]=(&w97);
   arg1[3]=(&w17);
   arg1[4]=(&w13);
   arg1[5]=(&w06);
@@ -40871,25 +41132,25 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=(&w46);
   res1[1]=(&w70);
   if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
-  /* #340: @47 = (@47+@60) */
+  /* #341: @47 = (@47+@60) */
   w47 += w60;
-  /* #341: @47 = (@47+@94) */
-  w47 += w94;
-  /* #342: @48 = (@48+@69) */
+  /* #342: @47 = (@47+@95) */
+  w47 += w95;
+  /* #343: @48 = (@48+@69) */
   w48 += w69;
-  /* #343: @48 = (@48+@95) */
-  w48 += w95;
-  /* #344: @49 = (@49+@55) */
+  /* #344: @48 = (@48+@96) */
+  w48 += w96;
+  /* #345: @49 = (@49+@55) */
   w49 += w55;
-  /* #345: @49 = (@49+@97) */
-  w49 += w97;
-  /* #346: @41 = (@41+@45) */
+  /* #346: @49 = (@49+@98) */
+  w49 += w98;
+  /* #347: @41 = (@41+@45) */
   w41 += w45;
-  /* #347: @41 = (@41+@98) */
-  w41 += w98;
-  /* #348: {@98, @45} = shaft_newton_step(@62, @81, @46, @70, @47, @48, @49, @41, @25, @72, @61, @82, @71) */
+  /* #348: @41 = (@41+@99) */
+  w41 += w99;
+  /* #349: {@99, @45} = shaft_newton_step(@62, @82, @46, @70, @47, @48, @49, @41, @25, @72, @61, @83, @71) */
   arg1[0]=(&w62);
-  arg1[1]=(&w81);
+  arg1[1]=(&w82);
   arg1[2]=(&w46);
   arg1[3]=(&w70);
   arg1[4]=(&w47);
@@ -40899,30 +41160,30 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w25);
   arg1[9]=(&w72);
   arg1[10]=(&w61);
-  arg1[11]=(&w82);
+  arg1[11]=(&w83);
   arg1[12]=(&w71);
-  res1[0]=(&w98);
+  res1[0]=(&w99);
   res1[1]=(&w45);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #349: @62 = (@1+@98) */
-  w62  = (w01+w98);
-  /* #350: @62 = (@62-@2) */
+  /* #350: @62 = (@1+@99) */
+  w62  = (w01+w99);
+  /* #351: @62 = (@62-@2) */
   w62 -= w02;
-  /* #351: @62 = (@62+@32) */
+  /* #352: @62 = (@62+@32) */
   w62 += w32;
-  /* #352: @62 = (@62-@11) */
+  /* #353: @62 = (@62-@11) */
   w62 -= w11;
-  /* #353: @81 = (@15+@45) */
-  w81  = (w15+w45);
-  /* #354: @81 = (@81-@16) */
-  w81 -= w16;
-  /* #355: @81 = (@81+@19) */
-  w81 += w19;
-  /* #356: @81 = (@81-@33) */
-  w81 -= w33;
-  /* #357: {@46, @70, @47, @48, @49, @41} = centrifugal_force_motion(@62, @81, @38, @39, @8, @40, @43, @44) */
+  /* #354: @82 = (@15+@45) */
+  w82  = (w15+w45);
+  /* #355: @82 = (@82-@16) */
+  w82 -= w16;
+  /* #356: @82 = (@82+@19) */
+  w82 += w19;
+  /* #357: @82 = (@82-@33) */
+  w82 -= w33;
+  /* #358: {@46, @70, @47, @48, @49, @41} = centrifugal_force_motion(@62, @82, @38, @39, @8, @40, @43, @44) */
   arg1[0]=(&w62);
-  arg1[1]=(&w81);
+  arg1[1]=(&w82);
   arg1[2]=(&w38);
   arg1[3]=(&w39);
   arg1[4]=(&w08);
@@ -40936,45 +41197,45 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=(&w49);
   res1[5]=(&w41);
   if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #358: @62 = (@1+@98) */
-  w62  = (w01+w98);
-  /* #359: @62 = (@62-@2) */
+  /* #359: @62 = (@1+@99) */
+  w62  = (w01+w99);
+  /* #360: @62 = (@62-@2) */
   w62 -= w02;
-  /* #360: @62 = (@62+@32) */
+  /* #361: @62 = (@62+@32) */
   w62 += w32;
-  /* #361: @62 = (@62+@37) */
+  /* #362: @62 = (@62+@37) */
   w62 += w37;
-  /* #362: @62 = (@62-@11) */
+  /* #363: @62 = (@62-@11) */
   w62 -= w11;
-  /* #363: @81 = (@15+@45) */
-  w81  = (w15+w45);
-  /* #364: @81 = (@81-@16) */
-  w81 -= w16;
-  /* #365: @81 = (@81+@19) */
-  w81 += w19;
-  /* #366: @81 = (@81+@50) */
-  w81 += w50;
-  /* #367: @81 = (@81-@33) */
-  w81 -= w33;
-  /* #368: {@25, @97, @55, @95, @69, @94} = rub_force_motion(@62, @81, @8, @43, @51, @52) */
+  /* #364: @82 = (@15+@45) */
+  w82  = (w15+w45);
+  /* #365: @82 = (@82-@16) */
+  w82 -= w16;
+  /* #366: @82 = (@82+@19) */
+  w82 += w19;
+  /* #367: @82 = (@82+@50) */
+  w82 += w50;
+  /* #368: @82 = (@82-@33) */
+  w82 -= w33;
+  /* #369: {@25, @98, @55, @96, @69, @95} = rub_force_motion(@62, @82, @8, @43, @51, @52) */
   arg1[0]=(&w62);
-  arg1[1]=(&w81);
+  arg1[1]=(&w82);
   arg1[2]=(&w08);
   arg1[3]=(&w43);
   arg1[4]=(&w51);
   arg1[5]=(&w52);
   res1[0]=(&w25);
-  res1[1]=(&w97);
+  res1[1]=(&w98);
   res1[2]=(&w55);
-  res1[3]=(&w95);
+  res1[3]=(&w96);
   res1[4]=(&w69);
-  res1[5]=(&w94);
+  res1[5]=(&w95);
   if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
-  /* #369: @46 = (@46+@25) */
+  /* #370: @46 = (@46+@25) */
   w46 += w25;
-  /* #370: {@25, @60, @28, @42, @96, @17} = ump_motion(@62, @81, @36, @8, @43, @53, @63, @64, @65, @66) */
+  /* #371: {@25, @60, @28, @42, @97, @17} = ump_motion(@62, @82, @36, @8, @43, @53, @63, @64, @65, @66) */
   arg1[0]=(&w62);
-  arg1[1]=(&w81);
+  arg1[1]=(&w82);
   arg1[2]=(&w36);
   arg1[3]=(&w08);
   arg1[4]=(&w43);
@@ -40987,80 +41248,80 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[1]=(&w60);
   res1[2]=(&w28);
   res1[3]=(&w42);
-  res1[4]=(&w96);
+  res1[4]=(&w97);
   res1[5]=(&w17);
   if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
-  /* #371: @46 = (@46+@25) */
+  /* #372: @46 = (@46+@25) */
   w46 += w25;
-  /* #372: @70 = (@70+@97) */
-  w70 += w97;
-  /* #373: @70 = (@70+@60) */
+  /* #373: @70 = (@70+@98) */
+  w70 += w98;
+  /* #374: @70 = (@70+@60) */
   w70 += w60;
-  /* #374: @70 = (@70-@68) */
+  /* #375: @70 = (@70-@68) */
   w70 -= w68;
-  /* #375: @60 = (@1-@12) */
+  /* #376: @60 = (@1-@12) */
   w60  = (w01-w12);
-  /* #376: @97 = -10.6667 */
-  w97 = -1.0666666666666666e+01;
-  /* #377: @97 = (@97*@54) */
-  w97 *= w54;
-  /* #378: @97 = (@97*@13) */
-  w97 *= w13;
-  /* #379: @97 = (@97*@73) */
-  w97 *= w73;
-  /* #380: @97 = (@97*@14) */
-  w97 *= w14;
-  /* #381: @97 = (@97*@46) */
-  w97 *= w46;
-  /* #382: @25 = 3.14159 */
+  /* #377: @98 = -10.6667 */
+  w98 = -1.0666666666666666e+01;
+  /* #378: @98 = (@98*@54) */
+  w98 *= w54;
+  /* #379: @98 = (@98*@13) */
+  w98 *= w13;
+  /* #380: @98 = (@98*@73) */
+  w98 *= w73;
+  /* #381: @98 = (@98*@14) */
+  w98 *= w14;
+  /* #382: @98 = (@98*@46) */
+  w98 *= w46;
+  /* #383: @25 = 3.14159 */
   w25 = 3.1415926535897931e+00;
-  /* #383: @25 = (@25*@6) */
+  /* #384: @25 = (@25*@6) */
   w25 *= w06;
-  /* #384: @62 = 4 */
+  /* #385: @62 = 4 */
   w62 = 4.;
-  /* #385: @62 = pow(@75,@62) */
+  /* #386: @62 = pow(@75,@62) */
   w62  = pow(w75,w62);
-  /* #386: @25 = (@25*@62) */
+  /* #387: @25 = (@25*@62) */
   w25 *= w62;
-  /* #387: @25 = (@25*@76) */
+  /* #388: @25 = (@25*@76) */
   w25 *= w76;
-  /* #388: @97 = (@97/@25) */
-  w97 /= w25;
-  /* #389: @60 = (@60+@97) */
-  w60 += w97;
-  /* #390: @97 = (@15+@20) */
-  w97  = (w15+w20);
-  /* #391: @25 = -10.6667 */
+  /* #389: @98 = (@98/@25) */
+  w98 /= w25;
+  /* #390: @60 = (@60+@98) */
+  w60 += w98;
+  /* #391: @98 = (@15+@20) */
+  w98  = (w15+w20);
+  /* #392: @25 = -10.6667 */
   w25 = -1.0666666666666666e+01;
-  /* #392: @25 = (@25*@54) */
+  /* #393: @25 = (@25*@54) */
   w25 *= w54;
-  /* #393: @25 = (@25*@13) */
+  /* #394: @25 = (@25*@13) */
   w25 *= w13;
-  /* #394: @25 = (@25*@73) */
+  /* #395: @25 = (@25*@73) */
   w25 *= w73;
-  /* #395: @25 = (@25*@14) */
+  /* #396: @25 = (@25*@14) */
   w25 *= w14;
-  /* #396: @25 = (@25*@70) */
+  /* #397: @25 = (@25*@70) */
   w25 *= w70;
-  /* #397: @62 = 3.14159 */
+  /* #398: @62 = 3.14159 */
   w62 = 3.1415926535897931e+00;
-  /* #398: @62 = (@62*@6) */
+  /* #399: @62 = (@62*@6) */
   w62 *= w06;
-  /* #399: @81 = 4 */
-  w81 = 4.;
-  /* #400: @81 = pow(@75,@81) */
-  w81  = pow(w75,w81);
-  /* #401: @62 = (@62*@81) */
-  w62 *= w81;
-  /* #402: @62 = (@62*@76) */
+  /* #400: @82 = 4 */
+  w82 = 4.;
+  /* #401: @82 = pow(@75,@82) */
+  w82  = pow(w75,w82);
+  /* #402: @62 = (@62*@82) */
+  w62 *= w82;
+  /* #403: @62 = (@62*@76) */
   w62 *= w76;
-  /* #403: @25 = (@25/@62) */
+  /* #404: @25 = (@25/@62) */
   w25 /= w62;
-  /* #404: @97 = (@97+@25) */
-  w97 += w25;
-  /* #405: {NULL, @25, @62, @81} = mesh_force_motion(@60, @97, @22, @30, @67, @79, @8, @36, @80, @78, @82, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93) */
+  /* #405: @98 = (@98+@25) */
+  w98 += w25;
+  /* #406: {NULL, @25, @62, @82} = mesh_force_motion(@60, @98, @22, @30, @67, @79, @8, @36, @80, @81, @78, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93, @94) */
   arg1[0]=(&w60);
-  arg1[1]=(&w97);
+  arg1[1]=(&w98);
   arg1[2]=(&w22);
   arg1[3]=(&w30);
   arg1[4]=(&w67);
@@ -41068,8 +41329,8 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w08);
   arg1[7]=(&w36);
   arg1[8]=(&w80);
-  arg1[9]=(&w78);
-  arg1[10]=(&w82);
+  arg1[9]=(&w81);
+  arg1[10]=(&w78);
   arg1[11]=(&w83);
   arg1[12]=(&w84);
   arg1[13]=(&w85);
@@ -41081,12 +41342,13 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w91);
   arg1[20]=(&w92);
   arg1[21]=(&w93);
+  arg1[22]=(&w94);
   res1[0]=0;
   res1[1]=(&w25);
   res1[2]=(&w62);
-  res1[3]=(&w81);
+  res1[3]=(&w82);
   if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
-  /* #406: {@60, @97} = shaft_deflection_motion(@46, @70, @25, @62, @13, @6, @54, @75, @76) */
+  /* #407: {@60, @98} = shaft_deflection_motion(@46, @70, @25, @62, @13, @6, @54, @75, @76) */
   arg1[0]=(&w46);
   arg1[1]=(&w70);
   arg1[2]=(&w25);
@@ -41097,59 +41359,59 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w75);
   arg1[8]=(&w76);
   res1[0]=(&w60);
-  res1[1]=(&w97);
+  res1[1]=(&w98);
   if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
-  /* #407: @47 = (@47+@55) */
+  /* #408: @47 = (@47+@55) */
   w47 += w55;
-  /* #408: @47 = (@47+@28) */
+  /* #409: @47 = (@47+@28) */
   w47 += w28;
-  /* #409: @48 = (@48+@95) */
-  w48 += w95;
-  /* #410: @48 = (@48+@42) */
+  /* #410: @48 = (@48+@96) */
+  w48 += w96;
+  /* #411: @48 = (@48+@42) */
   w48 += w42;
-  /* #411: @49 = (@49+@69) */
+  /* #412: @49 = (@49+@69) */
   w49 += w69;
-  /* #412: @49 = (@49+@96) */
-  w49 += w96;
-  /* #413: @41 = (@41+@94) */
-  w41 += w94;
-  /* #414: @41 = (@41+@17) */
+  /* #413: @49 = (@49+@97) */
+  w49 += w97;
+  /* #414: @41 = (@41+@95) */
+  w41 += w95;
+  /* #415: @41 = (@41+@17) */
   w41 += w17;
-  /* #415: {@17, @94} = shaft_newton_step(@98, @45, @60, @97, @47, @48, @49, @41, @81, @72, @61, @82, @71) */
-  arg1[0]=(&w98);
+  /* #416: {@17, @95} = shaft_newton_step(@99, @45, @60, @98, @47, @48, @49, @41, @82, @72, @61, @83, @71) */
+  arg1[0]=(&w99);
   arg1[1]=(&w45);
   arg1[2]=(&w60);
-  arg1[3]=(&w97);
+  arg1[3]=(&w98);
   arg1[4]=(&w47);
   arg1[5]=(&w48);
   arg1[6]=(&w49);
   arg1[7]=(&w41);
-  arg1[8]=(&w81);
+  arg1[8]=(&w82);
   arg1[9]=(&w72);
   arg1[10]=(&w61);
-  arg1[11]=(&w82);
+  arg1[11]=(&w83);
   arg1[12]=(&w71);
   res1[0]=(&w17);
-  res1[1]=(&w94);
+  res1[1]=(&w95);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #416: @98 = (@1+@17) */
-  w98  = (w01+w17);
-  /* #417: @98 = (@98-@2) */
-  w98 -= w02;
-  /* #418: @98 = (@98+@32) */
-  w98 += w32;
-  /* #419: @98 = (@98-@11) */
-  w98 -= w11;
-  /* #420: @45 = (@15+@94) */
-  w45  = (w15+w94);
-  /* #421: @45 = (@45-@16) */
+  /* #417: @99 = (@1+@17) */
+  w99  = (w01+w17);
+  /* #418: @99 = (@99-@2) */
+  w99 -= w02;
+  /* #419: @99 = (@99+@32) */
+  w99 += w32;
+  /* #420: @99 = (@99-@11) */
+  w99 -= w11;
+  /* #421: @45 = (@15+@95) */
+  w45  = (w15+w95);
+  /* #422: @45 = (@45-@16) */
   w45 -= w16;
-  /* #422: @45 = (@45+@19) */
+  /* #423: @45 = (@45+@19) */
   w45 += w19;
-  /* #423: @45 = (@45-@33) */
+  /* #424: @45 = (@45-@33) */
   w45 -= w33;
-  /* #424: {@60, @97, @47, @48, @49, @41} = centrifugal_force_motion(@98, @45, @38, @39, @8, @40, @43, @44) */
-  arg1[0]=(&w98);
+  /* #425: {@60, @98, @47, @48, @49, @41} = centrifugal_force_motion(@99, @45, @38, @39, @8, @40, @43, @44) */
+  arg1[0]=(&w99);
   arg1[1]=(&w45);
   arg1[2]=(&w38);
   arg1[3]=(&w39);
@@ -41158,50 +41420,50 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w43);
   arg1[7]=(&w44);
   res1[0]=(&w60);
-  res1[1]=(&w97);
+  res1[1]=(&w98);
   res1[2]=(&w47);
   res1[3]=(&w48);
   res1[4]=(&w49);
   res1[5]=(&w41);
   if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #425: @98 = (@1+@17) */
-  w98  = (w01+w17);
-  /* #426: @98 = (@98-@2) */
-  w98 -= w02;
-  /* #427: @98 = (@98+@32) */
-  w98 += w32;
-  /* #428: @98 = (@98+@37) */
-  w98 += w37;
-  /* #429: @98 = (@98-@11) */
-  w98 -= w11;
-  /* #430: @45 = (@15+@94) */
-  w45  = (w15+w94);
-  /* #431: @45 = (@45-@16) */
+  /* #426: @99 = (@1+@17) */
+  w99  = (w01+w17);
+  /* #427: @99 = (@99-@2) */
+  w99 -= w02;
+  /* #428: @99 = (@99+@32) */
+  w99 += w32;
+  /* #429: @99 = (@99+@37) */
+  w99 += w37;
+  /* #430: @99 = (@99-@11) */
+  w99 -= w11;
+  /* #431: @45 = (@15+@95) */
+  w45  = (w15+w95);
+  /* #432: @45 = (@45-@16) */
   w45 -= w16;
-  /* #432: @45 = (@45+@19) */
+  /* #433: @45 = (@45+@19) */
   w45 += w19;
-  /* #433: @45 = (@45+@50) */
+  /* #434: @45 = (@45+@50) */
   w45 += w50;
-  /* #434: @45 = (@45-@33) */
+  /* #435: @45 = (@45-@33) */
   w45 -= w33;
-  /* #435: {@81, @96, @69, @42, @95, @28} = rub_force_motion(@98, @45, @8, @43, @51, @52) */
-  arg1[0]=(&w98);
+  /* #436: {@82, @97, @69, @42, @96, @28} = rub_force_motion(@99, @45, @8, @43, @51, @52) */
+  arg1[0]=(&w99);
   arg1[1]=(&w45);
   arg1[2]=(&w08);
   arg1[3]=(&w43);
   arg1[4]=(&w51);
   arg1[5]=(&w52);
-  res1[0]=(&w81);
-  res1[1]=(&w96);
+  res1[0]=(&w82);
+  res1[1]=(&w97);
   res1[2]=(&w69);
   res1[3]=(&w42);
-  res1[4]=(&w95);
+  res1[4]=(&w96);
   res1[5]=(&w28);
   if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
-  /* #436: @60 = (@60+@81) */
-  w60 += w81;
-  /* #437: {@81, @55, @46, @70, @25, @62} = ump_motion(@98, @45, @36, @8, @43, @53, @63, @64, @65, @66) */
-  arg1[0]=(&w98);
+  /* #437: @60 = (@60+@82) */
+  w60 += w82;
+  /* #438: {@82, @55, @46, @70, @25, @62} = ump_motion(@99, @45, @36, @8, @43, @53, @63, @64, @65, @66) */
+  arg1[0]=(&w99);
   arg1[1]=(&w45);
   arg1[2]=(&w36);
   arg1[3]=(&w08);
@@ -41211,84 +41473,84 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w64);
   arg1[8]=(&w65);
   arg1[9]=(&w66);
-  res1[0]=(&w81);
+  res1[0]=(&w82);
   res1[1]=(&w55);
   res1[2]=(&w46);
   res1[3]=(&w70);
   res1[4]=(&w25);
   res1[5]=(&w62);
   if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
-  /* #438: @60 = (@60+@81) */
-  w60 += w81;
-  /* #439: @97 = (@97+@96) */
-  w97 += w96;
-  /* #440: @97 = (@97+@55) */
-  w97 += w55;
-  /* #441: @97 = (@97-@68) */
-  w97 -= w68;
-  /* #442: @55 = (@1-@12) */
+  /* #439: @60 = (@60+@82) */
+  w60 += w82;
+  /* #440: @98 = (@98+@97) */
+  w98 += w97;
+  /* #441: @98 = (@98+@55) */
+  w98 += w55;
+  /* #442: @98 = (@98-@68) */
+  w98 -= w68;
+  /* #443: @55 = (@1-@12) */
   w55  = (w01-w12);
-  /* #443: @96 = -10.6667 */
-  w96 = -1.0666666666666666e+01;
-  /* #444: @96 = (@96*@54) */
-  w96 *= w54;
-  /* #445: @96 = (@96*@13) */
-  w96 *= w13;
-  /* #446: @96 = (@96*@73) */
-  w96 *= w73;
-  /* #447: @96 = (@96*@14) */
-  w96 *= w14;
-  /* #448: @96 = (@96*@60) */
-  w96 *= w60;
-  /* #449: @81 = 3.14159 */
-  w81 = 3.1415926535897931e+00;
-  /* #450: @81 = (@81*@6) */
-  w81 *= w06;
-  /* #451: @98 = 4 */
-  w98 = 4.;
-  /* #452: @98 = pow(@75,@98) */
-  w98  = pow(w75,w98);
-  /* #453: @81 = (@81*@98) */
-  w81 *= w98;
-  /* #454: @81 = (@81*@76) */
-  w81 *= w76;
-  /* #455: @96 = (@96/@81) */
-  w96 /= w81;
-  /* #456: @55 = (@55+@96) */
-  w55 += w96;
-  /* #457: @96 = (@15+@20) */
-  w96  = (w15+w20);
-  /* #458: @81 = -10.6667 */
-  w81 = -1.0666666666666666e+01;
-  /* #459: @81 = (@81*@54) */
-  w81 *= w54;
-  /* #460: @81 = (@81*@13) */
-  w81 *= w13;
-  /* #461: @81 = (@81*@73) */
-  w81 *= w73;
-  /* #462: @81 = (@81*@14) */
-  w81 *= w14;
-  /* #463: @81 = (@81*@97) */
-  w81 *= w97;
-  /* #464: @98 = 3.14159 */
-  w98 = 3.1415926535897931e+00;
-  /* #465: @98 = (@98*@6) */
-  w98 *= w06;
-  /* #466: @45 = 4 */
+  /* #444: @97 = -10.6667 */
+  w97 = -1.0666666666666666e+01;
+  /* #445: @97 = (@97*@54) */
+  w97 *= w54;
+  /* #446: @97 = (@97*@13) */
+  w97 *= w13;
+  /* #447: @97 = (@97*@73) */
+  w97 *= w73;
+  /* #448: @97 = (@97*@14) */
+  w97 *= w14;
+  /* #449: @97 = (@97*@60) */
+  w97 *= w60;
+  /* #450: @82 = 3.14159 */
+  w82 = 3.1415926535897931e+00;
+  /* #451: @82 = (@82*@6) */
+  w82 *= w06;
+  /* #452: @99 = 4 */
+  w99 = 4.;
+  /* #453: @99 = pow(@75,@99) */
+  w99  = pow(w75,w99);
+  /* #454: @82 = (@82*@99) */
+  w82 *= w99;
+  /* #455: @82 = (@82*@76) */
+  w82 *= w76;
+  /* #456: @97 = (@97/@82) */
+  w97 /= w82;
+  /* #457: @55 = (@55+@97) */
+  w55 += w97;
+  /* #458: @97 = (@15+@20) */
+  w97  = (w15+w20);
+  /* #459: @82 = -10.6667 */
+  w82 = -1.0666666666666666e+01;
+  /* #460: @82 = (@82*@54) */
+  w82 *= w54;
+  /* #461: @82 = (@82*@13) */
+  w82 *= w13;
+  /* #462: @82 = (@82*@73) */
+  w82 *= w73;
+  /* #463: @82 = (@82*@14) */
+  w82 *= w14;
+  /* #464: @82 = (@82*@98) */
+  w82 *= w98;
+  /* #465: @99 = 3.14159 */
+  w99 = 3.1415926535897931e+00;
+  /* #466: @99 = (@99*@6) */
+  w99 *= w06;
+  /* #467: @45 = 4 */
   w45 = 4.;
-  /* #467: @45 = pow(@75,@45) */
+  /* #468: @45 = pow(@75,@45) */
   w45  = pow(w75,w45);
-  /* #468: @98 = (@98*@45) */
-  w98 *= w45;
-  /* #469: @98 = (@98*@76) */
-  w98 *= w76;
-  /* #470: @81 = (@81/@98) */
-  w81 /= w98;
-  /* #471: @96 = (@96+@81) */
-  w96 += w81;
-  /* #472: {NULL, @81, @98, @45} = mesh_force_motion(@55, @96, @22, @30, @67, @79, @8, @36, @80, @78, @82, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93) */
+  /* #469: @99 = (@99*@45) */
+  w99 *= w45;
+  /* #470: @99 = (@99*@76) */
+  w99 *= w76;
+  /* #471: @82 = (@82/@99) */
+  w82 /= w99;
+  /* #472: @97 = (@97+@82) */
+  w97 += w82;
+  /* #473: {NULL, @82, @99, @45} = mesh_force_motion(@55, @97, @22, @30, @67, @79, @8, @36, @80, @81, @78, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93, @94) */
   arg1[0]=(&w55);
-  arg1[1]=(&w96);
+  arg1[1]=(&w97);
   arg1[2]=(&w22);
   arg1[3]=(&w30);
   arg1[4]=(&w67);
@@ -41296,8 +41558,8 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w08);
   arg1[7]=(&w36);
   arg1[8]=(&w80);
-  arg1[9]=(&w78);
-  arg1[10]=(&w82);
+  arg1[9]=(&w81);
+  arg1[10]=(&w78);
   arg1[11]=(&w83);
   arg1[12]=(&w84);
   arg1[13]=(&w85);
@@ -41309,45 +41571,46 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w91);
   arg1[20]=(&w92);
   arg1[21]=(&w93);
+  arg1[22]=(&w94);
   res1[0]=0;
-  res1[1]=(&w81);
-  res1[2]=(&w98);
+  res1[1]=(&w82);
+  res1[2]=(&w99);
   res1[3]=(&w45);
   if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
-  /* #473: {@55, @96} = shaft_deflection_motion(@60, @97, @81, @98, @13, @6, @54, @75, @76) */
+  /* #474: {@55, @97} = shaft_deflection_motion(@60, @98, @82, @99, @13, @6, @54, @75, @76) */
   arg1[0]=(&w60);
-  arg1[1]=(&w97);
-  arg1[2]=(&w81);
-  arg1[3]=(&w98);
+  arg1[1]=(&w98);
+  arg1[2]=(&w82);
+  arg1[3]=(&w99);
   arg1[4]=(&w13);
   arg1[5]=(&w06);
   arg1[6]=(&w54);
   arg1[7]=(&w75);
   arg1[8]=(&w76);
   res1[0]=(&w55);
-  res1[1]=(&w96);
+  res1[1]=(&w97);
   if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
-  /* #474: @47 = (@47+@69) */
+  /* #475: @47 = (@47+@69) */
   w47 += w69;
-  /* #475: @47 = (@47+@46) */
+  /* #476: @47 = (@47+@46) */
   w47 += w46;
-  /* #476: @48 = (@48+@42) */
+  /* #477: @48 = (@48+@42) */
   w48 += w42;
-  /* #477: @48 = (@48+@70) */
+  /* #478: @48 = (@48+@70) */
   w48 += w70;
-  /* #478: @49 = (@49+@95) */
-  w49 += w95;
-  /* #479: @49 = (@49+@25) */
+  /* #479: @49 = (@49+@96) */
+  w49 += w96;
+  /* #480: @49 = (@49+@25) */
   w49 += w25;
-  /* #480: @41 = (@41+@28) */
+  /* #481: @41 = (@41+@28) */
   w41 += w28;
-  /* #481: @41 = (@41+@62) */
+  /* #482: @41 = (@41+@62) */
   w41 += w62;
-  /* #482: {@62, @28} = shaft_newton_step(@17, @94, @55, @96, @47, @48, @49, @41, @45, @72, @61, @82, @71) */
+  /* #483: {@62, @28} = shaft_newton_step(@17, @95, @55, @97, @47, @48, @49, @41, @45, @72, @61, @83, @71) */
   arg1[0]=(&w17);
-  arg1[1]=(&w94);
+  arg1[1]=(&w95);
   arg1[2]=(&w55);
-  arg1[3]=(&w96);
+  arg1[3]=(&w97);
   arg1[4]=(&w47);
   arg1[5]=(&w48);
   arg1[6]=(&w49);
@@ -41355,30 +41618,30 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w45);
   arg1[9]=(&w72);
   arg1[10]=(&w61);
-  arg1[11]=(&w82);
+  arg1[11]=(&w83);
   arg1[12]=(&w71);
   res1[0]=(&w62);
   res1[1]=(&w28);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #483: @17 = (@1+@62) */
+  /* #484: @17 = (@1+@62) */
   w17  = (w01+w62);
-  /* #484: @17 = (@17-@2) */
+  /* #485: @17 = (@17-@2) */
   w17 -= w02;
-  /* #485: @17 = (@17+@32) */
+  /* #486: @17 = (@17+@32) */
   w17 += w32;
-  /* #486: @17 = (@17-@11) */
+  /* #487: @17 = (@17-@11) */
   w17 -= w11;
-  /* #487: @94 = (@15+@28) */
-  w94  = (w15+w28);
-  /* #488: @94 = (@94-@16) */
-  w94 -= w16;
-  /* #489: @94 = (@94+@19) */
-  w94 += w19;
-  /* #490: @94 = (@94-@33) */
-  w94 -= w33;
-  /* #491: {@55, @96, @47, @48, @49, @41} = centrifugal_force_motion(@17, @94, @38, @39, @8, @40, @43, @44) */
+  /* #488: @95 = (@15+@28) */
+  w95  = (w15+w28);
+  /* #489: @95 = (@95-@16) */
+  w95 -= w16;
+  /* #490: @95 = (@95+@19) */
+  w95 += w19;
+  /* #491: @95 = (@95-@33) */
+  w95 -= w33;
+  /* #492: {@55, @97, @47, @48, @49, @41} = centrifugal_force_motion(@17, @95, @38, @39, @8, @40, @43, @44) */
   arg1[0]=(&w17);
-  arg1[1]=(&w94);
+  arg1[1]=(&w95);
   arg1[2]=(&w38);
   arg1[3]=(&w39);
   arg1[4]=(&w08);
@@ -41386,51 +41649,51 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w43);
   arg1[7]=(&w44);
   res1[0]=(&w55);
-  res1[1]=(&w96);
+  res1[1]=(&w97);
   res1[2]=(&w47);
   res1[3]=(&w48);
   res1[4]=(&w49);
   res1[5]=(&w41);
   if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #492: @17 = (@1+@62) */
+  /* #493: @17 = (@1+@62) */
   w17  = (w01+w62);
-  /* #493: @17 = (@17-@2) */
+  /* #494: @17 = (@17-@2) */
   w17 -= w02;
-  /* #494: @17 = (@17+@32) */
+  /* #495: @17 = (@17+@32) */
   w17 += w32;
-  /* #495: @17 = (@17+@37) */
+  /* #496: @17 = (@17+@37) */
   w17 += w37;
-  /* #496: @17 = (@17-@11) */
+  /* #497: @17 = (@17-@11) */
   w17 -= w11;
-  /* #497: @94 = (@15+@28) */
-  w94  = (w15+w28);
-  /* #498: @94 = (@94-@16) */
-  w94 -= w16;
-  /* #499: @94 = (@94+@19) */
-  w94 += w19;
-  /* #500: @94 = (@94+@50) */
-  w94 += w50;
-  /* #501: @94 = (@94-@33) */
-  w94 -= w33;
-  /* #502: {@45, @25, @95, @70, @42, @46} = rub_force_motion(@17, @94, @8, @43, @51, @52) */
+  /* #498: @95 = (@15+@28) */
+  w95  = (w15+w28);
+  /* #499: @95 = (@95-@16) */
+  w95 -= w16;
+  /* #500: @95 = (@95+@19) */
+  w95 += w19;
+  /* #501: @95 = (@95+@50) */
+  w95 += w50;
+  /* #502: @95 = (@95-@33) */
+  w95 -= w33;
+  /* #503: {@45, @25, @96, @70, @42, @46} = rub_force_motion(@17, @95, @8, @43, @51, @52) */
   arg1[0]=(&w17);
-  arg1[1]=(&w94);
+  arg1[1]=(&w95);
   arg1[2]=(&w08);
   arg1[3]=(&w43);
   arg1[4]=(&w51);
   arg1[5]=(&w52);
   res1[0]=(&w45);
   res1[1]=(&w25);
-  res1[2]=(&w95);
+  res1[2]=(&w96);
   res1[3]=(&w70);
   res1[4]=(&w42);
   res1[5]=(&w46);
   if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
-  /* #503: @55 = (@55+@45) */
+  /* #504: @55 = (@55+@45) */
   w55 += w45;
-  /* #504: {@45, @69, @60, @97, @81, @98} = ump_motion(@17, @94, @36, @8, @43, @53, @63, @64, @65, @66) */
+  /* #505: {@45, @69, @60, @98, @82, @99} = ump_motion(@17, @95, @36, @8, @43, @53, @63, @64, @65, @66) */
   arg1[0]=(&w17);
-  arg1[1]=(&w94);
+  arg1[1]=(&w95);
   arg1[2]=(&w36);
   arg1[3]=(&w08);
   arg1[4]=(&w43);
@@ -41442,79 +41705,79 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=(&w45);
   res1[1]=(&w69);
   res1[2]=(&w60);
-  res1[3]=(&w97);
-  res1[4]=(&w81);
-  res1[5]=(&w98);
+  res1[3]=(&w98);
+  res1[4]=(&w82);
+  res1[5]=(&w99);
   if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
-  /* #505: @55 = (@55+@45) */
+  /* #506: @55 = (@55+@45) */
   w55 += w45;
-  /* #506: @96 = (@96+@25) */
-  w96 += w25;
-  /* #507: @96 = (@96+@69) */
-  w96 += w69;
-  /* #508: @96 = (@96-@68) */
-  w96 -= w68;
-  /* #509: @69 = (@1-@12) */
+  /* #507: @97 = (@97+@25) */
+  w97 += w25;
+  /* #508: @97 = (@97+@69) */
+  w97 += w69;
+  /* #509: @97 = (@97-@68) */
+  w97 -= w68;
+  /* #510: @69 = (@1-@12) */
   w69  = (w01-w12);
-  /* #510: @25 = -10.6667 */
+  /* #511: @25 = -10.6667 */
   w25 = -1.0666666666666666e+01;
-  /* #511: @25 = (@25*@54) */
+  /* #512: @25 = (@25*@54) */
   w25 *= w54;
-  /* #512: @25 = (@25*@13) */
+  /* #513: @25 = (@25*@13) */
   w25 *= w13;
-  /* #513: @25 = (@25*@73) */
+  /* #514: @25 = (@25*@73) */
   w25 *= w73;
-  /* #514: @25 = (@25*@14) */
+  /* #515: @25 = (@25*@14) */
   w25 *= w14;
-  /* #515: @25 = (@25*@55) */
+  /* #516: @25 = (@25*@55) */
   w25 *= w55;
-  /* #516: @45 = 3.14159 */
+  /* #517: @45 = 3.14159 */
   w45 = 3.1415926535897931e+00;
-  /* #517: @45 = (@45*@6) */
+  /* #518: @45 = (@45*@6) */
   w45 *= w06;
-  /* #518: @17 = 4 */
+  /* #519: @17 = 4 */
   w17 = 4.;
-  /* #519: @17 = pow(@75,@17) */
+  /* #520: @17 = pow(@75,@17) */
   w17  = pow(w75,w17);
-  /* #520: @45 = (@45*@17) */
+  /* #521: @45 = (@45*@17) */
   w45 *= w17;
-  /* #521: @45 = (@45*@76) */
+  /* #522: @45 = (@45*@76) */
   w45 *= w76;
-  /* #522: @25 = (@25/@45) */
+  /* #523: @25 = (@25/@45) */
   w25 /= w45;
-  /* #523: @69 = (@69+@25) */
+  /* #524: @69 = (@69+@25) */
   w69 += w25;
-  /* #524: @25 = (@15+@20) */
+  /* #525: @25 = (@15+@20) */
   w25  = (w15+w20);
-  /* #525: @45 = -10.6667 */
+  /* #526: @45 = -10.6667 */
   w45 = -1.0666666666666666e+01;
-  /* #526: @45 = (@45*@54) */
+  /* #527: @45 = (@45*@54) */
   w45 *= w54;
-  /* #527: @45 = (@45*@13) */
+  /* #528: @45 = (@45*@13) */
   w45 *= w13;
-  /* #528: @45 = (@45*@73) */
+  /* #529: @45 = (@45*@73) */
   w45 *= w73;
-  /* #529: @45 = (@45*@14) */
+  /* #530: @45 = (@45*@14) */
   w45 *= w14;
-  /* #530: @45 = (@45*@96) */
-  w45 *= w96;
-  /* #531: @17 = 3.14159 */
+  /* #531: @45 = (@45*@97) */
+  w45 *= w97;
+  /* #532: @17 = 3.14159 */
   w17 = 3.1415926535897931e+00;
-  /* #532: @17 = (@17*@6) */
+  /* #533: @17 = (@17*@6) */
   w17 *= w06;
-  /* #533: @94 = 4 */
-  w94 = 4.;
-  /* #534: @94 = pow(@75,@94) */
-  w94  = pow(w75,w94);
-  /* #535: @17 = (@17*@94) */
-  w17 *= w94;
-  /* #536: @17 = (@17*@76) */
+  /* #534: @95 = 4 */
+  w95 = 4.;
+  /* #535: @95 = pow(@75,@95) */
+  w95  = pow(w75,w95);
+  /* #536: @17 = (@17*@95) */
+  w17 *= w95;
+  /* #537: @17 = (@17*@76) */
   w17 *= w76;
-  /* #537: @45 = (@45/@17) */
+  /* #538: @45 = (@45/@17) */
   w45 /= w17;
-  /* #538: @25 = (@25+@45) */
+  /* #539: @25 = (@25+@45) */
   w25 += w45;
-  /* #539: {NULL, @45, @17, @94} = mesh_force_motion(@69, @25, @22, @30, @67, @79, @8, @36, @80, @78, @82, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93) */
+  /* #540: {NULL, @45, @17, @95} = mesh_force_motion(@69, @25, @22, @30, @67, @79, @8, @36, @80, @81, @78, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93, @94) */
   arg1[0]=(&w69);
   arg1[1]=(&w25);
   arg1[2]=(&w22);
@@ -41524,8 +41787,8 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w08);
   arg1[7]=(&w36);
   arg1[8]=(&w80);
-  arg1[9]=(&w78);
-  arg1[10]=(&w82);
+  arg1[9]=(&w81);
+  arg1[10]=(&w78);
   arg1[11]=(&w83);
   arg1[12]=(&w84);
   arg1[13]=(&w85);
@@ -41537,14 +41800,15 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w91);
   arg1[20]=(&w92);
   arg1[21]=(&w93);
+  arg1[22]=(&w94);
   res1[0]=0;
   res1[1]=(&w45);
   res1[2]=(&w17);
-  res1[3]=(&w94);
+  res1[3]=(&w95);
   if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
-  /* #540: {@69, @25} = shaft_deflection_motion(@55, @96, @45, @17, @13, @6, @54, @75, @76) */
+  /* #541: {@69, @25} = shaft_deflection_motion(@55, @97, @45, @17, @13, @6, @54, @75, @76) */
   arg1[0]=(&w55);
-  arg1[1]=(&w96);
+  arg1[1]=(&w97);
   arg1[2]=(&w45);
   arg1[3]=(&w17);
   arg1[4]=(&w13);
@@ -41555,23 +41819,23 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=(&w69);
   res1[1]=(&w25);
   if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
-  /* #541: @47 = (@47+@95) */
-  w47 += w95;
-  /* #542: @47 = (@47+@60) */
+  /* #542: @47 = (@47+@96) */
+  w47 += w96;
+  /* #543: @47 = (@47+@60) */
   w47 += w60;
-  /* #543: @48 = (@48+@70) */
+  /* #544: @48 = (@48+@70) */
   w48 += w70;
-  /* #544: @48 = (@48+@97) */
-  w48 += w97;
-  /* #545: @49 = (@49+@42) */
+  /* #545: @48 = (@48+@98) */
+  w48 += w98;
+  /* #546: @49 = (@49+@42) */
   w49 += w42;
-  /* #546: @49 = (@49+@81) */
-  w49 += w81;
-  /* #547: @41 = (@41+@46) */
+  /* #547: @49 = (@49+@82) */
+  w49 += w82;
+  /* #548: @41 = (@41+@46) */
   w41 += w46;
-  /* #548: @41 = (@41+@98) */
-  w41 += w98;
-  /* #549: {@98, @46} = shaft_newton_step(@62, @28, @69, @25, @47, @48, @49, @41, @94, @72, @61, @82, @71) */
+  /* #549: @41 = (@41+@99) */
+  w41 += w99;
+  /* #550: {@99, @46} = shaft_newton_step(@62, @28, @69, @25, @47, @48, @49, @41, @95, @72, @61, @83, @71) */
   arg1[0]=(&w62);
   arg1[1]=(&w28);
   arg1[2]=(&w69);
@@ -41580,31 +41844,31 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w48);
   arg1[6]=(&w49);
   arg1[7]=(&w41);
-  arg1[8]=(&w94);
+  arg1[8]=(&w95);
   arg1[9]=(&w72);
   arg1[10]=(&w61);
-  arg1[11]=(&w82);
+  arg1[11]=(&w83);
   arg1[12]=(&w71);
-  res1[0]=(&w98);
+  res1[0]=(&w99);
   res1[1]=(&w46);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #550: @62 = (@1+@98) */
-  w62  = (w01+w98);
-  /* #551: @62 = (@62-@2) */
+  /* #551: @62 = (@1+@99) */
+  w62  = (w01+w99);
+  /* #552: @62 = (@62-@2) */
   w62 -= w02;
-  /* #552: @62 = (@62+@32) */
+  /* #553: @62 = (@62+@32) */
   w62 += w32;
-  /* #553: @62 = (@62-@11) */
+  /* #554: @62 = (@62-@11) */
   w62 -= w11;
-  /* #554: @28 = (@15+@46) */
+  /* #555: @28 = (@15+@46) */
   w28  = (w15+w46);
-  /* #555: @28 = (@28-@16) */
+  /* #556: @28 = (@28-@16) */
   w28 -= w16;
-  /* #556: @28 = (@28+@19) */
+  /* #557: @28 = (@28+@19) */
   w28 += w19;
-  /* #557: @28 = (@28-@33) */
+  /* #558: @28 = (@28-@33) */
   w28 -= w33;
-  /* #558: {@69, @25, @47, @48, @49, @41} = centrifugal_force_motion(@62, @28, @38, @39, @8, @40, @43, @44) */
+  /* #559: {@69, @25, @47, @48, @49, @41} = centrifugal_force_motion(@62, @28, @38, @39, @8, @40, @43, @44) */
   arg1[0]=(&w62);
   arg1[1]=(&w28);
   arg1[2]=(&w38);
@@ -41620,43 +41884,43 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=(&w49);
   res1[5]=(&w41);
   if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #559: @62 = (@1+@98) */
-  w62  = (w01+w98);
-  /* #560: @62 = (@62-@2) */
+  /* #560: @62 = (@1+@99) */
+  w62  = (w01+w99);
+  /* #561: @62 = (@62-@2) */
   w62 -= w02;
-  /* #561: @62 = (@62+@32) */
+  /* #562: @62 = (@62+@32) */
   w62 += w32;
-  /* #562: @62 = (@62+@37) */
+  /* #563: @62 = (@62+@37) */
   w62 += w37;
-  /* #563: @62 = (@62-@11) */
+  /* #564: @62 = (@62-@11) */
   w62 -= w11;
-  /* #564: @28 = (@15+@46) */
+  /* #565: @28 = (@15+@46) */
   w28  = (w15+w46);
-  /* #565: @28 = (@28-@16) */
+  /* #566: @28 = (@28-@16) */
   w28 -= w16;
-  /* #566: @28 = (@28+@19) */
+  /* #567: @28 = (@28+@19) */
   w28 += w19;
-  /* #567: @28 = (@28+@50) */
+  /* #568: @28 = (@28+@50) */
   w28 += w50;
-  /* #568: @28 = (@28-@33) */
+  /* #569: @28 = (@28-@33) */
   w28 -= w33;
-  /* #569: {@94, @81, @42, @97, @70, @60} = rub_force_motion(@62, @28, @8, @43, @51, @52) */
+  /* #570: {@95, @82, @42, @98, @70, @60} = rub_force_motion(@62, @28, @8, @43, @51, @52) */
   arg1[0]=(&w62);
   arg1[1]=(&w28);
   arg1[2]=(&w08);
   arg1[3]=(&w43);
   arg1[4]=(&w51);
   arg1[5]=(&w52);
-  res1[0]=(&w94);
-  res1[1]=(&w81);
+  res1[0]=(&w95);
+  res1[1]=(&w82);
   res1[2]=(&w42);
-  res1[3]=(&w97);
+  res1[3]=(&w98);
   res1[4]=(&w70);
   res1[5]=(&w60);
   if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
-  /* #570: @69 = (@69+@94) */
-  w69 += w94;
-  /* #571: {@94, @95, @55, @96, @45, @17} = ump_motion(@62, @28, @36, @8, @43, @53, @63, @64, @65, @66) */
+  /* #571: @69 = (@69+@95) */
+  w69 += w95;
+  /* #572: {@95, @96, @55, @97, @45, @17} = ump_motion(@62, @28, @36, @8, @43, @53, @63, @64, @65, @66) */
   arg1[0]=(&w62);
   arg1[1]=(&w28);
   arg1[2]=(&w36);
@@ -41667,84 +41931,84 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w64);
   arg1[8]=(&w65);
   arg1[9]=(&w66);
-  res1[0]=(&w94);
-  res1[1]=(&w95);
+  res1[0]=(&w95);
+  res1[1]=(&w96);
   res1[2]=(&w55);
-  res1[3]=(&w96);
+  res1[3]=(&w97);
   res1[4]=(&w45);
   res1[5]=(&w17);
   if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
-  /* #572: @69 = (@69+@94) */
-  w69 += w94;
-  /* #573: @25 = (@25+@81) */
-  w25 += w81;
-  /* #574: @25 = (@25+@95) */
-  w25 += w95;
-  /* #575: @25 = (@25-@68) */
+  /* #573: @69 = (@69+@95) */
+  w69 += w95;
+  /* #574: @25 = (@25+@82) */
+  w25 += w82;
+  /* #575: @25 = (@25+@96) */
+  w25 += w96;
+  /* #576: @25 = (@25-@68) */
   w25 -= w68;
-  /* #576: @95 = (@1-@12) */
-  w95  = (w01-w12);
-  /* #577: @81 = -10.6667 */
-  w81 = -1.0666666666666666e+01;
-  /* #578: @81 = (@81*@54) */
-  w81 *= w54;
-  /* #579: @81 = (@81*@13) */
-  w81 *= w13;
-  /* #580: @81 = (@81*@73) */
-  w81 *= w73;
-  /* #581: @81 = (@81*@14) */
-  w81 *= w14;
-  /* #582: @81 = (@81*@69) */
-  w81 *= w69;
-  /* #583: @94 = 3.14159 */
-  w94 = 3.1415926535897931e+00;
-  /* #584: @94 = (@94*@6) */
-  w94 *= w06;
-  /* #585: @62 = 4 */
+  /* #577: @96 = (@1-@12) */
+  w96  = (w01-w12);
+  /* #578: @82 = -10.6667 */
+  w82 = -1.0666666666666666e+01;
+  /* #579: @82 = (@82*@54) */
+  w82 *= w54;
+  /* #580: @82 = (@82*@13) */
+  w82 *= w13;
+  /* #581: @82 = (@82*@73) */
+  w82 *= w73;
+  /* #582: @82 = (@82*@14) */
+  w82 *= w14;
+  /* #583: @82 = (@82*@69) */
+  w82 *= w69;
+  /* #584: @95 = 3.14159 */
+  w95 = 3.1415926535897931e+00;
+  /* #585: @95 = (@95*@6) */
+  w95 *= w06;
+  /* #586: @62 = 4 */
   w62 = 4.;
-  /* #586: @62 = pow(@75,@62) */
+  /* #587: @62 = pow(@75,@62) */
   w62  = pow(w75,w62);
-  /* #587: @94 = (@94*@62) */
-  w94 *= w62;
-  /* #588: @94 = (@94*@76) */
-  w94 *= w76;
-  /* #589: @81 = (@81/@94) */
-  w81 /= w94;
-  /* #590: @95 = (@95+@81) */
-  w95 += w81;
-  /* #591: @81 = (@15+@20) */
-  w81  = (w15+w20);
-  /* #592: @94 = -10.6667 */
-  w94 = -1.0666666666666666e+01;
-  /* #593: @94 = (@94*@54) */
-  w94 *= w54;
-  /* #594: @94 = (@94*@13) */
-  w94 *= w13;
-  /* #595: @94 = (@94*@73) */
-  w94 *= w73;
-  /* #596: @94 = (@94*@14) */
-  w94 *= w14;
-  /* #597: @94 = (@94*@25) */
-  w94 *= w25;
-  /* #598: @62 = 3.14159 */
+  /* #588: @95 = (@95*@62) */
+  w95 *= w62;
+  /* #589: @95 = (@95*@76) */
+  w95 *= w76;
+  /* #590: @82 = (@82/@95) */
+  w82 /= w95;
+  /* #591: @96 = (@96+@82) */
+  w96 += w82;
+  /* #592: @82 = (@15+@20) */
+  w82  = (w15+w20);
+  /* #593: @95 = -10.6667 */
+  w95 = -1.0666666666666666e+01;
+  /* #594: @95 = (@95*@54) */
+  w95 *= w54;
+  /* #595: @95 = (@95*@13) */
+  w95 *= w13;
+  /* #596: @95 = (@95*@73) */
+  w95 *= w73;
+  /* #597: @95 = (@95*@14) */
+  w95 *= w14;
+  /* #598: @95 = (@95*@25) */
+  w95 *= w25;
+  /* #599: @62 = 3.14159 */
   w62 = 3.1415926535897931e+00;
-  /* #599: @62 = (@62*@6) */
+  /* #600: @62 = (@62*@6) */
   w62 *= w06;
-  /* #600: @28 = 4 */
+  /* #601: @28 = 4 */
   w28 = 4.;
-  /* #601: @28 = pow(@75,@28) */
+  /* #602: @28 = pow(@75,@28) */
   w28  = pow(w75,w28);
-  /* #602: @62 = (@62*@28) */
+  /* #603: @62 = (@62*@28) */
   w62 *= w28;
-  /* #603: @62 = (@62*@76) */
+  /* #604: @62 = (@62*@76) */
   w62 *= w76;
-  /* #604: @94 = (@94/@62) */
-  w94 /= w62;
-  /* #605: @81 = (@81+@94) */
-  w81 += w94;
-  /* #606: {NULL, @94, @62, @28} = mesh_force_motion(@95, @81, @22, @30, @67, @79, @8, @36, @80, @78, @82, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93) */
-  arg1[0]=(&w95);
-  arg1[1]=(&w81);
+  /* #605: @95 = (@95/@62) */
+  w95 /= w62;
+  /* #606: @82 = (@82+@95) */
+  w82 += w95;
+  /* #607: {NULL, @95, @62, @28} = mesh_force_motion(@96, @82, @22, @30, @67, @79, @8, @36, @80, @81, @78, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93, @94) */
+  arg1[0]=(&w96);
+  arg1[1]=(&w82);
   arg1[2]=(&w22);
   arg1[3]=(&w30);
   arg1[4]=(&w67);
@@ -41752,8 +42016,8 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w08);
   arg1[7]=(&w36);
   arg1[8]=(&w80);
-  arg1[9]=(&w78);
-  arg1[10]=(&w82);
+  arg1[9]=(&w81);
+  arg1[10]=(&w78);
   arg1[11]=(&w83);
   arg1[12]=(&w84);
   arg1[13]=(&w85);
@@ -41765,45 +42029,46 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w91);
   arg1[20]=(&w92);
   arg1[21]=(&w93);
+  arg1[22]=(&w94);
   res1[0]=0;
-  res1[1]=(&w94);
+  res1[1]=(&w95);
   res1[2]=(&w62);
   res1[3]=(&w28);
   if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
-  /* #607: {@95, @81} = shaft_deflection_motion(@69, @25, @94, @62, @13, @6, @54, @75, @76) */
+  /* #608: {@96, @82} = shaft_deflection_motion(@69, @25, @95, @62, @13, @6, @54, @75, @76) */
   arg1[0]=(&w69);
   arg1[1]=(&w25);
-  arg1[2]=(&w94);
+  arg1[2]=(&w95);
   arg1[3]=(&w62);
   arg1[4]=(&w13);
   arg1[5]=(&w06);
   arg1[6]=(&w54);
   arg1[7]=(&w75);
   arg1[8]=(&w76);
-  res1[0]=(&w95);
-  res1[1]=(&w81);
+  res1[0]=(&w96);
+  res1[1]=(&w82);
   if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
-  /* #608: @47 = (@47+@42) */
+  /* #609: @47 = (@47+@42) */
   w47 += w42;
-  /* #609: @47 = (@47+@55) */
+  /* #610: @47 = (@47+@55) */
   w47 += w55;
-  /* #610: @48 = (@48+@97) */
+  /* #611: @48 = (@48+@98) */
+  w48 += w98;
+  /* #612: @48 = (@48+@97) */
   w48 += w97;
-  /* #611: @48 = (@48+@96) */
-  w48 += w96;
-  /* #612: @49 = (@49+@70) */
+  /* #613: @49 = (@49+@70) */
   w49 += w70;
-  /* #613: @49 = (@49+@45) */
+  /* #614: @49 = (@49+@45) */
   w49 += w45;
-  /* #614: @41 = (@41+@60) */
+  /* #615: @41 = (@41+@60) */
   w41 += w60;
-  /* #615: @41 = (@41+@17) */
+  /* #616: @41 = (@41+@17) */
   w41 += w17;
-  /* #616: {@17, @60} = shaft_newton_step(@98, @46, @95, @81, @47, @48, @49, @41, @28, @72, @61, @82, @71) */
-  arg1[0]=(&w98);
+  /* #617: {@17, @60} = shaft_newton_step(@99, @46, @96, @82, @47, @48, @49, @41, @28, @72, @61, @83, @71) */
+  arg1[0]=(&w99);
   arg1[1]=(&w46);
-  arg1[2]=(&w95);
-  arg1[3]=(&w81);
+  arg1[2]=(&w96);
+  arg1[3]=(&w82);
   arg1[4]=(&w47);
   arg1[5]=(&w48);
   arg1[6]=(&w49);
@@ -41811,29 +42076,29 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w28);
   arg1[9]=(&w72);
   arg1[10]=(&w61);
-  arg1[11]=(&w82);
+  arg1[11]=(&w83);
   arg1[12]=(&w71);
   res1[0]=(&w17);
   res1[1]=(&w60);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #617: @98 = (@1+@17) */
-  w98  = (w01+w17);
-  /* #618: @98 = (@98-@2) */
-  w98 -= w02;
-  /* #619: @98 = (@98+@32) */
-  w98 += w32;
-  /* #620: @98 = (@98-@11) */
-  w98 -= w11;
-  /* #621: @46 = (@15+@60) */
+  /* #618: @99 = (@1+@17) */
+  w99  = (w01+w17);
+  /* #619: @99 = (@99-@2) */
+  w99 -= w02;
+  /* #620: @99 = (@99+@32) */
+  w99 += w32;
+  /* #621: @99 = (@99-@11) */
+  w99 -= w11;
+  /* #622: @46 = (@15+@60) */
   w46  = (w15+w60);
-  /* #622: @46 = (@46-@16) */
+  /* #623: @46 = (@46-@16) */
   w46 -= w16;
-  /* #623: @46 = (@46+@19) */
+  /* #624: @46 = (@46+@19) */
   w46 += w19;
-  /* #624: @46 = (@46-@33) */
+  /* #625: @46 = (@46-@33) */
   w46 -= w33;
-  /* #625: {@95, @81, NULL, NULL, NULL, NULL} = centrifugal_force_motion(@98, @46, @38, @39, @8, @40, @43, @44) */
-  arg1[0]=(&w98);
+  /* #626: {@96, @82, NULL, NULL, NULL, NULL} = centrifugal_force_motion(@99, @46, @38, @39, @8, @40, @43, @44) */
+  arg1[0]=(&w99);
   arg1[1]=(&w46);
   arg1[2]=(&w38);
   arg1[3]=(&w39);
@@ -41841,48 +42106,48 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w40);
   arg1[6]=(&w43);
   arg1[7]=(&w44);
-  res1[0]=(&w95);
-  res1[1]=(&w81);
+  res1[0]=(&w96);
+  res1[1]=(&w82);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
   res1[5]=0;
   if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
-  /* #626: @3 = (@3+@95) */
-  w03 += w95;
-  /* #627: @12 = (@1-@12) */
+  /* #627: @3 = (@3+@96) */
+  w03 += w96;
+  /* #628: @12 = (@1-@12) */
   w12  = (w01-w12);
-  /* #628: @98 = -10.6667 */
-  w98 = -1.0666666666666666e+01;
-  /* #629: @98 = (@98*@54) */
-  w98 *= w54;
-  /* #630: @98 = (@98*@13) */
-  w98 *= w13;
-  /* #631: @98 = (@98*@73) */
-  w98 *= w73;
-  /* #632: @98 = (@98*@14) */
-  w98 *= w14;
-  /* #633: @1 = (@1+@17) */
+  /* #629: @99 = -10.6667 */
+  w99 = -1.0666666666666666e+01;
+  /* #630: @99 = (@99*@54) */
+  w99 *= w54;
+  /* #631: @99 = (@99*@13) */
+  w99 *= w13;
+  /* #632: @99 = (@99*@73) */
+  w99 *= w73;
+  /* #633: @99 = (@99*@14) */
+  w99 *= w14;
+  /* #634: @1 = (@1+@17) */
   w01 += w17;
-  /* #634: @1 = (@1-@2) */
+  /* #635: @1 = (@1-@2) */
   w01 -= w02;
-  /* #635: @1 = (@1+@32) */
+  /* #636: @1 = (@1+@32) */
   w01 += w32;
-  /* #636: @1 = (@1+@37) */
+  /* #637: @1 = (@1+@37) */
   w01 += w37;
-  /* #637: @1 = (@1-@11) */
+  /* #638: @1 = (@1-@11) */
   w01 -= w11;
-  /* #638: @60 = (@15+@60) */
+  /* #639: @60 = (@15+@60) */
   w60  = (w15+w60);
-  /* #639: @60 = (@60-@16) */
+  /* #640: @60 = (@60-@16) */
   w60 -= w16;
-  /* #640: @60 = (@60+@19) */
+  /* #641: @60 = (@60+@19) */
   w60 += w19;
-  /* #641: @60 = (@60+@50) */
+  /* #642: @60 = (@60+@50) */
   w60 += w50;
-  /* #642: @60 = (@60-@33) */
+  /* #643: @60 = (@60-@33) */
   w60 -= w33;
-  /* #643: {@33, @50, NULL, NULL, NULL, NULL} = rub_force_motion(@1, @60, @8, @43, @51, @52) */
+  /* #644: {@33, @50, NULL, NULL, NULL, NULL} = rub_force_motion(@1, @60, @8, @43, @51, @52) */
   arg1[0]=(&w01);
   arg1[1]=(&w60);
   arg1[2]=(&w08);
@@ -41896,9 +42161,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=0;
   res1[5]=0;
   if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
-  /* #644: @95 = (@95+@33) */
-  w95 += w33;
-  /* #645: {@51, @52, NULL, NULL, NULL, NULL} = ump_motion(@1, @60, @36, @8, @43, @53, @63, @64, @65, @66) */
+  /* #645: @96 = (@96+@33) */
+  w96 += w33;
+  /* #646: {@51, @52, NULL, NULL, NULL, NULL} = ump_motion(@1, @60, @36, @8, @43, @53, @63, @64, @65, @66) */
   arg1[0]=(&w01);
   arg1[1]=(&w60);
   arg1[2]=(&w36);
@@ -41916,63 +42181,63 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=0;
   res1[5]=0;
   if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
-  /* #646: @95 = (@95+@51) */
-  w95 += w51;
-  /* #647: @98 = (@98*@95) */
-  w98 *= w95;
-  /* #648: @95 = 3.14159 */
-  w95 = 3.1415926535897931e+00;
-  /* #649: @95 = (@95*@6) */
-  w95 *= w06;
-  /* #650: @1 = 4 */
+  /* #647: @96 = (@96+@51) */
+  w96 += w51;
+  /* #648: @99 = (@99*@96) */
+  w99 *= w96;
+  /* #649: @96 = 3.14159 */
+  w96 = 3.1415926535897931e+00;
+  /* #650: @96 = (@96*@6) */
+  w96 *= w06;
+  /* #651: @1 = 4 */
   w01 = 4.;
-  /* #651: @1 = pow(@75,@1) */
+  /* #652: @1 = pow(@75,@1) */
   w01  = pow(w75,w01);
-  /* #652: @95 = (@95*@1) */
-  w95 *= w01;
-  /* #653: @95 = (@95*@76) */
-  w95 *= w76;
-  /* #654: @98 = (@98/@95) */
-  w98 /= w95;
-  /* #655: @12 = (@12+@98) */
-  w12 += w98;
-  /* #656: @15 = (@15+@20) */
+  /* #653: @96 = (@96*@1) */
+  w96 *= w01;
+  /* #654: @96 = (@96*@76) */
+  w96 *= w76;
+  /* #655: @99 = (@99/@96) */
+  w99 /= w96;
+  /* #656: @12 = (@12+@99) */
+  w12 += w99;
+  /* #657: @15 = (@15+@20) */
   w15 += w20;
-  /* #657: @20 = -10.6667 */
+  /* #658: @20 = -10.6667 */
   w20 = -1.0666666666666666e+01;
-  /* #658: @20 = (@20*@54) */
+  /* #659: @20 = (@20*@54) */
   w20 *= w54;
-  /* #659: @20 = (@20*@13) */
+  /* #660: @20 = (@20*@13) */
   w20 *= w13;
-  /* #660: @20 = (@20*@73) */
+  /* #661: @20 = (@20*@73) */
   w20 *= w73;
-  /* #661: @20 = (@20*@14) */
+  /* #662: @20 = (@20*@14) */
   w20 *= w14;
-  /* #662: @14 = (@81+@50) */
-  w14  = (w81+w50);
-  /* #663: @14 = (@14+@52) */
+  /* #663: @14 = (@82+@50) */
+  w14  = (w82+w50);
+  /* #664: @14 = (@14+@52) */
   w14 += w52;
-  /* #664: @14 = (@14-@68) */
+  /* #665: @14 = (@14-@68) */
   w14 -= w68;
-  /* #665: @20 = (@20*@14) */
+  /* #666: @20 = (@20*@14) */
   w20 *= w14;
-  /* #666: @14 = 3.14159 */
+  /* #667: @14 = 3.14159 */
   w14 = 3.1415926535897931e+00;
-  /* #667: @14 = (@14*@6) */
+  /* #668: @14 = (@14*@6) */
   w14 *= w06;
-  /* #668: @73 = 4 */
+  /* #669: @73 = 4 */
   w73 = 4.;
-  /* #669: @75 = pow(@75,@73) */
+  /* #670: @75 = pow(@75,@73) */
   w75  = pow(w75,w73);
-  /* #670: @14 = (@14*@75) */
+  /* #671: @14 = (@14*@75) */
   w14 *= w75;
-  /* #671: @14 = (@14*@76) */
+  /* #672: @14 = (@14*@76) */
   w14 *= w76;
-  /* #672: @20 = (@20/@14) */
+  /* #673: @20 = (@20/@14) */
   w20 /= w14;
-  /* #673: @15 = (@15+@20) */
+  /* #674: @15 = (@15+@20) */
   w15 += w20;
-  /* #674: {@20, @14, @76, NULL} = mesh_force_motion(@12, @15, @22, @30, @67, @79, @8, @36, @80, @78, @82, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93) */
+  /* #675: {@20, @14, @76, NULL} = mesh_force_motion(@12, @15, @22, @30, @67, @79, @8, @36, @80, @81, @78, @83, @84, @85, @86, @87, @88, @89, @90, @91, @92, @93, @94) */
   arg1[0]=(&w12);
   arg1[1]=(&w15);
   arg1[2]=(&w22);
@@ -41982,8 +42247,8 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w08);
   arg1[7]=(&w36);
   arg1[8]=(&w80);
-  arg1[9]=(&w78);
-  arg1[10]=(&w82);
+  arg1[9]=(&w81);
+  arg1[10]=(&w78);
   arg1[11]=(&w83);
   arg1[12]=(&w84);
   arg1[13]=(&w85);
@@ -41995,290 +42260,291 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w91);
   arg1[20]=(&w92);
   arg1[21]=(&w93);
+  arg1[22]=(&w94);
   res1[0]=(&w20);
   res1[1]=(&w14);
   res1[2]=(&w76);
   res1[3]=0;
   if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
-  /* #675: @3 = (@3+@14) */
+  /* #676: @3 = (@3+@14) */
   w03 += w14;
-  /* #676: @3 = (@3+@33) */
+  /* #677: @3 = (@3+@33) */
   w03 += w33;
-  /* #677: @3 = (@3+@51) */
+  /* #678: @3 = (@3+@51) */
   w03 += w51;
-  /* #678: @12 = (@59+@57) */
+  /* #679: @12 = (@59+@57) */
   w12  = (w59+w57);
-  /* #679: @12 = (@12+@81) */
-  w12 += w81;
-  /* #680: @12 = (@12+@76) */
+  /* #680: @12 = (@12+@82) */
+  w12 += w82;
+  /* #681: @12 = (@12+@76) */
   w12 += w76;
-  /* #681: @12 = (@12+@50) */
+  /* #682: @12 = (@12+@50) */
   w12 += w50;
-  /* #682: @12 = (@12+@52) */
+  /* #683: @12 = (@12+@52) */
   w12 += w52;
-  /* #683: @12 = (@12-@68) */
+  /* #684: @12 = (@12-@68) */
   w12 -= w68;
-  /* #684: @68 = (@59*@6) */
+  /* #685: @68 = (@59*@6) */
   w68  = (w59*w06);
-  /* #685: @81 = (@6*@76) */
-  w81  = (w06*w76);
-  /* #686: @68 = (@68+@81) */
-  w68 += w81;
-  /* #687: @81 = (@76*@54) */
-  w81  = (w76*w54);
-  /* #688: @68 = (@68+@81) */
-  w68 += w81;
-  /* #689: @81 = (@59*@13) */
-  w81  = (w59*w13);
-  /* #690: @68 = (@68-@81) */
-  w68 -= w81;
-  /* #691: @81 = (@57*@13) */
-  w81  = (w57*w13);
-  /* #692: @68 = (@68-@81) */
-  w68 -= w81;
-  /* #693: @76 = (@76*@13) */
+  /* #686: @82 = (@6*@76) */
+  w82  = (w06*w76);
+  /* #687: @68 = (@68+@82) */
+  w68 += w82;
+  /* #688: @82 = (@76*@54) */
+  w82  = (w76*w54);
+  /* #689: @68 = (@68+@82) */
+  w68 += w82;
+  /* #690: @82 = (@59*@13) */
+  w82  = (w59*w13);
+  /* #691: @68 = (@68-@82) */
+  w68 -= w82;
+  /* #692: @82 = (@57*@13) */
+  w82  = (w57*w13);
+  /* #693: @68 = (@68-@82) */
+  w68 -= w82;
+  /* #694: @76 = (@76*@13) */
   w76 *= w13;
-  /* #694: @68 = (@68-@76) */
+  /* #695: @68 = (@68-@76) */
   w68 -= w76;
-  /* #695: @76 = @5[1] */
+  /* #696: @76 = @5[1] */
   w76 = wr05[1];
-  /* #696: @81 = (@76*@8) */
-  w81  = (w76*w08);
-  /* #697: @81 = (@81*@29) */
-  w81 *= w29;
-  /* #698: @68 = (@68+@81) */
-  w68 += w81;
-  /* #699: @81 = (@58*@13) */
-  w81  = (w58*w13);
-  /* #700: @29 = (@56*@13) */
+  /* #697: @82 = (@76*@8) */
+  w82  = (w76*w08);
+  /* #698: @82 = (@82*@29) */
+  w82 *= w29;
+  /* #699: @68 = (@68+@82) */
+  w68 += w82;
+  /* #700: @82 = (@58*@13) */
+  w82  = (w58*w13);
+  /* #701: @29 = (@56*@13) */
   w29  = (w56*w13);
-  /* #701: @81 = (@81+@29) */
-  w81 += w29;
-  /* #702: @29 = (@14*@13) */
+  /* #702: @82 = (@82+@29) */
+  w82 += w29;
+  /* #703: @29 = (@14*@13) */
   w29  = (w14*w13);
-  /* #703: @81 = (@81+@29) */
-  w81 += w29;
-  /* #704: @29 = (@58*@6) */
+  /* #704: @82 = (@82+@29) */
+  w82 += w29;
+  /* #705: @29 = (@58*@6) */
   w29  = (w58*w06);
-  /* #705: @81 = (@81-@29) */
-  w81 -= w29;
-  /* #706: @29 = (@6*@14) */
+  /* #706: @82 = (@82-@29) */
+  w82 -= w29;
+  /* #707: @29 = (@6*@14) */
   w29  = (w06*w14);
-  /* #707: @81 = (@81-@29) */
-  w81 -= w29;
-  /* #708: @14 = (@14*@54) */
+  /* #708: @82 = (@82-@29) */
+  w82 -= w29;
+  /* #709: @14 = (@14*@54) */
   w14 *= w54;
-  /* #709: @81 = (@81-@14) */
-  w81 -= w14;
-  /* #710: @76 = (@76*@34) */
+  /* #710: @82 = (@82-@14) */
+  w82 -= w14;
+  /* #711: @76 = (@76*@34) */
   w76 *= w34;
-  /* #711: @76 = (@76*@8) */
+  /* #712: @76 = (@76*@8) */
   w76 *= w08;
-  /* #712: @81 = (@81-@76) */
-  w81 -= w76;
-  /* #713: @76 = @5[31] */
+  /* #713: @82 = (@82-@76) */
+  w82 -= w76;
+  /* #714: @76 = @5[31] */
   w76 = wr05[31];
-  /* #714: @24 = (@24*@76) */
+  /* #715: @24 = (@24*@76) */
   w24 *= w76;
-  /* #715: @76 = @5[26] */
+  /* #716: @76 = @5[26] */
   w76 = wr05[26];
-  /* #716: @2 = (@2*@76) */
+  /* #717: @2 = (@2*@76) */
   w02 *= w76;
-  /* #717: @76 = (@56+@58) */
+  /* #718: @76 = (@56+@58) */
   w76  = (w56+w58);
-  /* #718: @76 = (@33+@76) */
+  /* #719: @76 = (@33+@76) */
   w76  = (w33+w76);
-  /* #719: @76 = (@51+@76) */
+  /* #720: @76 = (@51+@76) */
   w76  = (w51+w76);
-  /* #720: @2 = (@2+@76) */
+  /* #721: @2 = (@2+@76) */
   w02 += w76;
-  /* #721: @24 = (@24+@2) */
+  /* #722: @24 = (@24+@2) */
   w24 += w02;
-  /* #722: @24 = (-@24) */
+  /* #723: @24 = (-@24) */
   w24 = (- w24 );
-  /* #723: @2 = @5[32] */
+  /* #724: @2 = @5[32] */
   w02 = wr05[32];
-  /* #724: @31 = (@31*@2) */
+  /* #725: @31 = (@31*@2) */
   w31 *= w02;
-  /* #725: @2 = @5[27] */
+  /* #726: @2 = @5[27] */
   w02 = wr05[27];
-  /* #726: @16 = (@16*@2) */
+  /* #727: @16 = (@16*@2) */
   w16 *= w02;
-  /* #727: @2 = @5[19] */
+  /* #728: @2 = @5[19] */
   w02 = wr05[19];
-  /* #728: @44 = (@44*@2) */
+  /* #729: @44 = (@44*@2) */
   w44 *= w02;
-  /* #729: @76 = (@57+@59) */
+  /* #730: @76 = (@57+@59) */
   w76  = (w57+w59);
-  /* #730: @76 = (@50+@76) */
+  /* #731: @76 = (@50+@76) */
   w76  = (w50+w76);
-  /* #731: @76 = (@52+@76) */
+  /* #732: @76 = (@52+@76) */
   w76  = (w52+w76);
-  /* #732: @44 = (@44+@76) */
+  /* #733: @44 = (@44+@76) */
   w44 += w76;
-  /* #733: @16 = (@16+@44) */
+  /* #734: @16 = (@16+@44) */
   w16 += w44;
-  /* #734: @31 = (@31+@16) */
+  /* #735: @31 = (@31+@16) */
   w31 += w16;
-  /* #735: @31 = (-@31) */
+  /* #736: @31 = (-@31) */
   w31 = (- w31 );
-  /* #736: @16 = (@59*@7) */
+  /* #737: @16 = (@59*@7) */
   w16  = (w59*w07);
-  /* #737: @44 = (@57*@7) */
+  /* #738: @44 = (@57*@7) */
   w44  = (w57*w07);
-  /* #738: @16 = (@16+@44) */
+  /* #739: @16 = (@16+@44) */
   w16 += w44;
-  /* #739: @44 = (@7*@50) */
+  /* #740: @44 = (@7*@50) */
   w44  = (w07*w50);
-  /* #740: @16 = (@16+@44) */
+  /* #741: @16 = (@16+@44) */
   w16 += w44;
-  /* #741: @44 = (@7*@52) */
+  /* #742: @44 = (@7*@52) */
   w44  = (w07*w52);
-  /* #742: @16 = (@16+@44) */
+  /* #743: @16 = (@16+@44) */
   w16 += w44;
-  /* #743: @44 = (@59*@6) */
+  /* #744: @44 = (@59*@6) */
   w44  = (w59*w06);
-  /* #744: @16 = (@16-@44) */
+  /* #745: @16 = (@16-@44) */
   w16 -= w44;
-  /* #745: @44 = @5[28] */
+  /* #746: @44 = @5[28] */
   w44 = wr05[28];
-  /* #746: @21 = (@21*@44) */
+  /* #747: @21 = (@21*@44) */
   w21 *= w44;
-  /* #747: @16 = (@16-@21) */
+  /* #748: @16 = (@16-@21) */
   w16 -= w21;
-  /* #748: @21 = @5[33] */
+  /* #749: @21 = @5[33] */
   w21 = wr05[33];
-  /* #749: @35 = (@35*@21) */
+  /* #750: @35 = (@35*@21) */
   w35 *= w21;
-  /* #750: @16 = (@16-@35) */
+  /* #751: @16 = (@16-@35) */
   w16 -= w35;
-  /* #751: @35 = (@13*@50) */
+  /* #752: @35 = (@13*@50) */
   w35  = (w13*w50);
-  /* #752: @16 = (@16-@35) */
+  /* #753: @16 = (@16-@35) */
   w16 -= w35;
-  /* #753: @35 = (@13*@52) */
+  /* #754: @35 = (@13*@52) */
   w35  = (w13*w52);
-  /* #754: @16 = (@16-@35) */
+  /* #755: @16 = (@16-@35) */
   w16 -= w35;
-  /* #755: @59 = (@59*@18) */
+  /* #756: @59 = (@59*@18) */
   w59 *= w18;
-  /* #756: @35 = @5[80] */
+  /* #757: @35 = @5[80] */
   w35 = wr05[80];
-  /* #757: @59 = (@59-@35) */
+  /* #758: @59 = (@59-@35) */
   w59 -= w35;
-  /* #758: @57 = (@57*@18) */
+  /* #759: @57 = (@57*@18) */
   w57 *= w18;
-  /* #759: @59 = (@59+@57) */
+  /* #760: @59 = (@59+@57) */
   w59 += w57;
-  /* #760: @50 = (@18*@50) */
+  /* #761: @50 = (@18*@50) */
   w50  = (w18*w50);
-  /* #761: @59 = (@59+@50) */
+  /* #762: @59 = (@59+@50) */
   w59 += w50;
-  /* #762: @18 = (@18*@52) */
+  /* #763: @18 = (@18*@52) */
   w18 *= w52;
-  /* #763: @59 = (@59+@18) */
+  /* #764: @59 = (@59+@18) */
   w59 += w18;
-  /* #764: @18 = (@58*@9) */
+  /* #765: @18 = (@58*@9) */
   w18  = (w58*w09);
-  /* #765: @59 = (@59-@18) */
+  /* #766: @59 = (@59-@18) */
   w59 -= w18;
-  /* #766: @18 = (@56*@9) */
+  /* #767: @18 = (@56*@9) */
   w18  = (w56*w09);
-  /* #767: @59 = (@59-@18) */
+  /* #768: @59 = (@59-@18) */
   w59 -= w18;
-  /* #768: @18 = (@9*@33) */
+  /* #769: @18 = (@9*@33) */
   w18  = (w09*w33);
-  /* #769: @59 = (@59-@18) */
+  /* #770: @59 = (@59-@18) */
   w59 -= w18;
-  /* #770: @9 = (@9*@51) */
+  /* #771: @9 = (@9*@51) */
   w09 *= w51;
-  /* #771: @59 = (@59-@9) */
+  /* #772: @59 = (@59-@9) */
   w59 -= w09;
-  /* #772: @9 = @5[29] */
+  /* #773: @9 = @5[29] */
   w09 = wr05[29];
-  /* #773: @10 = (@10*@9) */
+  /* #774: @10 = (@10*@9) */
   w10 *= w09;
-  /* #774: @59 = (@59-@10) */
+  /* #775: @59 = (@59-@10) */
   w59 -= w10;
-  /* #775: @10 = @5[34] */
+  /* #776: @10 = @5[34] */
   w10 = wr05[34];
-  /* #776: @27 = (@27*@10) */
+  /* #777: @27 = (@27*@10) */
   w27 *= w10;
-  /* #777: @59 = (@59-@27) */
+  /* #778: @59 = (@59-@27) */
   w59 -= w27;
-  /* #778: @6 = (@58*@6) */
+  /* #779: @6 = (@58*@6) */
   w06  = (w58*w06);
-  /* #779: @27 = (@13*@33) */
+  /* #780: @27 = (@13*@33) */
   w27  = (w13*w33);
-  /* #780: @6 = (@6+@27) */
+  /* #781: @6 = (@6+@27) */
   w06 += w27;
-  /* #781: @13 = (@13*@51) */
+  /* #782: @13 = (@13*@51) */
   w13 *= w51;
-  /* #782: @6 = (@6+@13) */
+  /* #783: @6 = (@6+@13) */
   w06 += w13;
-  /* #783: @58 = (@58*@7) */
+  /* #784: @58 = (@58*@7) */
   w58 *= w07;
-  /* #784: @6 = (@6-@58) */
+  /* #785: @6 = (@6-@58) */
   w06 -= w58;
-  /* #785: @56 = (@56*@7) */
+  /* #786: @56 = (@56*@7) */
   w56 *= w07;
-  /* #786: @6 = (@6-@56) */
+  /* #787: @6 = (@6-@56) */
   w06 -= w56;
-  /* #787: @33 = (@7*@33) */
+  /* #788: @33 = (@7*@33) */
   w33  = (w07*w33);
-  /* #788: @6 = (@6-@33) */
+  /* #789: @6 = (@6-@33) */
   w06 -= w33;
-  /* #789: @7 = (@7*@51) */
+  /* #790: @7 = (@7*@51) */
   w07 *= w51;
-  /* #790: @6 = (@6-@7) */
+  /* #791: @6 = (@6-@7) */
   w06 -= w07;
-  /* #791: @7 = @5[30] */
+  /* #792: @7 = @5[30] */
   w07 = wr05[30];
-  /* #792: @4 = (@4*@7) */
+  /* #793: @4 = (@4*@7) */
   w04 *= w07;
-  /* #793: @6 = (@6-@4) */
+  /* #794: @6 = (@6-@4) */
   w06 -= w04;
-  /* #794: @4 = @5[35] */
+  /* #795: @4 = @5[35] */
   w04 = wr05[35];
-  /* #795: @26 = (@26*@4) */
+  /* #796: @26 = (@26*@4) */
   w26 *= w04;
-  /* #796: @6 = (@6-@26) */
+  /* #797: @6 = (@6-@26) */
   w06 -= w26;
-  /* #797: @35 = (@74*@35) */
+  /* #798: @35 = (@74*@35) */
   w35  = (w74*w35);
-  /* #798: @35 = (@35/@78) */
+  /* #799: @35 = (@35/@78) */
   w35 /= w78;
-  /* #799: @74 = (@74*@20) */
+  /* #800: @74 = (@74*@20) */
   w74 *= w20;
-  /* #800: @74 = (@74*@77) */
+  /* #801: @74 = (@74*@77) */
   w74 *= w77;
-  /* #801: @74 = (@74/@78) */
+  /* #802: @74 = (@74/@78) */
   w74 /= w78;
-  /* #802: @35 = (@35-@74) */
+  /* #803: @35 = (@35-@74) */
   w35 -= w74;
-  /* #803: @23 = vertcat(@3, @12, @68, @81, @24, @31, @16, @59, @6, @35) */
+  /* #804: @23 = vertcat(@3, @12, @68, @82, @24, @31, @16, @59, @6, @35) */
   rr=w23;
   *rr++ = w03;
   *rr++ = w12;
   *rr++ = w68;
-  *rr++ = w81;
+  *rr++ = w82;
   *rr++ = w24;
   *rr++ = w31;
   *rr++ = w16;
   *rr++ = w59;
   *rr++ = w06;
   *rr++ = w35;
-  /* #804: @3 = @5[2] */
+  /* #805: @3 = @5[2] */
   w03 = wr05[2];
-  /* #805: @12 = @5[20] */
+  /* #806: @12 = @5[20] */
   w12 = wr05[20];
-  /* #806: @68 = @5[21] */
+  /* #807: @68 = @5[21] */
   w68 = wr05[21];
-  /* #807: @81 = @5[22] */
-  w81 = wr05[22];
-  /* #808: @24 = @5[82] */
+  /* #808: @82 = @5[22] */
+  w82 = wr05[22];
+  /* #809: @24 = @5[82] */
   w24 = wr05[82];
-  /* #809: @0 = vertcat(@39, @39, @3, @3, @2, @2, @12, @68, @81, @24) */
+  /* #810: @0 = vertcat(@39, @39, @3, @3, @2, @2, @12, @68, @82, @24) */
   rr=w00;
   *rr++ = w39;
   *rr++ = w39;
@@ -42288,11 +42554,11 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w02;
   *rr++ = w12;
   *rr++ = w68;
-  *rr++ = w81;
+  *rr++ = w82;
   *rr++ = w24;
-  /* #810: @23 = (@23/@0) */
+  /* #811: @23 = (@23/@0) */
   for (i=0, rr=w23, cs=w00; i<10; ++i) (*rr++) /= (*cs++);
-  /* #811: output[0][0] = @23 */
+  /* #812: output[0][0] = @23 */
   casadi_copy(w23, 10, res[0]);
   return 0;
 }
@@ -59737,29 +60003,31 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* mesh_force_outputs:(pinion_displacement_x,pinion_displacement_z,pinion_velocity_x,pinion_velocity_z,rotational_transmission_error,rotational_transmission_error_rate,rotor_speed,time,series_compliance,pinion_teeth,pressure_angle,mesh_stiffness_single_pair,mesh_stiffness_double_pair,contact_ratio,mesh_damping,gear_half_backlash,mesh_phase,gear_assembly_error,gear_profile_error_amplitude,gear_profile_error_phase,gear_back_profile_error_amplitude,gear_back_profile_error_phase)->(mesh_force,force_x,force_z,mesh_stiffness,transmission_error,contact_stiffness) */
+/* mesh_force_outputs:(pinion_displacement_x,pinion_displacement_z,pinion_velocity_x,pinion_velocity_z,rotational_transmission_error,rotational_transmission_error_rate,rotor_speed,time,time_step,series_compliance,pinion_teeth,pressure_angle,mesh_stiffness_single_pair,mesh_stiffness_double_pair,contact_ratio,mesh_damping,gear_half_backlash,mesh_phase,gear_assembly_error,gear_profile_error_amplitude,gear_profile_error_phase,gear_back_profile_error_amplitude,gear_back_profile_error_phase)->(mesh_force,force_x,force_z,mesh_stiffness,transmission_error,contact_stiffness) */
 static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44;
   a00=0.;
   a01=arg[4]? arg[4][0] : 0;
-  a02=arg[17]? arg[17][0] : 0;
+  a02=arg[18]? arg[18][0] : 0;
   a03=(a01-a02);
-  a04=arg[15]? arg[15][0] : 0;
+  a04=arg[16]? arg[16][0] : 0;
   a03=(a03-a04);
   a05=arg[0]? arg[0][0] : 0;
-  a06=arg[10]? arg[10][0] : 0;
+  a06=arg[11]? arg[11][0] : 0;
   a07=sin(a06);
   a05=(a05*a07);
   a03=(a03+a05);
-  a08=arg[18]? arg[18][0] : 0;
-  a09=arg[19]? arg[19][0] : 0;
-  a10=arg[9]? arg[9][0] : 0;
+  a08=arg[19]? arg[19][0] : 0;
+  a09=arg[20]? arg[20][0] : 0;
+  a10=arg[10]? arg[10][0] : 0;
   a11=arg[6]? arg[6][0] : 0;
   a12=(a10*a11);
   a13=arg[7]? arg[7][0] : 0;
-  a12=(a12*a13);
-  a09=(a09+a12);
+  a14=(a12*a13);
+  a09=(a09+a14);
   a09=sin(a09);
   a08=(a08*a09);
   a03=(a03-a08);
@@ -59769,94 +60037,219 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a03=(a03-a08);
   a03=casadi_fmax(a00,a03);
   a09=(a00<a03);
-  a14=arg[14]? arg[14][0] : 0;
-  a15=arg[5]? arg[5][0] : 0;
-  a16=arg[2]? arg[2][0] : 0;
-  a16=(a16*a07);
-  a17=(a15+a16);
-  a18=arg[3]? arg[3][0] : 0;
-  a18=(a18*a06);
-  a17=(a17-a18);
-  a17=(a14*a17);
-  a19=(a09?a17:0);
-  a20=1.;
-  a21=arg[16]? arg[16][0] : 0;
-  a22=(a20+a21);
-  a23=5.0000000000000000e-01;
-  a23=(a23*a10);
-  a23=(a23*a11);
-  a23=(a23*a13);
-  a13=3.1415926535897931e+00;
-  a23=(a23/a13);
-  a21=(a21+a23);
-  a21=floor(a21);
-  a22=(a22-a21);
-  a22=(a22+a23);
-  a23=arg[13]? arg[13][0] : 0;
-  a22=(a22<a23);
-  a23=arg[12]? arg[12][0] : 0;
-  a23=(a22?a23:0);
-  a22=(!a22);
-  a21=arg[11]? arg[11][0] : 0;
-  a22=(a22?a21:0);
-  a23=(a23+a22);
-  a22=(a03*a23);
+  a15=arg[15]? arg[15][0] : 0;
+  a16=arg[5]? arg[5][0] : 0;
+  a17=arg[2]? arg[2][0] : 0;
+  a17=(a17*a07);
+  a18=(a16+a17);
+  a19=arg[3]? arg[3][0] : 0;
+  a19=(a19*a06);
+  a18=(a18-a19);
+  a18=(a15*a18);
+  a20=(a09?a18:0);
   a21=arg[8]? arg[8][0] : 0;
-  a13=(a21*a23);
-  a20=(a20+a13);
-  a22=(a22/a20);
-  a19=(a19+a22);
+  a12=casadi_fabs(a12);
+  a22=(a21*a12);
+  a23=3.1415926535897931e+00;
+  a22=(a22/a23);
+  a22=(a00<a22);
+  a24=arg[12]? arg[12][0] : 0;
+  a25=arg[13]? arg[13][0] : 0;
+  a26=(a25-a24);
+  a27=(a13==a00);
+  a28=1.;
+  a29=-1.;
+  a30=arg[14]? arg[14][0] : 0;
+  a31=arg[17]? arg[17][0] : 0;
+  a32=(a30-a31);
+  a33=-5.0000000000000000e-01;
+  a34=(a33*a10);
+  a34=(a34*a11);
+  a34=(a34*a13);
+  a34=(a34/a23);
+  a32=(a32+a34);
+  a35=5.0000000000000000e-01;
+  a10=(a35*a10);
+  a10=(a10*a11);
+  a10=(a10*a13);
+  a10=(a10/a23);
+  a13=(a31+a10);
+  a13=floor(a13);
+  a32=(a32+a13);
+  a11=9.9999999999999998e-201;
+  a21=(a35*a21);
+  a21=(a21*a12);
+  a21=(a21/a23);
+  a11=casadi_fmax(a11,a21);
+  a11=casadi_fmin(a28,a11);
+  a32=(a32/a11);
+  a32=casadi_fmax(a29,a32);
+  a32=casadi_fmin(a28,a32);
+  a21=(2.*a32);
+  a23=casadi_fabs(a32);
+  a12=(a23*a32);
+  a21=(a21-a12);
+  a21=casadi_fmax(a00,a21);
+  a12=(a34-a31);
+  a12=(a12+a13);
+  a12=(a12/a11);
+  a12=casadi_fmax(a29,a12);
+  a12=casadi_fmin(a28,a12);
+  a36=(2.*a12);
+  a37=casadi_fabs(a12);
+  a38=(a37*a12);
+  a36=(a36-a38);
+  a36=casadi_fmax(a00,a36);
+  a38=(a28-a31);
+  a38=(a38+a34);
+  a38=(a38+a13);
+  a38=(a38/a11);
+  a38=casadi_fmax(a29,a38);
+  a38=casadi_fmin(a28,a38);
+  a39=(2.*a38);
+  a40=casadi_fabs(a38);
+  a41=(a40*a38);
+  a39=(a39-a41);
+  a39=casadi_fmax(a00,a39);
+  a36=(a36+a39);
+  a39=(a29-a31);
+  a39=(a39+a34);
+  a39=(a39+a13);
+  a39=(a39/a11);
+  a39=casadi_fmax(a29,a39);
+  a39=casadi_fmin(a28,a39);
+  a41=(2.*a39);
+  a42=casadi_fabs(a39);
+  a43=(a42*a39);
+  a41=(a41-a43);
+  a41=casadi_fmax(a00,a41);
+  a36=(a36+a41);
+  a21=(a21-a36);
+  a36=(a29+a30);
+  a36=(a36-a31);
+  a36=(a36+a34);
+  a36=(a36+a13);
+  a36=(a36/a11);
+  a36=casadi_fmax(a29,a36);
+  a36=casadi_fmin(a28,a36);
+  a41=(2.*a36);
+  a43=casadi_fabs(a36);
+  a44=(a43*a36);
+  a41=(a41-a44);
+  a41=casadi_fmax(a00,a41);
+  a21=(a21+a41);
+  a41=-2.;
+  a41=(a41+a30);
+  a41=(a41-a31);
+  a41=(a41+a34);
+  a41=(a41+a13);
+  a41=(a41/a11);
+  a29=casadi_fmax(a29,a41);
+  a29=casadi_fmin(a28,a29);
+  a41=(2.*a29);
+  a11=casadi_fabs(a29);
+  a34=(a11*a29);
+  a41=(a41-a34);
+  a41=casadi_fmax(a00,a41);
+  a21=(a21+a41);
+  a21=(a27?a21:0);
+  a27=(!a27);
+  a37=(a35*a37);
+  a37=(a37*a12);
+  a12=(a12+a38);
+  a12=(a12+a39);
+  a37=(a37-a12);
+  a40=(a35*a40);
+  a40=(a40*a38);
+  a37=(a37+a40);
+  a35=(a35*a42);
+  a35=(a35*a39);
+  a37=(a37+a35);
+  a23=(a33*a23);
+  a23=(a23*a32);
+  a37=(a37+a23);
+  a43=(a33*a43);
+  a43=(a43*a36);
+  a37=(a37+a43);
+  a33=(a33*a11);
+  a33=(a33*a29);
+  a37=(a37+a33);
+  a37=(a37+a32);
+  a37=(a37+a36);
+  a37=(a37+a29);
+  a27=(a27?a37:0);
+  a21=(a21+a27);
+  a26=(a26*a21);
+  a26=(a24+a26);
+  a26=(a22?a26:0);
+  a22=(!a22);
+  a31=(a28+a31);
+  a31=(a31-a13);
+  a31=(a31+a10);
+  a31=(a31<a30);
+  a25=(a31?a25:0);
+  a31=(!a31);
+  a31=(a31?a24:0);
+  a25=(a25+a31);
+  a22=(a22?a25:0);
+  a26=(a26+a22);
+  a22=(a03*a26);
+  a25=arg[9]? arg[9][0] : 0;
+  a31=(a25*a26);
+  a28=(a28+a31);
+  a22=(a22/a28);
+  a20=(a20+a22);
   a02=(a02+a04);
   a02=(a02+a01);
   a02=(a05-a02);
   a02=(a02+a08);
-  a04=arg[20]? arg[20][0] : 0;
-  a13=arg[21]? arg[21][0] : 0;
-  a13=(a13+a12);
-  a13=sin(a13);
-  a04=(a04*a13);
+  a04=arg[21]? arg[21][0] : 0;
+  a31=arg[22]? arg[22][0] : 0;
+  a31=(a31+a14);
+  a31=sin(a31);
+  a04=(a04*a31);
   a02=(a02-a04);
   a02=casadi_fmax(a00,a02);
   a00=(a00<a02);
-  a16=(a16-a15);
-  a16=(a16+a18);
-  a14=(a14*a16);
-  a16=(-a14);
-  a16=(a00?a16:0);
-  a19=(a19+a16);
-  a02=(a02*a23);
-  a02=(a02/a20);
-  a19=(a19-a02);
-  if (res[0]!=0) res[0][0]=a19;
-  a17=(-a17);
-  a17=(a09?a17:0);
-  a17=(a17-a22);
-  a22=(a17*a07);
-  a00=(a00?a14:0);
+  a17=(a17-a16);
+  a17=(a17+a19);
+  a15=(a15*a17);
+  a17=(-a15);
+  a17=(a00?a17:0);
+  a20=(a20+a17);
+  a02=(a02*a26);
+  a02=(a02/a28);
+  a20=(a20-a02);
+  if (res[0]!=0) res[0][0]=a20;
+  a18=(-a18);
+  a18=(a09?a18:0);
+  a18=(a18-a22);
+  a22=(a18*a07);
+  a00=(a00?a15:0);
   a00=(a00+a02);
   a07=(a00*a07);
   a22=(a22-a07);
   if (res[1]!=0) res[1][0]=a22;
   a00=(a00*a06);
-  a17=(a17*a06);
-  a00=(a00+a17);
+  a18=(a18*a06);
+  a00=(a00+a18);
   a00=(-a00);
   if (res[2]!=0) res[2][0]=a00;
-  if (res[3]!=0) res[3][0]=a23;
+  if (res[3]!=0) res[3][0]=a26;
   a01=(a01+a05);
   a01=(a01-a08);
-  a21=(a21*a03);
-  a21=(a21*a23);
-  a21=(a21/a20);
-  a01=(a01-a21);
+  a25=(a25*a03);
+  a25=(a25*a26);
+  a25=(a25/a28);
+  a01=(a01-a25);
   if (res[4]!=0) res[4][0]=a01;
-  a09=(a09?a23:0);
-  a09=(a09/a20);
+  a09=(a09?a26:0);
+  a09=(a09/a28);
   if (res[5]!=0) res[5][0]=a09;
   return 0;
 }
 
-/* outputs:(q[10],q_dot[10],time,parameters[89])->(y[181]) */
+/* outputs:(q[10],q_dot[10],time,parameters[90])->(y[181]) */
 static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *rr, w01, w02, w03, w05, w06, w07, w08, w09, w10, w11;
   casadi_real w12, w13, w14, w15, w16, w17, w18, w20, w21, w22, w23, w24;
@@ -59865,7 +60258,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_real w49, w50, w51, w52, w53, *w54=w+307, *w55=w+321, *w56=w+335, *w57=w+349, w58, *w59=w+363, w60;
   casadi_real w61, w62, w63, w64, w65, w66, w67, w68, w69, w70, w71, w72;
   casadi_real w73, w74, w75, w76, w77, w78, w79, w80, w81, w82, w83, w84;
-  casadi_real w85, w86, w87;
+  casadi_real w85, w86, w87, w88;
   const casadi_real **arg1=arg+4, *cs, *wr00, *wr04, *wr19;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -60998,53 +61391,55 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   w70 *= w22;
   /* #503: @70 = (@70/@67) */
   w70 /= w67;
-  /* #504: @22 = 21.3333 */
-  w22 = 2.1333333333333332e+01;
-  /* #505: @60 = sq(@33) */
-  w60 = casadi_sq( w33 );
-  /* #506: @22 = (@22*@60) */
-  w22 *= w60;
-  /* #507: @71 = (@53+@33) */
-  w71  = (w53+w33);
-  /* #508: @22 = (@22*@71) */
-  w22 *= w71;
-  /* #509: @71 = 3.14159 */
-  w71 = 3.1415926535897931e+00;
-  /* #510: @72 = 4 */
-  w72 = 4.;
-  /* #511: @72 = pow(@68,@72) */
-  w72  = pow(w68,w72);
-  /* #512: @71 = (@71*@72) */
-  w71 *= w72;
-  /* #513: @71 = (@71*@69) */
-  w71 *= w69;
-  /* #514: @22 = (@22/@71) */
-  w22 /= w71;
-  /* #515: @71 = @4[73] */
-  w71 = wr04[73];
-  /* #516: @72 = @4[75] */
-  w72 = wr04[75];
-  /* #517: @73 = @4[76] */
-  w73 = wr04[76];
-  /* #518: @74 = @4[77] */
-  w74 = wr04[77];
-  /* #519: @75 = @4[78] */
-  w75 = wr04[78];
-  /* #520: @76 = @4[79] */
-  w76 = wr04[79];
-  /* #521: @77 = @4[81] */
-  w77 = wr04[81];
-  /* #522: @78 = @4[83] */
-  w78 = wr04[83];
-  /* #523: @79 = @4[84] */
-  w79 = wr04[84];
-  /* #524: @80 = @4[85] */
-  w80 = wr04[85];
-  /* #525: @81 = @4[86] */
-  w81 = wr04[86];
-  /* #526: @82 = @4[87] */
-  w82 = wr04[87];
-  /* #527: {NULL, @83, @84, NULL, NULL, @85} = mesh_force_outputs(@47, @40, @18, @25, @24, @70, @29, @30, @22, @67, @71, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82) */
+  /* #504: @22 = @4[89] */
+  w22 = wr04[89];
+  /* #505: @60 = 21.3333 */
+  w60 = 2.1333333333333332e+01;
+  /* #506: @71 = sq(@33) */
+  w71 = casadi_sq( w33 );
+  /* #507: @60 = (@60*@71) */
+  w60 *= w71;
+  /* #508: @72 = (@53+@33) */
+  w72  = (w53+w33);
+  /* #509: @60 = (@60*@72) */
+  w60 *= w72;
+  /* #510: @72 = 3.14159 */
+  w72 = 3.1415926535897931e+00;
+  /* #511: @73 = 4 */
+  w73 = 4.;
+  /* #512: @73 = pow(@68,@73) */
+  w73  = pow(w68,w73);
+  /* #513: @72 = (@72*@73) */
+  w72 *= w73;
+  /* #514: @72 = (@72*@69) */
+  w72 *= w69;
+  /* #515: @60 = (@60/@72) */
+  w60 /= w72;
+  /* #516: @72 = @4[73] */
+  w72 = wr04[73];
+  /* #517: @73 = @4[75] */
+  w73 = wr04[75];
+  /* #518: @74 = @4[76] */
+  w74 = wr04[76];
+  /* #519: @75 = @4[77] */
+  w75 = wr04[77];
+  /* #520: @76 = @4[78] */
+  w76 = wr04[78];
+  /* #521: @77 = @4[79] */
+  w77 = wr04[79];
+  /* #522: @78 = @4[81] */
+  w78 = wr04[81];
+  /* #523: @79 = @4[83] */
+  w79 = wr04[83];
+  /* #524: @80 = @4[84] */
+  w80 = wr04[84];
+  /* #525: @81 = @4[85] */
+  w81 = wr04[85];
+  /* #526: @82 = @4[86] */
+  w82 = wr04[86];
+  /* #527: @83 = @4[87] */
+  w83 = wr04[87];
+  /* #528: {NULL, @84, @85, NULL, NULL, @86} = mesh_force_outputs(@47, @40, @18, @25, @24, @70, @29, @30, @22, @60, @67, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82, @83) */
   arg1[0]=(&w47);
   arg1[1]=(&w40);
   arg1[2]=(&w18);
@@ -61054,8 +61449,8 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w67);
-  arg1[10]=(&w71);
+  arg1[9]=(&w60);
+  arg1[10]=(&w67);
   arg1[11]=(&w72);
   arg1[12]=(&w73);
   arg1[13]=(&w74);
@@ -61067,18 +61462,19 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w80);
   arg1[20]=(&w81);
   arg1[21]=(&w82);
+  arg1[22]=(&w83);
   res1[0]=0;
-  res1[1]=(&w83);
-  res1[2]=(&w84);
+  res1[1]=(&w84);
+  res1[2]=(&w85);
   res1[3]=0;
   res1[4]=0;
-  res1[5]=(&w85);
+  res1[5]=(&w86);
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
-  /* #528: {@47, @40, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@9, @23, @83, @84, @5, @53, @33, @68, @69) */
+  /* #529: {@47, @40, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@9, @23, @84, @85, @5, @53, @33, @68, @69) */
   arg1[0]=(&w09);
   arg1[1]=(&w23);
-  arg1[2]=(&w83);
-  arg1[3]=(&w84);
+  arg1[2]=(&w84);
+  arg1[3]=(&w85);
   arg1[4]=(&w05);
   arg1[5]=(&w53);
   arg1[6]=(&w33);
@@ -61093,81 +61489,81 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #529: @31 = (@31+@34) */
+  /* #530: @31 = (@31+@34) */
   w31 += w34;
-  /* #530: @31 = (@31+@62) */
+  /* #531: @31 = (@31+@62) */
   w31 += w62;
-  /* #531: @37 = (@37+@35) */
+  /* #532: @37 = (@37+@35) */
   w37 += w35;
-  /* #532: @37 = (@37+@63) */
+  /* #533: @37 = (@37+@63) */
   w37 += w63;
-  /* #533: @38 = (@38+@36) */
+  /* #534: @38 = (@38+@36) */
   w38 += w36;
-  /* #534: @38 = (@38+@64) */
+  /* #535: @38 = (@38+@64) */
   w38 += w64;
-  /* #535: @39 = (@39+@44) */
+  /* #536: @39 = (@39+@44) */
   w39 += w44;
-  /* #536: @39 = (@39+@65) */
+  /* #537: @39 = (@39+@65) */
   w39 += w65;
-  /* #537: @65 = 21.3333 */
+  /* #538: @65 = 21.3333 */
   w65 = 2.1333333333333332e+01;
-  /* #538: @44 = sq(@5) */
+  /* #539: @44 = sq(@5) */
   w44 = casadi_sq( w05 );
-  /* #539: @65 = (@65*@44) */
+  /* #540: @65 = (@65*@44) */
   w65 *= w44;
-  /* #540: @64 = sq(@21) */
+  /* #541: @64 = sq(@21) */
   w64 = casadi_sq( w21 );
-  /* #541: @65 = (@65*@64) */
+  /* #542: @65 = (@65*@64) */
   w65 *= w64;
-  /* #542: @36 = 3.14159 */
+  /* #543: @36 = 3.14159 */
   w36 = 3.1415926535897931e+00;
-  /* #543: @36 = (@36*@53) */
+  /* #544: @36 = (@36*@53) */
   w36 *= w53;
-  /* #544: @63 = 4 */
+  /* #545: @63 = 4 */
   w63 = 4.;
-  /* #545: @63 = pow(@68,@63) */
+  /* #546: @63 = pow(@68,@63) */
   w63  = pow(w68,w63);
-  /* #546: @36 = (@36*@63) */
+  /* #547: @36 = (@36*@63) */
   w36 *= w63;
-  /* #547: @36 = (@36*@69) */
+  /* #548: @36 = (@36*@69) */
   w36 *= w69;
-  /* #548: @65 = (@65/@36) */
+  /* #549: @65 = (@65/@36) */
   w65 /= w36;
-  /* #549: @36 = 113.778 */
+  /* #550: @36 = 113.778 */
   w36 = 1.1377777777777777e+02;
-  /* #550: @36 = (@36*@60) */
-  w36 *= w60;
-  /* #551: @36 = (@36*@44) */
+  /* #551: @36 = (@36*@71) */
+  w36 *= w71;
+  /* #552: @36 = (@36*@44) */
   w36 *= w44;
-  /* #552: @44 = sq(@66) */
+  /* #553: @44 = sq(@66) */
   w44 = casadi_sq( w66 );
-  /* #553: @36 = (@36*@44) */
+  /* #554: @36 = (@36*@44) */
   w36 *= w44;
-  /* #554: @36 = (@36*@64) */
+  /* #555: @36 = (@36*@64) */
   w36 *= w64;
-  /* #555: @64 = 9.8696 */
+  /* #556: @64 = 9.8696 */
   w64 = 9.8696044010893580e+00;
-  /* #556: @44 = sq(@53) */
+  /* #557: @44 = sq(@53) */
   w44 = casadi_sq( w53 );
-  /* #557: @64 = (@64*@44) */
+  /* #558: @64 = (@64*@44) */
   w64 *= w44;
-  /* #558: @44 = 8 */
+  /* #559: @44 = 8 */
   w44 = 8.;
-  /* #559: @44 = pow(@68,@44) */
+  /* #560: @44 = pow(@68,@44) */
   w44  = pow(w68,w44);
-  /* #560: @64 = (@64*@44) */
+  /* #561: @64 = (@64*@44) */
   w64 *= w44;
-  /* #561: @44 = sq(@69) */
+  /* #562: @44 = sq(@69) */
   w44 = casadi_sq( w69 );
-  /* #562: @64 = (@64*@44) */
+  /* #563: @64 = (@64*@44) */
   w64 *= w44;
-  /* #563: @36 = (@36/@64) */
+  /* #564: @36 = (@36/@64) */
   w36 /= w64;
-  /* #564: @64 = 0.25 */
+  /* #565: @64 = 0.25 */
   w64 = 2.5000000000000000e-01;
-  /* #565: @64 = (@64*@52) */
+  /* #566: @64 = (@64*@52) */
   w64 *= w52;
-  /* #566: {@44, @60} = shaft_newton_step(@49, @48, @47, @40, @31, @37, @38, @39, @85, @65, @36, @71, @64) */
+  /* #567: {@44, @71} = shaft_newton_step(@49, @48, @47, @40, @31, @37, @38, @39, @86, @65, @36, @72, @64) */
   arg1[0]=(&w49);
   arg1[1]=(&w48);
   arg1[2]=(&w47);
@@ -61176,31 +61572,31 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w37);
   arg1[6]=(&w38);
   arg1[7]=(&w39);
-  arg1[8]=(&w85);
+  arg1[8]=(&w86);
   arg1[9]=(&w65);
   arg1[10]=(&w36);
-  arg1[11]=(&w71);
+  arg1[11]=(&w72);
   arg1[12]=(&w64);
   res1[0]=(&w44);
-  res1[1]=(&w60);
+  res1[1]=(&w71);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #567: @49 = (@1+@44) */
+  /* #568: @49 = (@1+@44) */
   w49  = (w01+w44);
-  /* #568: @49 = (@49-@2) */
+  /* #569: @49 = (@49-@2) */
   w49 -= w02;
-  /* #569: @49 = (@49+@8) */
+  /* #570: @49 = (@49+@8) */
   w49 += w08;
-  /* #570: @49 = (@49-@11) */
+  /* #571: @49 = (@49-@11) */
   w49 -= w11;
-  /* #571: @48 = (@12+@60) */
-  w48  = (w12+w60);
-  /* #572: @48 = (@48-@13) */
+  /* #572: @48 = (@12+@71) */
+  w48  = (w12+w71);
+  /* #573: @48 = (@48-@13) */
   w48 -= w13;
-  /* #573: @48 = (@48+@10) */
+  /* #574: @48 = (@48+@10) */
   w48 += w10;
-  /* #574: @48 = (@48-@15) */
+  /* #575: @48 = (@48-@15) */
   w48 -= w15;
-  /* #575: {@47, @40, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@49, @48, @7, @26, @29, @28, @52, @16) */
+  /* #576: {@47, @40, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@49, @48, @7, @26, @29, @28, @52, @16) */
   arg1[0]=(&w49);
   arg1[1]=(&w48);
   arg1[2]=(&w07);
@@ -61221,34 +61617,34 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w38);
   res1[10]=(&w39);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #576: @49 = (@1+@44) */
+  /* #577: @49 = (@1+@44) */
   w49  = (w01+w44);
-  /* #577: @49 = (@49-@2) */
+  /* #578: @49 = (@49-@2) */
   w49 -= w02;
-  /* #578: @49 = (@49+@8) */
+  /* #579: @49 = (@49+@8) */
   w49 += w08;
-  /* #579: @49 = (@49+@20) */
+  /* #580: @49 = (@49+@20) */
   w49 += w20;
-  /* #580: @49 = (@49-@11) */
+  /* #581: @49 = (@49-@11) */
   w49 -= w11;
-  /* #581: @48 = (@12+@60) */
-  w48  = (w12+w60);
-  /* #582: @48 = (@48-@13) */
+  /* #582: @48 = (@12+@71) */
+  w48  = (w12+w71);
+  /* #583: @48 = (@48-@13) */
   w48 -= w13;
-  /* #583: @48 = (@48+@10) */
+  /* #584: @48 = (@48+@10) */
   w48 += w10;
-  /* #584: @48 = (@48+@41) */
+  /* #585: @48 = (@48+@41) */
   w48 += w41;
-  /* #585: @48 = (@48-@15) */
+  /* #586: @48 = (@48-@15) */
   w48 -= w15;
-  /* #586: {@85, @63, NULL, @35, @62, @34, @9} = rub_force(@49, @48, @29, @52, @42, @43) */
+  /* #587: {@86, @63, NULL, @35, @62, @34, @9} = rub_force(@49, @48, @29, @52, @42, @43) */
   arg1[0]=(&w49);
   arg1[1]=(&w48);
   arg1[2]=(&w29);
   arg1[3]=(&w52);
   arg1[4]=(&w42);
   arg1[5]=(&w43);
-  res1[0]=(&w85);
+  res1[0]=(&w86);
   res1[1]=(&w63);
   res1[2]=0;
   res1[3]=(&w35);
@@ -61256,9 +61652,9 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[5]=(&w34);
   res1[6]=(&w09);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #587: @47 = (@47+@85) */
-  w47 += w85;
-  /* #588: {@85, @23, NULL, NULL, NULL, NULL, NULL, @83, @84, @86, @87} = ump(@49, @48, @30, @29, @52, @32, @45, @46, @50, @51) */
+  /* #588: @47 = (@47+@86) */
+  w47 += w86;
+  /* #589: {@86, @23, NULL, NULL, NULL, NULL, NULL, @84, @85, @87, @88} = ump(@49, @48, @30, @29, @52, @32, @45, @46, @50, @51) */
   arg1[0]=(&w49);
   arg1[1]=(&w48);
   arg1[2]=(&w30);
@@ -61269,87 +61665,87 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w46);
   arg1[8]=(&w50);
   arg1[9]=(&w51);
-  res1[0]=(&w85);
+  res1[0]=(&w86);
   res1[1]=(&w23);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
   res1[5]=0;
   res1[6]=0;
-  res1[7]=(&w83);
-  res1[8]=(&w84);
-  res1[9]=(&w86);
-  res1[10]=(&w87);
+  res1[7]=(&w84);
+  res1[8]=(&w85);
+  res1[9]=(&w87);
+  res1[10]=(&w88);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #589: @47 = (@47+@85) */
-  w47 += w85;
-  /* #590: @40 = (@40+@63) */
+  /* #590: @47 = (@47+@86) */
+  w47 += w86;
+  /* #591: @40 = (@40+@63) */
   w40 += w63;
-  /* #591: @40 = (@40+@23) */
+  /* #592: @40 = (@40+@23) */
   w40 += w23;
-  /* #592: @40 = (@40-@61) */
+  /* #593: @40 = (@40-@61) */
   w40 -= w61;
-  /* #593: @23 = (@1-@6) */
+  /* #594: @23 = (@1-@6) */
   w23  = (w01-w06);
-  /* #594: @63 = -10.6667 */
+  /* #595: @63 = -10.6667 */
   w63 = -1.0666666666666666e+01;
-  /* #595: @63 = (@63*@33) */
+  /* #596: @63 = (@63*@33) */
   w63 *= w33;
-  /* #596: @63 = (@63*@5) */
+  /* #597: @63 = (@63*@5) */
   w63 *= w05;
-  /* #597: @63 = (@63*@66) */
+  /* #598: @63 = (@63*@66) */
   w63 *= w66;
-  /* #598: @63 = (@63*@21) */
+  /* #599: @63 = (@63*@21) */
   w63 *= w21;
-  /* #599: @63 = (@63*@47) */
+  /* #600: @63 = (@63*@47) */
   w63 *= w47;
-  /* #600: @85 = 3.14159 */
-  w85 = 3.1415926535897931e+00;
-  /* #601: @85 = (@85*@53) */
-  w85 *= w53;
-  /* #602: @49 = 4 */
+  /* #601: @86 = 3.14159 */
+  w86 = 3.1415926535897931e+00;
+  /* #602: @86 = (@86*@53) */
+  w86 *= w53;
+  /* #603: @49 = 4 */
   w49 = 4.;
-  /* #603: @49 = pow(@68,@49) */
+  /* #604: @49 = pow(@68,@49) */
   w49  = pow(w68,w49);
-  /* #604: @85 = (@85*@49) */
-  w85 *= w49;
-  /* #605: @85 = (@85*@69) */
-  w85 *= w69;
-  /* #606: @63 = (@63/@85) */
-  w63 /= w85;
-  /* #607: @23 = (@23+@63) */
+  /* #605: @86 = (@86*@49) */
+  w86 *= w49;
+  /* #606: @86 = (@86*@69) */
+  w86 *= w69;
+  /* #607: @63 = (@63/@86) */
+  w63 /= w86;
+  /* #608: @23 = (@23+@63) */
   w23 += w63;
-  /* #608: @63 = (@12+@17) */
+  /* #609: @63 = (@12+@17) */
   w63  = (w12+w17);
-  /* #609: @85 = -10.6667 */
-  w85 = -1.0666666666666666e+01;
-  /* #610: @85 = (@85*@33) */
-  w85 *= w33;
-  /* #611: @85 = (@85*@5) */
-  w85 *= w05;
-  /* #612: @85 = (@85*@66) */
-  w85 *= w66;
-  /* #613: @85 = (@85*@21) */
-  w85 *= w21;
-  /* #614: @85 = (@85*@40) */
-  w85 *= w40;
-  /* #615: @49 = 3.14159 */
+  /* #610: @86 = -10.6667 */
+  w86 = -1.0666666666666666e+01;
+  /* #611: @86 = (@86*@33) */
+  w86 *= w33;
+  /* #612: @86 = (@86*@5) */
+  w86 *= w05;
+  /* #613: @86 = (@86*@66) */
+  w86 *= w66;
+  /* #614: @86 = (@86*@21) */
+  w86 *= w21;
+  /* #615: @86 = (@86*@40) */
+  w86 *= w40;
+  /* #616: @49 = 3.14159 */
   w49 = 3.1415926535897931e+00;
-  /* #616: @49 = (@49*@53) */
+  /* #617: @49 = (@49*@53) */
   w49 *= w53;
-  /* #617: @48 = 4 */
+  /* #618: @48 = 4 */
   w48 = 4.;
-  /* #618: @48 = pow(@68,@48) */
+  /* #619: @48 = pow(@68,@48) */
   w48  = pow(w68,w48);
-  /* #619: @49 = (@49*@48) */
+  /* #620: @49 = (@49*@48) */
   w49 *= w48;
-  /* #620: @49 = (@49*@69) */
+  /* #621: @49 = (@49*@69) */
   w49 *= w69;
-  /* #621: @85 = (@85/@49) */
-  w85 /= w49;
-  /* #622: @63 = (@63+@85) */
-  w63 += w85;
-  /* #623: {NULL, @85, @49, NULL, NULL, @48} = mesh_force_outputs(@23, @63, @18, @25, @24, @70, @29, @30, @22, @67, @71, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82) */
+  /* #622: @86 = (@86/@49) */
+  w86 /= w49;
+  /* #623: @63 = (@63+@86) */
+  w63 += w86;
+  /* #624: {NULL, @86, @49, NULL, NULL, @48} = mesh_force_outputs(@23, @63, @18, @25, @24, @70, @29, @30, @22, @60, @67, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82, @83) */
   arg1[0]=(&w23);
   arg1[1]=(&w63);
   arg1[2]=(&w18);
@@ -61359,8 +61755,8 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w67);
-  arg1[10]=(&w71);
+  arg1[9]=(&w60);
+  arg1[10]=(&w67);
   arg1[11]=(&w72);
   arg1[12]=(&w73);
   arg1[13]=(&w74);
@@ -61372,17 +61768,18 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w80);
   arg1[20]=(&w81);
   arg1[21]=(&w82);
+  arg1[22]=(&w83);
   res1[0]=0;
-  res1[1]=(&w85);
+  res1[1]=(&w86);
   res1[2]=(&w49);
   res1[3]=0;
   res1[4]=0;
   res1[5]=(&w48);
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
-  /* #624: {@23, @63, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@47, @40, @85, @49, @5, @53, @33, @68, @69) */
+  /* #625: {@23, @63, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@47, @40, @86, @49, @5, @53, @33, @68, @69) */
   arg1[0]=(&w47);
   arg1[1]=(&w40);
-  arg1[2]=(&w85);
+  arg1[2]=(&w86);
   arg1[3]=(&w49);
   arg1[4]=(&w05);
   arg1[5]=(&w53);
@@ -61398,25 +61795,25 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #625: @31 = (@31+@35) */
+  /* #626: @31 = (@31+@35) */
   w31 += w35;
-  /* #626: @31 = (@31+@83) */
-  w31 += w83;
-  /* #627: @37 = (@37+@62) */
+  /* #627: @31 = (@31+@84) */
+  w31 += w84;
+  /* #628: @37 = (@37+@62) */
   w37 += w62;
-  /* #628: @37 = (@37+@84) */
-  w37 += w84;
-  /* #629: @38 = (@38+@34) */
+  /* #629: @37 = (@37+@85) */
+  w37 += w85;
+  /* #630: @38 = (@38+@34) */
   w38 += w34;
-  /* #630: @38 = (@38+@86) */
-  w38 += w86;
-  /* #631: @39 = (@39+@9) */
+  /* #631: @38 = (@38+@87) */
+  w38 += w87;
+  /* #632: @39 = (@39+@9) */
   w39 += w09;
-  /* #632: @39 = (@39+@87) */
-  w39 += w87;
-  /* #633: {@87, @9} = shaft_newton_step(@44, @60, @23, @63, @31, @37, @38, @39, @48, @65, @36, @71, @64) */
+  /* #633: @39 = (@39+@88) */
+  w39 += w88;
+  /* #634: {@88, @9} = shaft_newton_step(@44, @71, @23, @63, @31, @37, @38, @39, @48, @65, @36, @72, @64) */
   arg1[0]=(&w44);
-  arg1[1]=(&w60);
+  arg1[1]=(&w71);
   arg1[2]=(&w23);
   arg1[3]=(&w63);
   arg1[4]=(&w31);
@@ -61426,30 +61823,30 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w48);
   arg1[9]=(&w65);
   arg1[10]=(&w36);
-  arg1[11]=(&w71);
+  arg1[11]=(&w72);
   arg1[12]=(&w64);
-  res1[0]=(&w87);
+  res1[0]=(&w88);
   res1[1]=(&w09);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #634: @44 = (@1+@87) */
-  w44  = (w01+w87);
-  /* #635: @44 = (@44-@2) */
+  /* #635: @44 = (@1+@88) */
+  w44  = (w01+w88);
+  /* #636: @44 = (@44-@2) */
   w44 -= w02;
-  /* #636: @44 = (@44+@8) */
+  /* #637: @44 = (@44+@8) */
   w44 += w08;
-  /* #637: @44 = (@44-@11) */
+  /* #638: @44 = (@44-@11) */
   w44 -= w11;
-  /* #638: @60 = (@12+@9) */
-  w60  = (w12+w09);
-  /* #639: @60 = (@60-@13) */
-  w60 -= w13;
-  /* #640: @60 = (@60+@10) */
-  w60 += w10;
-  /* #641: @60 = (@60-@15) */
-  w60 -= w15;
-  /* #642: {@23, @63, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@44, @60, @7, @26, @29, @28, @52, @16) */
+  /* #639: @71 = (@12+@9) */
+  w71  = (w12+w09);
+  /* #640: @71 = (@71-@13) */
+  w71 -= w13;
+  /* #641: @71 = (@71+@10) */
+  w71 += w10;
+  /* #642: @71 = (@71-@15) */
+  w71 -= w15;
+  /* #643: {@23, @63, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@44, @71, @7, @26, @29, @28, @52, @16) */
   arg1[0]=(&w44);
-  arg1[1]=(&w60);
+  arg1[1]=(&w71);
   arg1[2]=(&w07);
   arg1[3]=(&w26);
   arg1[4]=(&w29);
@@ -61468,46 +61865,46 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w38);
   res1[10]=(&w39);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #643: @44 = (@1+@87) */
-  w44  = (w01+w87);
-  /* #644: @44 = (@44-@2) */
+  /* #644: @44 = (@1+@88) */
+  w44  = (w01+w88);
+  /* #645: @44 = (@44-@2) */
   w44 -= w02;
-  /* #645: @44 = (@44+@8) */
+  /* #646: @44 = (@44+@8) */
   w44 += w08;
-  /* #646: @44 = (@44+@20) */
+  /* #647: @44 = (@44+@20) */
   w44 += w20;
-  /* #647: @44 = (@44-@11) */
+  /* #648: @44 = (@44-@11) */
   w44 -= w11;
-  /* #648: @60 = (@12+@9) */
-  w60  = (w12+w09);
-  /* #649: @60 = (@60-@13) */
-  w60 -= w13;
-  /* #650: @60 = (@60+@10) */
-  w60 += w10;
-  /* #651: @60 = (@60+@41) */
-  w60 += w41;
-  /* #652: @60 = (@60-@15) */
-  w60 -= w15;
-  /* #653: {@48, @86, NULL, @34, @84, @62, @83} = rub_force(@44, @60, @29, @52, @42, @43) */
+  /* #649: @71 = (@12+@9) */
+  w71  = (w12+w09);
+  /* #650: @71 = (@71-@13) */
+  w71 -= w13;
+  /* #651: @71 = (@71+@10) */
+  w71 += w10;
+  /* #652: @71 = (@71+@41) */
+  w71 += w41;
+  /* #653: @71 = (@71-@15) */
+  w71 -= w15;
+  /* #654: {@48, @87, NULL, @34, @85, @62, @84} = rub_force(@44, @71, @29, @52, @42, @43) */
   arg1[0]=(&w44);
-  arg1[1]=(&w60);
+  arg1[1]=(&w71);
   arg1[2]=(&w29);
   arg1[3]=(&w52);
   arg1[4]=(&w42);
   arg1[5]=(&w43);
   res1[0]=(&w48);
-  res1[1]=(&w86);
+  res1[1]=(&w87);
   res1[2]=0;
   res1[3]=(&w34);
-  res1[4]=(&w84);
+  res1[4]=(&w85);
   res1[5]=(&w62);
-  res1[6]=(&w83);
+  res1[6]=(&w84);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #654: @23 = (@23+@48) */
+  /* #655: @23 = (@23+@48) */
   w23 += w48;
-  /* #655: {@48, @35, NULL, NULL, NULL, NULL, NULL, @47, @40, @85, @49} = ump(@44, @60, @30, @29, @52, @32, @45, @46, @50, @51) */
+  /* #656: {@48, @35, NULL, NULL, NULL, NULL, NULL, @47, @40, @86, @49} = ump(@44, @71, @30, @29, @52, @32, @45, @46, @50, @51) */
   arg1[0]=(&w44);
-  arg1[1]=(&w60);
+  arg1[1]=(&w71);
   arg1[2]=(&w30);
   arg1[3]=(&w29);
   arg1[4]=(&w52);
@@ -61525,80 +61922,80 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=(&w47);
   res1[8]=(&w40);
-  res1[9]=(&w85);
+  res1[9]=(&w86);
   res1[10]=(&w49);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #656: @23 = (@23+@48) */
+  /* #657: @23 = (@23+@48) */
   w23 += w48;
-  /* #657: @63 = (@63+@86) */
-  w63 += w86;
-  /* #658: @63 = (@63+@35) */
+  /* #658: @63 = (@63+@87) */
+  w63 += w87;
+  /* #659: @63 = (@63+@35) */
   w63 += w35;
-  /* #659: @63 = (@63-@61) */
+  /* #660: @63 = (@63-@61) */
   w63 -= w61;
-  /* #660: @35 = (@1-@6) */
+  /* #661: @35 = (@1-@6) */
   w35  = (w01-w06);
-  /* #661: @86 = -10.6667 */
-  w86 = -1.0666666666666666e+01;
-  /* #662: @86 = (@86*@33) */
-  w86 *= w33;
-  /* #663: @86 = (@86*@5) */
-  w86 *= w05;
-  /* #664: @86 = (@86*@66) */
-  w86 *= w66;
-  /* #665: @86 = (@86*@21) */
-  w86 *= w21;
-  /* #666: @86 = (@86*@23) */
-  w86 *= w23;
-  /* #667: @48 = 3.14159 */
+  /* #662: @87 = -10.6667 */
+  w87 = -1.0666666666666666e+01;
+  /* #663: @87 = (@87*@33) */
+  w87 *= w33;
+  /* #664: @87 = (@87*@5) */
+  w87 *= w05;
+  /* #665: @87 = (@87*@66) */
+  w87 *= w66;
+  /* #666: @87 = (@87*@21) */
+  w87 *= w21;
+  /* #667: @87 = (@87*@23) */
+  w87 *= w23;
+  /* #668: @48 = 3.14159 */
   w48 = 3.1415926535897931e+00;
-  /* #668: @48 = (@48*@53) */
+  /* #669: @48 = (@48*@53) */
   w48 *= w53;
-  /* #669: @44 = 4 */
+  /* #670: @44 = 4 */
   w44 = 4.;
-  /* #670: @44 = pow(@68,@44) */
+  /* #671: @44 = pow(@68,@44) */
   w44  = pow(w68,w44);
-  /* #671: @48 = (@48*@44) */
+  /* #672: @48 = (@48*@44) */
   w48 *= w44;
-  /* #672: @48 = (@48*@69) */
+  /* #673: @48 = (@48*@69) */
   w48 *= w69;
-  /* #673: @86 = (@86/@48) */
-  w86 /= w48;
-  /* #674: @35 = (@35+@86) */
-  w35 += w86;
-  /* #675: @86 = (@12+@17) */
-  w86  = (w12+w17);
-  /* #676: @48 = -10.6667 */
+  /* #674: @87 = (@87/@48) */
+  w87 /= w48;
+  /* #675: @35 = (@35+@87) */
+  w35 += w87;
+  /* #676: @87 = (@12+@17) */
+  w87  = (w12+w17);
+  /* #677: @48 = -10.6667 */
   w48 = -1.0666666666666666e+01;
-  /* #677: @48 = (@48*@33) */
+  /* #678: @48 = (@48*@33) */
   w48 *= w33;
-  /* #678: @48 = (@48*@5) */
+  /* #679: @48 = (@48*@5) */
   w48 *= w05;
-  /* #679: @48 = (@48*@66) */
+  /* #680: @48 = (@48*@66) */
   w48 *= w66;
-  /* #680: @48 = (@48*@21) */
+  /* #681: @48 = (@48*@21) */
   w48 *= w21;
-  /* #681: @48 = (@48*@63) */
+  /* #682: @48 = (@48*@63) */
   w48 *= w63;
-  /* #682: @44 = 3.14159 */
+  /* #683: @44 = 3.14159 */
   w44 = 3.1415926535897931e+00;
-  /* #683: @44 = (@44*@53) */
+  /* #684: @44 = (@44*@53) */
   w44 *= w53;
-  /* #684: @60 = 4 */
-  w60 = 4.;
-  /* #685: @60 = pow(@68,@60) */
-  w60  = pow(w68,w60);
-  /* #686: @44 = (@44*@60) */
-  w44 *= w60;
-  /* #687: @44 = (@44*@69) */
+  /* #685: @71 = 4 */
+  w71 = 4.;
+  /* #686: @71 = pow(@68,@71) */
+  w71  = pow(w68,w71);
+  /* #687: @44 = (@44*@71) */
+  w44 *= w71;
+  /* #688: @44 = (@44*@69) */
   w44 *= w69;
-  /* #688: @48 = (@48/@44) */
+  /* #689: @48 = (@48/@44) */
   w48 /= w44;
-  /* #689: @86 = (@86+@48) */
-  w86 += w48;
-  /* #690: {NULL, @48, @44, NULL, NULL, @60} = mesh_force_outputs(@35, @86, @18, @25, @24, @70, @29, @30, @22, @67, @71, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82) */
+  /* #690: @87 = (@87+@48) */
+  w87 += w48;
+  /* #691: {NULL, @48, @44, NULL, NULL, @71} = mesh_force_outputs(@35, @87, @18, @25, @24, @70, @29, @30, @22, @60, @67, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82, @83) */
   arg1[0]=(&w35);
-  arg1[1]=(&w86);
+  arg1[1]=(&w87);
   arg1[2]=(&w18);
   arg1[3]=(&w25);
   arg1[4]=(&w24);
@@ -61606,8 +62003,8 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w67);
-  arg1[10]=(&w71);
+  arg1[9]=(&w60);
+  arg1[10]=(&w67);
   arg1[11]=(&w72);
   arg1[12]=(&w73);
   arg1[13]=(&w74);
@@ -61619,14 +62016,15 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w80);
   arg1[20]=(&w81);
   arg1[21]=(&w82);
+  arg1[22]=(&w83);
   res1[0]=0;
   res1[1]=(&w48);
   res1[2]=(&w44);
   res1[3]=0;
   res1[4]=0;
-  res1[5]=(&w60);
+  res1[5]=(&w71);
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
-  /* #691: {@35, @86, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@23, @63, @48, @44, @5, @53, @33, @68, @69) */
+  /* #692: {@35, @87, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@23, @63, @48, @44, @5, @53, @33, @68, @69) */
   arg1[0]=(&w23);
   arg1[1]=(&w63);
   arg1[2]=(&w48);
@@ -61637,7 +62035,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w68);
   arg1[8]=(&w69);
   res1[0]=(&w35);
-  res1[1]=(&w86);
+  res1[1]=(&w87);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -61645,57 +62043,57 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #692: @31 = (@31+@34) */
+  /* #693: @31 = (@31+@34) */
   w31 += w34;
-  /* #693: @31 = (@31+@47) */
+  /* #694: @31 = (@31+@47) */
   w31 += w47;
-  /* #694: @37 = (@37+@84) */
-  w37 += w84;
-  /* #695: @37 = (@37+@40) */
+  /* #695: @37 = (@37+@85) */
+  w37 += w85;
+  /* #696: @37 = (@37+@40) */
   w37 += w40;
-  /* #696: @38 = (@38+@62) */
+  /* #697: @38 = (@38+@62) */
   w38 += w62;
-  /* #697: @38 = (@38+@85) */
-  w38 += w85;
-  /* #698: @39 = (@39+@83) */
-  w39 += w83;
-  /* #699: @39 = (@39+@49) */
+  /* #698: @38 = (@38+@86) */
+  w38 += w86;
+  /* #699: @39 = (@39+@84) */
+  w39 += w84;
+  /* #700: @39 = (@39+@49) */
   w39 += w49;
-  /* #700: {@49, @83} = shaft_newton_step(@87, @9, @35, @86, @31, @37, @38, @39, @60, @65, @36, @71, @64) */
-  arg1[0]=(&w87);
+  /* #701: {@49, @84} = shaft_newton_step(@88, @9, @35, @87, @31, @37, @38, @39, @71, @65, @36, @72, @64) */
+  arg1[0]=(&w88);
   arg1[1]=(&w09);
   arg1[2]=(&w35);
-  arg1[3]=(&w86);
+  arg1[3]=(&w87);
   arg1[4]=(&w31);
   arg1[5]=(&w37);
   arg1[6]=(&w38);
   arg1[7]=(&w39);
-  arg1[8]=(&w60);
+  arg1[8]=(&w71);
   arg1[9]=(&w65);
   arg1[10]=(&w36);
-  arg1[11]=(&w71);
+  arg1[11]=(&w72);
   arg1[12]=(&w64);
   res1[0]=(&w49);
-  res1[1]=(&w83);
+  res1[1]=(&w84);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #701: @87 = (@1+@49) */
-  w87  = (w01+w49);
-  /* #702: @87 = (@87-@2) */
-  w87 -= w02;
-  /* #703: @87 = (@87+@8) */
-  w87 += w08;
-  /* #704: @87 = (@87-@11) */
-  w87 -= w11;
-  /* #705: @9 = (@12+@83) */
-  w09  = (w12+w83);
-  /* #706: @9 = (@9-@13) */
+  /* #702: @88 = (@1+@49) */
+  w88  = (w01+w49);
+  /* #703: @88 = (@88-@2) */
+  w88 -= w02;
+  /* #704: @88 = (@88+@8) */
+  w88 += w08;
+  /* #705: @88 = (@88-@11) */
+  w88 -= w11;
+  /* #706: @9 = (@12+@84) */
+  w09  = (w12+w84);
+  /* #707: @9 = (@9-@13) */
   w09 -= w13;
-  /* #707: @9 = (@9+@10) */
+  /* #708: @9 = (@9+@10) */
   w09 += w10;
-  /* #708: @9 = (@9-@15) */
+  /* #709: @9 = (@9-@15) */
   w09 -= w15;
-  /* #709: {@35, @86, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@87, @9, @7, @26, @29, @28, @52, @16) */
-  arg1[0]=(&w87);
+  /* #710: {@35, @87, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@88, @9, @7, @26, @29, @28, @52, @16) */
+  arg1[0]=(&w88);
   arg1[1]=(&w09);
   arg1[2]=(&w07);
   arg1[3]=(&w26);
@@ -61704,7 +62102,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w52);
   arg1[7]=(&w16);
   res1[0]=(&w35);
-  res1[1]=(&w86);
+  res1[1]=(&w87);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -61715,45 +62113,45 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w38);
   res1[10]=(&w39);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #710: @87 = (@1+@49) */
-  w87  = (w01+w49);
-  /* #711: @87 = (@87-@2) */
-  w87 -= w02;
-  /* #712: @87 = (@87+@8) */
-  w87 += w08;
-  /* #713: @87 = (@87+@20) */
-  w87 += w20;
-  /* #714: @87 = (@87-@11) */
-  w87 -= w11;
-  /* #715: @9 = (@12+@83) */
-  w09  = (w12+w83);
-  /* #716: @9 = (@9-@13) */
+  /* #711: @88 = (@1+@49) */
+  w88  = (w01+w49);
+  /* #712: @88 = (@88-@2) */
+  w88 -= w02;
+  /* #713: @88 = (@88+@8) */
+  w88 += w08;
+  /* #714: @88 = (@88+@20) */
+  w88 += w20;
+  /* #715: @88 = (@88-@11) */
+  w88 -= w11;
+  /* #716: @9 = (@12+@84) */
+  w09  = (w12+w84);
+  /* #717: @9 = (@9-@13) */
   w09 -= w13;
-  /* #717: @9 = (@9+@10) */
+  /* #718: @9 = (@9+@10) */
   w09 += w10;
-  /* #718: @9 = (@9+@41) */
+  /* #719: @9 = (@9+@41) */
   w09 += w41;
-  /* #719: @9 = (@9-@15) */
+  /* #720: @9 = (@9-@15) */
   w09 -= w15;
-  /* #720: {@60, @85, NULL, @62, @40, @84, @47} = rub_force(@87, @9, @29, @52, @42, @43) */
-  arg1[0]=(&w87);
+  /* #721: {@71, @86, NULL, @62, @40, @85, @47} = rub_force(@88, @9, @29, @52, @42, @43) */
+  arg1[0]=(&w88);
   arg1[1]=(&w09);
   arg1[2]=(&w29);
   arg1[3]=(&w52);
   arg1[4]=(&w42);
   arg1[5]=(&w43);
-  res1[0]=(&w60);
-  res1[1]=(&w85);
+  res1[0]=(&w71);
+  res1[1]=(&w86);
   res1[2]=0;
   res1[3]=(&w62);
   res1[4]=(&w40);
-  res1[5]=(&w84);
+  res1[5]=(&w85);
   res1[6]=(&w47);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #721: @35 = (@35+@60) */
-  w35 += w60;
-  /* #722: {@60, @34, NULL, NULL, NULL, NULL, NULL, @23, @63, @48, @44} = ump(@87, @9, @30, @29, @52, @32, @45, @46, @50, @51) */
-  arg1[0]=(&w87);
+  /* #722: @35 = (@35+@71) */
+  w35 += w71;
+  /* #723: {@71, @34, NULL, NULL, NULL, NULL, NULL, @23, @63, @48, @44} = ump(@88, @9, @30, @29, @52, @32, @45, @46, @50, @51) */
+  arg1[0]=(&w88);
   arg1[1]=(&w09);
   arg1[2]=(&w30);
   arg1[3]=(&w29);
@@ -61763,7 +62161,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w46);
   arg1[8]=(&w50);
   arg1[9]=(&w51);
-  res1[0]=(&w60);
+  res1[0]=(&w71);
   res1[1]=(&w34);
   res1[2]=0;
   res1[3]=0;
@@ -61775,77 +62173,77 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w48);
   res1[10]=(&w44);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #723: @35 = (@35+@60) */
-  w35 += w60;
-  /* #724: @86 = (@86+@85) */
-  w86 += w85;
-  /* #725: @86 = (@86+@34) */
-  w86 += w34;
-  /* #726: @86 = (@86-@61) */
-  w86 -= w61;
-  /* #727: @34 = (@1-@6) */
+  /* #724: @35 = (@35+@71) */
+  w35 += w71;
+  /* #725: @87 = (@87+@86) */
+  w87 += w86;
+  /* #726: @87 = (@87+@34) */
+  w87 += w34;
+  /* #727: @87 = (@87-@61) */
+  w87 -= w61;
+  /* #728: @34 = (@1-@6) */
   w34  = (w01-w06);
-  /* #728: @85 = -10.6667 */
-  w85 = -1.0666666666666666e+01;
-  /* #729: @85 = (@85*@33) */
-  w85 *= w33;
-  /* #730: @85 = (@85*@5) */
-  w85 *= w05;
-  /* #731: @85 = (@85*@66) */
-  w85 *= w66;
-  /* #732: @85 = (@85*@21) */
-  w85 *= w21;
-  /* #733: @85 = (@85*@35) */
-  w85 *= w35;
-  /* #734: @60 = 3.14159 */
-  w60 = 3.1415926535897931e+00;
-  /* #735: @60 = (@60*@53) */
-  w60 *= w53;
-  /* #736: @87 = 4 */
-  w87 = 4.;
-  /* #737: @87 = pow(@68,@87) */
-  w87  = pow(w68,w87);
-  /* #738: @60 = (@60*@87) */
-  w60 *= w87;
-  /* #739: @60 = (@60*@69) */
-  w60 *= w69;
-  /* #740: @85 = (@85/@60) */
-  w85 /= w60;
-  /* #741: @34 = (@34+@85) */
-  w34 += w85;
-  /* #742: @85 = (@12+@17) */
-  w85  = (w12+w17);
-  /* #743: @60 = -10.6667 */
-  w60 = -1.0666666666666666e+01;
-  /* #744: @60 = (@60*@33) */
-  w60 *= w33;
-  /* #745: @60 = (@60*@5) */
-  w60 *= w05;
-  /* #746: @60 = (@60*@66) */
-  w60 *= w66;
-  /* #747: @60 = (@60*@21) */
-  w60 *= w21;
-  /* #748: @60 = (@60*@86) */
-  w60 *= w86;
-  /* #749: @87 = 3.14159 */
-  w87 = 3.1415926535897931e+00;
-  /* #750: @87 = (@87*@53) */
-  w87 *= w53;
-  /* #751: @9 = 4 */
+  /* #729: @86 = -10.6667 */
+  w86 = -1.0666666666666666e+01;
+  /* #730: @86 = (@86*@33) */
+  w86 *= w33;
+  /* #731: @86 = (@86*@5) */
+  w86 *= w05;
+  /* #732: @86 = (@86*@66) */
+  w86 *= w66;
+  /* #733: @86 = (@86*@21) */
+  w86 *= w21;
+  /* #734: @86 = (@86*@35) */
+  w86 *= w35;
+  /* #735: @71 = 3.14159 */
+  w71 = 3.1415926535897931e+00;
+  /* #736: @71 = (@71*@53) */
+  w71 *= w53;
+  /* #737: @88 = 4 */
+  w88 = 4.;
+  /* #738: @88 = pow(@68,@88) */
+  w88  = pow(w68,w88);
+  /* #739: @71 = (@71*@88) */
+  w71 *= w88;
+  /* #740: @71 = (@71*@69) */
+  w71 *= w69;
+  /* #741: @86 = (@86/@71) */
+  w86 /= w71;
+  /* #742: @34 = (@34+@86) */
+  w34 += w86;
+  /* #743: @86 = (@12+@17) */
+  w86  = (w12+w17);
+  /* #744: @71 = -10.6667 */
+  w71 = -1.0666666666666666e+01;
+  /* #745: @71 = (@71*@33) */
+  w71 *= w33;
+  /* #746: @71 = (@71*@5) */
+  w71 *= w05;
+  /* #747: @71 = (@71*@66) */
+  w71 *= w66;
+  /* #748: @71 = (@71*@21) */
+  w71 *= w21;
+  /* #749: @71 = (@71*@87) */
+  w71 *= w87;
+  /* #750: @88 = 3.14159 */
+  w88 = 3.1415926535897931e+00;
+  /* #751: @88 = (@88*@53) */
+  w88 *= w53;
+  /* #752: @9 = 4 */
   w09 = 4.;
-  /* #752: @9 = pow(@68,@9) */
+  /* #753: @9 = pow(@68,@9) */
   w09  = pow(w68,w09);
-  /* #753: @87 = (@87*@9) */
-  w87 *= w09;
-  /* #754: @87 = (@87*@69) */
-  w87 *= w69;
-  /* #755: @60 = (@60/@87) */
-  w60 /= w87;
-  /* #756: @85 = (@85+@60) */
-  w85 += w60;
-  /* #757: {NULL, @60, @87, NULL, NULL, @9} = mesh_force_outputs(@34, @85, @18, @25, @24, @70, @29, @30, @22, @67, @71, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82) */
+  /* #754: @88 = (@88*@9) */
+  w88 *= w09;
+  /* #755: @88 = (@88*@69) */
+  w88 *= w69;
+  /* #756: @71 = (@71/@88) */
+  w71 /= w88;
+  /* #757: @86 = (@86+@71) */
+  w86 += w71;
+  /* #758: {NULL, @71, @88, NULL, NULL, @9} = mesh_force_outputs(@34, @86, @18, @25, @24, @70, @29, @30, @22, @60, @67, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82, @83) */
   arg1[0]=(&w34);
-  arg1[1]=(&w85);
+  arg1[1]=(&w86);
   arg1[2]=(&w18);
   arg1[3]=(&w25);
   arg1[4]=(&w24);
@@ -61853,8 +62251,8 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w67);
-  arg1[10]=(&w71);
+  arg1[9]=(&w60);
+  arg1[10]=(&w67);
   arg1[11]=(&w72);
   arg1[12]=(&w73);
   arg1[13]=(&w74);
@@ -61866,25 +62264,26 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w80);
   arg1[20]=(&w81);
   arg1[21]=(&w82);
+  arg1[22]=(&w83);
   res1[0]=0;
-  res1[1]=(&w60);
-  res1[2]=(&w87);
+  res1[1]=(&w71);
+  res1[2]=(&w88);
   res1[3]=0;
   res1[4]=0;
   res1[5]=(&w09);
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
-  /* #758: {@34, @85, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@35, @86, @60, @87, @5, @53, @33, @68, @69) */
+  /* #759: {@34, @86, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@35, @87, @71, @88, @5, @53, @33, @68, @69) */
   arg1[0]=(&w35);
-  arg1[1]=(&w86);
-  arg1[2]=(&w60);
-  arg1[3]=(&w87);
+  arg1[1]=(&w87);
+  arg1[2]=(&w71);
+  arg1[3]=(&w88);
   arg1[4]=(&w05);
   arg1[5]=(&w53);
   arg1[6]=(&w33);
   arg1[7]=(&w68);
   arg1[8]=(&w69);
   res1[0]=(&w34);
-  res1[1]=(&w85);
+  res1[1]=(&w86);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -61892,27 +62291,27 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #759: @31 = (@31+@62) */
+  /* #760: @31 = (@31+@62) */
   w31 += w62;
-  /* #760: @31 = (@31+@23) */
+  /* #761: @31 = (@31+@23) */
   w31 += w23;
-  /* #761: @37 = (@37+@40) */
+  /* #762: @37 = (@37+@40) */
   w37 += w40;
-  /* #762: @37 = (@37+@63) */
+  /* #763: @37 = (@37+@63) */
   w37 += w63;
-  /* #763: @38 = (@38+@84) */
-  w38 += w84;
-  /* #764: @38 = (@38+@48) */
+  /* #764: @38 = (@38+@85) */
+  w38 += w85;
+  /* #765: @38 = (@38+@48) */
   w38 += w48;
-  /* #765: @39 = (@39+@47) */
+  /* #766: @39 = (@39+@47) */
   w39 += w47;
-  /* #766: @39 = (@39+@44) */
+  /* #767: @39 = (@39+@44) */
   w39 += w44;
-  /* #767: {@44, @47} = shaft_newton_step(@49, @83, @34, @85, @31, @37, @38, @39, @9, @65, @36, @71, @64) */
+  /* #768: {@44, @47} = shaft_newton_step(@49, @84, @34, @86, @31, @37, @38, @39, @9, @65, @36, @72, @64) */
   arg1[0]=(&w49);
-  arg1[1]=(&w83);
+  arg1[1]=(&w84);
   arg1[2]=(&w34);
-  arg1[3]=(&w85);
+  arg1[3]=(&w86);
   arg1[4]=(&w31);
   arg1[5]=(&w37);
   arg1[6]=(&w38);
@@ -61920,30 +62319,30 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w09);
   arg1[9]=(&w65);
   arg1[10]=(&w36);
-  arg1[11]=(&w71);
+  arg1[11]=(&w72);
   arg1[12]=(&w64);
   res1[0]=(&w44);
   res1[1]=(&w47);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #768: @49 = (@1+@44) */
+  /* #769: @49 = (@1+@44) */
   w49  = (w01+w44);
-  /* #769: @49 = (@49-@2) */
+  /* #770: @49 = (@49-@2) */
   w49 -= w02;
-  /* #770: @49 = (@49+@8) */
+  /* #771: @49 = (@49+@8) */
   w49 += w08;
-  /* #771: @49 = (@49-@11) */
+  /* #772: @49 = (@49-@11) */
   w49 -= w11;
-  /* #772: @83 = (@12+@47) */
-  w83  = (w12+w47);
-  /* #773: @83 = (@83-@13) */
-  w83 -= w13;
-  /* #774: @83 = (@83+@10) */
-  w83 += w10;
-  /* #775: @83 = (@83-@15) */
-  w83 -= w15;
-  /* #776: {@34, @85, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@49, @83, @7, @26, @29, @28, @52, @16) */
+  /* #773: @84 = (@12+@47) */
+  w84  = (w12+w47);
+  /* #774: @84 = (@84-@13) */
+  w84 -= w13;
+  /* #775: @84 = (@84+@10) */
+  w84 += w10;
+  /* #776: @84 = (@84-@15) */
+  w84 -= w15;
+  /* #777: {@34, @86, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@49, @84, @7, @26, @29, @28, @52, @16) */
   arg1[0]=(&w49);
-  arg1[1]=(&w83);
+  arg1[1]=(&w84);
   arg1[2]=(&w07);
   arg1[3]=(&w26);
   arg1[4]=(&w29);
@@ -61951,7 +62350,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w52);
   arg1[7]=(&w16);
   res1[0]=(&w34);
-  res1[1]=(&w85);
+  res1[1]=(&w86);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -61962,29 +62361,29 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w38);
   res1[10]=(&w39);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #777: @49 = (@1+@44) */
+  /* #778: @49 = (@1+@44) */
   w49  = (w01+w44);
-  /* #778: @49 = (@49-@2) */
+  /* #779: @49 = (@49-@2) */
   w49 -= w02;
-  /* #779: @49 = (@49+@8) */
+  /* #780: @49 = (@49+@8) */
   w49 += w08;
-  /* #780: @49 = (@49+@20) */
+  /* #781: @49 = (@49+@20) */
   w49 += w20;
-  /* #781: @49 = (@49-@11) */
+  /* #782: @49 = (@49-@11) */
   w49 -= w11;
-  /* #782: @83 = (@12+@47) */
-  w83  = (w12+w47);
-  /* #783: @83 = (@83-@13) */
-  w83 -= w13;
-  /* #784: @83 = (@83+@10) */
-  w83 += w10;
-  /* #785: @83 = (@83+@41) */
-  w83 += w41;
-  /* #786: @83 = (@83-@15) */
-  w83 -= w15;
-  /* #787: {@9, @48, NULL, @84, @63, @40, @23} = rub_force(@49, @83, @29, @52, @42, @43) */
+  /* #783: @84 = (@12+@47) */
+  w84  = (w12+w47);
+  /* #784: @84 = (@84-@13) */
+  w84 -= w13;
+  /* #785: @84 = (@84+@10) */
+  w84 += w10;
+  /* #786: @84 = (@84+@41) */
+  w84 += w41;
+  /* #787: @84 = (@84-@15) */
+  w84 -= w15;
+  /* #788: {@9, @48, NULL, @85, @63, @40, @23} = rub_force(@49, @84, @29, @52, @42, @43) */
   arg1[0]=(&w49);
-  arg1[1]=(&w83);
+  arg1[1]=(&w84);
   arg1[2]=(&w29);
   arg1[3]=(&w52);
   arg1[4]=(&w42);
@@ -61992,16 +62391,16 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=(&w09);
   res1[1]=(&w48);
   res1[2]=0;
-  res1[3]=(&w84);
+  res1[3]=(&w85);
   res1[4]=(&w63);
   res1[5]=(&w40);
   res1[6]=(&w23);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #788: @34 = (@34+@9) */
+  /* #789: @34 = (@34+@9) */
   w34 += w09;
-  /* #789: {@9, @62, NULL, NULL, NULL, NULL, NULL, @35, @86, @60, @87} = ump(@49, @83, @30, @29, @52, @32, @45, @46, @50, @51) */
+  /* #790: {@9, @62, NULL, NULL, NULL, NULL, NULL, @35, @87, @71, @88} = ump(@49, @84, @30, @29, @52, @32, @45, @46, @50, @51) */
   arg1[0]=(&w49);
-  arg1[1]=(&w83);
+  arg1[1]=(&w84);
   arg1[2]=(&w30);
   arg1[3]=(&w29);
   arg1[4]=(&w52);
@@ -62018,79 +62417,79 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[5]=0;
   res1[6]=0;
   res1[7]=(&w35);
-  res1[8]=(&w86);
-  res1[9]=(&w60);
-  res1[10]=(&w87);
+  res1[8]=(&w87);
+  res1[9]=(&w71);
+  res1[10]=(&w88);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #790: @34 = (@34+@9) */
+  /* #791: @34 = (@34+@9) */
   w34 += w09;
-  /* #791: @85 = (@85+@48) */
-  w85 += w48;
-  /* #792: @85 = (@85+@62) */
-  w85 += w62;
-  /* #793: @85 = (@85-@61) */
-  w85 -= w61;
-  /* #794: @62 = (@1-@6) */
+  /* #792: @86 = (@86+@48) */
+  w86 += w48;
+  /* #793: @86 = (@86+@62) */
+  w86 += w62;
+  /* #794: @86 = (@86-@61) */
+  w86 -= w61;
+  /* #795: @62 = (@1-@6) */
   w62  = (w01-w06);
-  /* #795: @48 = -10.6667 */
+  /* #796: @48 = -10.6667 */
   w48 = -1.0666666666666666e+01;
-  /* #796: @48 = (@48*@33) */
+  /* #797: @48 = (@48*@33) */
   w48 *= w33;
-  /* #797: @48 = (@48*@5) */
+  /* #798: @48 = (@48*@5) */
   w48 *= w05;
-  /* #798: @48 = (@48*@66) */
+  /* #799: @48 = (@48*@66) */
   w48 *= w66;
-  /* #799: @48 = (@48*@21) */
+  /* #800: @48 = (@48*@21) */
   w48 *= w21;
-  /* #800: @48 = (@48*@34) */
+  /* #801: @48 = (@48*@34) */
   w48 *= w34;
-  /* #801: @9 = 3.14159 */
+  /* #802: @9 = 3.14159 */
   w09 = 3.1415926535897931e+00;
-  /* #802: @9 = (@9*@53) */
+  /* #803: @9 = (@9*@53) */
   w09 *= w53;
-  /* #803: @49 = 4 */
+  /* #804: @49 = 4 */
   w49 = 4.;
-  /* #804: @49 = pow(@68,@49) */
+  /* #805: @49 = pow(@68,@49) */
   w49  = pow(w68,w49);
-  /* #805: @9 = (@9*@49) */
+  /* #806: @9 = (@9*@49) */
   w09 *= w49;
-  /* #806: @9 = (@9*@69) */
+  /* #807: @9 = (@9*@69) */
   w09 *= w69;
-  /* #807: @48 = (@48/@9) */
+  /* #808: @48 = (@48/@9) */
   w48 /= w09;
-  /* #808: @62 = (@62+@48) */
+  /* #809: @62 = (@62+@48) */
   w62 += w48;
-  /* #809: @48 = (@12+@17) */
+  /* #810: @48 = (@12+@17) */
   w48  = (w12+w17);
-  /* #810: @9 = -10.6667 */
+  /* #811: @9 = -10.6667 */
   w09 = -1.0666666666666666e+01;
-  /* #811: @9 = (@9*@33) */
+  /* #812: @9 = (@9*@33) */
   w09 *= w33;
-  /* #812: @9 = (@9*@5) */
+  /* #813: @9 = (@9*@5) */
   w09 *= w05;
-  /* #813: @9 = (@9*@66) */
+  /* #814: @9 = (@9*@66) */
   w09 *= w66;
-  /* #814: @9 = (@9*@21) */
+  /* #815: @9 = (@9*@21) */
   w09 *= w21;
-  /* #815: @9 = (@9*@85) */
-  w09 *= w85;
-  /* #816: @49 = 3.14159 */
+  /* #816: @9 = (@9*@86) */
+  w09 *= w86;
+  /* #817: @49 = 3.14159 */
   w49 = 3.1415926535897931e+00;
-  /* #817: @49 = (@49*@53) */
+  /* #818: @49 = (@49*@53) */
   w49 *= w53;
-  /* #818: @83 = 4 */
-  w83 = 4.;
-  /* #819: @83 = pow(@68,@83) */
-  w83  = pow(w68,w83);
-  /* #820: @49 = (@49*@83) */
-  w49 *= w83;
-  /* #821: @49 = (@49*@69) */
+  /* #819: @84 = 4 */
+  w84 = 4.;
+  /* #820: @84 = pow(@68,@84) */
+  w84  = pow(w68,w84);
+  /* #821: @49 = (@49*@84) */
+  w49 *= w84;
+  /* #822: @49 = (@49*@69) */
   w49 *= w69;
-  /* #822: @9 = (@9/@49) */
+  /* #823: @9 = (@9/@49) */
   w09 /= w49;
-  /* #823: @48 = (@48+@9) */
+  /* #824: @48 = (@48+@9) */
   w48 += w09;
-  /* #824: {NULL, @9, @49, NULL, NULL, @83} = mesh_force_outputs(@62, @48, @18, @25, @24, @70, @29, @30, @22, @67, @71, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82) */
+  /* #825: {NULL, @9, @49, NULL, NULL, @84} = mesh_force_outputs(@62, @48, @18, @25, @24, @70, @29, @30, @22, @60, @67, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82, @83) */
   arg1[0]=(&w62);
   arg1[1]=(&w48);
   arg1[2]=(&w18);
@@ -62100,8 +62499,8 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w67);
-  arg1[10]=(&w71);
+  arg1[9]=(&w60);
+  arg1[10]=(&w67);
   arg1[11]=(&w72);
   arg1[12]=(&w73);
   arg1[13]=(&w74);
@@ -62113,16 +62512,17 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w80);
   arg1[20]=(&w81);
   arg1[21]=(&w82);
+  arg1[22]=(&w83);
   res1[0]=0;
   res1[1]=(&w09);
   res1[2]=(&w49);
   res1[3]=0;
   res1[4]=0;
-  res1[5]=(&w83);
+  res1[5]=(&w84);
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
-  /* #825: {@62, @48, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@34, @85, @9, @49, @5, @53, @33, @68, @69) */
+  /* #826: {@62, @48, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@34, @86, @9, @49, @5, @53, @33, @68, @69) */
   arg1[0]=(&w34);
-  arg1[1]=(&w85);
+  arg1[1]=(&w86);
   arg1[2]=(&w09);
   arg1[3]=(&w49);
   arg1[4]=(&w05);
@@ -62139,23 +62539,23 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #826: @31 = (@31+@84) */
-  w31 += w84;
-  /* #827: @31 = (@31+@35) */
+  /* #827: @31 = (@31+@85) */
+  w31 += w85;
+  /* #828: @31 = (@31+@35) */
   w31 += w35;
-  /* #828: @37 = (@37+@63) */
+  /* #829: @37 = (@37+@63) */
   w37 += w63;
-  /* #829: @37 = (@37+@86) */
-  w37 += w86;
-  /* #830: @38 = (@38+@40) */
+  /* #830: @37 = (@37+@87) */
+  w37 += w87;
+  /* #831: @38 = (@38+@40) */
   w38 += w40;
-  /* #831: @38 = (@38+@60) */
-  w38 += w60;
-  /* #832: @39 = (@39+@23) */
+  /* #832: @38 = (@38+@71) */
+  w38 += w71;
+  /* #833: @39 = (@39+@23) */
   w39 += w23;
-  /* #833: @39 = (@39+@87) */
-  w39 += w87;
-  /* #834: {@87, @23} = shaft_newton_step(@44, @47, @62, @48, @31, @37, @38, @39, @83, @65, @36, @71, @64) */
+  /* #834: @39 = (@39+@88) */
+  w39 += w88;
+  /* #835: {@88, @23} = shaft_newton_step(@44, @47, @62, @48, @31, @37, @38, @39, @84, @65, @36, @72, @64) */
   arg1[0]=(&w44);
   arg1[1]=(&w47);
   arg1[2]=(&w62);
@@ -62164,31 +62564,31 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w37);
   arg1[6]=(&w38);
   arg1[7]=(&w39);
-  arg1[8]=(&w83);
+  arg1[8]=(&w84);
   arg1[9]=(&w65);
   arg1[10]=(&w36);
-  arg1[11]=(&w71);
+  arg1[11]=(&w72);
   arg1[12]=(&w64);
-  res1[0]=(&w87);
+  res1[0]=(&w88);
   res1[1]=(&w23);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #835: @44 = (@1+@87) */
-  w44  = (w01+w87);
-  /* #836: @44 = (@44-@2) */
+  /* #836: @44 = (@1+@88) */
+  w44  = (w01+w88);
+  /* #837: @44 = (@44-@2) */
   w44 -= w02;
-  /* #837: @44 = (@44+@8) */
+  /* #838: @44 = (@44+@8) */
   w44 += w08;
-  /* #838: @44 = (@44-@11) */
+  /* #839: @44 = (@44-@11) */
   w44 -= w11;
-  /* #839: @47 = (@12+@23) */
+  /* #840: @47 = (@12+@23) */
   w47  = (w12+w23);
-  /* #840: @47 = (@47-@13) */
+  /* #841: @47 = (@47-@13) */
   w47 -= w13;
-  /* #841: @47 = (@47+@10) */
+  /* #842: @47 = (@47+@10) */
   w47 += w10;
-  /* #842: @47 = (@47-@15) */
+  /* #843: @47 = (@47-@15) */
   w47 -= w15;
-  /* #843: {@62, @48, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@44, @47, @7, @26, @29, @28, @52, @16) */
+  /* #844: {@62, @48, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@44, @47, @7, @26, @29, @28, @52, @16) */
   arg1[0]=(&w44);
   arg1[1]=(&w47);
   arg1[2]=(&w07);
@@ -62209,44 +62609,44 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w38);
   res1[10]=(&w39);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #844: @44 = (@1+@87) */
-  w44  = (w01+w87);
-  /* #845: @44 = (@44-@2) */
+  /* #845: @44 = (@1+@88) */
+  w44  = (w01+w88);
+  /* #846: @44 = (@44-@2) */
   w44 -= w02;
-  /* #846: @44 = (@44+@8) */
+  /* #847: @44 = (@44+@8) */
   w44 += w08;
-  /* #847: @44 = (@44+@20) */
+  /* #848: @44 = (@44+@20) */
   w44 += w20;
-  /* #848: @44 = (@44-@11) */
+  /* #849: @44 = (@44-@11) */
   w44 -= w11;
-  /* #849: @47 = (@12+@23) */
+  /* #850: @47 = (@12+@23) */
   w47  = (w12+w23);
-  /* #850: @47 = (@47-@13) */
+  /* #851: @47 = (@47-@13) */
   w47 -= w13;
-  /* #851: @47 = (@47+@10) */
+  /* #852: @47 = (@47+@10) */
   w47 += w10;
-  /* #852: @47 = (@47+@41) */
+  /* #853: @47 = (@47+@41) */
   w47 += w41;
-  /* #853: @47 = (@47-@15) */
+  /* #854: @47 = (@47-@15) */
   w47 -= w15;
-  /* #854: {@83, @60, NULL, @40, @86, @63, @35} = rub_force(@44, @47, @29, @52, @42, @43) */
+  /* #855: {@84, @71, NULL, @40, @87, @63, @35} = rub_force(@44, @47, @29, @52, @42, @43) */
   arg1[0]=(&w44);
   arg1[1]=(&w47);
   arg1[2]=(&w29);
   arg1[3]=(&w52);
   arg1[4]=(&w42);
   arg1[5]=(&w43);
-  res1[0]=(&w83);
-  res1[1]=(&w60);
+  res1[0]=(&w84);
+  res1[1]=(&w71);
   res1[2]=0;
   res1[3]=(&w40);
-  res1[4]=(&w86);
+  res1[4]=(&w87);
   res1[5]=(&w63);
   res1[6]=(&w35);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #855: @62 = (@62+@83) */
-  w62 += w83;
-  /* #856: {@83, @84, NULL, NULL, NULL, NULL, NULL, @34, @85, @9, @49} = ump(@44, @47, @30, @29, @52, @32, @45, @46, @50, @51) */
+  /* #856: @62 = (@62+@84) */
+  w62 += w84;
+  /* #857: {@84, @85, NULL, NULL, NULL, NULL, NULL, @34, @86, @9, @49} = ump(@44, @47, @30, @29, @52, @32, @45, @46, @50, @51) */
   arg1[0]=(&w44);
   arg1[1]=(&w47);
   arg1[2]=(&w30);
@@ -62257,89 +62657,89 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w46);
   arg1[8]=(&w50);
   arg1[9]=(&w51);
-  res1[0]=(&w83);
-  res1[1]=(&w84);
+  res1[0]=(&w84);
+  res1[1]=(&w85);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
   res1[5]=0;
   res1[6]=0;
   res1[7]=(&w34);
-  res1[8]=(&w85);
+  res1[8]=(&w86);
   res1[9]=(&w09);
   res1[10]=(&w49);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #857: @62 = (@62+@83) */
-  w62 += w83;
-  /* #858: @48 = (@48+@60) */
-  w48 += w60;
-  /* #859: @48 = (@48+@84) */
-  w48 += w84;
-  /* #860: @48 = (@48-@61) */
+  /* #858: @62 = (@62+@84) */
+  w62 += w84;
+  /* #859: @48 = (@48+@71) */
+  w48 += w71;
+  /* #860: @48 = (@48+@85) */
+  w48 += w85;
+  /* #861: @48 = (@48-@61) */
   w48 -= w61;
-  /* #861: @84 = (@1-@6) */
-  w84  = (w01-w06);
-  /* #862: @60 = -10.6667 */
-  w60 = -1.0666666666666666e+01;
-  /* #863: @60 = (@60*@33) */
-  w60 *= w33;
-  /* #864: @60 = (@60*@5) */
-  w60 *= w05;
-  /* #865: @60 = (@60*@66) */
-  w60 *= w66;
-  /* #866: @60 = (@60*@21) */
-  w60 *= w21;
-  /* #867: @60 = (@60*@62) */
-  w60 *= w62;
-  /* #868: @83 = 3.14159 */
-  w83 = 3.1415926535897931e+00;
-  /* #869: @83 = (@83*@53) */
-  w83 *= w53;
-  /* #870: @44 = 4 */
+  /* #862: @85 = (@1-@6) */
+  w85  = (w01-w06);
+  /* #863: @71 = -10.6667 */
+  w71 = -1.0666666666666666e+01;
+  /* #864: @71 = (@71*@33) */
+  w71 *= w33;
+  /* #865: @71 = (@71*@5) */
+  w71 *= w05;
+  /* #866: @71 = (@71*@66) */
+  w71 *= w66;
+  /* #867: @71 = (@71*@21) */
+  w71 *= w21;
+  /* #868: @71 = (@71*@62) */
+  w71 *= w62;
+  /* #869: @84 = 3.14159 */
+  w84 = 3.1415926535897931e+00;
+  /* #870: @84 = (@84*@53) */
+  w84 *= w53;
+  /* #871: @44 = 4 */
   w44 = 4.;
-  /* #871: @44 = pow(@68,@44) */
+  /* #872: @44 = pow(@68,@44) */
   w44  = pow(w68,w44);
-  /* #872: @83 = (@83*@44) */
-  w83 *= w44;
-  /* #873: @83 = (@83*@69) */
-  w83 *= w69;
-  /* #874: @60 = (@60/@83) */
-  w60 /= w83;
-  /* #875: @84 = (@84+@60) */
-  w84 += w60;
-  /* #876: @60 = (@12+@17) */
-  w60  = (w12+w17);
-  /* #877: @83 = -10.6667 */
-  w83 = -1.0666666666666666e+01;
-  /* #878: @83 = (@83*@33) */
-  w83 *= w33;
-  /* #879: @83 = (@83*@5) */
-  w83 *= w05;
-  /* #880: @83 = (@83*@66) */
-  w83 *= w66;
-  /* #881: @83 = (@83*@21) */
-  w83 *= w21;
-  /* #882: @83 = (@83*@48) */
-  w83 *= w48;
-  /* #883: @44 = 3.14159 */
+  /* #873: @84 = (@84*@44) */
+  w84 *= w44;
+  /* #874: @84 = (@84*@69) */
+  w84 *= w69;
+  /* #875: @71 = (@71/@84) */
+  w71 /= w84;
+  /* #876: @85 = (@85+@71) */
+  w85 += w71;
+  /* #877: @71 = (@12+@17) */
+  w71  = (w12+w17);
+  /* #878: @84 = -10.6667 */
+  w84 = -1.0666666666666666e+01;
+  /* #879: @84 = (@84*@33) */
+  w84 *= w33;
+  /* #880: @84 = (@84*@5) */
+  w84 *= w05;
+  /* #881: @84 = (@84*@66) */
+  w84 *= w66;
+  /* #882: @84 = (@84*@21) */
+  w84 *= w21;
+  /* #883: @84 = (@84*@48) */
+  w84 *= w48;
+  /* #884: @44 = 3.14159 */
   w44 = 3.1415926535897931e+00;
-  /* #884: @44 = (@44*@53) */
+  /* #885: @44 = (@44*@53) */
   w44 *= w53;
-  /* #885: @47 = 4 */
+  /* #886: @47 = 4 */
   w47 = 4.;
-  /* #886: @47 = pow(@68,@47) */
+  /* #887: @47 = pow(@68,@47) */
   w47  = pow(w68,w47);
-  /* #887: @44 = (@44*@47) */
+  /* #888: @44 = (@44*@47) */
   w44 *= w47;
-  /* #888: @44 = (@44*@69) */
+  /* #889: @44 = (@44*@69) */
   w44 *= w69;
-  /* #889: @83 = (@83/@44) */
-  w83 /= w44;
-  /* #890: @60 = (@60+@83) */
-  w60 += w83;
-  /* #891: {NULL, @83, @44, NULL, NULL, @47} = mesh_force_outputs(@84, @60, @18, @25, @24, @70, @29, @30, @22, @67, @71, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82) */
-  arg1[0]=(&w84);
-  arg1[1]=(&w60);
+  /* #890: @84 = (@84/@44) */
+  w84 /= w44;
+  /* #891: @71 = (@71+@84) */
+  w71 += w84;
+  /* #892: {NULL, @84, @44, NULL, NULL, @47} = mesh_force_outputs(@85, @71, @18, @25, @24, @70, @29, @30, @22, @60, @67, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82, @83) */
+  arg1[0]=(&w85);
+  arg1[1]=(&w71);
   arg1[2]=(&w18);
   arg1[3]=(&w25);
   arg1[4]=(&w24);
@@ -62347,8 +62747,8 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w67);
-  arg1[10]=(&w71);
+  arg1[9]=(&w60);
+  arg1[10]=(&w67);
   arg1[11]=(&w72);
   arg1[12]=(&w73);
   arg1[13]=(&w74);
@@ -62360,25 +62760,26 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w80);
   arg1[20]=(&w81);
   arg1[21]=(&w82);
+  arg1[22]=(&w83);
   res1[0]=0;
-  res1[1]=(&w83);
+  res1[1]=(&w84);
   res1[2]=(&w44);
   res1[3]=0;
   res1[4]=0;
   res1[5]=(&w47);
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
-  /* #892: {@84, @60, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@62, @48, @83, @44, @5, @53, @33, @68, @69) */
+  /* #893: {@85, @71, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@62, @48, @84, @44, @5, @53, @33, @68, @69) */
   arg1[0]=(&w62);
   arg1[1]=(&w48);
-  arg1[2]=(&w83);
+  arg1[2]=(&w84);
   arg1[3]=(&w44);
   arg1[4]=(&w05);
   arg1[5]=(&w53);
   arg1[6]=(&w33);
   arg1[7]=(&w68);
   arg1[8]=(&w69);
-  res1[0]=(&w84);
-  res1[1]=(&w60);
+  res1[0]=(&w85);
+  res1[1]=(&w71);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -62386,27 +62787,27 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #893: @31 = (@31+@40) */
+  /* #894: @31 = (@31+@40) */
   w31 += w40;
-  /* #894: @31 = (@31+@34) */
+  /* #895: @31 = (@31+@34) */
   w31 += w34;
-  /* #895: @37 = (@37+@86) */
+  /* #896: @37 = (@37+@87) */
+  w37 += w87;
+  /* #897: @37 = (@37+@86) */
   w37 += w86;
-  /* #896: @37 = (@37+@85) */
-  w37 += w85;
-  /* #897: @38 = (@38+@63) */
+  /* #898: @38 = (@38+@63) */
   w38 += w63;
-  /* #898: @38 = (@38+@9) */
+  /* #899: @38 = (@38+@9) */
   w38 += w09;
-  /* #899: @39 = (@39+@35) */
+  /* #900: @39 = (@39+@35) */
   w39 += w35;
-  /* #900: @39 = (@39+@49) */
+  /* #901: @39 = (@39+@49) */
   w39 += w49;
-  /* #901: {@49, @35} = shaft_newton_step(@87, @23, @84, @60, @31, @37, @38, @39, @47, @65, @36, @71, @64) */
-  arg1[0]=(&w87);
+  /* #902: {@49, @35} = shaft_newton_step(@88, @23, @85, @71, @31, @37, @38, @39, @47, @65, @36, @72, @64) */
+  arg1[0]=(&w88);
   arg1[1]=(&w23);
-  arg1[2]=(&w84);
-  arg1[3]=(&w60);
+  arg1[2]=(&w85);
+  arg1[3]=(&w71);
   arg1[4]=(&w31);
   arg1[5]=(&w37);
   arg1[6]=(&w38);
@@ -62414,29 +62815,29 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w47);
   arg1[9]=(&w65);
   arg1[10]=(&w36);
-  arg1[11]=(&w71);
+  arg1[11]=(&w72);
   arg1[12]=(&w64);
   res1[0]=(&w49);
   res1[1]=(&w35);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #902: @87 = (@1+@49) */
-  w87  = (w01+w49);
-  /* #903: @87 = (@87-@2) */
-  w87 -= w02;
-  /* #904: @87 = (@87+@8) */
-  w87 += w08;
-  /* #905: @87 = (@87-@11) */
-  w87 -= w11;
-  /* #906: @23 = (@12+@35) */
+  /* #903: @88 = (@1+@49) */
+  w88  = (w01+w49);
+  /* #904: @88 = (@88-@2) */
+  w88 -= w02;
+  /* #905: @88 = (@88+@8) */
+  w88 += w08;
+  /* #906: @88 = (@88-@11) */
+  w88 -= w11;
+  /* #907: @23 = (@12+@35) */
   w23  = (w12+w35);
-  /* #907: @23 = (@23-@13) */
+  /* #908: @23 = (@23-@13) */
   w23 -= w13;
-  /* #908: @23 = (@23+@10) */
+  /* #909: @23 = (@23+@10) */
   w23 += w10;
-  /* #909: @23 = (@23-@15) */
+  /* #910: @23 = (@23-@15) */
   w23 -= w15;
-  /* #910: {@84, @60, @31, @37, @38, @39, @47, NULL, NULL, NULL, NULL} = centrifugal_force(@87, @23, @7, @26, @29, @28, @52, @16) */
-  arg1[0]=(&w87);
+  /* #911: {@85, @71, @31, @37, @38, @39, @47, NULL, NULL, NULL, NULL} = centrifugal_force(@88, @23, @7, @26, @29, @28, @52, @16) */
+  arg1[0]=(&w88);
   arg1[1]=(&w23);
   arg1[2]=(&w07);
   arg1[3]=(&w26);
@@ -62444,8 +62845,8 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w28);
   arg1[6]=(&w52);
   arg1[7]=(&w16);
-  res1[0]=(&w84);
-  res1[1]=(&w60);
+  res1[0]=(&w85);
+  res1[1]=(&w71);
   res1[2]=(&w31);
   res1[3]=(&w37);
   res1[4]=(&w38);
@@ -62456,41 +62857,41 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=0;
   res1[10]=0;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #911: output[0][146] = @84 */
-  if (res[0]) res[0][146] = w84;
-  /* #912: output[0][147] = @60 */
-  if (res[0]) res[0][147] = w60;
-  /* #913: output[0][148] = @31 */
+  /* #912: output[0][146] = @85 */
+  if (res[0]) res[0][146] = w85;
+  /* #913: output[0][147] = @71 */
+  if (res[0]) res[0][147] = w71;
+  /* #914: output[0][148] = @31 */
   if (res[0]) res[0][148] = w31;
-  /* #914: output[0][149] = @37 */
+  /* #915: output[0][149] = @37 */
   if (res[0]) res[0][149] = w37;
-  /* #915: output[0][150] = @38 */
+  /* #916: output[0][150] = @38 */
   if (res[0]) res[0][150] = w38;
-  /* #916: output[0][151] = @39 */
+  /* #917: output[0][151] = @39 */
   if (res[0]) res[0][151] = w39;
-  /* #917: output[0][152] = @47 */
+  /* #918: output[0][152] = @47 */
   if (res[0]) res[0][152] = w47;
-  /* #918: @47 = (@1+@49) */
+  /* #919: @47 = (@1+@49) */
   w47  = (w01+w49);
-  /* #919: @47 = (@47-@2) */
+  /* #920: @47 = (@47-@2) */
   w47 -= w02;
-  /* #920: @47 = (@47+@8) */
+  /* #921: @47 = (@47+@8) */
   w47 += w08;
-  /* #921: @47 = (@47+@20) */
+  /* #922: @47 = (@47+@20) */
   w47 += w20;
-  /* #922: @47 = (@47-@11) */
+  /* #923: @47 = (@47-@11) */
   w47 -= w11;
-  /* #923: @11 = (@12+@35) */
+  /* #924: @11 = (@12+@35) */
   w11  = (w12+w35);
-  /* #924: @11 = (@11-@13) */
+  /* #925: @11 = (@11-@13) */
   w11 -= w13;
-  /* #925: @11 = (@11+@10) */
+  /* #926: @11 = (@11+@10) */
   w11 += w10;
-  /* #926: @11 = (@11+@41) */
+  /* #927: @11 = (@11+@41) */
   w11 += w41;
-  /* #927: @11 = (@11-@15) */
+  /* #928: @11 = (@11-@15) */
   w11 -= w15;
-  /* #928: {@15, @41, @10, @13, @20, @8, @2, NULL, NULL, NULL, NULL} = ump(@47, @11, @30, @29, @52, @32, @45, @46, @50, @51) */
+  /* #929: {@15, @41, @10, @13, @20, @8, @2, NULL, NULL, NULL, NULL} = ump(@47, @11, @30, @29, @52, @32, @45, @46, @50, @51) */
   arg1[0]=(&w47);
   arg1[1]=(&w11);
   arg1[2]=(&w30);
@@ -62513,21 +62914,21 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=0;
   res1[10]=0;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #929: output[0][153] = @15 */
+  /* #930: output[0][153] = @15 */
   if (res[0]) res[0][153] = w15;
-  /* #930: output[0][154] = @41 */
+  /* #931: output[0][154] = @41 */
   if (res[0]) res[0][154] = w41;
-  /* #931: output[0][155] = @10 */
+  /* #932: output[0][155] = @10 */
   if (res[0]) res[0][155] = w10;
-  /* #932: output[0][156] = @13 */
+  /* #933: output[0][156] = @13 */
   if (res[0]) res[0][156] = w13;
-  /* #933: output[0][157] = @20 */
+  /* #934: output[0][157] = @20 */
   if (res[0]) res[0][157] = w20;
-  /* #934: output[0][158] = @8 */
+  /* #935: output[0][158] = @8 */
   if (res[0]) res[0][158] = w08;
-  /* #935: output[0][159] = @2 */
+  /* #936: output[0][159] = @2 */
   if (res[0]) res[0][159] = w02;
-  /* #936: {@2, @8, @20, NULL, NULL, NULL, NULL} = rub_force(@47, @11, @29, @52, @42, @43) */
+  /* #937: {@2, @8, @20, NULL, NULL, NULL, NULL} = rub_force(@47, @11, @29, @52, @42, @43) */
   arg1[0]=(&w47);
   arg1[1]=(&w11);
   arg1[2]=(&w29);
@@ -62542,83 +62943,83 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[5]=0;
   res1[6]=0;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #937: output[0][160] = @2 */
+  /* #938: output[0][160] = @2 */
   if (res[0]) res[0][160] = w02;
-  /* #938: output[0][161] = @8 */
+  /* #939: output[0][161] = @8 */
   if (res[0]) res[0][161] = w08;
-  /* #939: output[0][162] = @20 */
+  /* #940: output[0][162] = @20 */
   if (res[0]) res[0][162] = w20;
-  /* #940: @20 = (@1-@6) */
+  /* #941: @20 = (@1-@6) */
   w20  = (w01-w06);
-  /* #941: @47 = -10.6667 */
+  /* #942: @47 = -10.6667 */
   w47 = -1.0666666666666666e+01;
-  /* #942: @47 = (@47*@33) */
+  /* #943: @47 = (@47*@33) */
   w47 *= w33;
-  /* #943: @47 = (@47*@5) */
+  /* #944: @47 = (@47*@5) */
   w47 *= w05;
-  /* #944: @47 = (@47*@66) */
+  /* #945: @47 = (@47*@66) */
   w47 *= w66;
-  /* #945: @47 = (@47*@21) */
+  /* #946: @47 = (@47*@21) */
   w47 *= w21;
-  /* #946: @84 = (@84+@2) */
-  w84 += w02;
-  /* #947: @84 = (@84+@15) */
-  w84 += w15;
-  /* #948: @47 = (@47*@84) */
-  w47 *= w84;
-  /* #949: @15 = 3.14159 */
+  /* #947: @85 = (@85+@2) */
+  w85 += w02;
+  /* #948: @85 = (@85+@15) */
+  w85 += w15;
+  /* #949: @47 = (@47*@85) */
+  w47 *= w85;
+  /* #950: @15 = 3.14159 */
   w15 = 3.1415926535897931e+00;
-  /* #950: @15 = (@15*@53) */
+  /* #951: @15 = (@15*@53) */
   w15 *= w53;
-  /* #951: @2 = 4 */
+  /* #952: @2 = 4 */
   w02 = 4.;
-  /* #952: @2 = pow(@68,@2) */
+  /* #953: @2 = pow(@68,@2) */
   w02  = pow(w68,w02);
-  /* #953: @15 = (@15*@2) */
+  /* #954: @15 = (@15*@2) */
   w15 *= w02;
-  /* #954: @15 = (@15*@69) */
+  /* #955: @15 = (@15*@69) */
   w15 *= w69;
-  /* #955: @47 = (@47/@15) */
+  /* #956: @47 = (@47/@15) */
   w47 /= w15;
-  /* #956: @20 = (@20+@47) */
+  /* #957: @20 = (@20+@47) */
   w20 += w47;
-  /* #957: @47 = (@12+@17) */
+  /* #958: @47 = (@12+@17) */
   w47  = (w12+w17);
-  /* #958: @15 = -10.6667 */
+  /* #959: @15 = -10.6667 */
   w15 = -1.0666666666666666e+01;
-  /* #959: @15 = (@15*@33) */
+  /* #960: @15 = (@15*@33) */
   w15 *= w33;
-  /* #960: @15 = (@15*@5) */
+  /* #961: @15 = (@15*@5) */
   w15 *= w05;
-  /* #961: @15 = (@15*@66) */
+  /* #962: @15 = (@15*@66) */
   w15 *= w66;
-  /* #962: @15 = (@15*@21) */
+  /* #963: @15 = (@15*@21) */
   w15 *= w21;
-  /* #963: @60 = (@60+@8) */
-  w60 += w08;
-  /* #964: @60 = (@60+@41) */
-  w60 += w41;
-  /* #965: @60 = (@60-@61) */
-  w60 -= w61;
-  /* #966: @15 = (@15*@60) */
-  w15 *= w60;
-  /* #967: @61 = 3.14159 */
+  /* #964: @71 = (@71+@8) */
+  w71 += w08;
+  /* #965: @71 = (@71+@41) */
+  w71 += w41;
+  /* #966: @71 = (@71-@61) */
+  w71 -= w61;
+  /* #967: @15 = (@15*@71) */
+  w15 *= w71;
+  /* #968: @61 = 3.14159 */
   w61 = 3.1415926535897931e+00;
-  /* #968: @61 = (@61*@53) */
+  /* #969: @61 = (@61*@53) */
   w61 *= w53;
-  /* #969: @41 = 4 */
+  /* #970: @41 = 4 */
   w41 = 4.;
-  /* #970: @41 = pow(@68,@41) */
+  /* #971: @41 = pow(@68,@41) */
   w41  = pow(w68,w41);
-  /* #971: @61 = (@61*@41) */
+  /* #972: @61 = (@61*@41) */
   w61 *= w41;
-  /* #972: @61 = (@61*@69) */
+  /* #973: @61 = (@61*@69) */
   w61 *= w69;
-  /* #973: @15 = (@15/@61) */
+  /* #974: @15 = (@15/@61) */
   w15 /= w61;
-  /* #974: @47 = (@47+@15) */
+  /* #975: @47 = (@47+@15) */
   w47 += w15;
-  /* #975: {@15, @61, @41, @8, @21, NULL} = mesh_force_outputs(@20, @47, @18, @25, @24, @70, @29, @30, @22, @67, @71, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82) */
+  /* #976: {@15, @61, @41, @8, @21, NULL} = mesh_force_outputs(@20, @47, @18, @25, @24, @70, @29, @30, @22, @60, @67, @72, @73, @74, @75, @76, @77, @78, @79, @80, @81, @82, @83) */
   arg1[0]=(&w20);
   arg1[1]=(&w47);
   arg1[2]=(&w18);
@@ -62628,8 +63029,8 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w67);
-  arg1[10]=(&w71);
+  arg1[9]=(&w60);
+  arg1[10]=(&w67);
   arg1[11]=(&w72);
   arg1[12]=(&w73);
   arg1[13]=(&w74);
@@ -62641,6 +63042,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w80);
   arg1[20]=(&w81);
   arg1[21]=(&w82);
+  arg1[22]=(&w83);
   res1[0]=(&w15);
   res1[1]=(&w61);
   res1[2]=(&w41);
@@ -62648,15 +63050,15 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=(&w21);
   res1[5]=0;
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
-  /* #976: output[0][163] = @15 */
+  /* #977: output[0][163] = @15 */
   if (res[0]) res[0][163] = w15;
-  /* #977: output[0][164] = @8 */
+  /* #978: output[0][164] = @8 */
   if (res[0]) res[0][164] = w08;
-  /* #978: output[0][165] = @21 */
+  /* #979: output[0][165] = @21 */
   if (res[0]) res[0][165] = w21;
-  /* #979: {@21, @8, @15, @20, @47, @18, @25, @24} = shaft_deflection(@84, @60, @61, @41, @5, @53, @33, @68, @69) */
-  arg1[0]=(&w84);
-  arg1[1]=(&w60);
+  /* #980: {@21, @8, @15, @20, @47, @18, @25, @24} = shaft_deflection(@85, @71, @61, @41, @5, @53, @33, @68, @69) */
+  arg1[0]=(&w85);
+  arg1[1]=(&w71);
   arg1[2]=(&w61);
   arg1[3]=(&w41);
   arg1[4]=(&w05);
@@ -62673,55 +63075,55 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=(&w25);
   res1[7]=(&w24);
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #980: output[0][166] = @21 */
+  /* #981: output[0][166] = @21 */
   if (res[0]) res[0][166] = w21;
-  /* #981: output[0][167] = @8 */
+  /* #982: output[0][167] = @8 */
   if (res[0]) res[0][167] = w08;
-  /* #982: output[0][168] = @15 */
+  /* #983: output[0][168] = @15 */
   if (res[0]) res[0][168] = w15;
-  /* #983: output[0][169] = @20 */
+  /* #984: output[0][169] = @20 */
   if (res[0]) res[0][169] = w20;
-  /* #984: output[0][170] = @47 */
+  /* #985: output[0][170] = @47 */
   if (res[0]) res[0][170] = w47;
-  /* #985: output[0][171] = @18 */
+  /* #986: output[0][171] = @18 */
   if (res[0]) res[0][171] = w18;
-  /* #986: output[0][172] = @25 */
+  /* #987: output[0][172] = @25 */
   if (res[0]) res[0][172] = w25;
-  /* #987: output[0][173] = @24 */
+  /* #988: output[0][173] = @24 */
   if (res[0]) res[0][173] = w24;
-  /* #988: @1 = (@1+@15) */
+  /* #989: @1 = (@1+@15) */
   w01 += w15;
-  /* #989: @1 = (@1-@6) */
+  /* #990: @1 = (@1-@6) */
   w01 -= w06;
-  /* #990: output[0][174] = @1 */
+  /* #991: output[0][174] = @1 */
   if (res[0]) res[0][174] = w01;
-  /* #991: @12 = (@12+@20) */
+  /* #992: @12 = (@12+@20) */
   w12 += w20;
-  /* #992: @12 = (@12+@17) */
+  /* #993: @12 = (@12+@17) */
   w12 += w17;
-  /* #993: output[0][175] = @12 */
+  /* #994: output[0][175] = @12 */
   if (res[0]) res[0][175] = w12;
-  /* #994: @49 = (@49-@21) */
+  /* #995: @49 = (@49-@21) */
   w49 -= w21;
-  /* #995: @49 = sq(@49) */
+  /* #996: @49 = sq(@49) */
   w49 = casadi_sq( w49 );
-  /* #996: @35 = (@35-@8) */
+  /* #997: @35 = (@35-@8) */
   w35 -= w08;
-  /* #997: @35 = sq(@35) */
+  /* #998: @35 = sq(@35) */
   w35 = casadi_sq( w35 );
-  /* #998: @49 = (@49+@35) */
+  /* #999: @49 = (@49+@35) */
   w49 += w35;
-  /* #999: @49 = sqrt(@49) */
+  /* #1000: @49 = sqrt(@49) */
   w49 = sqrt( w49 );
-  /* #1000: output[0][176] = @49 */
+  /* #1001: output[0][176] = @49 */
   if (res[0]) res[0][176] = w49;
-  /* #1001: output[0][177] = @3 */
+  /* #1002: output[0][177] = @3 */
   if (res[0]) res[0][177] = w03;
-  /* #1002: output[0][178] = @14 */
+  /* #1003: output[0][178] = @14 */
   if (res[0]) res[0][178] = w14;
-  /* #1003: output[0][179] = @58 */
+  /* #1004: output[0][179] = @58 */
   if (res[0]) res[0][179] = w58;
-  /* #1004: output[0][180] = @27 */
+  /* #1005: output[0][180] = @27 */
   if (res[0]) res[0][180] = w27;
   return 0;
 }
@@ -69903,29 +70305,31 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* mesh_force_motion:(pinion_displacement_x,pinion_displacement_z,pinion_velocity_x,pinion_velocity_z,rotational_transmission_error,rotational_transmission_error_rate,rotor_speed,time,series_compliance,pinion_teeth,pressure_angle,mesh_stiffness_single_pair,mesh_stiffness_double_pair,contact_ratio,mesh_damping,gear_half_backlash,mesh_phase,gear_assembly_error,gear_profile_error_amplitude,gear_profile_error_phase,gear_back_profile_error_amplitude,gear_back_profile_error_phase)->(mesh_force,force_x,force_z,contact_stiffness) */
+/* mesh_force_motion:(pinion_displacement_x,pinion_displacement_z,pinion_velocity_x,pinion_velocity_z,rotational_transmission_error,rotational_transmission_error_rate,rotor_speed,time,time_step,series_compliance,pinion_teeth,pressure_angle,mesh_stiffness_single_pair,mesh_stiffness_double_pair,contact_ratio,mesh_damping,gear_half_backlash,mesh_phase,gear_assembly_error,gear_profile_error_amplitude,gear_profile_error_phase,gear_back_profile_error_amplitude,gear_back_profile_error_phase)->(mesh_force,force_x,force_z,contact_stiffness) */
 static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44;
   a00=0.;
   a01=arg[4]? arg[4][0] : 0;
-  a02=arg[17]? arg[17][0] : 0;
+  a02=arg[18]? arg[18][0] : 0;
   a03=(a01-a02);
-  a04=arg[15]? arg[15][0] : 0;
+  a04=arg[16]? arg[16][0] : 0;
   a03=(a03-a04);
   a05=arg[0]? arg[0][0] : 0;
-  a06=arg[10]? arg[10][0] : 0;
+  a06=arg[11]? arg[11][0] : 0;
   a07=sin(a06);
   a05=(a05*a07);
   a03=(a03+a05);
-  a08=arg[18]? arg[18][0] : 0;
-  a09=arg[19]? arg[19][0] : 0;
-  a10=arg[9]? arg[9][0] : 0;
+  a08=arg[19]? arg[19][0] : 0;
+  a09=arg[20]? arg[20][0] : 0;
+  a10=arg[10]? arg[10][0] : 0;
   a11=arg[6]? arg[6][0] : 0;
   a12=(a10*a11);
   a13=arg[7]? arg[7][0] : 0;
-  a12=(a12*a13);
-  a09=(a09+a12);
+  a14=(a12*a13);
+  a09=(a09+a14);
   a09=sin(a09);
   a08=(a08*a09);
   a03=(a03-a08);
@@ -69935,81 +70339,206 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a03=(a03-a08);
   a03=casadi_fmax(a00,a03);
   a09=(a00<a03);
-  a14=arg[14]? arg[14][0] : 0;
-  a15=arg[5]? arg[5][0] : 0;
-  a16=arg[2]? arg[2][0] : 0;
-  a16=(a16*a07);
-  a17=(a15+a16);
-  a18=arg[3]? arg[3][0] : 0;
-  a18=(a18*a06);
-  a17=(a17-a18);
-  a17=(a14*a17);
-  a19=(a09?a17:0);
-  a20=1.;
-  a21=arg[16]? arg[16][0] : 0;
-  a22=(a20+a21);
-  a23=5.0000000000000000e-01;
-  a23=(a23*a10);
-  a23=(a23*a11);
-  a23=(a23*a13);
-  a13=3.1415926535897931e+00;
-  a23=(a23/a13);
-  a21=(a21+a23);
-  a21=floor(a21);
-  a22=(a22-a21);
-  a22=(a22+a23);
-  a23=arg[13]? arg[13][0] : 0;
-  a22=(a22<a23);
-  a23=arg[12]? arg[12][0] : 0;
-  a23=(a22?a23:0);
+  a15=arg[15]? arg[15][0] : 0;
+  a16=arg[5]? arg[5][0] : 0;
+  a17=arg[2]? arg[2][0] : 0;
+  a17=(a17*a07);
+  a18=(a16+a17);
+  a19=arg[3]? arg[3][0] : 0;
+  a19=(a19*a06);
+  a18=(a18-a19);
+  a18=(a15*a18);
+  a20=(a09?a18:0);
+  a21=arg[8]? arg[8][0] : 0;
+  a12=casadi_fabs(a12);
+  a22=(a21*a12);
+  a23=3.1415926535897931e+00;
+  a22=(a22/a23);
+  a22=(a00<a22);
+  a24=arg[12]? arg[12][0] : 0;
+  a25=arg[13]? arg[13][0] : 0;
+  a26=(a25-a24);
+  a27=(a13==a00);
+  a28=1.;
+  a29=-1.;
+  a30=arg[14]? arg[14][0] : 0;
+  a31=arg[17]? arg[17][0] : 0;
+  a32=(a30-a31);
+  a33=-5.0000000000000000e-01;
+  a34=(a33*a10);
+  a34=(a34*a11);
+  a34=(a34*a13);
+  a34=(a34/a23);
+  a32=(a32+a34);
+  a35=5.0000000000000000e-01;
+  a10=(a35*a10);
+  a10=(a10*a11);
+  a10=(a10*a13);
+  a10=(a10/a23);
+  a13=(a31+a10);
+  a13=floor(a13);
+  a32=(a32+a13);
+  a11=9.9999999999999998e-201;
+  a21=(a35*a21);
+  a21=(a21*a12);
+  a21=(a21/a23);
+  a11=casadi_fmax(a11,a21);
+  a11=casadi_fmin(a28,a11);
+  a32=(a32/a11);
+  a32=casadi_fmax(a29,a32);
+  a32=casadi_fmin(a28,a32);
+  a21=(2.*a32);
+  a23=casadi_fabs(a32);
+  a12=(a23*a32);
+  a21=(a21-a12);
+  a21=casadi_fmax(a00,a21);
+  a12=(a34-a31);
+  a12=(a12+a13);
+  a12=(a12/a11);
+  a12=casadi_fmax(a29,a12);
+  a12=casadi_fmin(a28,a12);
+  a36=(2.*a12);
+  a37=casadi_fabs(a12);
+  a38=(a37*a12);
+  a36=(a36-a38);
+  a36=casadi_fmax(a00,a36);
+  a38=(a28-a31);
+  a38=(a38+a34);
+  a38=(a38+a13);
+  a38=(a38/a11);
+  a38=casadi_fmax(a29,a38);
+  a38=casadi_fmin(a28,a38);
+  a39=(2.*a38);
+  a40=casadi_fabs(a38);
+  a41=(a40*a38);
+  a39=(a39-a41);
+  a39=casadi_fmax(a00,a39);
+  a36=(a36+a39);
+  a39=(a29-a31);
+  a39=(a39+a34);
+  a39=(a39+a13);
+  a39=(a39/a11);
+  a39=casadi_fmax(a29,a39);
+  a39=casadi_fmin(a28,a39);
+  a41=(2.*a39);
+  a42=casadi_fabs(a39);
+  a43=(a42*a39);
+  a41=(a41-a43);
+  a41=casadi_fmax(a00,a41);
+  a36=(a36+a41);
+  a21=(a21-a36);
+  a36=(a29+a30);
+  a36=(a36-a31);
+  a36=(a36+a34);
+  a36=(a36+a13);
+  a36=(a36/a11);
+  a36=casadi_fmax(a29,a36);
+  a36=casadi_fmin(a28,a36);
+  a41=(2.*a36);
+  a43=casadi_fabs(a36);
+  a44=(a43*a36);
+  a41=(a41-a44);
+  a41=casadi_fmax(a00,a41);
+  a21=(a21+a41);
+  a41=-2.;
+  a41=(a41+a30);
+  a41=(a41-a31);
+  a41=(a41+a34);
+  a41=(a41+a13);
+  a41=(a41/a11);
+  a29=casadi_fmax(a29,a41);
+  a29=casadi_fmin(a28,a29);
+  a41=(2.*a29);
+  a11=casadi_fabs(a29);
+  a34=(a11*a29);
+  a41=(a41-a34);
+  a41=casadi_fmax(a00,a41);
+  a21=(a21+a41);
+  a21=(a27?a21:0);
+  a27=(!a27);
+  a37=(a35*a37);
+  a37=(a37*a12);
+  a12=(a12+a38);
+  a12=(a12+a39);
+  a37=(a37-a12);
+  a40=(a35*a40);
+  a40=(a40*a38);
+  a37=(a37+a40);
+  a35=(a35*a42);
+  a35=(a35*a39);
+  a37=(a37+a35);
+  a23=(a33*a23);
+  a23=(a23*a32);
+  a37=(a37+a23);
+  a43=(a33*a43);
+  a43=(a43*a36);
+  a37=(a37+a43);
+  a33=(a33*a11);
+  a33=(a33*a29);
+  a37=(a37+a33);
+  a37=(a37+a32);
+  a37=(a37+a36);
+  a37=(a37+a29);
+  a27=(a27?a37:0);
+  a21=(a21+a27);
+  a26=(a26*a21);
+  a26=(a24+a26);
+  a26=(a22?a26:0);
   a22=(!a22);
-  a21=arg[11]? arg[11][0] : 0;
-  a22=(a22?a21:0);
-  a23=(a23+a22);
-  a03=(a03*a23);
-  a22=arg[8]? arg[8][0] : 0;
-  a22=(a22*a23);
-  a20=(a20+a22);
-  a03=(a03/a20);
-  a19=(a19+a03);
+  a31=(a28+a31);
+  a31=(a31-a13);
+  a31=(a31+a10);
+  a31=(a31<a30);
+  a25=(a31?a25:0);
+  a31=(!a31);
+  a31=(a31?a24:0);
+  a25=(a25+a31);
+  a22=(a22?a25:0);
+  a26=(a26+a22);
+  a03=(a03*a26);
+  a22=arg[9]? arg[9][0] : 0;
+  a22=(a22*a26);
+  a28=(a28+a22);
+  a03=(a03/a28);
+  a20=(a20+a03);
   a02=(a02+a04);
   a02=(a02+a01);
   a05=(a05-a02);
   a05=(a05+a08);
-  a08=arg[20]? arg[20][0] : 0;
-  a02=arg[21]? arg[21][0] : 0;
-  a02=(a02+a12);
+  a08=arg[21]? arg[21][0] : 0;
+  a02=arg[22]? arg[22][0] : 0;
+  a02=(a02+a14);
   a02=sin(a02);
   a08=(a08*a02);
   a05=(a05-a08);
   a05=casadi_fmax(a00,a05);
   a00=(a00<a05);
-  a16=(a16-a15);
-  a16=(a16+a18);
-  a14=(a14*a16);
-  a16=(-a14);
-  a16=(a00?a16:0);
-  a19=(a19+a16);
-  a05=(a05*a23);
-  a05=(a05/a20);
-  a19=(a19-a05);
-  if (res[0]!=0) res[0][0]=a19;
-  a17=(-a17);
-  a17=(a09?a17:0);
-  a17=(a17-a03);
-  a03=(a17*a07);
-  a00=(a00?a14:0);
+  a17=(a17-a16);
+  a17=(a17+a19);
+  a15=(a15*a17);
+  a17=(-a15);
+  a17=(a00?a17:0);
+  a20=(a20+a17);
+  a05=(a05*a26);
+  a05=(a05/a28);
+  a20=(a20-a05);
+  if (res[0]!=0) res[0][0]=a20;
+  a18=(-a18);
+  a18=(a09?a18:0);
+  a18=(a18-a03);
+  a03=(a18*a07);
+  a00=(a00?a15:0);
   a00=(a00+a05);
   a07=(a00*a07);
   a03=(a03-a07);
   if (res[1]!=0) res[1][0]=a03;
   a00=(a00*a06);
-  a17=(a17*a06);
-  a00=(a00+a17);
+  a18=(a18*a06);
+  a00=(a00+a18);
   a00=(-a00);
   if (res[2]!=0) res[2][0]=a00;
-  a09=(a09?a23:0);
-  a09=(a09/a20);
+  a09=(a09?a26:0);
+  a09=(a09/a28);
   if (res[3]!=0) res[3][0]=a09;
   return 0;
 }
@@ -70065,7 +70594,7 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* acceleration_warm:(q[10],q_dot[10],time,parameters[89],solver_memory[132])->(q_ddot[10],solver_memory_next[132]) */
+/* acceleration_warm:(q[10],q_dot[10],time,parameters[90],solver_memory[132])->(q_ddot[10],solver_memory_next[132]) */
 static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w000=w+303, w001, w002, w003, w004, w006, w007, w008, w009, w010;
@@ -70077,7 +70606,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_real *w078=w+441, w079, w080, w081, w082, w083, w084, w085, w086, w087, w088, w089;
   casadi_real w090, w091, w092, w093, w094, w095, w096, w097, w098, w099, w100, w101;
   casadi_real w102, w103, w104, w105, w106, w107, w108, w109, w110, w111, w112, w113;
-  casadi_real w114, w115, w116, w117;
+  casadi_real w114, w115, w116, w117, w118;
   const casadi_real **arg1=arg+5, *cs, *wr000, *wr005, *wr023, *wr058, *wr059, *wr060, *wr061, *wr062, *wr063, *wr064;
   /* #0: @0 = input[0][0] */
   wr000 = arg[0] ? arg[0] : casadi_zeros;
@@ -70667,53 +71196,55 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   w098 *= w096;
   /* #231: @98 = (@98/@97) */
   w098 /= w097;
-  /* #232: @99 = 21.3333 */
-  w099 = 2.1333333333333332e+01;
-  /* #233: @100 = sq(@54) */
-  w100 = casadi_sq( w054 );
-  /* #234: @99 = (@99*@100) */
-  w099 *= w100;
-  /* #235: @101 = (@6+@54) */
-  w101  = (w006+w054);
-  /* #236: @99 = (@99*@101) */
-  w099 *= w101;
-  /* #237: @101 = 3.14159 */
-  w101 = 3.1415926535897931e+00;
-  /* #238: @102 = 4 */
-  w102 = 4.;
-  /* #239: @102 = pow(@94,@102) */
-  w102  = pow(w094,w102);
-  /* #240: @101 = (@101*@102) */
-  w101 *= w102;
-  /* #241: @101 = (@101*@95) */
-  w101 *= w095;
-  /* #242: @99 = (@99/@101) */
-  w099 /= w101;
-  /* #243: @101 = @5[73] */
-  w101 = wr005[73];
-  /* #244: @102 = @5[75] */
-  w102 = wr005[75];
-  /* #245: @103 = @5[76] */
-  w103 = wr005[76];
-  /* #246: @104 = @5[77] */
-  w104 = wr005[77];
-  /* #247: @105 = @5[78] */
-  w105 = wr005[78];
-  /* #248: @106 = @5[79] */
-  w106 = wr005[79];
-  /* #249: @107 = @5[81] */
-  w107 = wr005[81];
-  /* #250: @108 = @5[83] */
-  w108 = wr005[83];
-  /* #251: @109 = @5[84] */
-  w109 = wr005[84];
-  /* #252: @110 = @5[85] */
-  w110 = wr005[85];
-  /* #253: @111 = @5[86] */
-  w111 = wr005[86];
-  /* #254: @112 = @5[87] */
-  w112 = wr005[87];
-  /* #255: {NULL, @113, @114, @115} = mesh_force_motion(@28, @42, @22, @30, @86, @98, @8, @36, @99, @97, @101, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112) */
+  /* #232: @99 = @5[89] */
+  w099 = wr005[89];
+  /* #233: @100 = 21.3333 */
+  w100 = 2.1333333333333332e+01;
+  /* #234: @101 = sq(@54) */
+  w101 = casadi_sq( w054 );
+  /* #235: @100 = (@100*@101) */
+  w100 *= w101;
+  /* #236: @102 = (@6+@54) */
+  w102  = (w006+w054);
+  /* #237: @100 = (@100*@102) */
+  w100 *= w102;
+  /* #238: @102 = 3.14159 */
+  w102 = 3.1415926535897931e+00;
+  /* #239: @103 = 4 */
+  w103 = 4.;
+  /* #240: @103 = pow(@94,@103) */
+  w103  = pow(w094,w103);
+  /* #241: @102 = (@102*@103) */
+  w102 *= w103;
+  /* #242: @102 = (@102*@95) */
+  w102 *= w095;
+  /* #243: @100 = (@100/@102) */
+  w100 /= w102;
+  /* #244: @102 = @5[73] */
+  w102 = wr005[73];
+  /* #245: @103 = @5[75] */
+  w103 = wr005[75];
+  /* #246: @104 = @5[76] */
+  w104 = wr005[76];
+  /* #247: @105 = @5[77] */
+  w105 = wr005[77];
+  /* #248: @106 = @5[78] */
+  w106 = wr005[78];
+  /* #249: @107 = @5[79] */
+  w107 = wr005[79];
+  /* #250: @108 = @5[81] */
+  w108 = wr005[81];
+  /* #251: @109 = @5[83] */
+  w109 = wr005[83];
+  /* #252: @110 = @5[84] */
+  w110 = wr005[84];
+  /* #253: @111 = @5[85] */
+  w111 = wr005[85];
+  /* #254: @112 = @5[86] */
+  w112 = wr005[86];
+  /* #255: @113 = @5[87] */
+  w113 = wr005[87];
+  /* #256: {NULL, @114, @115, @116} = mesh_force_motion(@28, @42, @22, @30, @86, @98, @8, @36, @99, @100, @97, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112, @113) */
   arg1[0]=(&w028);
   arg1[1]=(&w042);
   arg1[2]=(&w022);
@@ -70723,8 +71254,8 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w099);
-  arg1[9]=(&w097);
-  arg1[10]=(&w101);
+  arg1[9]=(&w100);
+  arg1[10]=(&w097);
   arg1[11]=(&w102);
   arg1[12]=(&w103);
   arg1[13]=(&w104);
@@ -70736,16 +71267,17 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w110);
   arg1[20]=(&w111);
   arg1[21]=(&w112);
+  arg1[22]=(&w113);
   res1[0]=0;
-  res1[1]=(&w113);
-  res1[2]=(&w114);
-  res1[3]=(&w115);
+  res1[1]=(&w114);
+  res1[2]=(&w115);
+  res1[3]=(&w116);
   if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
-  /* #256: {@28, @42} = shaft_deflection_motion(@45, @46, @113, @114, @13, @6, @54, @94, @95) */
+  /* #257: {@28, @42} = shaft_deflection_motion(@45, @46, @114, @115, @13, @6, @54, @94, @95) */
   arg1[0]=(&w045);
   arg1[1]=(&w046);
-  arg1[2]=(&w113);
-  arg1[3]=(&w114);
+  arg1[2]=(&w114);
+  arg1[3]=(&w115);
   arg1[4]=(&w013);
   arg1[5]=(&w006);
   arg1[6]=(&w054);
@@ -70754,81 +71286,81 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=(&w028);
   res1[1]=(&w042);
   if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
-  /* #257: @47 = (@47+@55) */
+  /* #258: @47 = (@47+@55) */
   w047 += w055;
-  /* #258: @47 = (@47+@88) */
+  /* #259: @47 = (@47+@88) */
   w047 += w088;
-  /* #259: @48 = (@48+@79) */
+  /* #260: @48 = (@48+@79) */
   w048 += w079;
-  /* #260: @48 = (@48+@89) */
+  /* #261: @48 = (@48+@89) */
   w048 += w089;
-  /* #261: @49 = (@49+@80) */
+  /* #262: @49 = (@49+@80) */
   w049 += w080;
-  /* #262: @49 = (@49+@90) */
+  /* #263: @49 = (@49+@90) */
   w049 += w090;
-  /* #263: @41 = (@41+@81) */
+  /* #264: @41 = (@41+@81) */
   w041 += w081;
-  /* #264: @41 = (@41+@91) */
+  /* #265: @41 = (@41+@91) */
   w041 += w091;
-  /* #265: @91 = 21.3333 */
+  /* #266: @91 = 21.3333 */
   w091 = 2.1333333333333332e+01;
-  /* #266: @81 = sq(@13) */
+  /* #267: @81 = sq(@13) */
   w081 = casadi_sq( w013 );
-  /* #267: @91 = (@91*@81) */
+  /* #268: @91 = (@91*@81) */
   w091 *= w081;
-  /* #268: @90 = sq(@14) */
+  /* #269: @90 = sq(@14) */
   w090 = casadi_sq( w014 );
-  /* #269: @91 = (@91*@90) */
+  /* #270: @91 = (@91*@90) */
   w091 *= w090;
-  /* #270: @80 = 3.14159 */
+  /* #271: @80 = 3.14159 */
   w080 = 3.1415926535897931e+00;
-  /* #271: @80 = (@80*@6) */
+  /* #272: @80 = (@80*@6) */
   w080 *= w006;
-  /* #272: @89 = 4 */
+  /* #273: @89 = 4 */
   w089 = 4.;
-  /* #273: @89 = pow(@94,@89) */
+  /* #274: @89 = pow(@94,@89) */
   w089  = pow(w094,w089);
-  /* #274: @80 = (@80*@89) */
+  /* #275: @80 = (@80*@89) */
   w080 *= w089;
-  /* #275: @80 = (@80*@95) */
+  /* #276: @80 = (@80*@95) */
   w080 *= w095;
-  /* #276: @91 = (@91/@80) */
+  /* #277: @91 = (@91/@80) */
   w091 /= w080;
-  /* #277: @80 = 113.778 */
+  /* #278: @80 = 113.778 */
   w080 = 1.1377777777777777e+02;
-  /* #278: @80 = (@80*@100) */
-  w080 *= w100;
-  /* #279: @80 = (@80*@81) */
+  /* #279: @80 = (@80*@101) */
+  w080 *= w101;
+  /* #280: @80 = (@80*@81) */
   w080 *= w081;
-  /* #280: @81 = sq(@92) */
+  /* #281: @81 = sq(@92) */
   w081 = casadi_sq( w092 );
-  /* #281: @80 = (@80*@81) */
+  /* #282: @80 = (@80*@81) */
   w080 *= w081;
-  /* #282: @80 = (@80*@90) */
+  /* #283: @80 = (@80*@90) */
   w080 *= w090;
-  /* #283: @90 = 9.8696 */
+  /* #284: @90 = 9.8696 */
   w090 = 9.8696044010893580e+00;
-  /* #284: @81 = sq(@6) */
+  /* #285: @81 = sq(@6) */
   w081 = casadi_sq( w006 );
-  /* #285: @90 = (@90*@81) */
+  /* #286: @90 = (@90*@81) */
   w090 *= w081;
-  /* #286: @81 = 8 */
+  /* #287: @81 = 8 */
   w081 = 8.;
-  /* #287: @81 = pow(@94,@81) */
+  /* #288: @81 = pow(@94,@81) */
   w081  = pow(w094,w081);
-  /* #288: @90 = (@90*@81) */
+  /* #289: @90 = (@90*@81) */
   w090 *= w081;
-  /* #289: @81 = sq(@95) */
+  /* #290: @81 = sq(@95) */
   w081 = casadi_sq( w095 );
-  /* #290: @90 = (@90*@81) */
+  /* #291: @90 = (@90*@81) */
   w090 *= w081;
-  /* #291: @80 = (@80/@90) */
+  /* #292: @80 = (@80/@90) */
   w080 /= w090;
-  /* #292: @90 = 0.25 */
+  /* #293: @90 = 0.25 */
   w090 = 2.5000000000000000e-01;
-  /* #293: @90 = (@90*@43) */
+  /* #294: @90 = (@90*@43) */
   w090 *= w043;
-  /* #294: {@81, @100} = shaft_newton_step(@17, @25, @28, @42, @47, @48, @49, @41, @115, @91, @80, @101, @90) */
+  /* #295: {@81, @101} = shaft_newton_step(@17, @25, @28, @42, @47, @48, @49, @41, @116, @91, @80, @102, @90) */
   arg1[0]=(&w017);
   arg1[1]=(&w025);
   arg1[2]=(&w028);
@@ -70837,31 +71369,31 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w048);
   arg1[6]=(&w049);
   arg1[7]=(&w041);
-  arg1[8]=(&w115);
+  arg1[8]=(&w116);
   arg1[9]=(&w091);
   arg1[10]=(&w080);
-  arg1[11]=(&w101);
+  arg1[11]=(&w102);
   arg1[12]=(&w090);
   res1[0]=(&w081);
-  res1[1]=(&w100);
+  res1[1]=(&w101);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #295: @17 = (@1+@81) */
+  /* #296: @17 = (@1+@81) */
   w017  = (w001+w081);
-  /* #296: @17 = (@17-@2) */
+  /* #297: @17 = (@17-@2) */
   w017 -= w002;
-  /* #297: @17 = (@17+@32) */
+  /* #298: @17 = (@17+@32) */
   w017 += w032;
-  /* #298: @17 = (@17-@11) */
+  /* #299: @17 = (@17-@11) */
   w017 -= w011;
-  /* #299: @25 = (@15+@100) */
-  w025  = (w015+w100);
-  /* #300: @25 = (@25-@16) */
+  /* #300: @25 = (@15+@101) */
+  w025  = (w015+w101);
+  /* #301: @25 = (@25-@16) */
   w025 -= w016;
-  /* #301: @25 = (@25+@19) */
+  /* #302: @25 = (@25+@19) */
   w025 += w019;
-  /* #302: @25 = (@25-@33) */
+  /* #303: @25 = (@25-@33) */
   w025 -= w033;
-  /* #303: {@28, @42, @47, @48, @49, @41} = centrifugal_force_motion(@17, @25, @38, @39, @8, @40, @43, @44) */
+  /* #304: {@28, @42, @47, @48, @49, @41} = centrifugal_force_motion(@17, @25, @38, @39, @8, @40, @43, @44) */
   arg1[0]=(&w017);
   arg1[1]=(&w025);
   arg1[2]=(&w038);
@@ -70877,43 +71409,43 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=(&w049);
   res1[5]=(&w041);
   if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
-  /* #304: @17 = (@1+@81) */
+  /* #305: @17 = (@1+@81) */
   w017  = (w001+w081);
-  /* #305: @17 = (@17-@2) */
+  /* #306: @17 = (@17-@2) */
   w017 -= w002;
-  /* #306: @17 = (@17+@32) */
+  /* #307: @17 = (@17+@32) */
   w017 += w032;
-  /* #307: @17 = (@17+@37) */
+  /* #308: @17 = (@17+@37) */
   w017 += w037;
-  /* #308: @17 = (@17-@11) */
+  /* #309: @17 = (@17-@11) */
   w017 -= w011;
-  /* #309: @25 = (@15+@100) */
-  w025  = (w015+w100);
-  /* #310: @25 = (@25-@16) */
+  /* #310: @25 = (@15+@101) */
+  w025  = (w015+w101);
+  /* #311: @25 = (@25-@16) */
   w025 -= w016;
-  /* #311: @25 = (@25+@19) */
+  /* #312: @25 = (@25+@19) */
   w025 += w019;
-  /* #312: @25 = (@25+@50) */
+  /* #313: @25 = (@25+@50) */
   w025 += w050;
-  /* #313: @25 = (@25-@33) */
+  /* #314: @25 = (@25-@33) */
   w025 -= w033;
-  /* #314: {@115, @89, @79, @88, @55, @45} = rub_force_motion(@17, @25, @8, @43, @51, @52) */
+  /* #315: {@116, @89, @79, @88, @55, @45} = rub_force_motion(@17, @25, @8, @43, @51, @52) */
   arg1[0]=(&w017);
   arg1[1]=(&w025);
   arg1[2]=(&w008);
   arg1[3]=(&w043);
   arg1[4]=(&w051);
   arg1[5]=(&w052);
-  res1[0]=(&w115);
+  res1[0]=(&w116);
   res1[1]=(&w089);
   res1[2]=(&w079);
   res1[3]=(&w088);
   res1[4]=(&w055);
   res1[5]=(&w045);
   if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
-  /* #315: @28 = (@28+@115) */
-  w028 += w115;
-  /* #316: {@115, @46, @113, @114, @116, @117} = ump_motion(@17, @25, @36, @8, @43, @53, @82, @83, @84, @85) */
+  /* #316: @28 = (@28+@116) */
+  w028 += w116;
+  /* #317: {@116, @46, @114, @115, @117, @118} = ump_motion(@17, @25, @36, @8, @43, @53, @82, @83, @84, @85) */
   arg1[0]=(&w017);
   arg1[1]=(&w025);
   arg1[2]=(&w036);
@@ -70924,82 +71456,82 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w083);
   arg1[8]=(&w084);
   arg1[9]=(&w085);
-  res1[0]=(&w115);
+  res1[0]=(&w116);
   res1[1]=(&w046);
-  res1[2]=(&w113);
-  res1[3]=(&w114);
-  res1[4]=(&w116);
-  res1[5]=(&w117);
+  res1[2]=(&w114);
+  res1[3]=(&w115);
+  res1[4]=(&w117);
+  res1[5]=(&w118);
   if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
-  /* #317: @28 = (@28+@115) */
-  w028 += w115;
-  /* #318: @42 = (@42+@89) */
+  /* #318: @28 = (@28+@116) */
+  w028 += w116;
+  /* #319: @42 = (@42+@89) */
   w042 += w089;
-  /* #319: @42 = (@42+@46) */
+  /* #320: @42 = (@42+@46) */
   w042 += w046;
-  /* #320: @42 = (@42-@87) */
+  /* #321: @42 = (@42-@87) */
   w042 -= w087;
-  /* #321: @46 = (@1-@12) */
+  /* #322: @46 = (@1-@12) */
   w046  = (w001-w012);
-  /* #322: @89 = -10.6667 */
+  /* #323: @89 = -10.6667 */
   w089 = -1.0666666666666666e+01;
-  /* #323: @89 = (@89*@54) */
+  /* #324: @89 = (@89*@54) */
   w089 *= w054;
-  /* #324: @89 = (@89*@13) */
+  /* #325: @89 = (@89*@13) */
   w089 *= w013;
-  /* #325: @89 = (@89*@92) */
+  /* #326: @89 = (@89*@92) */
   w089 *= w092;
-  /* #326: @89 = (@89*@14) */
+  /* #327: @89 = (@89*@14) */
   w089 *= w014;
-  /* #327: @89 = (@89*@28) */
+  /* #328: @89 = (@89*@28) */
   w089 *= w028;
-  /* #328: @115 = 3.14159 */
-  w115 = 3.1415926535897931e+00;
-  /* #329: @115 = (@115*@6) */
-  w115 *= w006;
-  /* #330: @17 = 4 */
+  /* #329: @116 = 3.14159 */
+  w116 = 3.1415926535897931e+00;
+  /* #330: @116 = (@116*@6) */
+  w116 *= w006;
+  /* #331: @17 = 4 */
   w017 = 4.;
-  /* #331: @17 = pow(@94,@17) */
+  /* #332: @17 = pow(@94,@17) */
   w017  = pow(w094,w017);
-  /* #332: @115 = (@115*@17) */
-  w115 *= w017;
-  /* #333: @115 = (@115*@95) */
-  w115 *= w095;
-  /* #334: @89 = (@89/@115) */
-  w089 /= w115;
-  /* #335: @46 = (@46+@89) */
+  /* #333: @116 = (@116*@17) */
+  w116 *= w017;
+  /* #334: @116 = (@116*@95) */
+  w116 *= w095;
+  /* #335: @89 = (@89/@116) */
+  w089 /= w116;
+  /* #336: @46 = (@46+@89) */
   w046 += w089;
-  /* #336: @89 = (@15+@20) */
+  /* #337: @89 = (@15+@20) */
   w089  = (w015+w020);
-  /* #337: @115 = -10.6667 */
-  w115 = -1.0666666666666666e+01;
-  /* #338: @115 = (@115*@54) */
-  w115 *= w054;
-  /* #339: @115 = (@115*@13) */
-  w115 *= w013;
-  /* #340: @115 = (@115*@92) */
-  w115 *= w092;
-  /* #341: @115 = (@115*@14) */
-  w115 *= w014;
-  /* #342: @115 = (@115*@42) */
-  w115 *= w042;
-  /* #343: @17 = 3.14159 */
+  /* #338: @116 = -10.6667 */
+  w116 = -1.0666666666666666e+01;
+  /* #339: @116 = (@116*@54) */
+  w116 *= w054;
+  /* #340: @116 = (@116*@13) */
+  w116 *= w013;
+  /* #341: @116 = (@116*@92) */
+  w116 *= w092;
+  /* #342: @116 = (@116*@14) */
+  w116 *= w014;
+  /* #343: @116 = (@116*@42) */
+  w116 *= w042;
+  /* #344: @17 = 3.14159 */
   w017 = 3.1415926535897931e+00;
-  /* #344: @17 = (@17*@6) */
+  /* #345: @17 = (@17*@6) */
   w017 *= w006;
-  /* #345: @25 = 4 */
+  /* #346: @25 = 4 */
   w025 = 4.;
-  /* #346: @25 = pow(@94,@25) */
+  /* #347: @25 = pow(@94,@25) */
   w025  = pow(w094,w025);
-  /* #347: @17 = (@17*@25) */
+  /* #348: @17 = (@17*@25) */
   w017 *= w025;
-  /* #348: @17 = (@17*@95) */
+  /* #349: @17 = (@17*@95) */
   w017 *= w095;
-  /* #349: @115 = (@115/@17) */
-  w115 /= w017;
-  /* #350: @89 = (@89+@115) */
-  w089 += w115;
-  /* #351: {NULL, @115, @17, @25} = mesh_force_motion(@46, @89, @22, @30, @86, @98, @8, @36, @99, @97, @101, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112) */
+  /* #350: @116 = (@116/@17) */
+  w116 /= w017;
+  /* #351: @89 = (@89+@116) */
+  w089 += w116;
+  /* #352: {NULL, @116, @17, @25} = mesh_force_motion(@46, @89, @22, @30, @86, @98, @8, @36, @99, @100, @97, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112, @113) */
   arg1[0]=(&w046);
   arg1[1]=(&w089);
   arg1[2]=(&w022);
@@ -71009,8 +71541,8 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w099);
-  arg1[9]=(&w097);
-  arg1[10]=(&w101);
+  arg1[9]=(&w100);
+  arg1[10]=(&w097);
   arg1[11]=(&w102);
   arg1[12]=(&w103);
   arg1[13]=(&w104);
@@ -71022,15 +71554,16 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w110);
   arg1[20]=(&w111);
   arg1[21]=(&w112);
+  arg1[22]=(&w113);
   res1[0]=0;
-  res1[1]=(&w115);
+  res1[1]=(&w116);
   res1[2]=(&w017);
   res1[3]=(&w025);
   if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
-  /* #352: {@46, @89} = shaft_deflection_motion(@28, @42, @115, @17, @13, @6, @54, @94, @95) */
+  /* #353: {@46, @89} = shaft_deflection_motion(@28, @42, @116, @17, @13, @6, @54, @94, @95) */
   arg1[0]=(&w028);
   arg1[1]=(&w042);
-  arg1[2]=(&w115);
+  arg1[2]=(&w116);
   arg1[3]=(&w017);
   arg1[4]=(&w013);
   arg1[5]=(&w006);
@@ -71040,25 +71573,25 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=(&w046);
   res1[1]=(&w089);
   if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
-  /* #353: @47 = (@47+@79) */
+  /* #354: @47 = (@47+@79) */
   w047 += w079;
-  /* #354: @47 = (@47+@113) */
-  w047 += w113;
-  /* #355: @48 = (@48+@88) */
+  /* #355: @47 = (@47+@114) */
+  w047 += w114;
+  /* #356: @48 = (@48+@88) */
   w048 += w088;
-  /* #356: @48 = (@48+@114) */
-  w048 += w114;
-  /* #357: @49 = (@49+@55) */
+  /* #357: @48 = (@48+@115) */
+  w048 += w115;
+  /* #358: @49 = (@49+@55) */
   w049 += w055;
-  /* #358: @49 = (@49+@116) */
-  w049 += w116;
-  /* #359: @41 = (@41+@45) */
+  /* #359: @49 = (@49+@117) */
+  w049 += w117;
+  /* #360: @41 = (@41+@45) */
   w041 += w045;
-  /* #360: @41 = (@41+@117) */
-  w041 += w117;
-  /* #361: {@117, @45} = shaft_newton_step(@81, @100, @46, @89, @47, @48, @49, @41, @25, @91, @80, @101, @90) */
+  /* #361: @41 = (@41+@118) */
+  w041 += w118;
+  /* #362: {@118, @45} = shaft_newton_step(@81, @101, @46, @89, @47, @48, @49, @41, @25, @91, @80, @102, @90) */
   arg1[0]=(&w081);
-  arg1[1]=(&w100);
+  arg1[1]=(&w101);
   arg1[2]=(&w046);
   arg1[3]=(&w089);
   arg1[4]=(&w047);
@@ -71068,30 +71601,30 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w025);
   arg1[9]=(&w091);
   arg1[10]=(&w080);
-  arg1[11]=(&w101);
+  arg1[11]=(&w102);
   arg1[12]=(&w090);
-  res1[0]=(&w117);
+  res1[0]=(&w118);
   res1[1]=(&w045);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #362: @81 = (@1+@117) */
-  w081  = (w001+w117);
-  /* #363: @81 = (@81-@2) */
+  /* #363: @81 = (@1+@118) */
+  w081  = (w001+w118);
+  /* #364: @81 = (@81-@2) */
   w081 -= w002;
-  /* #364: @81 = (@81+@32) */
+  /* #365: @81 = (@81+@32) */
   w081 += w032;
-  /* #365: @81 = (@81-@11) */
+  /* #366: @81 = (@81-@11) */
   w081 -= w011;
-  /* #366: @100 = (@15+@45) */
-  w100  = (w015+w045);
-  /* #367: @100 = (@100-@16) */
-  w100 -= w016;
-  /* #368: @100 = (@100+@19) */
-  w100 += w019;
-  /* #369: @100 = (@100-@33) */
-  w100 -= w033;
-  /* #370: {@46, @89, @47, @48, @49, @41} = centrifugal_force_motion(@81, @100, @38, @39, @8, @40, @43, @44) */
+  /* #367: @101 = (@15+@45) */
+  w101  = (w015+w045);
+  /* #368: @101 = (@101-@16) */
+  w101 -= w016;
+  /* #369: @101 = (@101+@19) */
+  w101 += w019;
+  /* #370: @101 = (@101-@33) */
+  w101 -= w033;
+  /* #371: {@46, @89, @47, @48, @49, @41} = centrifugal_force_motion(@81, @101, @38, @39, @8, @40, @43, @44) */
   arg1[0]=(&w081);
-  arg1[1]=(&w100);
+  arg1[1]=(&w101);
   arg1[2]=(&w038);
   arg1[3]=(&w039);
   arg1[4]=(&w008);
@@ -71105,45 +71638,45 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=(&w049);
   res1[5]=(&w041);
   if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
-  /* #371: @81 = (@1+@117) */
-  w081  = (w001+w117);
-  /* #372: @81 = (@81-@2) */
+  /* #372: @81 = (@1+@118) */
+  w081  = (w001+w118);
+  /* #373: @81 = (@81-@2) */
   w081 -= w002;
-  /* #373: @81 = (@81+@32) */
+  /* #374: @81 = (@81+@32) */
   w081 += w032;
-  /* #374: @81 = (@81+@37) */
+  /* #375: @81 = (@81+@37) */
   w081 += w037;
-  /* #375: @81 = (@81-@11) */
+  /* #376: @81 = (@81-@11) */
   w081 -= w011;
-  /* #376: @100 = (@15+@45) */
-  w100  = (w015+w045);
-  /* #377: @100 = (@100-@16) */
-  w100 -= w016;
-  /* #378: @100 = (@100+@19) */
-  w100 += w019;
-  /* #379: @100 = (@100+@50) */
-  w100 += w050;
-  /* #380: @100 = (@100-@33) */
-  w100 -= w033;
-  /* #381: {@25, @116, @55, @114, @88, @113} = rub_force_motion(@81, @100, @8, @43, @51, @52) */
+  /* #377: @101 = (@15+@45) */
+  w101  = (w015+w045);
+  /* #378: @101 = (@101-@16) */
+  w101 -= w016;
+  /* #379: @101 = (@101+@19) */
+  w101 += w019;
+  /* #380: @101 = (@101+@50) */
+  w101 += w050;
+  /* #381: @101 = (@101-@33) */
+  w101 -= w033;
+  /* #382: {@25, @117, @55, @115, @88, @114} = rub_force_motion(@81, @101, @8, @43, @51, @52) */
   arg1[0]=(&w081);
-  arg1[1]=(&w100);
+  arg1[1]=(&w101);
   arg1[2]=(&w008);
   arg1[3]=(&w043);
   arg1[4]=(&w051);
   arg1[5]=(&w052);
   res1[0]=(&w025);
-  res1[1]=(&w116);
+  res1[1]=(&w117);
   res1[2]=(&w055);
-  res1[3]=(&w114);
+  res1[3]=(&w115);
   res1[4]=(&w088);
-  res1[5]=(&w113);
+  res1[5]=(&w114);
   if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
-  /* #382: @46 = (@46+@25) */
+  /* #383: @46 = (@46+@25) */
   w046 += w025;
-  /* #383: {@25, @79, @28, @42, @115, @17} = ump_motion(@81, @100, @36, @8, @43, @53, @82, @83, @84, @85) */
+  /* #384: {@25, @79, @28, @42, @116, @17} = ump_motion(@81, @101, @36, @8, @43, @53, @82, @83, @84, @85) */
   arg1[0]=(&w081);
-  arg1[1]=(&w100);
+  arg1[1]=(&w101);
   arg1[2]=(&w036);
   arg1[3]=(&w008);
   arg1[4]=(&w043);
@@ -71156,80 +71689,80 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[1]=(&w079);
   res1[2]=(&w028);
   res1[3]=(&w042);
-  res1[4]=(&w115);
+  res1[4]=(&w116);
   res1[5]=(&w017);
   if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
-  /* #384: @46 = (@46+@25) */
+  /* #385: @46 = (@46+@25) */
   w046 += w025;
-  /* #385: @89 = (@89+@116) */
-  w089 += w116;
-  /* #386: @89 = (@89+@79) */
+  /* #386: @89 = (@89+@117) */
+  w089 += w117;
+  /* #387: @89 = (@89+@79) */
   w089 += w079;
-  /* #387: @89 = (@89-@87) */
+  /* #388: @89 = (@89-@87) */
   w089 -= w087;
-  /* #388: @79 = (@1-@12) */
+  /* #389: @79 = (@1-@12) */
   w079  = (w001-w012);
-  /* #389: @116 = -10.6667 */
-  w116 = -1.0666666666666666e+01;
-  /* #390: @116 = (@116*@54) */
-  w116 *= w054;
-  /* #391: @116 = (@116*@13) */
-  w116 *= w013;
-  /* #392: @116 = (@116*@92) */
-  w116 *= w092;
-  /* #393: @116 = (@116*@14) */
-  w116 *= w014;
-  /* #394: @116 = (@116*@46) */
-  w116 *= w046;
-  /* #395: @25 = 3.14159 */
+  /* #390: @117 = -10.6667 */
+  w117 = -1.0666666666666666e+01;
+  /* #391: @117 = (@117*@54) */
+  w117 *= w054;
+  /* #392: @117 = (@117*@13) */
+  w117 *= w013;
+  /* #393: @117 = (@117*@92) */
+  w117 *= w092;
+  /* #394: @117 = (@117*@14) */
+  w117 *= w014;
+  /* #395: @117 = (@117*@46) */
+  w117 *= w046;
+  /* #396: @25 = 3.14159 */
   w025 = 3.1415926535897931e+00;
-  /* #396: @25 = (@25*@6) */
+  /* #397: @25 = (@25*@6) */
   w025 *= w006;
-  /* #397: @81 = 4 */
+  /* #398: @81 = 4 */
   w081 = 4.;
-  /* #398: @81 = pow(@94,@81) */
+  /* #399: @81 = pow(@94,@81) */
   w081  = pow(w094,w081);
-  /* #399: @25 = (@25*@81) */
+  /* #400: @25 = (@25*@81) */
   w025 *= w081;
-  /* #400: @25 = (@25*@95) */
+  /* #401: @25 = (@25*@95) */
   w025 *= w095;
-  /* #401: @116 = (@116/@25) */
-  w116 /= w025;
-  /* #402: @79 = (@79+@116) */
-  w079 += w116;
-  /* #403: @116 = (@15+@20) */
-  w116  = (w015+w020);
-  /* #404: @25 = -10.6667 */
+  /* #402: @117 = (@117/@25) */
+  w117 /= w025;
+  /* #403: @79 = (@79+@117) */
+  w079 += w117;
+  /* #404: @117 = (@15+@20) */
+  w117  = (w015+w020);
+  /* #405: @25 = -10.6667 */
   w025 = -1.0666666666666666e+01;
-  /* #405: @25 = (@25*@54) */
+  /* #406: @25 = (@25*@54) */
   w025 *= w054;
-  /* #406: @25 = (@25*@13) */
+  /* #407: @25 = (@25*@13) */
   w025 *= w013;
-  /* #407: @25 = (@25*@92) */
+  /* #408: @25 = (@25*@92) */
   w025 *= w092;
-  /* #408: @25 = (@25*@14) */
+  /* #409: @25 = (@25*@14) */
   w025 *= w014;
-  /* #409: @25 = (@25*@89) */
+  /* #410: @25 = (@25*@89) */
   w025 *= w089;
-  /* #410: @81 = 3.14159 */
+  /* #411: @81 = 3.14159 */
   w081 = 3.1415926535897931e+00;
-  /* #411: @81 = (@81*@6) */
+  /* #412: @81 = (@81*@6) */
   w081 *= w006;
-  /* #412: @100 = 4 */
-  w100 = 4.;
-  /* #413: @100 = pow(@94,@100) */
-  w100  = pow(w094,w100);
-  /* #414: @81 = (@81*@100) */
-  w081 *= w100;
-  /* #415: @81 = (@81*@95) */
+  /* #413: @101 = 4 */
+  w101 = 4.;
+  /* #414: @101 = pow(@94,@101) */
+  w101  = pow(w094,w101);
+  /* #415: @81 = (@81*@101) */
+  w081 *= w101;
+  /* #416: @81 = (@81*@95) */
   w081 *= w095;
-  /* #416: @25 = (@25/@81) */
+  /* #417: @25 = (@25/@81) */
   w025 /= w081;
-  /* #417: @116 = (@116+@25) */
-  w116 += w025;
-  /* #418: {NULL, @25, @81, @100} = mesh_force_motion(@79, @116, @22, @30, @86, @98, @8, @36, @99, @97, @101, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112) */
+  /* #418: @117 = (@117+@25) */
+  w117 += w025;
+  /* #419: {NULL, @25, @81, @101} = mesh_force_motion(@79, @117, @22, @30, @86, @98, @8, @36, @99, @100, @97, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112, @113) */
   arg1[0]=(&w079);
-  arg1[1]=(&w116);
+  arg1[1]=(&w117);
   arg1[2]=(&w022);
   arg1[3]=(&w030);
   arg1[4]=(&w086);
@@ -71237,8 +71770,8 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w099);
-  arg1[9]=(&w097);
-  arg1[10]=(&w101);
+  arg1[9]=(&w100);
+  arg1[10]=(&w097);
   arg1[11]=(&w102);
   arg1[12]=(&w103);
   arg1[13]=(&w104);
@@ -71250,12 +71783,13 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w110);
   arg1[20]=(&w111);
   arg1[21]=(&w112);
+  arg1[22]=(&w113);
   res1[0]=0;
   res1[1]=(&w025);
   res1[2]=(&w081);
-  res1[3]=(&w100);
+  res1[3]=(&w101);
   if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
-  /* #419: {@79, @116} = shaft_deflection_motion(@46, @89, @25, @81, @13, @6, @54, @94, @95) */
+  /* #420: {@79, @117} = shaft_deflection_motion(@46, @89, @25, @81, @13, @6, @54, @94, @95) */
   arg1[0]=(&w046);
   arg1[1]=(&w089);
   arg1[2]=(&w025);
@@ -71266,59 +71800,59 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w094);
   arg1[8]=(&w095);
   res1[0]=(&w079);
-  res1[1]=(&w116);
+  res1[1]=(&w117);
   if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
-  /* #420: @47 = (@47+@55) */
+  /* #421: @47 = (@47+@55) */
   w047 += w055;
-  /* #421: @47 = (@47+@28) */
+  /* #422: @47 = (@47+@28) */
   w047 += w028;
-  /* #422: @48 = (@48+@114) */
-  w048 += w114;
-  /* #423: @48 = (@48+@42) */
+  /* #423: @48 = (@48+@115) */
+  w048 += w115;
+  /* #424: @48 = (@48+@42) */
   w048 += w042;
-  /* #424: @49 = (@49+@88) */
+  /* #425: @49 = (@49+@88) */
   w049 += w088;
-  /* #425: @49 = (@49+@115) */
-  w049 += w115;
-  /* #426: @41 = (@41+@113) */
-  w041 += w113;
-  /* #427: @41 = (@41+@17) */
+  /* #426: @49 = (@49+@116) */
+  w049 += w116;
+  /* #427: @41 = (@41+@114) */
+  w041 += w114;
+  /* #428: @41 = (@41+@17) */
   w041 += w017;
-  /* #428: {@17, @113} = shaft_newton_step(@117, @45, @79, @116, @47, @48, @49, @41, @100, @91, @80, @101, @90) */
-  arg1[0]=(&w117);
+  /* #429: {@17, @114} = shaft_newton_step(@118, @45, @79, @117, @47, @48, @49, @41, @101, @91, @80, @102, @90) */
+  arg1[0]=(&w118);
   arg1[1]=(&w045);
   arg1[2]=(&w079);
-  arg1[3]=(&w116);
+  arg1[3]=(&w117);
   arg1[4]=(&w047);
   arg1[5]=(&w048);
   arg1[6]=(&w049);
   arg1[7]=(&w041);
-  arg1[8]=(&w100);
+  arg1[8]=(&w101);
   arg1[9]=(&w091);
   arg1[10]=(&w080);
-  arg1[11]=(&w101);
+  arg1[11]=(&w102);
   arg1[12]=(&w090);
   res1[0]=(&w017);
-  res1[1]=(&w113);
+  res1[1]=(&w114);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #429: @117 = (@1+@17) */
-  w117  = (w001+w017);
-  /* #430: @117 = (@117-@2) */
-  w117 -= w002;
-  /* #431: @117 = (@117+@32) */
-  w117 += w032;
-  /* #432: @117 = (@117-@11) */
-  w117 -= w011;
-  /* #433: @45 = (@15+@113) */
-  w045  = (w015+w113);
-  /* #434: @45 = (@45-@16) */
+  /* #430: @118 = (@1+@17) */
+  w118  = (w001+w017);
+  /* #431: @118 = (@118-@2) */
+  w118 -= w002;
+  /* #432: @118 = (@118+@32) */
+  w118 += w032;
+  /* #433: @118 = (@118-@11) */
+  w118 -= w011;
+  /* #434: @45 = (@15+@114) */
+  w045  = (w015+w114);
+  /* #435: @45 = (@45-@16) */
   w045 -= w016;
-  /* #435: @45 = (@45+@19) */
+  /* #436: @45 = (@45+@19) */
   w045 += w019;
-  /* #436: @45 = (@45-@33) */
+  /* #437: @45 = (@45-@33) */
   w045 -= w033;
-  /* #437: {@79, @116, @47, @48, @49, @41} = centrifugal_force_motion(@117, @45, @38, @39, @8, @40, @43, @44) */
-  arg1[0]=(&w117);
+  /* #438: {@79, @117, @47, @48, @49, @41} = centrifugal_force_motion(@118, @45, @38, @39, @8, @40, @43, @44) */
+  arg1[0]=(&w118);
   arg1[1]=(&w045);
   arg1[2]=(&w038);
   arg1[3]=(&w039);
@@ -71327,50 +71861,50 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w043);
   arg1[7]=(&w044);
   res1[0]=(&w079);
-  res1[1]=(&w116);
+  res1[1]=(&w117);
   res1[2]=(&w047);
   res1[3]=(&w048);
   res1[4]=(&w049);
   res1[5]=(&w041);
   if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
-  /* #438: @117 = (@1+@17) */
-  w117  = (w001+w017);
-  /* #439: @117 = (@117-@2) */
-  w117 -= w002;
-  /* #440: @117 = (@117+@32) */
-  w117 += w032;
-  /* #441: @117 = (@117+@37) */
-  w117 += w037;
-  /* #442: @117 = (@117-@11) */
-  w117 -= w011;
-  /* #443: @45 = (@15+@113) */
-  w045  = (w015+w113);
-  /* #444: @45 = (@45-@16) */
+  /* #439: @118 = (@1+@17) */
+  w118  = (w001+w017);
+  /* #440: @118 = (@118-@2) */
+  w118 -= w002;
+  /* #441: @118 = (@118+@32) */
+  w118 += w032;
+  /* #442: @118 = (@118+@37) */
+  w118 += w037;
+  /* #443: @118 = (@118-@11) */
+  w118 -= w011;
+  /* #444: @45 = (@15+@114) */
+  w045  = (w015+w114);
+  /* #445: @45 = (@45-@16) */
   w045 -= w016;
-  /* #445: @45 = (@45+@19) */
+  /* #446: @45 = (@45+@19) */
   w045 += w019;
-  /* #446: @45 = (@45+@50) */
+  /* #447: @45 = (@45+@50) */
   w045 += w050;
-  /* #447: @45 = (@45-@33) */
+  /* #448: @45 = (@45-@33) */
   w045 -= w033;
-  /* #448: {@100, @115, @88, @42, @114, @28} = rub_force_motion(@117, @45, @8, @43, @51, @52) */
-  arg1[0]=(&w117);
+  /* #449: {@101, @116, @88, @42, @115, @28} = rub_force_motion(@118, @45, @8, @43, @51, @52) */
+  arg1[0]=(&w118);
   arg1[1]=(&w045);
   arg1[2]=(&w008);
   arg1[3]=(&w043);
   arg1[4]=(&w051);
   arg1[5]=(&w052);
-  res1[0]=(&w100);
-  res1[1]=(&w115);
+  res1[0]=(&w101);
+  res1[1]=(&w116);
   res1[2]=(&w088);
   res1[3]=(&w042);
-  res1[4]=(&w114);
+  res1[4]=(&w115);
   res1[5]=(&w028);
   if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
-  /* #449: @79 = (@79+@100) */
-  w079 += w100;
-  /* #450: {@100, @55, @46, @89, @25, @81} = ump_motion(@117, @45, @36, @8, @43, @53, @82, @83, @84, @85) */
-  arg1[0]=(&w117);
+  /* #450: @79 = (@79+@101) */
+  w079 += w101;
+  /* #451: {@101, @55, @46, @89, @25, @81} = ump_motion(@118, @45, @36, @8, @43, @53, @82, @83, @84, @85) */
+  arg1[0]=(&w118);
   arg1[1]=(&w045);
   arg1[2]=(&w036);
   arg1[3]=(&w008);
@@ -71380,84 +71914,84 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w083);
   arg1[8]=(&w084);
   arg1[9]=(&w085);
-  res1[0]=(&w100);
+  res1[0]=(&w101);
   res1[1]=(&w055);
   res1[2]=(&w046);
   res1[3]=(&w089);
   res1[4]=(&w025);
   res1[5]=(&w081);
   if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
-  /* #451: @79 = (@79+@100) */
-  w079 += w100;
-  /* #452: @116 = (@116+@115) */
-  w116 += w115;
-  /* #453: @116 = (@116+@55) */
-  w116 += w055;
-  /* #454: @116 = (@116-@87) */
-  w116 -= w087;
-  /* #455: @55 = (@1-@12) */
+  /* #452: @79 = (@79+@101) */
+  w079 += w101;
+  /* #453: @117 = (@117+@116) */
+  w117 += w116;
+  /* #454: @117 = (@117+@55) */
+  w117 += w055;
+  /* #455: @117 = (@117-@87) */
+  w117 -= w087;
+  /* #456: @55 = (@1-@12) */
   w055  = (w001-w012);
-  /* #456: @115 = -10.6667 */
-  w115 = -1.0666666666666666e+01;
-  /* #457: @115 = (@115*@54) */
-  w115 *= w054;
-  /* #458: @115 = (@115*@13) */
-  w115 *= w013;
-  /* #459: @115 = (@115*@92) */
-  w115 *= w092;
-  /* #460: @115 = (@115*@14) */
-  w115 *= w014;
-  /* #461: @115 = (@115*@79) */
-  w115 *= w079;
-  /* #462: @100 = 3.14159 */
-  w100 = 3.1415926535897931e+00;
-  /* #463: @100 = (@100*@6) */
-  w100 *= w006;
-  /* #464: @117 = 4 */
-  w117 = 4.;
-  /* #465: @117 = pow(@94,@117) */
-  w117  = pow(w094,w117);
-  /* #466: @100 = (@100*@117) */
-  w100 *= w117;
-  /* #467: @100 = (@100*@95) */
-  w100 *= w095;
-  /* #468: @115 = (@115/@100) */
-  w115 /= w100;
-  /* #469: @55 = (@55+@115) */
-  w055 += w115;
-  /* #470: @115 = (@15+@20) */
-  w115  = (w015+w020);
-  /* #471: @100 = -10.6667 */
-  w100 = -1.0666666666666666e+01;
-  /* #472: @100 = (@100*@54) */
-  w100 *= w054;
-  /* #473: @100 = (@100*@13) */
-  w100 *= w013;
-  /* #474: @100 = (@100*@92) */
-  w100 *= w092;
-  /* #475: @100 = (@100*@14) */
-  w100 *= w014;
-  /* #476: @100 = (@100*@116) */
-  w100 *= w116;
-  /* #477: @117 = 3.14159 */
-  w117 = 3.1415926535897931e+00;
-  /* #478: @117 = (@117*@6) */
-  w117 *= w006;
-  /* #479: @45 = 4 */
+  /* #457: @116 = -10.6667 */
+  w116 = -1.0666666666666666e+01;
+  /* #458: @116 = (@116*@54) */
+  w116 *= w054;
+  /* #459: @116 = (@116*@13) */
+  w116 *= w013;
+  /* #460: @116 = (@116*@92) */
+  w116 *= w092;
+  /* #461: @116 = (@116*@14) */
+  w116 *= w014;
+  /* #462: @116 = (@116*@79) */
+  w116 *= w079;
+  /* #463: @101 = 3.14159 */
+  w101 = 3.1415926535897931e+00;
+  /* #464: @101 = (@101*@6) */
+  w101 *= w006;
+  /* #465: @118 = 4 */
+  w118 = 4.;
+  /* #466: @118 = pow(@94,@118) */
+  w118  = pow(w094,w118);
+  /* #467: @101 = (@101*@118) */
+  w101 *= w118;
+  /* #468: @101 = (@101*@95) */
+  w101 *= w095;
+  /* #469: @116 = (@116/@101) */
+  w116 /= w101;
+  /* #470: @55 = (@55+@116) */
+  w055 += w116;
+  /* #471: @116 = (@15+@20) */
+  w116  = (w015+w020);
+  /* #472: @101 = -10.6667 */
+  w101 = -1.0666666666666666e+01;
+  /* #473: @101 = (@101*@54) */
+  w101 *= w054;
+  /* #474: @101 = (@101*@13) */
+  w101 *= w013;
+  /* #475: @101 = (@101*@92) */
+  w101 *= w092;
+  /* #476: @101 = (@101*@14) */
+  w101 *= w014;
+  /* #477: @101 = (@101*@117) */
+  w101 *= w117;
+  /* #478: @118 = 3.14159 */
+  w118 = 3.1415926535897931e+00;
+  /* #479: @118 = (@118*@6) */
+  w118 *= w006;
+  /* #480: @45 = 4 */
   w045 = 4.;
-  /* #480: @45 = pow(@94,@45) */
+  /* #481: @45 = pow(@94,@45) */
   w045  = pow(w094,w045);
-  /* #481: @117 = (@117*@45) */
-  w117 *= w045;
-  /* #482: @117 = (@117*@95) */
-  w117 *= w095;
-  /* #483: @100 = (@100/@117) */
-  w100 /= w117;
-  /* #484: @115 = (@115+@100) */
-  w115 += w100;
-  /* #485: {NULL, @100, @117, @45} = mesh_force_motion(@55, @115, @22, @30, @86, @98, @8, @36, @99, @97, @101, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112) */
+  /* #482: @118 = (@118*@45) */
+  w118 *= w045;
+  /* #483: @118 = (@118*@95) */
+  w118 *= w095;
+  /* #484: @101 = (@101/@118) */
+  w101 /= w118;
+  /* #485: @116 = (@116+@101) */
+  w116 += w101;
+  /* #486: {NULL, @101, @118, @45} = mesh_force_motion(@55, @116, @22, @30, @86, @98, @8, @36, @99, @100, @97, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112, @113) */
   arg1[0]=(&w055);
-  arg1[1]=(&w115);
+  arg1[1]=(&w116);
   arg1[2]=(&w022);
   arg1[3]=(&w030);
   arg1[4]=(&w086);
@@ -71465,8 +71999,8 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w099);
-  arg1[9]=(&w097);
-  arg1[10]=(&w101);
+  arg1[9]=(&w100);
+  arg1[10]=(&w097);
   arg1[11]=(&w102);
   arg1[12]=(&w103);
   arg1[13]=(&w104);
@@ -71478,45 +72012,46 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w110);
   arg1[20]=(&w111);
   arg1[21]=(&w112);
+  arg1[22]=(&w113);
   res1[0]=0;
-  res1[1]=(&w100);
-  res1[2]=(&w117);
+  res1[1]=(&w101);
+  res1[2]=(&w118);
   res1[3]=(&w045);
   if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
-  /* #486: {@55, @115} = shaft_deflection_motion(@79, @116, @100, @117, @13, @6, @54, @94, @95) */
+  /* #487: {@55, @116} = shaft_deflection_motion(@79, @117, @101, @118, @13, @6, @54, @94, @95) */
   arg1[0]=(&w079);
-  arg1[1]=(&w116);
-  arg1[2]=(&w100);
-  arg1[3]=(&w117);
+  arg1[1]=(&w117);
+  arg1[2]=(&w101);
+  arg1[3]=(&w118);
   arg1[4]=(&w013);
   arg1[5]=(&w006);
   arg1[6]=(&w054);
   arg1[7]=(&w094);
   arg1[8]=(&w095);
   res1[0]=(&w055);
-  res1[1]=(&w115);
+  res1[1]=(&w116);
   if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
-  /* #487: @47 = (@47+@88) */
+  /* #488: @47 = (@47+@88) */
   w047 += w088;
-  /* #488: @47 = (@47+@46) */
+  /* #489: @47 = (@47+@46) */
   w047 += w046;
-  /* #489: @48 = (@48+@42) */
+  /* #490: @48 = (@48+@42) */
   w048 += w042;
-  /* #490: @48 = (@48+@89) */
+  /* #491: @48 = (@48+@89) */
   w048 += w089;
-  /* #491: @49 = (@49+@114) */
-  w049 += w114;
-  /* #492: @49 = (@49+@25) */
+  /* #492: @49 = (@49+@115) */
+  w049 += w115;
+  /* #493: @49 = (@49+@25) */
   w049 += w025;
-  /* #493: @41 = (@41+@28) */
+  /* #494: @41 = (@41+@28) */
   w041 += w028;
-  /* #494: @41 = (@41+@81) */
+  /* #495: @41 = (@41+@81) */
   w041 += w081;
-  /* #495: {@81, @28} = shaft_newton_step(@17, @113, @55, @115, @47, @48, @49, @41, @45, @91, @80, @101, @90) */
+  /* #496: {@81, @28} = shaft_newton_step(@17, @114, @55, @116, @47, @48, @49, @41, @45, @91, @80, @102, @90) */
   arg1[0]=(&w017);
-  arg1[1]=(&w113);
+  arg1[1]=(&w114);
   arg1[2]=(&w055);
-  arg1[3]=(&w115);
+  arg1[3]=(&w116);
   arg1[4]=(&w047);
   arg1[5]=(&w048);
   arg1[6]=(&w049);
@@ -71524,30 +72059,30 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w045);
   arg1[9]=(&w091);
   arg1[10]=(&w080);
-  arg1[11]=(&w101);
+  arg1[11]=(&w102);
   arg1[12]=(&w090);
   res1[0]=(&w081);
   res1[1]=(&w028);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #496: @17 = (@1+@81) */
+  /* #497: @17 = (@1+@81) */
   w017  = (w001+w081);
-  /* #497: @17 = (@17-@2) */
+  /* #498: @17 = (@17-@2) */
   w017 -= w002;
-  /* #498: @17 = (@17+@32) */
+  /* #499: @17 = (@17+@32) */
   w017 += w032;
-  /* #499: @17 = (@17-@11) */
+  /* #500: @17 = (@17-@11) */
   w017 -= w011;
-  /* #500: @113 = (@15+@28) */
-  w113  = (w015+w028);
-  /* #501: @113 = (@113-@16) */
-  w113 -= w016;
-  /* #502: @113 = (@113+@19) */
-  w113 += w019;
-  /* #503: @113 = (@113-@33) */
-  w113 -= w033;
-  /* #504: {@55, @115, @47, @48, @49, @41} = centrifugal_force_motion(@17, @113, @38, @39, @8, @40, @43, @44) */
+  /* #501: @114 = (@15+@28) */
+  w114  = (w015+w028);
+  /* #502: @114 = (@114-@16) */
+  w114 -= w016;
+  /* #503: @114 = (@114+@19) */
+  w114 += w019;
+  /* #504: @114 = (@114-@33) */
+  w114 -= w033;
+  /* #505: {@55, @116, @47, @48, @49, @41} = centrifugal_force_motion(@17, @114, @38, @39, @8, @40, @43, @44) */
   arg1[0]=(&w017);
-  arg1[1]=(&w113);
+  arg1[1]=(&w114);
   arg1[2]=(&w038);
   arg1[3]=(&w039);
   arg1[4]=(&w008);
@@ -71555,51 +72090,51 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w043);
   arg1[7]=(&w044);
   res1[0]=(&w055);
-  res1[1]=(&w115);
+  res1[1]=(&w116);
   res1[2]=(&w047);
   res1[3]=(&w048);
   res1[4]=(&w049);
   res1[5]=(&w041);
   if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
-  /* #505: @17 = (@1+@81) */
+  /* #506: @17 = (@1+@81) */
   w017  = (w001+w081);
-  /* #506: @17 = (@17-@2) */
+  /* #507: @17 = (@17-@2) */
   w017 -= w002;
-  /* #507: @17 = (@17+@32) */
+  /* #508: @17 = (@17+@32) */
   w017 += w032;
-  /* #508: @17 = (@17+@37) */
+  /* #509: @17 = (@17+@37) */
   w017 += w037;
-  /* #509: @17 = (@17-@11) */
+  /* #510: @17 = (@17-@11) */
   w017 -= w011;
-  /* #510: @113 = (@15+@28) */
-  w113  = (w015+w028);
-  /* #511: @113 = (@113-@16) */
-  w113 -= w016;
-  /* #512: @113 = (@113+@19) */
-  w113 += w019;
-  /* #513: @113 = (@113+@50) */
-  w113 += w050;
-  /* #514: @113 = (@113-@33) */
-  w113 -= w033;
-  /* #515: {@45, @25, @114, @89, @42, @46} = rub_force_motion(@17, @113, @8, @43, @51, @52) */
+  /* #511: @114 = (@15+@28) */
+  w114  = (w015+w028);
+  /* #512: @114 = (@114-@16) */
+  w114 -= w016;
+  /* #513: @114 = (@114+@19) */
+  w114 += w019;
+  /* #514: @114 = (@114+@50) */
+  w114 += w050;
+  /* #515: @114 = (@114-@33) */
+  w114 -= w033;
+  /* #516: {@45, @25, @115, @89, @42, @46} = rub_force_motion(@17, @114, @8, @43, @51, @52) */
   arg1[0]=(&w017);
-  arg1[1]=(&w113);
+  arg1[1]=(&w114);
   arg1[2]=(&w008);
   arg1[3]=(&w043);
   arg1[4]=(&w051);
   arg1[5]=(&w052);
   res1[0]=(&w045);
   res1[1]=(&w025);
-  res1[2]=(&w114);
+  res1[2]=(&w115);
   res1[3]=(&w089);
   res1[4]=(&w042);
   res1[5]=(&w046);
   if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
-  /* #516: @55 = (@55+@45) */
+  /* #517: @55 = (@55+@45) */
   w055 += w045;
-  /* #517: {@45, @88, @79, @116, @100, @117} = ump_motion(@17, @113, @36, @8, @43, @53, @82, @83, @84, @85) */
+  /* #518: {@45, @88, @79, @117, @101, @118} = ump_motion(@17, @114, @36, @8, @43, @53, @82, @83, @84, @85) */
   arg1[0]=(&w017);
-  arg1[1]=(&w113);
+  arg1[1]=(&w114);
   arg1[2]=(&w036);
   arg1[3]=(&w008);
   arg1[4]=(&w043);
@@ -71611,79 +72146,79 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=(&w045);
   res1[1]=(&w088);
   res1[2]=(&w079);
-  res1[3]=(&w116);
-  res1[4]=(&w100);
-  res1[5]=(&w117);
+  res1[3]=(&w117);
+  res1[4]=(&w101);
+  res1[5]=(&w118);
   if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
-  /* #518: @55 = (@55+@45) */
+  /* #519: @55 = (@55+@45) */
   w055 += w045;
-  /* #519: @115 = (@115+@25) */
-  w115 += w025;
-  /* #520: @115 = (@115+@88) */
-  w115 += w088;
-  /* #521: @115 = (@115-@87) */
-  w115 -= w087;
-  /* #522: @88 = (@1-@12) */
+  /* #520: @116 = (@116+@25) */
+  w116 += w025;
+  /* #521: @116 = (@116+@88) */
+  w116 += w088;
+  /* #522: @116 = (@116-@87) */
+  w116 -= w087;
+  /* #523: @88 = (@1-@12) */
   w088  = (w001-w012);
-  /* #523: @25 = -10.6667 */
+  /* #524: @25 = -10.6667 */
   w025 = -1.0666666666666666e+01;
-  /* #524: @25 = (@25*@54) */
+  /* #525: @25 = (@25*@54) */
   w025 *= w054;
-  /* #525: @25 = (@25*@13) */
+  /* #526: @25 = (@25*@13) */
   w025 *= w013;
-  /* #526: @25 = (@25*@92) */
+  /* #527: @25 = (@25*@92) */
   w025 *= w092;
-  /* #527: @25 = (@25*@14) */
+  /* #528: @25 = (@25*@14) */
   w025 *= w014;
-  /* #528: @25 = (@25*@55) */
+  /* #529: @25 = (@25*@55) */
   w025 *= w055;
-  /* #529: @45 = 3.14159 */
+  /* #530: @45 = 3.14159 */
   w045 = 3.1415926535897931e+00;
-  /* #530: @45 = (@45*@6) */
+  /* #531: @45 = (@45*@6) */
   w045 *= w006;
-  /* #531: @17 = 4 */
+  /* #532: @17 = 4 */
   w017 = 4.;
-  /* #532: @17 = pow(@94,@17) */
+  /* #533: @17 = pow(@94,@17) */
   w017  = pow(w094,w017);
-  /* #533: @45 = (@45*@17) */
+  /* #534: @45 = (@45*@17) */
   w045 *= w017;
-  /* #534: @45 = (@45*@95) */
+  /* #535: @45 = (@45*@95) */
   w045 *= w095;
-  /* #535: @25 = (@25/@45) */
+  /* #536: @25 = (@25/@45) */
   w025 /= w045;
-  /* #536: @88 = (@88+@25) */
+  /* #537: @88 = (@88+@25) */
   w088 += w025;
-  /* #537: @25 = (@15+@20) */
+  /* #538: @25 = (@15+@20) */
   w025  = (w015+w020);
-  /* #538: @45 = -10.6667 */
+  /* #539: @45 = -10.6667 */
   w045 = -1.0666666666666666e+01;
-  /* #539: @45 = (@45*@54) */
+  /* #540: @45 = (@45*@54) */
   w045 *= w054;
-  /* #540: @45 = (@45*@13) */
+  /* #541: @45 = (@45*@13) */
   w045 *= w013;
-  /* #541: @45 = (@45*@92) */
+  /* #542: @45 = (@45*@92) */
   w045 *= w092;
-  /* #542: @45 = (@45*@14) */
+  /* #543: @45 = (@45*@14) */
   w045 *= w014;
-  /* #543: @45 = (@45*@115) */
-  w045 *= w115;
-  /* #544: @17 = 3.14159 */
+  /* #544: @45 = (@45*@116) */
+  w045 *= w116;
+  /* #545: @17 = 3.14159 */
   w017 = 3.1415926535897931e+00;
-  /* #545: @17 = (@17*@6) */
+  /* #546: @17 = (@17*@6) */
   w017 *= w006;
-  /* #546: @113 = 4 */
-  w113 = 4.;
-  /* #547: @113 = pow(@94,@113) */
-  w113  = pow(w094,w113);
-  /* #548: @17 = (@17*@113) */
-  w017 *= w113;
-  /* #549: @17 = (@17*@95) */
+  /* #547: @114 = 4 */
+  w114 = 4.;
+  /* #548: @114 = pow(@94,@114) */
+  w114  = pow(w094,w114);
+  /* #549: @17 = (@17*@114) */
+  w017 *= w114;
+  /* #550: @17 = (@17*@95) */
   w017 *= w095;
-  /* #550: @45 = (@45/@17) */
+  /* #551: @45 = (@45/@17) */
   w045 /= w017;
-  /* #551: @25 = (@25+@45) */
+  /* #552: @25 = (@25+@45) */
   w025 += w045;
-  /* #552: {NULL, @45, @17, @113} = mesh_force_motion(@88, @25, @22, @30, @86, @98, @8, @36, @99, @97, @101, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112) */
+  /* #553: {NULL, @45, @17, @114} = mesh_force_motion(@88, @25, @22, @30, @86, @98, @8, @36, @99, @100, @97, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112, @113) */
   arg1[0]=(&w088);
   arg1[1]=(&w025);
   arg1[2]=(&w022);
@@ -71693,8 +72228,8 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w099);
-  arg1[9]=(&w097);
-  arg1[10]=(&w101);
+  arg1[9]=(&w100);
+  arg1[10]=(&w097);
   arg1[11]=(&w102);
   arg1[12]=(&w103);
   arg1[13]=(&w104);
@@ -71706,14 +72241,15 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w110);
   arg1[20]=(&w111);
   arg1[21]=(&w112);
+  arg1[22]=(&w113);
   res1[0]=0;
   res1[1]=(&w045);
   res1[2]=(&w017);
-  res1[3]=(&w113);
+  res1[3]=(&w114);
   if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
-  /* #553: {@88, @25} = shaft_deflection_motion(@55, @115, @45, @17, @13, @6, @54, @94, @95) */
+  /* #554: {@88, @25} = shaft_deflection_motion(@55, @116, @45, @17, @13, @6, @54, @94, @95) */
   arg1[0]=(&w055);
-  arg1[1]=(&w115);
+  arg1[1]=(&w116);
   arg1[2]=(&w045);
   arg1[3]=(&w017);
   arg1[4]=(&w013);
@@ -71724,23 +72260,23 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=(&w088);
   res1[1]=(&w025);
   if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
-  /* #554: @47 = (@47+@114) */
-  w047 += w114;
-  /* #555: @47 = (@47+@79) */
+  /* #555: @47 = (@47+@115) */
+  w047 += w115;
+  /* #556: @47 = (@47+@79) */
   w047 += w079;
-  /* #556: @48 = (@48+@89) */
+  /* #557: @48 = (@48+@89) */
   w048 += w089;
-  /* #557: @48 = (@48+@116) */
-  w048 += w116;
-  /* #558: @49 = (@49+@42) */
+  /* #558: @48 = (@48+@117) */
+  w048 += w117;
+  /* #559: @49 = (@49+@42) */
   w049 += w042;
-  /* #559: @49 = (@49+@100) */
-  w049 += w100;
-  /* #560: @41 = (@41+@46) */
+  /* #560: @49 = (@49+@101) */
+  w049 += w101;
+  /* #561: @41 = (@41+@46) */
   w041 += w046;
-  /* #561: @41 = (@41+@117) */
-  w041 += w117;
-  /* #562: {@117, @46} = shaft_newton_step(@81, @28, @88, @25, @47, @48, @49, @41, @113, @91, @80, @101, @90) */
+  /* #562: @41 = (@41+@118) */
+  w041 += w118;
+  /* #563: {@118, @46} = shaft_newton_step(@81, @28, @88, @25, @47, @48, @49, @41, @114, @91, @80, @102, @90) */
   arg1[0]=(&w081);
   arg1[1]=(&w028);
   arg1[2]=(&w088);
@@ -71749,31 +72285,31 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w048);
   arg1[6]=(&w049);
   arg1[7]=(&w041);
-  arg1[8]=(&w113);
+  arg1[8]=(&w114);
   arg1[9]=(&w091);
   arg1[10]=(&w080);
-  arg1[11]=(&w101);
+  arg1[11]=(&w102);
   arg1[12]=(&w090);
-  res1[0]=(&w117);
+  res1[0]=(&w118);
   res1[1]=(&w046);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #563: @81 = (@1+@117) */
-  w081  = (w001+w117);
-  /* #564: @81 = (@81-@2) */
+  /* #564: @81 = (@1+@118) */
+  w081  = (w001+w118);
+  /* #565: @81 = (@81-@2) */
   w081 -= w002;
-  /* #565: @81 = (@81+@32) */
+  /* #566: @81 = (@81+@32) */
   w081 += w032;
-  /* #566: @81 = (@81-@11) */
+  /* #567: @81 = (@81-@11) */
   w081 -= w011;
-  /* #567: @28 = (@15+@46) */
+  /* #568: @28 = (@15+@46) */
   w028  = (w015+w046);
-  /* #568: @28 = (@28-@16) */
+  /* #569: @28 = (@28-@16) */
   w028 -= w016;
-  /* #569: @28 = (@28+@19) */
+  /* #570: @28 = (@28+@19) */
   w028 += w019;
-  /* #570: @28 = (@28-@33) */
+  /* #571: @28 = (@28-@33) */
   w028 -= w033;
-  /* #571: {@88, @25, @47, @48, @49, @41} = centrifugal_force_motion(@81, @28, @38, @39, @8, @40, @43, @44) */
+  /* #572: {@88, @25, @47, @48, @49, @41} = centrifugal_force_motion(@81, @28, @38, @39, @8, @40, @43, @44) */
   arg1[0]=(&w081);
   arg1[1]=(&w028);
   arg1[2]=(&w038);
@@ -71789,43 +72325,43 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=(&w049);
   res1[5]=(&w041);
   if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
-  /* #572: @81 = (@1+@117) */
-  w081  = (w001+w117);
-  /* #573: @81 = (@81-@2) */
+  /* #573: @81 = (@1+@118) */
+  w081  = (w001+w118);
+  /* #574: @81 = (@81-@2) */
   w081 -= w002;
-  /* #574: @81 = (@81+@32) */
+  /* #575: @81 = (@81+@32) */
   w081 += w032;
-  /* #575: @81 = (@81+@37) */
+  /* #576: @81 = (@81+@37) */
   w081 += w037;
-  /* #576: @81 = (@81-@11) */
+  /* #577: @81 = (@81-@11) */
   w081 -= w011;
-  /* #577: @28 = (@15+@46) */
+  /* #578: @28 = (@15+@46) */
   w028  = (w015+w046);
-  /* #578: @28 = (@28-@16) */
+  /* #579: @28 = (@28-@16) */
   w028 -= w016;
-  /* #579: @28 = (@28+@19) */
+  /* #580: @28 = (@28+@19) */
   w028 += w019;
-  /* #580: @28 = (@28+@50) */
+  /* #581: @28 = (@28+@50) */
   w028 += w050;
-  /* #581: @28 = (@28-@33) */
+  /* #582: @28 = (@28-@33) */
   w028 -= w033;
-  /* #582: {@113, @100, @42, @116, @89, @79} = rub_force_motion(@81, @28, @8, @43, @51, @52) */
+  /* #583: {@114, @101, @42, @117, @89, @79} = rub_force_motion(@81, @28, @8, @43, @51, @52) */
   arg1[0]=(&w081);
   arg1[1]=(&w028);
   arg1[2]=(&w008);
   arg1[3]=(&w043);
   arg1[4]=(&w051);
   arg1[5]=(&w052);
-  res1[0]=(&w113);
-  res1[1]=(&w100);
+  res1[0]=(&w114);
+  res1[1]=(&w101);
   res1[2]=(&w042);
-  res1[3]=(&w116);
+  res1[3]=(&w117);
   res1[4]=(&w089);
   res1[5]=(&w079);
   if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
-  /* #583: @88 = (@88+@113) */
-  w088 += w113;
-  /* #584: {@113, @114, @55, @115, @45, @17} = ump_motion(@81, @28, @36, @8, @43, @53, @82, @83, @84, @85) */
+  /* #584: @88 = (@88+@114) */
+  w088 += w114;
+  /* #585: {@114, @115, @55, @116, @45, @17} = ump_motion(@81, @28, @36, @8, @43, @53, @82, @83, @84, @85) */
   arg1[0]=(&w081);
   arg1[1]=(&w028);
   arg1[2]=(&w036);
@@ -71836,84 +72372,84 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w083);
   arg1[8]=(&w084);
   arg1[9]=(&w085);
-  res1[0]=(&w113);
-  res1[1]=(&w114);
+  res1[0]=(&w114);
+  res1[1]=(&w115);
   res1[2]=(&w055);
-  res1[3]=(&w115);
+  res1[3]=(&w116);
   res1[4]=(&w045);
   res1[5]=(&w017);
   if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
-  /* #585: @88 = (@88+@113) */
-  w088 += w113;
-  /* #586: @25 = (@25+@100) */
-  w025 += w100;
-  /* #587: @25 = (@25+@114) */
-  w025 += w114;
-  /* #588: @25 = (@25-@87) */
+  /* #586: @88 = (@88+@114) */
+  w088 += w114;
+  /* #587: @25 = (@25+@101) */
+  w025 += w101;
+  /* #588: @25 = (@25+@115) */
+  w025 += w115;
+  /* #589: @25 = (@25-@87) */
   w025 -= w087;
-  /* #589: @114 = (@1-@12) */
-  w114  = (w001-w012);
-  /* #590: @100 = -10.6667 */
-  w100 = -1.0666666666666666e+01;
-  /* #591: @100 = (@100*@54) */
-  w100 *= w054;
-  /* #592: @100 = (@100*@13) */
-  w100 *= w013;
-  /* #593: @100 = (@100*@92) */
-  w100 *= w092;
-  /* #594: @100 = (@100*@14) */
-  w100 *= w014;
-  /* #595: @100 = (@100*@88) */
-  w100 *= w088;
-  /* #596: @113 = 3.14159 */
-  w113 = 3.1415926535897931e+00;
-  /* #597: @113 = (@113*@6) */
-  w113 *= w006;
-  /* #598: @81 = 4 */
+  /* #590: @115 = (@1-@12) */
+  w115  = (w001-w012);
+  /* #591: @101 = -10.6667 */
+  w101 = -1.0666666666666666e+01;
+  /* #592: @101 = (@101*@54) */
+  w101 *= w054;
+  /* #593: @101 = (@101*@13) */
+  w101 *= w013;
+  /* #594: @101 = (@101*@92) */
+  w101 *= w092;
+  /* #595: @101 = (@101*@14) */
+  w101 *= w014;
+  /* #596: @101 = (@101*@88) */
+  w101 *= w088;
+  /* #597: @114 = 3.14159 */
+  w114 = 3.1415926535897931e+00;
+  /* #598: @114 = (@114*@6) */
+  w114 *= w006;
+  /* #599: @81 = 4 */
   w081 = 4.;
-  /* #599: @81 = pow(@94,@81) */
+  /* #600: @81 = pow(@94,@81) */
   w081  = pow(w094,w081);
-  /* #600: @113 = (@113*@81) */
-  w113 *= w081;
-  /* #601: @113 = (@113*@95) */
-  w113 *= w095;
-  /* #602: @100 = (@100/@113) */
-  w100 /= w113;
-  /* #603: @114 = (@114+@100) */
-  w114 += w100;
-  /* #604: @100 = (@15+@20) */
-  w100  = (w015+w020);
-  /* #605: @113 = -10.6667 */
-  w113 = -1.0666666666666666e+01;
-  /* #606: @113 = (@113*@54) */
-  w113 *= w054;
-  /* #607: @113 = (@113*@13) */
-  w113 *= w013;
-  /* #608: @113 = (@113*@92) */
-  w113 *= w092;
-  /* #609: @113 = (@113*@14) */
-  w113 *= w014;
-  /* #610: @113 = (@113*@25) */
-  w113 *= w025;
-  /* #611: @81 = 3.14159 */
+  /* #601: @114 = (@114*@81) */
+  w114 *= w081;
+  /* #602: @114 = (@114*@95) */
+  w114 *= w095;
+  /* #603: @101 = (@101/@114) */
+  w101 /= w114;
+  /* #604: @115 = (@115+@101) */
+  w115 += w101;
+  /* #605: @101 = (@15+@20) */
+  w101  = (w015+w020);
+  /* #606: @114 = -10.6667 */
+  w114 = -1.0666666666666666e+01;
+  /* #607: @114 = (@114*@54) */
+  w114 *= w054;
+  /* #608: @114 = (@114*@13) */
+  w114 *= w013;
+  /* #609: @114 = (@114*@92) */
+  w114 *= w092;
+  /* #610: @114 = (@114*@14) */
+  w114 *= w014;
+  /* #611: @114 = (@114*@25) */
+  w114 *= w025;
+  /* #612: @81 = 3.14159 */
   w081 = 3.1415926535897931e+00;
-  /* #612: @81 = (@81*@6) */
+  /* #613: @81 = (@81*@6) */
   w081 *= w006;
-  /* #613: @28 = 4 */
+  /* #614: @28 = 4 */
   w028 = 4.;
-  /* #614: @28 = pow(@94,@28) */
+  /* #615: @28 = pow(@94,@28) */
   w028  = pow(w094,w028);
-  /* #615: @81 = (@81*@28) */
+  /* #616: @81 = (@81*@28) */
   w081 *= w028;
-  /* #616: @81 = (@81*@95) */
+  /* #617: @81 = (@81*@95) */
   w081 *= w095;
-  /* #617: @113 = (@113/@81) */
-  w113 /= w081;
-  /* #618: @100 = (@100+@113) */
-  w100 += w113;
-  /* #619: {NULL, @113, @81, @28} = mesh_force_motion(@114, @100, @22, @30, @86, @98, @8, @36, @99, @97, @101, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112) */
-  arg1[0]=(&w114);
-  arg1[1]=(&w100);
+  /* #618: @114 = (@114/@81) */
+  w114 /= w081;
+  /* #619: @101 = (@101+@114) */
+  w101 += w114;
+  /* #620: {NULL, @114, @81, @28} = mesh_force_motion(@115, @101, @22, @30, @86, @98, @8, @36, @99, @100, @97, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112, @113) */
+  arg1[0]=(&w115);
+  arg1[1]=(&w101);
   arg1[2]=(&w022);
   arg1[3]=(&w030);
   arg1[4]=(&w086);
@@ -71921,8 +72457,8 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w099);
-  arg1[9]=(&w097);
-  arg1[10]=(&w101);
+  arg1[9]=(&w100);
+  arg1[10]=(&w097);
   arg1[11]=(&w102);
   arg1[12]=(&w103);
   arg1[13]=(&w104);
@@ -71934,45 +72470,46 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w110);
   arg1[20]=(&w111);
   arg1[21]=(&w112);
+  arg1[22]=(&w113);
   res1[0]=0;
-  res1[1]=(&w113);
+  res1[1]=(&w114);
   res1[2]=(&w081);
   res1[3]=(&w028);
   if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
-  /* #620: {@114, @100} = shaft_deflection_motion(@88, @25, @113, @81, @13, @6, @54, @94, @95) */
+  /* #621: {@115, @101} = shaft_deflection_motion(@88, @25, @114, @81, @13, @6, @54, @94, @95) */
   arg1[0]=(&w088);
   arg1[1]=(&w025);
-  arg1[2]=(&w113);
+  arg1[2]=(&w114);
   arg1[3]=(&w081);
   arg1[4]=(&w013);
   arg1[5]=(&w006);
   arg1[6]=(&w054);
   arg1[7]=(&w094);
   arg1[8]=(&w095);
-  res1[0]=(&w114);
-  res1[1]=(&w100);
+  res1[0]=(&w115);
+  res1[1]=(&w101);
   if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
-  /* #621: @47 = (@47+@42) */
+  /* #622: @47 = (@47+@42) */
   w047 += w042;
-  /* #622: @47 = (@47+@55) */
+  /* #623: @47 = (@47+@55) */
   w047 += w055;
-  /* #623: @48 = (@48+@116) */
+  /* #624: @48 = (@48+@117) */
+  w048 += w117;
+  /* #625: @48 = (@48+@116) */
   w048 += w116;
-  /* #624: @48 = (@48+@115) */
-  w048 += w115;
-  /* #625: @49 = (@49+@89) */
+  /* #626: @49 = (@49+@89) */
   w049 += w089;
-  /* #626: @49 = (@49+@45) */
+  /* #627: @49 = (@49+@45) */
   w049 += w045;
-  /* #627: @41 = (@41+@79) */
+  /* #628: @41 = (@41+@79) */
   w041 += w079;
-  /* #628: @41 = (@41+@17) */
+  /* #629: @41 = (@41+@17) */
   w041 += w017;
-  /* #629: {@17, @79} = shaft_newton_step(@117, @46, @114, @100, @47, @48, @49, @41, @28, @91, @80, @101, @90) */
-  arg1[0]=(&w117);
+  /* #630: {@17, @79} = shaft_newton_step(@118, @46, @115, @101, @47, @48, @49, @41, @28, @91, @80, @102, @90) */
+  arg1[0]=(&w118);
   arg1[1]=(&w046);
-  arg1[2]=(&w114);
-  arg1[3]=(&w100);
+  arg1[2]=(&w115);
+  arg1[3]=(&w101);
   arg1[4]=(&w047);
   arg1[5]=(&w048);
   arg1[6]=(&w049);
@@ -71980,29 +72517,29 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w028);
   arg1[9]=(&w091);
   arg1[10]=(&w080);
-  arg1[11]=(&w101);
+  arg1[11]=(&w102);
   arg1[12]=(&w090);
   res1[0]=(&w017);
   res1[1]=(&w079);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #630: @117 = (@1+@17) */
-  w117  = (w001+w017);
-  /* #631: @117 = (@117-@2) */
-  w117 -= w002;
-  /* #632: @117 = (@117+@32) */
-  w117 += w032;
-  /* #633: @117 = (@117-@11) */
-  w117 -= w011;
-  /* #634: @46 = (@15+@79) */
+  /* #631: @118 = (@1+@17) */
+  w118  = (w001+w017);
+  /* #632: @118 = (@118-@2) */
+  w118 -= w002;
+  /* #633: @118 = (@118+@32) */
+  w118 += w032;
+  /* #634: @118 = (@118-@11) */
+  w118 -= w011;
+  /* #635: @46 = (@15+@79) */
   w046  = (w015+w079);
-  /* #635: @46 = (@46-@16) */
+  /* #636: @46 = (@46-@16) */
   w046 -= w016;
-  /* #636: @46 = (@46+@19) */
+  /* #637: @46 = (@46+@19) */
   w046 += w019;
-  /* #637: @46 = (@46-@33) */
+  /* #638: @46 = (@46-@33) */
   w046 -= w033;
-  /* #638: {@114, @100, NULL, NULL, NULL, NULL} = centrifugal_force_motion(@117, @46, @38, @39, @8, @40, @43, @44) */
-  arg1[0]=(&w117);
+  /* #639: {@115, @101, NULL, NULL, NULL, NULL} = centrifugal_force_motion(@118, @46, @38, @39, @8, @40, @43, @44) */
+  arg1[0]=(&w118);
   arg1[1]=(&w046);
   arg1[2]=(&w038);
   arg1[3]=(&w039);
@@ -72010,48 +72547,48 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w040);
   arg1[6]=(&w043);
   arg1[7]=(&w044);
-  res1[0]=(&w114);
-  res1[1]=(&w100);
+  res1[0]=(&w115);
+  res1[1]=(&w101);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
   res1[5]=0;
   if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
-  /* #639: @3 = (@3+@114) */
-  w003 += w114;
-  /* #640: @12 = (@1-@12) */
+  /* #640: @3 = (@3+@115) */
+  w003 += w115;
+  /* #641: @12 = (@1-@12) */
   w012  = (w001-w012);
-  /* #641: @117 = -10.6667 */
-  w117 = -1.0666666666666666e+01;
-  /* #642: @117 = (@117*@54) */
-  w117 *= w054;
-  /* #643: @117 = (@117*@13) */
-  w117 *= w013;
-  /* #644: @117 = (@117*@92) */
-  w117 *= w092;
-  /* #645: @117 = (@117*@14) */
-  w117 *= w014;
-  /* #646: @1 = (@1+@17) */
+  /* #642: @118 = -10.6667 */
+  w118 = -1.0666666666666666e+01;
+  /* #643: @118 = (@118*@54) */
+  w118 *= w054;
+  /* #644: @118 = (@118*@13) */
+  w118 *= w013;
+  /* #645: @118 = (@118*@92) */
+  w118 *= w092;
+  /* #646: @118 = (@118*@14) */
+  w118 *= w014;
+  /* #647: @1 = (@1+@17) */
   w001 += w017;
-  /* #647: @1 = (@1-@2) */
+  /* #648: @1 = (@1-@2) */
   w001 -= w002;
-  /* #648: @1 = (@1+@32) */
+  /* #649: @1 = (@1+@32) */
   w001 += w032;
-  /* #649: @1 = (@1+@37) */
+  /* #650: @1 = (@1+@37) */
   w001 += w037;
-  /* #650: @1 = (@1-@11) */
+  /* #651: @1 = (@1-@11) */
   w001 -= w011;
-  /* #651: @79 = (@15+@79) */
+  /* #652: @79 = (@15+@79) */
   w079  = (w015+w079);
-  /* #652: @79 = (@79-@16) */
+  /* #653: @79 = (@79-@16) */
   w079 -= w016;
-  /* #653: @79 = (@79+@19) */
+  /* #654: @79 = (@79+@19) */
   w079 += w019;
-  /* #654: @79 = (@79+@50) */
+  /* #655: @79 = (@79+@50) */
   w079 += w050;
-  /* #655: @79 = (@79-@33) */
+  /* #656: @79 = (@79-@33) */
   w079 -= w033;
-  /* #656: {@33, @50, NULL, NULL, NULL, NULL} = rub_force_motion(@1, @79, @8, @43, @51, @52) */
+  /* #657: {@33, @50, NULL, NULL, NULL, NULL} = rub_force_motion(@1, @79, @8, @43, @51, @52) */
   arg1[0]=(&w001);
   arg1[1]=(&w079);
   arg1[2]=(&w008);
@@ -72065,9 +72602,9 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=0;
   res1[5]=0;
   if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
-  /* #657: @114 = (@114+@33) */
-  w114 += w033;
-  /* #658: {@51, @52, NULL, NULL, NULL, NULL} = ump_motion(@1, @79, @36, @8, @43, @53, @82, @83, @84, @85) */
+  /* #658: @115 = (@115+@33) */
+  w115 += w033;
+  /* #659: {@51, @52, NULL, NULL, NULL, NULL} = ump_motion(@1, @79, @36, @8, @43, @53, @82, @83, @84, @85) */
   arg1[0]=(&w001);
   arg1[1]=(&w079);
   arg1[2]=(&w036);
@@ -72085,63 +72622,63 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=0;
   res1[5]=0;
   if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
-  /* #659: @114 = (@114+@51) */
-  w114 += w051;
-  /* #660: @117 = (@117*@114) */
-  w117 *= w114;
-  /* #661: @114 = 3.14159 */
-  w114 = 3.1415926535897931e+00;
-  /* #662: @114 = (@114*@6) */
-  w114 *= w006;
-  /* #663: @1 = 4 */
+  /* #660: @115 = (@115+@51) */
+  w115 += w051;
+  /* #661: @118 = (@118*@115) */
+  w118 *= w115;
+  /* #662: @115 = 3.14159 */
+  w115 = 3.1415926535897931e+00;
+  /* #663: @115 = (@115*@6) */
+  w115 *= w006;
+  /* #664: @1 = 4 */
   w001 = 4.;
-  /* #664: @1 = pow(@94,@1) */
+  /* #665: @1 = pow(@94,@1) */
   w001  = pow(w094,w001);
-  /* #665: @114 = (@114*@1) */
-  w114 *= w001;
-  /* #666: @114 = (@114*@95) */
-  w114 *= w095;
-  /* #667: @117 = (@117/@114) */
-  w117 /= w114;
-  /* #668: @12 = (@12+@117) */
-  w012 += w117;
-  /* #669: @15 = (@15+@20) */
+  /* #666: @115 = (@115*@1) */
+  w115 *= w001;
+  /* #667: @115 = (@115*@95) */
+  w115 *= w095;
+  /* #668: @118 = (@118/@115) */
+  w118 /= w115;
+  /* #669: @12 = (@12+@118) */
+  w012 += w118;
+  /* #670: @15 = (@15+@20) */
   w015 += w020;
-  /* #670: @20 = -10.6667 */
+  /* #671: @20 = -10.6667 */
   w020 = -1.0666666666666666e+01;
-  /* #671: @20 = (@20*@54) */
+  /* #672: @20 = (@20*@54) */
   w020 *= w054;
-  /* #672: @20 = (@20*@13) */
+  /* #673: @20 = (@20*@13) */
   w020 *= w013;
-  /* #673: @20 = (@20*@92) */
+  /* #674: @20 = (@20*@92) */
   w020 *= w092;
-  /* #674: @20 = (@20*@14) */
+  /* #675: @20 = (@20*@14) */
   w020 *= w014;
-  /* #675: @14 = (@100+@50) */
-  w014  = (w100+w050);
-  /* #676: @14 = (@14+@52) */
+  /* #676: @14 = (@101+@50) */
+  w014  = (w101+w050);
+  /* #677: @14 = (@14+@52) */
   w014 += w052;
-  /* #677: @14 = (@14-@87) */
+  /* #678: @14 = (@14-@87) */
   w014 -= w087;
-  /* #678: @20 = (@20*@14) */
+  /* #679: @20 = (@20*@14) */
   w020 *= w014;
-  /* #679: @14 = 3.14159 */
+  /* #680: @14 = 3.14159 */
   w014 = 3.1415926535897931e+00;
-  /* #680: @14 = (@14*@6) */
+  /* #681: @14 = (@14*@6) */
   w014 *= w006;
-  /* #681: @92 = 4 */
+  /* #682: @92 = 4 */
   w092 = 4.;
-  /* #682: @94 = pow(@94,@92) */
+  /* #683: @94 = pow(@94,@92) */
   w094  = pow(w094,w092);
-  /* #683: @14 = (@14*@94) */
+  /* #684: @14 = (@14*@94) */
   w014 *= w094;
-  /* #684: @14 = (@14*@95) */
+  /* #685: @14 = (@14*@95) */
   w014 *= w095;
-  /* #685: @20 = (@20/@14) */
+  /* #686: @20 = (@20/@14) */
   w020 /= w014;
-  /* #686: @15 = (@15+@20) */
+  /* #687: @15 = (@15+@20) */
   w015 += w020;
-  /* #687: {@20, @14, @95, NULL} = mesh_force_motion(@12, @15, @22, @30, @86, @98, @8, @36, @99, @97, @101, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112) */
+  /* #688: {@20, @14, @95, NULL} = mesh_force_motion(@12, @15, @22, @30, @86, @98, @8, @36, @99, @100, @97, @102, @103, @104, @105, @106, @107, @108, @109, @110, @111, @112, @113) */
   arg1[0]=(&w012);
   arg1[1]=(&w015);
   arg1[2]=(&w022);
@@ -72151,8 +72688,8 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w099);
-  arg1[9]=(&w097);
-  arg1[10]=(&w101);
+  arg1[9]=(&w100);
+  arg1[10]=(&w097);
   arg1[11]=(&w102);
   arg1[12]=(&w103);
   arg1[13]=(&w104);
@@ -72164,290 +72701,291 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w110);
   arg1[20]=(&w111);
   arg1[21]=(&w112);
+  arg1[22]=(&w113);
   res1[0]=(&w020);
   res1[1]=(&w014);
   res1[2]=(&w095);
   res1[3]=0;
   if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
-  /* #688: @3 = (@3+@14) */
+  /* #689: @3 = (@3+@14) */
   w003 += w014;
-  /* #689: @3 = (@3+@33) */
+  /* #690: @3 = (@3+@33) */
   w003 += w033;
-  /* #690: @3 = (@3+@51) */
+  /* #691: @3 = (@3+@51) */
   w003 += w051;
-  /* #691: @12 = (@66+@57) */
+  /* #692: @12 = (@66+@57) */
   w012  = (w066+w057);
-  /* #692: @12 = (@12+@100) */
-  w012 += w100;
-  /* #693: @12 = (@12+@95) */
+  /* #693: @12 = (@12+@101) */
+  w012 += w101;
+  /* #694: @12 = (@12+@95) */
   w012 += w095;
-  /* #694: @12 = (@12+@50) */
+  /* #695: @12 = (@12+@50) */
   w012 += w050;
-  /* #695: @12 = (@12+@52) */
+  /* #696: @12 = (@12+@52) */
   w012 += w052;
-  /* #696: @12 = (@12-@87) */
+  /* #697: @12 = (@12-@87) */
   w012 -= w087;
-  /* #697: @87 = (@66*@6) */
+  /* #698: @87 = (@66*@6) */
   w087  = (w066*w006);
-  /* #698: @100 = (@6*@95) */
-  w100  = (w006*w095);
-  /* #699: @87 = (@87+@100) */
-  w087 += w100;
-  /* #700: @100 = (@95*@54) */
-  w100  = (w095*w054);
-  /* #701: @87 = (@87+@100) */
-  w087 += w100;
-  /* #702: @100 = (@66*@13) */
-  w100  = (w066*w013);
-  /* #703: @87 = (@87-@100) */
-  w087 -= w100;
-  /* #704: @100 = (@57*@13) */
-  w100  = (w057*w013);
-  /* #705: @87 = (@87-@100) */
-  w087 -= w100;
-  /* #706: @95 = (@95*@13) */
+  /* #699: @101 = (@6*@95) */
+  w101  = (w006*w095);
+  /* #700: @87 = (@87+@101) */
+  w087 += w101;
+  /* #701: @101 = (@95*@54) */
+  w101  = (w095*w054);
+  /* #702: @87 = (@87+@101) */
+  w087 += w101;
+  /* #703: @101 = (@66*@13) */
+  w101  = (w066*w013);
+  /* #704: @87 = (@87-@101) */
+  w087 -= w101;
+  /* #705: @101 = (@57*@13) */
+  w101  = (w057*w013);
+  /* #706: @87 = (@87-@101) */
+  w087 -= w101;
+  /* #707: @95 = (@95*@13) */
   w095 *= w013;
-  /* #707: @87 = (@87-@95) */
+  /* #708: @87 = (@87-@95) */
   w087 -= w095;
-  /* #708: @95 = @5[1] */
+  /* #709: @95 = @5[1] */
   w095 = wr005[1];
-  /* #709: @100 = (@95*@8) */
-  w100  = (w095*w008);
-  /* #710: @100 = (@100*@29) */
-  w100 *= w029;
-  /* #711: @87 = (@87+@100) */
-  w087 += w100;
-  /* #712: @100 = (@65*@13) */
-  w100  = (w065*w013);
-  /* #713: @29 = (@56*@13) */
+  /* #710: @101 = (@95*@8) */
+  w101  = (w095*w008);
+  /* #711: @101 = (@101*@29) */
+  w101 *= w029;
+  /* #712: @87 = (@87+@101) */
+  w087 += w101;
+  /* #713: @101 = (@65*@13) */
+  w101  = (w065*w013);
+  /* #714: @29 = (@56*@13) */
   w029  = (w056*w013);
-  /* #714: @100 = (@100+@29) */
-  w100 += w029;
-  /* #715: @29 = (@14*@13) */
+  /* #715: @101 = (@101+@29) */
+  w101 += w029;
+  /* #716: @29 = (@14*@13) */
   w029  = (w014*w013);
-  /* #716: @100 = (@100+@29) */
-  w100 += w029;
-  /* #717: @29 = (@65*@6) */
+  /* #717: @101 = (@101+@29) */
+  w101 += w029;
+  /* #718: @29 = (@65*@6) */
   w029  = (w065*w006);
-  /* #718: @100 = (@100-@29) */
-  w100 -= w029;
-  /* #719: @29 = (@6*@14) */
+  /* #719: @101 = (@101-@29) */
+  w101 -= w029;
+  /* #720: @29 = (@6*@14) */
   w029  = (w006*w014);
-  /* #720: @100 = (@100-@29) */
-  w100 -= w029;
-  /* #721: @14 = (@14*@54) */
+  /* #721: @101 = (@101-@29) */
+  w101 -= w029;
+  /* #722: @14 = (@14*@54) */
   w014 *= w054;
-  /* #722: @100 = (@100-@14) */
-  w100 -= w014;
-  /* #723: @95 = (@95*@34) */
+  /* #723: @101 = (@101-@14) */
+  w101 -= w014;
+  /* #724: @95 = (@95*@34) */
   w095 *= w034;
-  /* #724: @95 = (@95*@8) */
+  /* #725: @95 = (@95*@8) */
   w095 *= w008;
-  /* #725: @100 = (@100-@95) */
-  w100 -= w095;
-  /* #726: @95 = @5[31] */
+  /* #726: @101 = (@101-@95) */
+  w101 -= w095;
+  /* #727: @95 = @5[31] */
   w095 = wr005[31];
-  /* #727: @24 = (@24*@95) */
+  /* #728: @24 = (@24*@95) */
   w024 *= w095;
-  /* #728: @95 = @5[26] */
+  /* #729: @95 = @5[26] */
   w095 = wr005[26];
-  /* #729: @2 = (@2*@95) */
+  /* #730: @2 = (@2*@95) */
   w002 *= w095;
-  /* #730: @95 = (@56+@65) */
+  /* #731: @95 = (@56+@65) */
   w095  = (w056+w065);
-  /* #731: @95 = (@33+@95) */
+  /* #732: @95 = (@33+@95) */
   w095  = (w033+w095);
-  /* #732: @95 = (@51+@95) */
+  /* #733: @95 = (@51+@95) */
   w095  = (w051+w095);
-  /* #733: @2 = (@2+@95) */
+  /* #734: @2 = (@2+@95) */
   w002 += w095;
-  /* #734: @24 = (@24+@2) */
+  /* #735: @24 = (@24+@2) */
   w024 += w002;
-  /* #735: @24 = (-@24) */
+  /* #736: @24 = (-@24) */
   w024 = (- w024 );
-  /* #736: @2 = @5[32] */
+  /* #737: @2 = @5[32] */
   w002 = wr005[32];
-  /* #737: @31 = (@31*@2) */
+  /* #738: @31 = (@31*@2) */
   w031 *= w002;
-  /* #738: @2 = @5[27] */
+  /* #739: @2 = @5[27] */
   w002 = wr005[27];
-  /* #739: @16 = (@16*@2) */
+  /* #740: @16 = (@16*@2) */
   w016 *= w002;
-  /* #740: @2 = @5[19] */
+  /* #741: @2 = @5[19] */
   w002 = wr005[19];
-  /* #741: @44 = (@44*@2) */
+  /* #742: @44 = (@44*@2) */
   w044 *= w002;
-  /* #742: @95 = (@57+@66) */
+  /* #743: @95 = (@57+@66) */
   w095  = (w057+w066);
-  /* #743: @95 = (@50+@95) */
+  /* #744: @95 = (@50+@95) */
   w095  = (w050+w095);
-  /* #744: @95 = (@52+@95) */
+  /* #745: @95 = (@52+@95) */
   w095  = (w052+w095);
-  /* #745: @44 = (@44+@95) */
+  /* #746: @44 = (@44+@95) */
   w044 += w095;
-  /* #746: @16 = (@16+@44) */
+  /* #747: @16 = (@16+@44) */
   w016 += w044;
-  /* #747: @31 = (@31+@16) */
+  /* #748: @31 = (@31+@16) */
   w031 += w016;
-  /* #748: @31 = (-@31) */
+  /* #749: @31 = (-@31) */
   w031 = (- w031 );
-  /* #749: @16 = (@66*@7) */
+  /* #750: @16 = (@66*@7) */
   w016  = (w066*w007);
-  /* #750: @44 = (@57*@7) */
+  /* #751: @44 = (@57*@7) */
   w044  = (w057*w007);
-  /* #751: @16 = (@16+@44) */
+  /* #752: @16 = (@16+@44) */
   w016 += w044;
-  /* #752: @44 = (@7*@50) */
+  /* #753: @44 = (@7*@50) */
   w044  = (w007*w050);
-  /* #753: @16 = (@16+@44) */
+  /* #754: @16 = (@16+@44) */
   w016 += w044;
-  /* #754: @44 = (@7*@52) */
+  /* #755: @44 = (@7*@52) */
   w044  = (w007*w052);
-  /* #755: @16 = (@16+@44) */
+  /* #756: @16 = (@16+@44) */
   w016 += w044;
-  /* #756: @44 = (@66*@6) */
+  /* #757: @44 = (@66*@6) */
   w044  = (w066*w006);
-  /* #757: @16 = (@16-@44) */
+  /* #758: @16 = (@16-@44) */
   w016 -= w044;
-  /* #758: @44 = @5[28] */
+  /* #759: @44 = @5[28] */
   w044 = wr005[28];
-  /* #759: @21 = (@21*@44) */
+  /* #760: @21 = (@21*@44) */
   w021 *= w044;
-  /* #760: @16 = (@16-@21) */
+  /* #761: @16 = (@16-@21) */
   w016 -= w021;
-  /* #761: @21 = @5[33] */
+  /* #762: @21 = @5[33] */
   w021 = wr005[33];
-  /* #762: @35 = (@35*@21) */
+  /* #763: @35 = (@35*@21) */
   w035 *= w021;
-  /* #763: @16 = (@16-@35) */
+  /* #764: @16 = (@16-@35) */
   w016 -= w035;
-  /* #764: @35 = (@13*@50) */
+  /* #765: @35 = (@13*@50) */
   w035  = (w013*w050);
-  /* #765: @16 = (@16-@35) */
+  /* #766: @16 = (@16-@35) */
   w016 -= w035;
-  /* #766: @35 = (@13*@52) */
+  /* #767: @35 = (@13*@52) */
   w035  = (w013*w052);
-  /* #767: @16 = (@16-@35) */
+  /* #768: @16 = (@16-@35) */
   w016 -= w035;
-  /* #768: @66 = (@66*@18) */
+  /* #769: @66 = (@66*@18) */
   w066 *= w018;
-  /* #769: @35 = @5[80] */
+  /* #770: @35 = @5[80] */
   w035 = wr005[80];
-  /* #770: @66 = (@66-@35) */
+  /* #771: @66 = (@66-@35) */
   w066 -= w035;
-  /* #771: @57 = (@57*@18) */
+  /* #772: @57 = (@57*@18) */
   w057 *= w018;
-  /* #772: @66 = (@66+@57) */
+  /* #773: @66 = (@66+@57) */
   w066 += w057;
-  /* #773: @50 = (@18*@50) */
+  /* #774: @50 = (@18*@50) */
   w050  = (w018*w050);
-  /* #774: @66 = (@66+@50) */
+  /* #775: @66 = (@66+@50) */
   w066 += w050;
-  /* #775: @18 = (@18*@52) */
+  /* #776: @18 = (@18*@52) */
   w018 *= w052;
-  /* #776: @66 = (@66+@18) */
+  /* #777: @66 = (@66+@18) */
   w066 += w018;
-  /* #777: @18 = (@65*@9) */
+  /* #778: @18 = (@65*@9) */
   w018  = (w065*w009);
-  /* #778: @66 = (@66-@18) */
+  /* #779: @66 = (@66-@18) */
   w066 -= w018;
-  /* #779: @18 = (@56*@9) */
+  /* #780: @18 = (@56*@9) */
   w018  = (w056*w009);
-  /* #780: @66 = (@66-@18) */
+  /* #781: @66 = (@66-@18) */
   w066 -= w018;
-  /* #781: @18 = (@9*@33) */
+  /* #782: @18 = (@9*@33) */
   w018  = (w009*w033);
-  /* #782: @66 = (@66-@18) */
+  /* #783: @66 = (@66-@18) */
   w066 -= w018;
-  /* #783: @9 = (@9*@51) */
+  /* #784: @9 = (@9*@51) */
   w009 *= w051;
-  /* #784: @66 = (@66-@9) */
+  /* #785: @66 = (@66-@9) */
   w066 -= w009;
-  /* #785: @9 = @5[29] */
+  /* #786: @9 = @5[29] */
   w009 = wr005[29];
-  /* #786: @10 = (@10*@9) */
+  /* #787: @10 = (@10*@9) */
   w010 *= w009;
-  /* #787: @66 = (@66-@10) */
+  /* #788: @66 = (@66-@10) */
   w066 -= w010;
-  /* #788: @10 = @5[34] */
+  /* #789: @10 = @5[34] */
   w010 = wr005[34];
-  /* #789: @27 = (@27*@10) */
+  /* #790: @27 = (@27*@10) */
   w027 *= w010;
-  /* #790: @66 = (@66-@27) */
+  /* #791: @66 = (@66-@27) */
   w066 -= w027;
-  /* #791: @6 = (@65*@6) */
+  /* #792: @6 = (@65*@6) */
   w006  = (w065*w006);
-  /* #792: @27 = (@13*@33) */
+  /* #793: @27 = (@13*@33) */
   w027  = (w013*w033);
-  /* #793: @6 = (@6+@27) */
+  /* #794: @6 = (@6+@27) */
   w006 += w027;
-  /* #794: @13 = (@13*@51) */
+  /* #795: @13 = (@13*@51) */
   w013 *= w051;
-  /* #795: @6 = (@6+@13) */
+  /* #796: @6 = (@6+@13) */
   w006 += w013;
-  /* #796: @65 = (@65*@7) */
+  /* #797: @65 = (@65*@7) */
   w065 *= w007;
-  /* #797: @6 = (@6-@65) */
+  /* #798: @6 = (@6-@65) */
   w006 -= w065;
-  /* #798: @56 = (@56*@7) */
+  /* #799: @56 = (@56*@7) */
   w056 *= w007;
-  /* #799: @6 = (@6-@56) */
+  /* #800: @6 = (@6-@56) */
   w006 -= w056;
-  /* #800: @33 = (@7*@33) */
+  /* #801: @33 = (@7*@33) */
   w033  = (w007*w033);
-  /* #801: @6 = (@6-@33) */
+  /* #802: @6 = (@6-@33) */
   w006 -= w033;
-  /* #802: @7 = (@7*@51) */
+  /* #803: @7 = (@7*@51) */
   w007 *= w051;
-  /* #803: @6 = (@6-@7) */
+  /* #804: @6 = (@6-@7) */
   w006 -= w007;
-  /* #804: @7 = @5[30] */
+  /* #805: @7 = @5[30] */
   w007 = wr005[30];
-  /* #805: @4 = (@4*@7) */
+  /* #806: @4 = (@4*@7) */
   w004 *= w007;
-  /* #806: @6 = (@6-@4) */
+  /* #807: @6 = (@6-@4) */
   w006 -= w004;
-  /* #807: @4 = @5[35] */
+  /* #808: @4 = @5[35] */
   w004 = wr005[35];
-  /* #808: @26 = (@26*@4) */
+  /* #809: @26 = (@26*@4) */
   w026 *= w004;
-  /* #809: @6 = (@6-@26) */
+  /* #810: @6 = (@6-@26) */
   w006 -= w026;
-  /* #810: @35 = (@93*@35) */
+  /* #811: @35 = (@93*@35) */
   w035  = (w093*w035);
-  /* #811: @35 = (@35/@97) */
+  /* #812: @35 = (@35/@97) */
   w035 /= w097;
-  /* #812: @93 = (@93*@20) */
+  /* #813: @93 = (@93*@20) */
   w093 *= w020;
-  /* #813: @93 = (@93*@96) */
+  /* #814: @93 = (@93*@96) */
   w093 *= w096;
-  /* #814: @93 = (@93/@97) */
+  /* #815: @93 = (@93/@97) */
   w093 /= w097;
-  /* #815: @35 = (@35-@93) */
+  /* #816: @35 = (@35-@93) */
   w035 -= w093;
-  /* #816: @23 = vertcat(@3, @12, @87, @100, @24, @31, @16, @66, @6, @35) */
+  /* #817: @23 = vertcat(@3, @12, @87, @101, @24, @31, @16, @66, @6, @35) */
   rr=w023;
   *rr++ = w003;
   *rr++ = w012;
   *rr++ = w087;
-  *rr++ = w100;
+  *rr++ = w101;
   *rr++ = w024;
   *rr++ = w031;
   *rr++ = w016;
   *rr++ = w066;
   *rr++ = w006;
   *rr++ = w035;
-  /* #817: @3 = @5[2] */
+  /* #818: @3 = @5[2] */
   w003 = wr005[2];
-  /* #818: @12 = @5[20] */
+  /* #819: @12 = @5[20] */
   w012 = wr005[20];
-  /* #819: @87 = @5[21] */
+  /* #820: @87 = @5[21] */
   w087 = wr005[21];
-  /* #820: @100 = @5[22] */
-  w100 = wr005[22];
-  /* #821: @24 = @5[82] */
+  /* #821: @101 = @5[22] */
+  w101 = wr005[22];
+  /* #822: @24 = @5[82] */
   w024 = wr005[82];
-  /* #822: @0 = vertcat(@39, @39, @3, @3, @2, @2, @12, @87, @100, @24) */
+  /* #823: @0 = vertcat(@39, @39, @3, @3, @2, @2, @12, @87, @101, @24) */
   rr=w000;
   *rr++ = w039;
   *rr++ = w039;
@@ -72457,35 +72995,35 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w002;
   *rr++ = w012;
   *rr++ = w087;
-  *rr++ = w100;
+  *rr++ = w101;
   *rr++ = w024;
-  /* #823: @23 = (@23/@0) */
+  /* #824: @23 = (@23/@0) */
   for (i=0, rr=w023, cs=w000; i<10; ++i) (*rr++) /= (*cs++);
-  /* #824: output[0][0] = @23 */
+  /* #825: output[0][0] = @23 */
   casadi_copy(w023, 10, res[0]);
-  /* #825: output[1][0] = @73 */
+  /* #826: output[1][0] = @73 */
   casadi_copy(w073, 5, res[1]);
-  /* #826: output[1][1] = @74 */
+  /* #827: output[1][1] = @74 */
   if (res[1]) casadi_copy(w074, 5, res[1]+5);
-  /* #827: output[1][2] = @75 */
+  /* #828: output[1][2] = @75 */
   if (res[1]) casadi_copy(w075, 14, res[1]+10);
-  /* #828: output[1][3] = @76 */
+  /* #829: output[1][3] = @76 */
   if (res[1]) casadi_copy(w076, 14, res[1]+24);
-  /* #829: output[1][4] = @77 */
+  /* #830: output[1][4] = @77 */
   if (res[1]) casadi_copy(w077, 14, res[1]+38);
-  /* #830: output[1][5] = @78 */
+  /* #831: output[1][5] = @78 */
   if (res[1]) casadi_copy(w078, 14, res[1]+52);
-  /* #831: output[1][6] = @67 */
+  /* #832: output[1][6] = @67 */
   if (res[1]) casadi_copy(w067, 5, res[1]+66);
-  /* #832: output[1][7] = @68 */
+  /* #833: output[1][7] = @68 */
   if (res[1]) casadi_copy(w068, 5, res[1]+71);
-  /* #833: output[1][8] = @69 */
+  /* #834: output[1][8] = @69 */
   if (res[1]) casadi_copy(w069, 14, res[1]+76);
-  /* #834: output[1][9] = @70 */
+  /* #835: output[1][9] = @70 */
   if (res[1]) casadi_copy(w070, 14, res[1]+90);
-  /* #835: output[1][10] = @71 */
+  /* #836: output[1][10] = @71 */
   if (res[1]) casadi_copy(w071, 14, res[1]+104);
-  /* #836: output[1][11] = @72 */
+  /* #837: output[1][11] = @72 */
   if (res[1]) casadi_copy(w072, 14, res[1]+118);
   return 0;
 }
@@ -78665,29 +79203,31 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* mesh_force_outputs:(pinion_displacement_x,pinion_displacement_z,pinion_velocity_x,pinion_velocity_z,rotational_transmission_error,rotational_transmission_error_rate,rotor_speed,time,series_compliance,pinion_teeth,pressure_angle,mesh_stiffness_single_pair,mesh_stiffness_double_pair,contact_ratio,mesh_damping,gear_half_backlash,mesh_phase,gear_assembly_error,gear_profile_error_amplitude,gear_profile_error_phase,gear_back_profile_error_amplitude,gear_back_profile_error_phase)->(mesh_force,force_x,force_z,mesh_stiffness,transmission_error,contact_stiffness) */
+/* mesh_force_outputs:(pinion_displacement_x,pinion_displacement_z,pinion_velocity_x,pinion_velocity_z,rotational_transmission_error,rotational_transmission_error_rate,rotor_speed,time,time_step,series_compliance,pinion_teeth,pressure_angle,mesh_stiffness_single_pair,mesh_stiffness_double_pair,contact_ratio,mesh_damping,gear_half_backlash,mesh_phase,gear_assembly_error,gear_profile_error_amplitude,gear_profile_error_phase,gear_back_profile_error_amplitude,gear_back_profile_error_phase)->(mesh_force,force_x,force_z,mesh_stiffness,transmission_error,contact_stiffness) */
 static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44;
   a00=0.;
   a01=arg[4]? arg[4][0] : 0;
-  a02=arg[17]? arg[17][0] : 0;
+  a02=arg[18]? arg[18][0] : 0;
   a03=(a01-a02);
-  a04=arg[15]? arg[15][0] : 0;
+  a04=arg[16]? arg[16][0] : 0;
   a03=(a03-a04);
   a05=arg[0]? arg[0][0] : 0;
-  a06=arg[10]? arg[10][0] : 0;
+  a06=arg[11]? arg[11][0] : 0;
   a07=sin(a06);
   a05=(a05*a07);
   a03=(a03+a05);
-  a08=arg[18]? arg[18][0] : 0;
-  a09=arg[19]? arg[19][0] : 0;
-  a10=arg[9]? arg[9][0] : 0;
+  a08=arg[19]? arg[19][0] : 0;
+  a09=arg[20]? arg[20][0] : 0;
+  a10=arg[10]? arg[10][0] : 0;
   a11=arg[6]? arg[6][0] : 0;
   a12=(a10*a11);
   a13=arg[7]? arg[7][0] : 0;
-  a12=(a12*a13);
-  a09=(a09+a12);
+  a14=(a12*a13);
+  a09=(a09+a14);
   a09=sin(a09);
   a08=(a08*a09);
   a03=(a03-a08);
@@ -78697,94 +79237,219 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a03=(a03-a08);
   a03=casadi_fmax(a00,a03);
   a09=(a00<a03);
-  a14=arg[14]? arg[14][0] : 0;
-  a15=arg[5]? arg[5][0] : 0;
-  a16=arg[2]? arg[2][0] : 0;
-  a16=(a16*a07);
-  a17=(a15+a16);
-  a18=arg[3]? arg[3][0] : 0;
-  a18=(a18*a06);
-  a17=(a17-a18);
-  a17=(a14*a17);
-  a19=(a09?a17:0);
-  a20=1.;
-  a21=arg[16]? arg[16][0] : 0;
-  a22=(a20+a21);
-  a23=5.0000000000000000e-01;
-  a23=(a23*a10);
-  a23=(a23*a11);
-  a23=(a23*a13);
-  a13=3.1415926535897931e+00;
-  a23=(a23/a13);
-  a21=(a21+a23);
-  a21=floor(a21);
-  a22=(a22-a21);
-  a22=(a22+a23);
-  a23=arg[13]? arg[13][0] : 0;
-  a22=(a22<a23);
-  a23=arg[12]? arg[12][0] : 0;
-  a23=(a22?a23:0);
-  a22=(!a22);
-  a21=arg[11]? arg[11][0] : 0;
-  a22=(a22?a21:0);
-  a23=(a23+a22);
-  a22=(a03*a23);
+  a15=arg[15]? arg[15][0] : 0;
+  a16=arg[5]? arg[5][0] : 0;
+  a17=arg[2]? arg[2][0] : 0;
+  a17=(a17*a07);
+  a18=(a16+a17);
+  a19=arg[3]? arg[3][0] : 0;
+  a19=(a19*a06);
+  a18=(a18-a19);
+  a18=(a15*a18);
+  a20=(a09?a18:0);
   a21=arg[8]? arg[8][0] : 0;
-  a13=(a21*a23);
-  a20=(a20+a13);
-  a22=(a22/a20);
-  a19=(a19+a22);
+  a12=casadi_fabs(a12);
+  a22=(a21*a12);
+  a23=3.1415926535897931e+00;
+  a22=(a22/a23);
+  a22=(a00<a22);
+  a24=arg[12]? arg[12][0] : 0;
+  a25=arg[13]? arg[13][0] : 0;
+  a26=(a25-a24);
+  a27=(a13==a00);
+  a28=1.;
+  a29=-1.;
+  a30=arg[14]? arg[14][0] : 0;
+  a31=arg[17]? arg[17][0] : 0;
+  a32=(a30-a31);
+  a33=-5.0000000000000000e-01;
+  a34=(a33*a10);
+  a34=(a34*a11);
+  a34=(a34*a13);
+  a34=(a34/a23);
+  a32=(a32+a34);
+  a35=5.0000000000000000e-01;
+  a10=(a35*a10);
+  a10=(a10*a11);
+  a10=(a10*a13);
+  a10=(a10/a23);
+  a13=(a31+a10);
+  a13=floor(a13);
+  a32=(a32+a13);
+  a11=9.9999999999999998e-201;
+  a21=(a35*a21);
+  a21=(a21*a12);
+  a21=(a21/a23);
+  a11=casadi_fmax(a11,a21);
+  a11=casadi_fmin(a28,a11);
+  a32=(a32/a11);
+  a32=casadi_fmax(a29,a32);
+  a32=casadi_fmin(a28,a32);
+  a21=(2.*a32);
+  a23=casadi_fabs(a32);
+  a12=(a23*a32);
+  a21=(a21-a12);
+  a21=casadi_fmax(a00,a21);
+  a12=(a34-a31);
+  a12=(a12+a13);
+  a12=(a12/a11);
+  a12=casadi_fmax(a29,a12);
+  a12=casadi_fmin(a28,a12);
+  a36=(2.*a12);
+  a37=casadi_fabs(a12);
+  a38=(a37*a12);
+  a36=(a36-a38);
+  a36=casadi_fmax(a00,a36);
+  a38=(a28-a31);
+  a38=(a38+a34);
+  a38=(a38+a13);
+  a38=(a38/a11);
+  a38=casadi_fmax(a29,a38);
+  a38=casadi_fmin(a28,a38);
+  a39=(2.*a38);
+  a40=casadi_fabs(a38);
+  a41=(a40*a38);
+  a39=(a39-a41);
+  a39=casadi_fmax(a00,a39);
+  a36=(a36+a39);
+  a39=(a29-a31);
+  a39=(a39+a34);
+  a39=(a39+a13);
+  a39=(a39/a11);
+  a39=casadi_fmax(a29,a39);
+  a39=casadi_fmin(a28,a39);
+  a41=(2.*a39);
+  a42=casadi_fabs(a39);
+  a43=(a42*a39);
+  a41=(a41-a43);
+  a41=casadi_fmax(a00,a41);
+  a36=(a36+a41);
+  a21=(a21-a36);
+  a36=(a29+a30);
+  a36=(a36-a31);
+  a36=(a36+a34);
+  a36=(a36+a13);
+  a36=(a36/a11);
+  a36=casadi_fmax(a29,a36);
+  a36=casadi_fmin(a28,a36);
+  a41=(2.*a36);
+  a43=casadi_fabs(a36);
+  a44=(a43*a36);
+  a41=(a41-a44);
+  a41=casadi_fmax(a00,a41);
+  a21=(a21+a41);
+  a41=-2.;
+  a41=(a41+a30);
+  a41=(a41-a31);
+  a41=(a41+a34);
+  a41=(a41+a13);
+  a41=(a41/a11);
+  a29=casadi_fmax(a29,a41);
+  a29=casadi_fmin(a28,a29);
+  a41=(2.*a29);
+  a11=casadi_fabs(a29);
+  a34=(a11*a29);
+  a41=(a41-a34);
+  a41=casadi_fmax(a00,a41);
+  a21=(a21+a41);
+  a21=(a27?a21:0);
+  a27=(!a27);
+  a37=(a35*a37);
+  a37=(a37*a12);
+  a12=(a12+a38);
+  a12=(a12+a39);
+  a37=(a37-a12);
+  a40=(a35*a40);
+  a40=(a40*a38);
+  a37=(a37+a40);
+  a35=(a35*a42);
+  a35=(a35*a39);
+  a37=(a37+a35);
+  a23=(a33*a23);
+  a23=(a23*a32);
+  a37=(a37+a23);
+  a43=(a33*a43);
+  a43=(a43*a36);
+  a37=(a37+a43);
+  a33=(a33*a11);
+  a33=(a33*a29);
+  a37=(a37+a33);
+  a37=(a37+a32);
+  a37=(a37+a36);
+  a37=(a37+a29);
+  a27=(a27?a37:0);
+  a21=(a21+a27);
+  a26=(a26*a21);
+  a26=(a24+a26);
+  a26=(a22?a26:0);
+  a22=(!a22);
+  a31=(a28+a31);
+  a31=(a31-a13);
+  a31=(a31+a10);
+  a31=(a31<a30);
+  a25=(a31?a25:0);
+  a31=(!a31);
+  a31=(a31?a24:0);
+  a25=(a25+a31);
+  a22=(a22?a25:0);
+  a26=(a26+a22);
+  a22=(a03*a26);
+  a25=arg[9]? arg[9][0] : 0;
+  a31=(a25*a26);
+  a28=(a28+a31);
+  a22=(a22/a28);
+  a20=(a20+a22);
   a02=(a02+a04);
   a02=(a02+a01);
   a02=(a05-a02);
   a02=(a02+a08);
-  a04=arg[20]? arg[20][0] : 0;
-  a13=arg[21]? arg[21][0] : 0;
-  a13=(a13+a12);
-  a13=sin(a13);
-  a04=(a04*a13);
+  a04=arg[21]? arg[21][0] : 0;
+  a31=arg[22]? arg[22][0] : 0;
+  a31=(a31+a14);
+  a31=sin(a31);
+  a04=(a04*a31);
   a02=(a02-a04);
   a02=casadi_fmax(a00,a02);
   a00=(a00<a02);
-  a16=(a16-a15);
-  a16=(a16+a18);
-  a14=(a14*a16);
-  a16=(-a14);
-  a16=(a00?a16:0);
-  a19=(a19+a16);
-  a02=(a02*a23);
-  a02=(a02/a20);
-  a19=(a19-a02);
-  if (res[0]!=0) res[0][0]=a19;
-  a17=(-a17);
-  a17=(a09?a17:0);
-  a17=(a17-a22);
-  a22=(a17*a07);
-  a00=(a00?a14:0);
+  a17=(a17-a16);
+  a17=(a17+a19);
+  a15=(a15*a17);
+  a17=(-a15);
+  a17=(a00?a17:0);
+  a20=(a20+a17);
+  a02=(a02*a26);
+  a02=(a02/a28);
+  a20=(a20-a02);
+  if (res[0]!=0) res[0][0]=a20;
+  a18=(-a18);
+  a18=(a09?a18:0);
+  a18=(a18-a22);
+  a22=(a18*a07);
+  a00=(a00?a15:0);
   a00=(a00+a02);
   a07=(a00*a07);
   a22=(a22-a07);
   if (res[1]!=0) res[1][0]=a22;
   a00=(a00*a06);
-  a17=(a17*a06);
-  a00=(a00+a17);
+  a18=(a18*a06);
+  a00=(a00+a18);
   a00=(-a00);
   if (res[2]!=0) res[2][0]=a00;
-  if (res[3]!=0) res[3][0]=a23;
+  if (res[3]!=0) res[3][0]=a26;
   a01=(a01+a05);
   a01=(a01-a08);
-  a21=(a21*a03);
-  a21=(a21*a23);
-  a21=(a21/a20);
-  a01=(a01-a21);
+  a25=(a25*a03);
+  a25=(a25*a26);
+  a25=(a25/a28);
+  a01=(a01-a25);
   if (res[4]!=0) res[4][0]=a01;
-  a09=(a09?a23:0);
-  a09=(a09/a20);
+  a09=(a09?a26:0);
+  a09=(a09/a28);
   if (res[5]!=0) res[5][0]=a09;
   return 0;
 }
 
-/* outputs_warm:(q[10],q_dot[10],time,parameters[89],solver_memory[132])->(y[181]) */
+/* outputs_warm:(q[10],q_dot[10],time,parameters[90],solver_memory[132])->(y[181]) */
 static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *rr, w01, w02, w03, w05, w06, w07, w08, w09, w10, w11;
   casadi_real w12, w13, w14, w15, w16, w17, w18, w20, w21, w22, w23, w24;
@@ -78793,7 +79458,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_real w49, w50, w51, *w55=w+312, *w56=w+326, *w57=w+340, *w58=w+354, w59, w60, *w61=w+368, *w62=w+382, *w63=w+396;
   casadi_real *w64=w+410, w65, *w66=w+424, w67, w68, w69, w70, w71, w72, w73, w74, w75;
   casadi_real w76, w77, w78, w79, w80, w81, w82, w83, w84, w85, w86, w87;
-  casadi_real w88, w89, w90, w91, w92, w93, w94;
+  casadi_real w88, w89, w90, w91, w92, w93, w94, w95;
   const casadi_real **arg1=arg+5, *cs, *wr00, *wr04, *wr19, *wr52, *wr53, *wr54, *wr55, *wr56, *wr57, *wr58;
   const casadi_real *wr62, *wr63, *wr64, *wr66;
   /* #0: @0 = input[0][0] */
@@ -79977,53 +80642,55 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   w77 *= w22;
   /* #516: @77 = (@77/@74) */
   w77 /= w74;
-  /* #517: @22 = 21.3333 */
-  w22 = 2.1333333333333332e+01;
-  /* #518: @67 = sq(@33) */
-  w67 = casadi_sq( w33 );
-  /* #519: @22 = (@22*@67) */
-  w22 *= w67;
-  /* #520: @78 = (@60+@33) */
-  w78  = (w60+w33);
-  /* #521: @22 = (@22*@78) */
-  w22 *= w78;
-  /* #522: @78 = 3.14159 */
-  w78 = 3.1415926535897931e+00;
-  /* #523: @79 = 4 */
-  w79 = 4.;
-  /* #524: @79 = pow(@75,@79) */
-  w79  = pow(w75,w79);
-  /* #525: @78 = (@78*@79) */
-  w78 *= w79;
-  /* #526: @78 = (@78*@76) */
-  w78 *= w76;
-  /* #527: @22 = (@22/@78) */
-  w22 /= w78;
-  /* #528: @78 = @4[73] */
-  w78 = wr04[73];
-  /* #529: @79 = @4[75] */
-  w79 = wr04[75];
-  /* #530: @80 = @4[76] */
-  w80 = wr04[76];
-  /* #531: @81 = @4[77] */
-  w81 = wr04[77];
-  /* #532: @82 = @4[78] */
-  w82 = wr04[78];
-  /* #533: @83 = @4[79] */
-  w83 = wr04[79];
-  /* #534: @84 = @4[81] */
-  w84 = wr04[81];
-  /* #535: @85 = @4[83] */
-  w85 = wr04[83];
-  /* #536: @86 = @4[84] */
-  w86 = wr04[84];
-  /* #537: @87 = @4[85] */
-  w87 = wr04[85];
-  /* #538: @88 = @4[86] */
-  w88 = wr04[86];
-  /* #539: @89 = @4[87] */
-  w89 = wr04[87];
-  /* #540: {NULL, @90, @91, NULL, NULL, @92} = mesh_force_outputs(@47, @40, @18, @25, @24, @77, @29, @30, @22, @74, @78, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89) */
+  /* #517: @22 = @4[89] */
+  w22 = wr04[89];
+  /* #518: @67 = 21.3333 */
+  w67 = 2.1333333333333332e+01;
+  /* #519: @78 = sq(@33) */
+  w78 = casadi_sq( w33 );
+  /* #520: @67 = (@67*@78) */
+  w67 *= w78;
+  /* #521: @79 = (@60+@33) */
+  w79  = (w60+w33);
+  /* #522: @67 = (@67*@79) */
+  w67 *= w79;
+  /* #523: @79 = 3.14159 */
+  w79 = 3.1415926535897931e+00;
+  /* #524: @80 = 4 */
+  w80 = 4.;
+  /* #525: @80 = pow(@75,@80) */
+  w80  = pow(w75,w80);
+  /* #526: @79 = (@79*@80) */
+  w79 *= w80;
+  /* #527: @79 = (@79*@76) */
+  w79 *= w76;
+  /* #528: @67 = (@67/@79) */
+  w67 /= w79;
+  /* #529: @79 = @4[73] */
+  w79 = wr04[73];
+  /* #530: @80 = @4[75] */
+  w80 = wr04[75];
+  /* #531: @81 = @4[76] */
+  w81 = wr04[76];
+  /* #532: @82 = @4[77] */
+  w82 = wr04[77];
+  /* #533: @83 = @4[78] */
+  w83 = wr04[78];
+  /* #534: @84 = @4[79] */
+  w84 = wr04[79];
+  /* #535: @85 = @4[81] */
+  w85 = wr04[81];
+  /* #536: @86 = @4[83] */
+  w86 = wr04[83];
+  /* #537: @87 = @4[84] */
+  w87 = wr04[84];
+  /* #538: @88 = @4[85] */
+  w88 = wr04[85];
+  /* #539: @89 = @4[86] */
+  w89 = wr04[86];
+  /* #540: @90 = @4[87] */
+  w90 = wr04[87];
+  /* #541: {NULL, @91, @92, NULL, NULL, @93} = mesh_force_outputs(@47, @40, @18, @25, @24, @77, @29, @30, @22, @67, @74, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89, @90) */
   arg1[0]=(&w47);
   arg1[1]=(&w40);
   arg1[2]=(&w18);
@@ -80033,8 +80700,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w74);
-  arg1[10]=(&w78);
+  arg1[9]=(&w67);
+  arg1[10]=(&w74);
   arg1[11]=(&w79);
   arg1[12]=(&w80);
   arg1[13]=(&w81);
@@ -80046,18 +80713,19 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w87);
   arg1[20]=(&w88);
   arg1[21]=(&w89);
+  arg1[22]=(&w90);
   res1[0]=0;
-  res1[1]=(&w90);
-  res1[2]=(&w91);
+  res1[1]=(&w91);
+  res1[2]=(&w92);
   res1[3]=0;
   res1[4]=0;
-  res1[5]=(&w92);
+  res1[5]=(&w93);
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #541: {@47, @40, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@9, @23, @90, @91, @5, @60, @33, @75, @76) */
+  /* #542: {@47, @40, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@9, @23, @91, @92, @5, @60, @33, @75, @76) */
   arg1[0]=(&w09);
   arg1[1]=(&w23);
-  arg1[2]=(&w90);
-  arg1[3]=(&w91);
+  arg1[2]=(&w91);
+  arg1[3]=(&w92);
   arg1[4]=(&w05);
   arg1[5]=(&w60);
   arg1[6]=(&w33);
@@ -80072,81 +80740,81 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #542: @31 = (@31+@34) */
+  /* #543: @31 = (@31+@34) */
   w31 += w34;
-  /* #543: @31 = (@31+@69) */
+  /* #544: @31 = (@31+@69) */
   w31 += w69;
-  /* #544: @37 = (@37+@35) */
+  /* #545: @37 = (@37+@35) */
   w37 += w35;
-  /* #545: @37 = (@37+@70) */
+  /* #546: @37 = (@37+@70) */
   w37 += w70;
-  /* #546: @38 = (@38+@36) */
+  /* #547: @38 = (@38+@36) */
   w38 += w36;
-  /* #547: @38 = (@38+@71) */
+  /* #548: @38 = (@38+@71) */
   w38 += w71;
-  /* #548: @39 = (@39+@44) */
+  /* #549: @39 = (@39+@44) */
   w39 += w44;
-  /* #549: @39 = (@39+@72) */
+  /* #550: @39 = (@39+@72) */
   w39 += w72;
-  /* #550: @72 = 21.3333 */
+  /* #551: @72 = 21.3333 */
   w72 = 2.1333333333333332e+01;
-  /* #551: @44 = sq(@5) */
+  /* #552: @44 = sq(@5) */
   w44 = casadi_sq( w05 );
-  /* #552: @72 = (@72*@44) */
+  /* #553: @72 = (@72*@44) */
   w72 *= w44;
-  /* #553: @71 = sq(@21) */
+  /* #554: @71 = sq(@21) */
   w71 = casadi_sq( w21 );
-  /* #554: @72 = (@72*@71) */
+  /* #555: @72 = (@72*@71) */
   w72 *= w71;
-  /* #555: @36 = 3.14159 */
+  /* #556: @36 = 3.14159 */
   w36 = 3.1415926535897931e+00;
-  /* #556: @36 = (@36*@60) */
+  /* #557: @36 = (@36*@60) */
   w36 *= w60;
-  /* #557: @70 = 4 */
+  /* #558: @70 = 4 */
   w70 = 4.;
-  /* #558: @70 = pow(@75,@70) */
+  /* #559: @70 = pow(@75,@70) */
   w70  = pow(w75,w70);
-  /* #559: @36 = (@36*@70) */
+  /* #560: @36 = (@36*@70) */
   w36 *= w70;
-  /* #560: @36 = (@36*@76) */
+  /* #561: @36 = (@36*@76) */
   w36 *= w76;
-  /* #561: @72 = (@72/@36) */
+  /* #562: @72 = (@72/@36) */
   w72 /= w36;
-  /* #562: @36 = 113.778 */
+  /* #563: @36 = 113.778 */
   w36 = 1.1377777777777777e+02;
-  /* #563: @36 = (@36*@67) */
-  w36 *= w67;
-  /* #564: @36 = (@36*@44) */
+  /* #564: @36 = (@36*@78) */
+  w36 *= w78;
+  /* #565: @36 = (@36*@44) */
   w36 *= w44;
-  /* #565: @44 = sq(@73) */
+  /* #566: @44 = sq(@73) */
   w44 = casadi_sq( w73 );
-  /* #566: @36 = (@36*@44) */
+  /* #567: @36 = (@36*@44) */
   w36 *= w44;
-  /* #567: @36 = (@36*@71) */
+  /* #568: @36 = (@36*@71) */
   w36 *= w71;
-  /* #568: @71 = 9.8696 */
+  /* #569: @71 = 9.8696 */
   w71 = 9.8696044010893580e+00;
-  /* #569: @44 = sq(@60) */
+  /* #570: @44 = sq(@60) */
   w44 = casadi_sq( w60 );
-  /* #570: @71 = (@71*@44) */
+  /* #571: @71 = (@71*@44) */
   w71 *= w44;
-  /* #571: @44 = 8 */
+  /* #572: @44 = 8 */
   w44 = 8.;
-  /* #572: @44 = pow(@75,@44) */
+  /* #573: @44 = pow(@75,@44) */
   w44  = pow(w75,w44);
-  /* #573: @71 = (@71*@44) */
+  /* #574: @71 = (@71*@44) */
   w71 *= w44;
-  /* #574: @44 = sq(@76) */
+  /* #575: @44 = sq(@76) */
   w44 = casadi_sq( w76 );
-  /* #575: @71 = (@71*@44) */
+  /* #576: @71 = (@71*@44) */
   w71 *= w44;
-  /* #576: @36 = (@36/@71) */
+  /* #577: @36 = (@36/@71) */
   w36 /= w71;
-  /* #577: @71 = 0.25 */
+  /* #578: @71 = 0.25 */
   w71 = 2.5000000000000000e-01;
-  /* #578: @71 = (@71*@59) */
+  /* #579: @71 = (@71*@59) */
   w71 *= w59;
-  /* #579: {@44, @67} = shaft_newton_step(@49, @48, @47, @40, @31, @37, @38, @39, @92, @72, @36, @78, @71) */
+  /* #580: {@44, @78} = shaft_newton_step(@49, @48, @47, @40, @31, @37, @38, @39, @93, @72, @36, @79, @71) */
   arg1[0]=(&w49);
   arg1[1]=(&w48);
   arg1[2]=(&w47);
@@ -80155,31 +80823,31 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w37);
   arg1[6]=(&w38);
   arg1[7]=(&w39);
-  arg1[8]=(&w92);
+  arg1[8]=(&w93);
   arg1[9]=(&w72);
   arg1[10]=(&w36);
-  arg1[11]=(&w78);
+  arg1[11]=(&w79);
   arg1[12]=(&w71);
   res1[0]=(&w44);
-  res1[1]=(&w67);
+  res1[1]=(&w78);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #580: @49 = (@1+@44) */
+  /* #581: @49 = (@1+@44) */
   w49  = (w01+w44);
-  /* #581: @49 = (@49-@2) */
+  /* #582: @49 = (@49-@2) */
   w49 -= w02;
-  /* #582: @49 = (@49+@8) */
+  /* #583: @49 = (@49+@8) */
   w49 += w08;
-  /* #583: @49 = (@49-@11) */
+  /* #584: @49 = (@49-@11) */
   w49 -= w11;
-  /* #584: @48 = (@12+@67) */
-  w48  = (w12+w67);
-  /* #585: @48 = (@48-@13) */
+  /* #585: @48 = (@12+@78) */
+  w48  = (w12+w78);
+  /* #586: @48 = (@48-@13) */
   w48 -= w13;
-  /* #586: @48 = (@48+@10) */
+  /* #587: @48 = (@48+@10) */
   w48 += w10;
-  /* #587: @48 = (@48-@15) */
+  /* #588: @48 = (@48-@15) */
   w48 -= w15;
-  /* #588: {@47, @40, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@49, @48, @7, @26, @29, @28, @59, @16) */
+  /* #589: {@47, @40, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@49, @48, @7, @26, @29, @28, @59, @16) */
   arg1[0]=(&w49);
   arg1[1]=(&w48);
   arg1[2]=(&w07);
@@ -80200,34 +80868,34 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w38);
   res1[10]=(&w39);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #589: @49 = (@1+@44) */
+  /* #590: @49 = (@1+@44) */
   w49  = (w01+w44);
-  /* #590: @49 = (@49-@2) */
+  /* #591: @49 = (@49-@2) */
   w49 -= w02;
-  /* #591: @49 = (@49+@8) */
+  /* #592: @49 = (@49+@8) */
   w49 += w08;
-  /* #592: @49 = (@49+@20) */
+  /* #593: @49 = (@49+@20) */
   w49 += w20;
-  /* #593: @49 = (@49-@11) */
+  /* #594: @49 = (@49-@11) */
   w49 -= w11;
-  /* #594: @48 = (@12+@67) */
-  w48  = (w12+w67);
-  /* #595: @48 = (@48-@13) */
+  /* #595: @48 = (@12+@78) */
+  w48  = (w12+w78);
+  /* #596: @48 = (@48-@13) */
   w48 -= w13;
-  /* #596: @48 = (@48+@10) */
+  /* #597: @48 = (@48+@10) */
   w48 += w10;
-  /* #597: @48 = (@48+@41) */
+  /* #598: @48 = (@48+@41) */
   w48 += w41;
-  /* #598: @48 = (@48-@15) */
+  /* #599: @48 = (@48-@15) */
   w48 -= w15;
-  /* #599: {@92, @70, NULL, @35, @69, @34, @9} = rub_force(@49, @48, @29, @59, @42, @43) */
+  /* #600: {@93, @70, NULL, @35, @69, @34, @9} = rub_force(@49, @48, @29, @59, @42, @43) */
   arg1[0]=(&w49);
   arg1[1]=(&w48);
   arg1[2]=(&w29);
   arg1[3]=(&w59);
   arg1[4]=(&w42);
   arg1[5]=(&w43);
-  res1[0]=(&w92);
+  res1[0]=(&w93);
   res1[1]=(&w70);
   res1[2]=0;
   res1[3]=(&w35);
@@ -80235,9 +80903,9 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[5]=(&w34);
   res1[6]=(&w09);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #600: @47 = (@47+@92) */
-  w47 += w92;
-  /* #601: {@92, @23, NULL, NULL, NULL, NULL, NULL, @90, @91, @93, @94} = ump(@49, @48, @30, @29, @59, @32, @45, @46, @50, @51) */
+  /* #601: @47 = (@47+@93) */
+  w47 += w93;
+  /* #602: {@93, @23, NULL, NULL, NULL, NULL, NULL, @91, @92, @94, @95} = ump(@49, @48, @30, @29, @59, @32, @45, @46, @50, @51) */
   arg1[0]=(&w49);
   arg1[1]=(&w48);
   arg1[2]=(&w30);
@@ -80248,87 +80916,87 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w46);
   arg1[8]=(&w50);
   arg1[9]=(&w51);
-  res1[0]=(&w92);
+  res1[0]=(&w93);
   res1[1]=(&w23);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
   res1[5]=0;
   res1[6]=0;
-  res1[7]=(&w90);
-  res1[8]=(&w91);
-  res1[9]=(&w93);
-  res1[10]=(&w94);
+  res1[7]=(&w91);
+  res1[8]=(&w92);
+  res1[9]=(&w94);
+  res1[10]=(&w95);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #602: @47 = (@47+@92) */
-  w47 += w92;
-  /* #603: @40 = (@40+@70) */
+  /* #603: @47 = (@47+@93) */
+  w47 += w93;
+  /* #604: @40 = (@40+@70) */
   w40 += w70;
-  /* #604: @40 = (@40+@23) */
+  /* #605: @40 = (@40+@23) */
   w40 += w23;
-  /* #605: @40 = (@40-@68) */
+  /* #606: @40 = (@40-@68) */
   w40 -= w68;
-  /* #606: @23 = (@1-@6) */
+  /* #607: @23 = (@1-@6) */
   w23  = (w01-w06);
-  /* #607: @70 = -10.6667 */
+  /* #608: @70 = -10.6667 */
   w70 = -1.0666666666666666e+01;
-  /* #608: @70 = (@70*@33) */
+  /* #609: @70 = (@70*@33) */
   w70 *= w33;
-  /* #609: @70 = (@70*@5) */
+  /* #610: @70 = (@70*@5) */
   w70 *= w05;
-  /* #610: @70 = (@70*@73) */
+  /* #611: @70 = (@70*@73) */
   w70 *= w73;
-  /* #611: @70 = (@70*@21) */
+  /* #612: @70 = (@70*@21) */
   w70 *= w21;
-  /* #612: @70 = (@70*@47) */
+  /* #613: @70 = (@70*@47) */
   w70 *= w47;
-  /* #613: @92 = 3.14159 */
-  w92 = 3.1415926535897931e+00;
-  /* #614: @92 = (@92*@60) */
-  w92 *= w60;
-  /* #615: @49 = 4 */
+  /* #614: @93 = 3.14159 */
+  w93 = 3.1415926535897931e+00;
+  /* #615: @93 = (@93*@60) */
+  w93 *= w60;
+  /* #616: @49 = 4 */
   w49 = 4.;
-  /* #616: @49 = pow(@75,@49) */
+  /* #617: @49 = pow(@75,@49) */
   w49  = pow(w75,w49);
-  /* #617: @92 = (@92*@49) */
-  w92 *= w49;
-  /* #618: @92 = (@92*@76) */
-  w92 *= w76;
-  /* #619: @70 = (@70/@92) */
-  w70 /= w92;
-  /* #620: @23 = (@23+@70) */
+  /* #618: @93 = (@93*@49) */
+  w93 *= w49;
+  /* #619: @93 = (@93*@76) */
+  w93 *= w76;
+  /* #620: @70 = (@70/@93) */
+  w70 /= w93;
+  /* #621: @23 = (@23+@70) */
   w23 += w70;
-  /* #621: @70 = (@12+@17) */
+  /* #622: @70 = (@12+@17) */
   w70  = (w12+w17);
-  /* #622: @92 = -10.6667 */
-  w92 = -1.0666666666666666e+01;
-  /* #623: @92 = (@92*@33) */
-  w92 *= w33;
-  /* #624: @92 = (@92*@5) */
-  w92 *= w05;
-  /* #625: @92 = (@92*@73) */
-  w92 *= w73;
-  /* #626: @92 = (@92*@21) */
-  w92 *= w21;
-  /* #627: @92 = (@92*@40) */
-  w92 *= w40;
-  /* #628: @49 = 3.14159 */
+  /* #623: @93 = -10.6667 */
+  w93 = -1.0666666666666666e+01;
+  /* #624: @93 = (@93*@33) */
+  w93 *= w33;
+  /* #625: @93 = (@93*@5) */
+  w93 *= w05;
+  /* #626: @93 = (@93*@73) */
+  w93 *= w73;
+  /* #627: @93 = (@93*@21) */
+  w93 *= w21;
+  /* #628: @93 = (@93*@40) */
+  w93 *= w40;
+  /* #629: @49 = 3.14159 */
   w49 = 3.1415926535897931e+00;
-  /* #629: @49 = (@49*@60) */
+  /* #630: @49 = (@49*@60) */
   w49 *= w60;
-  /* #630: @48 = 4 */
+  /* #631: @48 = 4 */
   w48 = 4.;
-  /* #631: @48 = pow(@75,@48) */
+  /* #632: @48 = pow(@75,@48) */
   w48  = pow(w75,w48);
-  /* #632: @49 = (@49*@48) */
+  /* #633: @49 = (@49*@48) */
   w49 *= w48;
-  /* #633: @49 = (@49*@76) */
+  /* #634: @49 = (@49*@76) */
   w49 *= w76;
-  /* #634: @92 = (@92/@49) */
-  w92 /= w49;
-  /* #635: @70 = (@70+@92) */
-  w70 += w92;
-  /* #636: {NULL, @92, @49, NULL, NULL, @48} = mesh_force_outputs(@23, @70, @18, @25, @24, @77, @29, @30, @22, @74, @78, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89) */
+  /* #635: @93 = (@93/@49) */
+  w93 /= w49;
+  /* #636: @70 = (@70+@93) */
+  w70 += w93;
+  /* #637: {NULL, @93, @49, NULL, NULL, @48} = mesh_force_outputs(@23, @70, @18, @25, @24, @77, @29, @30, @22, @67, @74, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89, @90) */
   arg1[0]=(&w23);
   arg1[1]=(&w70);
   arg1[2]=(&w18);
@@ -80338,8 +81006,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w74);
-  arg1[10]=(&w78);
+  arg1[9]=(&w67);
+  arg1[10]=(&w74);
   arg1[11]=(&w79);
   arg1[12]=(&w80);
   arg1[13]=(&w81);
@@ -80351,17 +81019,18 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w87);
   arg1[20]=(&w88);
   arg1[21]=(&w89);
+  arg1[22]=(&w90);
   res1[0]=0;
-  res1[1]=(&w92);
+  res1[1]=(&w93);
   res1[2]=(&w49);
   res1[3]=0;
   res1[4]=0;
   res1[5]=(&w48);
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #637: {@23, @70, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@47, @40, @92, @49, @5, @60, @33, @75, @76) */
+  /* #638: {@23, @70, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@47, @40, @93, @49, @5, @60, @33, @75, @76) */
   arg1[0]=(&w47);
   arg1[1]=(&w40);
-  arg1[2]=(&w92);
+  arg1[2]=(&w93);
   arg1[3]=(&w49);
   arg1[4]=(&w05);
   arg1[5]=(&w60);
@@ -80377,25 +81046,25 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #638: @31 = (@31+@35) */
+  /* #639: @31 = (@31+@35) */
   w31 += w35;
-  /* #639: @31 = (@31+@90) */
-  w31 += w90;
-  /* #640: @37 = (@37+@69) */
+  /* #640: @31 = (@31+@91) */
+  w31 += w91;
+  /* #641: @37 = (@37+@69) */
   w37 += w69;
-  /* #641: @37 = (@37+@91) */
-  w37 += w91;
-  /* #642: @38 = (@38+@34) */
+  /* #642: @37 = (@37+@92) */
+  w37 += w92;
+  /* #643: @38 = (@38+@34) */
   w38 += w34;
-  /* #643: @38 = (@38+@93) */
-  w38 += w93;
-  /* #644: @39 = (@39+@9) */
+  /* #644: @38 = (@38+@94) */
+  w38 += w94;
+  /* #645: @39 = (@39+@9) */
   w39 += w09;
-  /* #645: @39 = (@39+@94) */
-  w39 += w94;
-  /* #646: {@94, @9} = shaft_newton_step(@44, @67, @23, @70, @31, @37, @38, @39, @48, @72, @36, @78, @71) */
+  /* #646: @39 = (@39+@95) */
+  w39 += w95;
+  /* #647: {@95, @9} = shaft_newton_step(@44, @78, @23, @70, @31, @37, @38, @39, @48, @72, @36, @79, @71) */
   arg1[0]=(&w44);
-  arg1[1]=(&w67);
+  arg1[1]=(&w78);
   arg1[2]=(&w23);
   arg1[3]=(&w70);
   arg1[4]=(&w31);
@@ -80405,30 +81074,30 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w48);
   arg1[9]=(&w72);
   arg1[10]=(&w36);
-  arg1[11]=(&w78);
+  arg1[11]=(&w79);
   arg1[12]=(&w71);
-  res1[0]=(&w94);
+  res1[0]=(&w95);
   res1[1]=(&w09);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #647: @44 = (@1+@94) */
-  w44  = (w01+w94);
-  /* #648: @44 = (@44-@2) */
+  /* #648: @44 = (@1+@95) */
+  w44  = (w01+w95);
+  /* #649: @44 = (@44-@2) */
   w44 -= w02;
-  /* #649: @44 = (@44+@8) */
+  /* #650: @44 = (@44+@8) */
   w44 += w08;
-  /* #650: @44 = (@44-@11) */
+  /* #651: @44 = (@44-@11) */
   w44 -= w11;
-  /* #651: @67 = (@12+@9) */
-  w67  = (w12+w09);
-  /* #652: @67 = (@67-@13) */
-  w67 -= w13;
-  /* #653: @67 = (@67+@10) */
-  w67 += w10;
-  /* #654: @67 = (@67-@15) */
-  w67 -= w15;
-  /* #655: {@23, @70, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@44, @67, @7, @26, @29, @28, @59, @16) */
+  /* #652: @78 = (@12+@9) */
+  w78  = (w12+w09);
+  /* #653: @78 = (@78-@13) */
+  w78 -= w13;
+  /* #654: @78 = (@78+@10) */
+  w78 += w10;
+  /* #655: @78 = (@78-@15) */
+  w78 -= w15;
+  /* #656: {@23, @70, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@44, @78, @7, @26, @29, @28, @59, @16) */
   arg1[0]=(&w44);
-  arg1[1]=(&w67);
+  arg1[1]=(&w78);
   arg1[2]=(&w07);
   arg1[3]=(&w26);
   arg1[4]=(&w29);
@@ -80447,46 +81116,46 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w38);
   res1[10]=(&w39);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #656: @44 = (@1+@94) */
-  w44  = (w01+w94);
-  /* #657: @44 = (@44-@2) */
+  /* #657: @44 = (@1+@95) */
+  w44  = (w01+w95);
+  /* #658: @44 = (@44-@2) */
   w44 -= w02;
-  /* #658: @44 = (@44+@8) */
+  /* #659: @44 = (@44+@8) */
   w44 += w08;
-  /* #659: @44 = (@44+@20) */
+  /* #660: @44 = (@44+@20) */
   w44 += w20;
-  /* #660: @44 = (@44-@11) */
+  /* #661: @44 = (@44-@11) */
   w44 -= w11;
-  /* #661: @67 = (@12+@9) */
-  w67  = (w12+w09);
-  /* #662: @67 = (@67-@13) */
-  w67 -= w13;
-  /* #663: @67 = (@67+@10) */
-  w67 += w10;
-  /* #664: @67 = (@67+@41) */
-  w67 += w41;
-  /* #665: @67 = (@67-@15) */
-  w67 -= w15;
-  /* #666: {@48, @93, NULL, @34, @91, @69, @90} = rub_force(@44, @67, @29, @59, @42, @43) */
+  /* #662: @78 = (@12+@9) */
+  w78  = (w12+w09);
+  /* #663: @78 = (@78-@13) */
+  w78 -= w13;
+  /* #664: @78 = (@78+@10) */
+  w78 += w10;
+  /* #665: @78 = (@78+@41) */
+  w78 += w41;
+  /* #666: @78 = (@78-@15) */
+  w78 -= w15;
+  /* #667: {@48, @94, NULL, @34, @92, @69, @91} = rub_force(@44, @78, @29, @59, @42, @43) */
   arg1[0]=(&w44);
-  arg1[1]=(&w67);
+  arg1[1]=(&w78);
   arg1[2]=(&w29);
   arg1[3]=(&w59);
   arg1[4]=(&w42);
   arg1[5]=(&w43);
   res1[0]=(&w48);
-  res1[1]=(&w93);
+  res1[1]=(&w94);
   res1[2]=0;
   res1[3]=(&w34);
-  res1[4]=(&w91);
+  res1[4]=(&w92);
   res1[5]=(&w69);
-  res1[6]=(&w90);
+  res1[6]=(&w91);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #667: @23 = (@23+@48) */
+  /* #668: @23 = (@23+@48) */
   w23 += w48;
-  /* #668: {@48, @35, NULL, NULL, NULL, NULL, NULL, @47, @40, @92, @49} = ump(@44, @67, @30, @29, @59, @32, @45, @46, @50, @51) */
+  /* #669: {@48, @35, NULL, NULL, NULL, NULL, NULL, @47, @40, @93, @49} = ump(@44, @78, @30, @29, @59, @32, @45, @46, @50, @51) */
   arg1[0]=(&w44);
-  arg1[1]=(&w67);
+  arg1[1]=(&w78);
   arg1[2]=(&w30);
   arg1[3]=(&w29);
   arg1[4]=(&w59);
@@ -80504,80 +81173,80 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=(&w47);
   res1[8]=(&w40);
-  res1[9]=(&w92);
+  res1[9]=(&w93);
   res1[10]=(&w49);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #669: @23 = (@23+@48) */
+  /* #670: @23 = (@23+@48) */
   w23 += w48;
-  /* #670: @70 = (@70+@93) */
-  w70 += w93;
-  /* #671: @70 = (@70+@35) */
+  /* #671: @70 = (@70+@94) */
+  w70 += w94;
+  /* #672: @70 = (@70+@35) */
   w70 += w35;
-  /* #672: @70 = (@70-@68) */
+  /* #673: @70 = (@70-@68) */
   w70 -= w68;
-  /* #673: @35 = (@1-@6) */
+  /* #674: @35 = (@1-@6) */
   w35  = (w01-w06);
-  /* #674: @93 = -10.6667 */
-  w93 = -1.0666666666666666e+01;
-  /* #675: @93 = (@93*@33) */
-  w93 *= w33;
-  /* #676: @93 = (@93*@5) */
-  w93 *= w05;
-  /* #677: @93 = (@93*@73) */
-  w93 *= w73;
-  /* #678: @93 = (@93*@21) */
-  w93 *= w21;
-  /* #679: @93 = (@93*@23) */
-  w93 *= w23;
-  /* #680: @48 = 3.14159 */
+  /* #675: @94 = -10.6667 */
+  w94 = -1.0666666666666666e+01;
+  /* #676: @94 = (@94*@33) */
+  w94 *= w33;
+  /* #677: @94 = (@94*@5) */
+  w94 *= w05;
+  /* #678: @94 = (@94*@73) */
+  w94 *= w73;
+  /* #679: @94 = (@94*@21) */
+  w94 *= w21;
+  /* #680: @94 = (@94*@23) */
+  w94 *= w23;
+  /* #681: @48 = 3.14159 */
   w48 = 3.1415926535897931e+00;
-  /* #681: @48 = (@48*@60) */
+  /* #682: @48 = (@48*@60) */
   w48 *= w60;
-  /* #682: @44 = 4 */
+  /* #683: @44 = 4 */
   w44 = 4.;
-  /* #683: @44 = pow(@75,@44) */
+  /* #684: @44 = pow(@75,@44) */
   w44  = pow(w75,w44);
-  /* #684: @48 = (@48*@44) */
+  /* #685: @48 = (@48*@44) */
   w48 *= w44;
-  /* #685: @48 = (@48*@76) */
+  /* #686: @48 = (@48*@76) */
   w48 *= w76;
-  /* #686: @93 = (@93/@48) */
-  w93 /= w48;
-  /* #687: @35 = (@35+@93) */
-  w35 += w93;
-  /* #688: @93 = (@12+@17) */
-  w93  = (w12+w17);
-  /* #689: @48 = -10.6667 */
+  /* #687: @94 = (@94/@48) */
+  w94 /= w48;
+  /* #688: @35 = (@35+@94) */
+  w35 += w94;
+  /* #689: @94 = (@12+@17) */
+  w94  = (w12+w17);
+  /* #690: @48 = -10.6667 */
   w48 = -1.0666666666666666e+01;
-  /* #690: @48 = (@48*@33) */
+  /* #691: @48 = (@48*@33) */
   w48 *= w33;
-  /* #691: @48 = (@48*@5) */
+  /* #692: @48 = (@48*@5) */
   w48 *= w05;
-  /* #692: @48 = (@48*@73) */
+  /* #693: @48 = (@48*@73) */
   w48 *= w73;
-  /* #693: @48 = (@48*@21) */
+  /* #694: @48 = (@48*@21) */
   w48 *= w21;
-  /* #694: @48 = (@48*@70) */
+  /* #695: @48 = (@48*@70) */
   w48 *= w70;
-  /* #695: @44 = 3.14159 */
+  /* #696: @44 = 3.14159 */
   w44 = 3.1415926535897931e+00;
-  /* #696: @44 = (@44*@60) */
+  /* #697: @44 = (@44*@60) */
   w44 *= w60;
-  /* #697: @67 = 4 */
-  w67 = 4.;
-  /* #698: @67 = pow(@75,@67) */
-  w67  = pow(w75,w67);
-  /* #699: @44 = (@44*@67) */
-  w44 *= w67;
-  /* #700: @44 = (@44*@76) */
+  /* #698: @78 = 4 */
+  w78 = 4.;
+  /* #699: @78 = pow(@75,@78) */
+  w78  = pow(w75,w78);
+  /* #700: @44 = (@44*@78) */
+  w44 *= w78;
+  /* #701: @44 = (@44*@76) */
   w44 *= w76;
-  /* #701: @48 = (@48/@44) */
+  /* #702: @48 = (@48/@44) */
   w48 /= w44;
-  /* #702: @93 = (@93+@48) */
-  w93 += w48;
-  /* #703: {NULL, @48, @44, NULL, NULL, @67} = mesh_force_outputs(@35, @93, @18, @25, @24, @77, @29, @30, @22, @74, @78, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89) */
+  /* #703: @94 = (@94+@48) */
+  w94 += w48;
+  /* #704: {NULL, @48, @44, NULL, NULL, @78} = mesh_force_outputs(@35, @94, @18, @25, @24, @77, @29, @30, @22, @67, @74, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89, @90) */
   arg1[0]=(&w35);
-  arg1[1]=(&w93);
+  arg1[1]=(&w94);
   arg1[2]=(&w18);
   arg1[3]=(&w25);
   arg1[4]=(&w24);
@@ -80585,8 +81254,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w74);
-  arg1[10]=(&w78);
+  arg1[9]=(&w67);
+  arg1[10]=(&w74);
   arg1[11]=(&w79);
   arg1[12]=(&w80);
   arg1[13]=(&w81);
@@ -80598,14 +81267,15 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w87);
   arg1[20]=(&w88);
   arg1[21]=(&w89);
+  arg1[22]=(&w90);
   res1[0]=0;
   res1[1]=(&w48);
   res1[2]=(&w44);
   res1[3]=0;
   res1[4]=0;
-  res1[5]=(&w67);
+  res1[5]=(&w78);
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #704: {@35, @93, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@23, @70, @48, @44, @5, @60, @33, @75, @76) */
+  /* #705: {@35, @94, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@23, @70, @48, @44, @5, @60, @33, @75, @76) */
   arg1[0]=(&w23);
   arg1[1]=(&w70);
   arg1[2]=(&w48);
@@ -80616,7 +81286,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w75);
   arg1[8]=(&w76);
   res1[0]=(&w35);
-  res1[1]=(&w93);
+  res1[1]=(&w94);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -80624,57 +81294,57 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #705: @31 = (@31+@34) */
+  /* #706: @31 = (@31+@34) */
   w31 += w34;
-  /* #706: @31 = (@31+@47) */
+  /* #707: @31 = (@31+@47) */
   w31 += w47;
-  /* #707: @37 = (@37+@91) */
-  w37 += w91;
-  /* #708: @37 = (@37+@40) */
+  /* #708: @37 = (@37+@92) */
+  w37 += w92;
+  /* #709: @37 = (@37+@40) */
   w37 += w40;
-  /* #709: @38 = (@38+@69) */
+  /* #710: @38 = (@38+@69) */
   w38 += w69;
-  /* #710: @38 = (@38+@92) */
-  w38 += w92;
-  /* #711: @39 = (@39+@90) */
-  w39 += w90;
-  /* #712: @39 = (@39+@49) */
+  /* #711: @38 = (@38+@93) */
+  w38 += w93;
+  /* #712: @39 = (@39+@91) */
+  w39 += w91;
+  /* #713: @39 = (@39+@49) */
   w39 += w49;
-  /* #713: {@49, @90} = shaft_newton_step(@94, @9, @35, @93, @31, @37, @38, @39, @67, @72, @36, @78, @71) */
-  arg1[0]=(&w94);
+  /* #714: {@49, @91} = shaft_newton_step(@95, @9, @35, @94, @31, @37, @38, @39, @78, @72, @36, @79, @71) */
+  arg1[0]=(&w95);
   arg1[1]=(&w09);
   arg1[2]=(&w35);
-  arg1[3]=(&w93);
+  arg1[3]=(&w94);
   arg1[4]=(&w31);
   arg1[5]=(&w37);
   arg1[6]=(&w38);
   arg1[7]=(&w39);
-  arg1[8]=(&w67);
+  arg1[8]=(&w78);
   arg1[9]=(&w72);
   arg1[10]=(&w36);
-  arg1[11]=(&w78);
+  arg1[11]=(&w79);
   arg1[12]=(&w71);
   res1[0]=(&w49);
-  res1[1]=(&w90);
+  res1[1]=(&w91);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #714: @94 = (@1+@49) */
-  w94  = (w01+w49);
-  /* #715: @94 = (@94-@2) */
-  w94 -= w02;
-  /* #716: @94 = (@94+@8) */
-  w94 += w08;
-  /* #717: @94 = (@94-@11) */
-  w94 -= w11;
-  /* #718: @9 = (@12+@90) */
-  w09  = (w12+w90);
-  /* #719: @9 = (@9-@13) */
+  /* #715: @95 = (@1+@49) */
+  w95  = (w01+w49);
+  /* #716: @95 = (@95-@2) */
+  w95 -= w02;
+  /* #717: @95 = (@95+@8) */
+  w95 += w08;
+  /* #718: @95 = (@95-@11) */
+  w95 -= w11;
+  /* #719: @9 = (@12+@91) */
+  w09  = (w12+w91);
+  /* #720: @9 = (@9-@13) */
   w09 -= w13;
-  /* #720: @9 = (@9+@10) */
+  /* #721: @9 = (@9+@10) */
   w09 += w10;
-  /* #721: @9 = (@9-@15) */
+  /* #722: @9 = (@9-@15) */
   w09 -= w15;
-  /* #722: {@35, @93, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@94, @9, @7, @26, @29, @28, @59, @16) */
-  arg1[0]=(&w94);
+  /* #723: {@35, @94, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@95, @9, @7, @26, @29, @28, @59, @16) */
+  arg1[0]=(&w95);
   arg1[1]=(&w09);
   arg1[2]=(&w07);
   arg1[3]=(&w26);
@@ -80683,7 +81353,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w59);
   arg1[7]=(&w16);
   res1[0]=(&w35);
-  res1[1]=(&w93);
+  res1[1]=(&w94);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -80694,45 +81364,45 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w38);
   res1[10]=(&w39);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #723: @94 = (@1+@49) */
-  w94  = (w01+w49);
-  /* #724: @94 = (@94-@2) */
-  w94 -= w02;
-  /* #725: @94 = (@94+@8) */
-  w94 += w08;
-  /* #726: @94 = (@94+@20) */
-  w94 += w20;
-  /* #727: @94 = (@94-@11) */
-  w94 -= w11;
-  /* #728: @9 = (@12+@90) */
-  w09  = (w12+w90);
-  /* #729: @9 = (@9-@13) */
+  /* #724: @95 = (@1+@49) */
+  w95  = (w01+w49);
+  /* #725: @95 = (@95-@2) */
+  w95 -= w02;
+  /* #726: @95 = (@95+@8) */
+  w95 += w08;
+  /* #727: @95 = (@95+@20) */
+  w95 += w20;
+  /* #728: @95 = (@95-@11) */
+  w95 -= w11;
+  /* #729: @9 = (@12+@91) */
+  w09  = (w12+w91);
+  /* #730: @9 = (@9-@13) */
   w09 -= w13;
-  /* #730: @9 = (@9+@10) */
+  /* #731: @9 = (@9+@10) */
   w09 += w10;
-  /* #731: @9 = (@9+@41) */
+  /* #732: @9 = (@9+@41) */
   w09 += w41;
-  /* #732: @9 = (@9-@15) */
+  /* #733: @9 = (@9-@15) */
   w09 -= w15;
-  /* #733: {@67, @92, NULL, @69, @40, @91, @47} = rub_force(@94, @9, @29, @59, @42, @43) */
-  arg1[0]=(&w94);
+  /* #734: {@78, @93, NULL, @69, @40, @92, @47} = rub_force(@95, @9, @29, @59, @42, @43) */
+  arg1[0]=(&w95);
   arg1[1]=(&w09);
   arg1[2]=(&w29);
   arg1[3]=(&w59);
   arg1[4]=(&w42);
   arg1[5]=(&w43);
-  res1[0]=(&w67);
-  res1[1]=(&w92);
+  res1[0]=(&w78);
+  res1[1]=(&w93);
   res1[2]=0;
   res1[3]=(&w69);
   res1[4]=(&w40);
-  res1[5]=(&w91);
+  res1[5]=(&w92);
   res1[6]=(&w47);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #734: @35 = (@35+@67) */
-  w35 += w67;
-  /* #735: {@67, @34, NULL, NULL, NULL, NULL, NULL, @23, @70, @48, @44} = ump(@94, @9, @30, @29, @59, @32, @45, @46, @50, @51) */
-  arg1[0]=(&w94);
+  /* #735: @35 = (@35+@78) */
+  w35 += w78;
+  /* #736: {@78, @34, NULL, NULL, NULL, NULL, NULL, @23, @70, @48, @44} = ump(@95, @9, @30, @29, @59, @32, @45, @46, @50, @51) */
+  arg1[0]=(&w95);
   arg1[1]=(&w09);
   arg1[2]=(&w30);
   arg1[3]=(&w29);
@@ -80742,7 +81412,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w46);
   arg1[8]=(&w50);
   arg1[9]=(&w51);
-  res1[0]=(&w67);
+  res1[0]=(&w78);
   res1[1]=(&w34);
   res1[2]=0;
   res1[3]=0;
@@ -80754,77 +81424,77 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w48);
   res1[10]=(&w44);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #736: @35 = (@35+@67) */
-  w35 += w67;
-  /* #737: @93 = (@93+@92) */
-  w93 += w92;
-  /* #738: @93 = (@93+@34) */
-  w93 += w34;
-  /* #739: @93 = (@93-@68) */
-  w93 -= w68;
-  /* #740: @34 = (@1-@6) */
+  /* #737: @35 = (@35+@78) */
+  w35 += w78;
+  /* #738: @94 = (@94+@93) */
+  w94 += w93;
+  /* #739: @94 = (@94+@34) */
+  w94 += w34;
+  /* #740: @94 = (@94-@68) */
+  w94 -= w68;
+  /* #741: @34 = (@1-@6) */
   w34  = (w01-w06);
-  /* #741: @92 = -10.6667 */
-  w92 = -1.0666666666666666e+01;
-  /* #742: @92 = (@92*@33) */
-  w92 *= w33;
-  /* #743: @92 = (@92*@5) */
-  w92 *= w05;
-  /* #744: @92 = (@92*@73) */
-  w92 *= w73;
-  /* #745: @92 = (@92*@21) */
-  w92 *= w21;
-  /* #746: @92 = (@92*@35) */
-  w92 *= w35;
-  /* #747: @67 = 3.14159 */
-  w67 = 3.1415926535897931e+00;
-  /* #748: @67 = (@67*@60) */
-  w67 *= w60;
-  /* #749: @94 = 4 */
-  w94 = 4.;
-  /* #750: @94 = pow(@75,@94) */
-  w94  = pow(w75,w94);
-  /* #751: @67 = (@67*@94) */
-  w67 *= w94;
-  /* #752: @67 = (@67*@76) */
-  w67 *= w76;
-  /* #753: @92 = (@92/@67) */
-  w92 /= w67;
-  /* #754: @34 = (@34+@92) */
-  w34 += w92;
-  /* #755: @92 = (@12+@17) */
-  w92  = (w12+w17);
-  /* #756: @67 = -10.6667 */
-  w67 = -1.0666666666666666e+01;
-  /* #757: @67 = (@67*@33) */
-  w67 *= w33;
-  /* #758: @67 = (@67*@5) */
-  w67 *= w05;
-  /* #759: @67 = (@67*@73) */
-  w67 *= w73;
-  /* #760: @67 = (@67*@21) */
-  w67 *= w21;
-  /* #761: @67 = (@67*@93) */
-  w67 *= w93;
-  /* #762: @94 = 3.14159 */
-  w94 = 3.1415926535897931e+00;
-  /* #763: @94 = (@94*@60) */
-  w94 *= w60;
-  /* #764: @9 = 4 */
+  /* #742: @93 = -10.6667 */
+  w93 = -1.0666666666666666e+01;
+  /* #743: @93 = (@93*@33) */
+  w93 *= w33;
+  /* #744: @93 = (@93*@5) */
+  w93 *= w05;
+  /* #745: @93 = (@93*@73) */
+  w93 *= w73;
+  /* #746: @93 = (@93*@21) */
+  w93 *= w21;
+  /* #747: @93 = (@93*@35) */
+  w93 *= w35;
+  /* #748: @78 = 3.14159 */
+  w78 = 3.1415926535897931e+00;
+  /* #749: @78 = (@78*@60) */
+  w78 *= w60;
+  /* #750: @95 = 4 */
+  w95 = 4.;
+  /* #751: @95 = pow(@75,@95) */
+  w95  = pow(w75,w95);
+  /* #752: @78 = (@78*@95) */
+  w78 *= w95;
+  /* #753: @78 = (@78*@76) */
+  w78 *= w76;
+  /* #754: @93 = (@93/@78) */
+  w93 /= w78;
+  /* #755: @34 = (@34+@93) */
+  w34 += w93;
+  /* #756: @93 = (@12+@17) */
+  w93  = (w12+w17);
+  /* #757: @78 = -10.6667 */
+  w78 = -1.0666666666666666e+01;
+  /* #758: @78 = (@78*@33) */
+  w78 *= w33;
+  /* #759: @78 = (@78*@5) */
+  w78 *= w05;
+  /* #760: @78 = (@78*@73) */
+  w78 *= w73;
+  /* #761: @78 = (@78*@21) */
+  w78 *= w21;
+  /* #762: @78 = (@78*@94) */
+  w78 *= w94;
+  /* #763: @95 = 3.14159 */
+  w95 = 3.1415926535897931e+00;
+  /* #764: @95 = (@95*@60) */
+  w95 *= w60;
+  /* #765: @9 = 4 */
   w09 = 4.;
-  /* #765: @9 = pow(@75,@9) */
+  /* #766: @9 = pow(@75,@9) */
   w09  = pow(w75,w09);
-  /* #766: @94 = (@94*@9) */
-  w94 *= w09;
-  /* #767: @94 = (@94*@76) */
-  w94 *= w76;
-  /* #768: @67 = (@67/@94) */
-  w67 /= w94;
-  /* #769: @92 = (@92+@67) */
-  w92 += w67;
-  /* #770: {NULL, @67, @94, NULL, NULL, @9} = mesh_force_outputs(@34, @92, @18, @25, @24, @77, @29, @30, @22, @74, @78, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89) */
+  /* #767: @95 = (@95*@9) */
+  w95 *= w09;
+  /* #768: @95 = (@95*@76) */
+  w95 *= w76;
+  /* #769: @78 = (@78/@95) */
+  w78 /= w95;
+  /* #770: @93 = (@93+@78) */
+  w93 += w78;
+  /* #771: {NULL, @78, @95, NULL, NULL, @9} = mesh_force_outputs(@34, @93, @18, @25, @24, @77, @29, @30, @22, @67, @74, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89, @90) */
   arg1[0]=(&w34);
-  arg1[1]=(&w92);
+  arg1[1]=(&w93);
   arg1[2]=(&w18);
   arg1[3]=(&w25);
   arg1[4]=(&w24);
@@ -80832,8 +81502,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w74);
-  arg1[10]=(&w78);
+  arg1[9]=(&w67);
+  arg1[10]=(&w74);
   arg1[11]=(&w79);
   arg1[12]=(&w80);
   arg1[13]=(&w81);
@@ -80845,25 +81515,26 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w87);
   arg1[20]=(&w88);
   arg1[21]=(&w89);
+  arg1[22]=(&w90);
   res1[0]=0;
-  res1[1]=(&w67);
-  res1[2]=(&w94);
+  res1[1]=(&w78);
+  res1[2]=(&w95);
   res1[3]=0;
   res1[4]=0;
   res1[5]=(&w09);
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #771: {@34, @92, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@35, @93, @67, @94, @5, @60, @33, @75, @76) */
+  /* #772: {@34, @93, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@35, @94, @78, @95, @5, @60, @33, @75, @76) */
   arg1[0]=(&w35);
-  arg1[1]=(&w93);
-  arg1[2]=(&w67);
-  arg1[3]=(&w94);
+  arg1[1]=(&w94);
+  arg1[2]=(&w78);
+  arg1[3]=(&w95);
   arg1[4]=(&w05);
   arg1[5]=(&w60);
   arg1[6]=(&w33);
   arg1[7]=(&w75);
   arg1[8]=(&w76);
   res1[0]=(&w34);
-  res1[1]=(&w92);
+  res1[1]=(&w93);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -80871,27 +81542,27 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #772: @31 = (@31+@69) */
+  /* #773: @31 = (@31+@69) */
   w31 += w69;
-  /* #773: @31 = (@31+@23) */
+  /* #774: @31 = (@31+@23) */
   w31 += w23;
-  /* #774: @37 = (@37+@40) */
+  /* #775: @37 = (@37+@40) */
   w37 += w40;
-  /* #775: @37 = (@37+@70) */
+  /* #776: @37 = (@37+@70) */
   w37 += w70;
-  /* #776: @38 = (@38+@91) */
-  w38 += w91;
-  /* #777: @38 = (@38+@48) */
+  /* #777: @38 = (@38+@92) */
+  w38 += w92;
+  /* #778: @38 = (@38+@48) */
   w38 += w48;
-  /* #778: @39 = (@39+@47) */
+  /* #779: @39 = (@39+@47) */
   w39 += w47;
-  /* #779: @39 = (@39+@44) */
+  /* #780: @39 = (@39+@44) */
   w39 += w44;
-  /* #780: {@44, @47} = shaft_newton_step(@49, @90, @34, @92, @31, @37, @38, @39, @9, @72, @36, @78, @71) */
+  /* #781: {@44, @47} = shaft_newton_step(@49, @91, @34, @93, @31, @37, @38, @39, @9, @72, @36, @79, @71) */
   arg1[0]=(&w49);
-  arg1[1]=(&w90);
+  arg1[1]=(&w91);
   arg1[2]=(&w34);
-  arg1[3]=(&w92);
+  arg1[3]=(&w93);
   arg1[4]=(&w31);
   arg1[5]=(&w37);
   arg1[6]=(&w38);
@@ -80899,30 +81570,30 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w09);
   arg1[9]=(&w72);
   arg1[10]=(&w36);
-  arg1[11]=(&w78);
+  arg1[11]=(&w79);
   arg1[12]=(&w71);
   res1[0]=(&w44);
   res1[1]=(&w47);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #781: @49 = (@1+@44) */
+  /* #782: @49 = (@1+@44) */
   w49  = (w01+w44);
-  /* #782: @49 = (@49-@2) */
+  /* #783: @49 = (@49-@2) */
   w49 -= w02;
-  /* #783: @49 = (@49+@8) */
+  /* #784: @49 = (@49+@8) */
   w49 += w08;
-  /* #784: @49 = (@49-@11) */
+  /* #785: @49 = (@49-@11) */
   w49 -= w11;
-  /* #785: @90 = (@12+@47) */
-  w90  = (w12+w47);
-  /* #786: @90 = (@90-@13) */
-  w90 -= w13;
-  /* #787: @90 = (@90+@10) */
-  w90 += w10;
-  /* #788: @90 = (@90-@15) */
-  w90 -= w15;
-  /* #789: {@34, @92, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@49, @90, @7, @26, @29, @28, @59, @16) */
+  /* #786: @91 = (@12+@47) */
+  w91  = (w12+w47);
+  /* #787: @91 = (@91-@13) */
+  w91 -= w13;
+  /* #788: @91 = (@91+@10) */
+  w91 += w10;
+  /* #789: @91 = (@91-@15) */
+  w91 -= w15;
+  /* #790: {@34, @93, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@49, @91, @7, @26, @29, @28, @59, @16) */
   arg1[0]=(&w49);
-  arg1[1]=(&w90);
+  arg1[1]=(&w91);
   arg1[2]=(&w07);
   arg1[3]=(&w26);
   arg1[4]=(&w29);
@@ -80930,7 +81601,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w59);
   arg1[7]=(&w16);
   res1[0]=(&w34);
-  res1[1]=(&w92);
+  res1[1]=(&w93);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -80941,29 +81612,29 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w38);
   res1[10]=(&w39);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #790: @49 = (@1+@44) */
+  /* #791: @49 = (@1+@44) */
   w49  = (w01+w44);
-  /* #791: @49 = (@49-@2) */
+  /* #792: @49 = (@49-@2) */
   w49 -= w02;
-  /* #792: @49 = (@49+@8) */
+  /* #793: @49 = (@49+@8) */
   w49 += w08;
-  /* #793: @49 = (@49+@20) */
+  /* #794: @49 = (@49+@20) */
   w49 += w20;
-  /* #794: @49 = (@49-@11) */
+  /* #795: @49 = (@49-@11) */
   w49 -= w11;
-  /* #795: @90 = (@12+@47) */
-  w90  = (w12+w47);
-  /* #796: @90 = (@90-@13) */
-  w90 -= w13;
-  /* #797: @90 = (@90+@10) */
-  w90 += w10;
-  /* #798: @90 = (@90+@41) */
-  w90 += w41;
-  /* #799: @90 = (@90-@15) */
-  w90 -= w15;
-  /* #800: {@9, @48, NULL, @91, @70, @40, @23} = rub_force(@49, @90, @29, @59, @42, @43) */
+  /* #796: @91 = (@12+@47) */
+  w91  = (w12+w47);
+  /* #797: @91 = (@91-@13) */
+  w91 -= w13;
+  /* #798: @91 = (@91+@10) */
+  w91 += w10;
+  /* #799: @91 = (@91+@41) */
+  w91 += w41;
+  /* #800: @91 = (@91-@15) */
+  w91 -= w15;
+  /* #801: {@9, @48, NULL, @92, @70, @40, @23} = rub_force(@49, @91, @29, @59, @42, @43) */
   arg1[0]=(&w49);
-  arg1[1]=(&w90);
+  arg1[1]=(&w91);
   arg1[2]=(&w29);
   arg1[3]=(&w59);
   arg1[4]=(&w42);
@@ -80971,16 +81642,16 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=(&w09);
   res1[1]=(&w48);
   res1[2]=0;
-  res1[3]=(&w91);
+  res1[3]=(&w92);
   res1[4]=(&w70);
   res1[5]=(&w40);
   res1[6]=(&w23);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #801: @34 = (@34+@9) */
+  /* #802: @34 = (@34+@9) */
   w34 += w09;
-  /* #802: {@9, @69, NULL, NULL, NULL, NULL, NULL, @35, @93, @67, @94} = ump(@49, @90, @30, @29, @59, @32, @45, @46, @50, @51) */
+  /* #803: {@9, @69, NULL, NULL, NULL, NULL, NULL, @35, @94, @78, @95} = ump(@49, @91, @30, @29, @59, @32, @45, @46, @50, @51) */
   arg1[0]=(&w49);
-  arg1[1]=(&w90);
+  arg1[1]=(&w91);
   arg1[2]=(&w30);
   arg1[3]=(&w29);
   arg1[4]=(&w59);
@@ -80997,79 +81668,79 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[5]=0;
   res1[6]=0;
   res1[7]=(&w35);
-  res1[8]=(&w93);
-  res1[9]=(&w67);
-  res1[10]=(&w94);
+  res1[8]=(&w94);
+  res1[9]=(&w78);
+  res1[10]=(&w95);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #803: @34 = (@34+@9) */
+  /* #804: @34 = (@34+@9) */
   w34 += w09;
-  /* #804: @92 = (@92+@48) */
-  w92 += w48;
-  /* #805: @92 = (@92+@69) */
-  w92 += w69;
-  /* #806: @92 = (@92-@68) */
-  w92 -= w68;
-  /* #807: @69 = (@1-@6) */
+  /* #805: @93 = (@93+@48) */
+  w93 += w48;
+  /* #806: @93 = (@93+@69) */
+  w93 += w69;
+  /* #807: @93 = (@93-@68) */
+  w93 -= w68;
+  /* #808: @69 = (@1-@6) */
   w69  = (w01-w06);
-  /* #808: @48 = -10.6667 */
+  /* #809: @48 = -10.6667 */
   w48 = -1.0666666666666666e+01;
-  /* #809: @48 = (@48*@33) */
+  /* #810: @48 = (@48*@33) */
   w48 *= w33;
-  /* #810: @48 = (@48*@5) */
+  /* #811: @48 = (@48*@5) */
   w48 *= w05;
-  /* #811: @48 = (@48*@73) */
+  /* #812: @48 = (@48*@73) */
   w48 *= w73;
-  /* #812: @48 = (@48*@21) */
+  /* #813: @48 = (@48*@21) */
   w48 *= w21;
-  /* #813: @48 = (@48*@34) */
+  /* #814: @48 = (@48*@34) */
   w48 *= w34;
-  /* #814: @9 = 3.14159 */
+  /* #815: @9 = 3.14159 */
   w09 = 3.1415926535897931e+00;
-  /* #815: @9 = (@9*@60) */
+  /* #816: @9 = (@9*@60) */
   w09 *= w60;
-  /* #816: @49 = 4 */
+  /* #817: @49 = 4 */
   w49 = 4.;
-  /* #817: @49 = pow(@75,@49) */
+  /* #818: @49 = pow(@75,@49) */
   w49  = pow(w75,w49);
-  /* #818: @9 = (@9*@49) */
+  /* #819: @9 = (@9*@49) */
   w09 *= w49;
-  /* #819: @9 = (@9*@76) */
+  /* #820: @9 = (@9*@76) */
   w09 *= w76;
-  /* #820: @48 = (@48/@9) */
+  /* #821: @48 = (@48/@9) */
   w48 /= w09;
-  /* #821: @69 = (@69+@48) */
+  /* #822: @69 = (@69+@48) */
   w69 += w48;
-  /* #822: @48 = (@12+@17) */
+  /* #823: @48 = (@12+@17) */
   w48  = (w12+w17);
-  /* #823: @9 = -10.6667 */
+  /* #824: @9 = -10.6667 */
   w09 = -1.0666666666666666e+01;
-  /* #824: @9 = (@9*@33) */
+  /* #825: @9 = (@9*@33) */
   w09 *= w33;
-  /* #825: @9 = (@9*@5) */
+  /* #826: @9 = (@9*@5) */
   w09 *= w05;
-  /* #826: @9 = (@9*@73) */
+  /* #827: @9 = (@9*@73) */
   w09 *= w73;
-  /* #827: @9 = (@9*@21) */
+  /* #828: @9 = (@9*@21) */
   w09 *= w21;
-  /* #828: @9 = (@9*@92) */
-  w09 *= w92;
-  /* #829: @49 = 3.14159 */
+  /* #829: @9 = (@9*@93) */
+  w09 *= w93;
+  /* #830: @49 = 3.14159 */
   w49 = 3.1415926535897931e+00;
-  /* #830: @49 = (@49*@60) */
+  /* #831: @49 = (@49*@60) */
   w49 *= w60;
-  /* #831: @90 = 4 */
-  w90 = 4.;
-  /* #832: @90 = pow(@75,@90) */
-  w90  = pow(w75,w90);
-  /* #833: @49 = (@49*@90) */
-  w49 *= w90;
-  /* #834: @49 = (@49*@76) */
+  /* #832: @91 = 4 */
+  w91 = 4.;
+  /* #833: @91 = pow(@75,@91) */
+  w91  = pow(w75,w91);
+  /* #834: @49 = (@49*@91) */
+  w49 *= w91;
+  /* #835: @49 = (@49*@76) */
   w49 *= w76;
-  /* #835: @9 = (@9/@49) */
+  /* #836: @9 = (@9/@49) */
   w09 /= w49;
-  /* #836: @48 = (@48+@9) */
+  /* #837: @48 = (@48+@9) */
   w48 += w09;
-  /* #837: {NULL, @9, @49, NULL, NULL, @90} = mesh_force_outputs(@69, @48, @18, @25, @24, @77, @29, @30, @22, @74, @78, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89) */
+  /* #838: {NULL, @9, @49, NULL, NULL, @91} = mesh_force_outputs(@69, @48, @18, @25, @24, @77, @29, @30, @22, @67, @74, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89, @90) */
   arg1[0]=(&w69);
   arg1[1]=(&w48);
   arg1[2]=(&w18);
@@ -81079,8 +81750,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w74);
-  arg1[10]=(&w78);
+  arg1[9]=(&w67);
+  arg1[10]=(&w74);
   arg1[11]=(&w79);
   arg1[12]=(&w80);
   arg1[13]=(&w81);
@@ -81092,16 +81763,17 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w87);
   arg1[20]=(&w88);
   arg1[21]=(&w89);
+  arg1[22]=(&w90);
   res1[0]=0;
   res1[1]=(&w09);
   res1[2]=(&w49);
   res1[3]=0;
   res1[4]=0;
-  res1[5]=(&w90);
+  res1[5]=(&w91);
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #838: {@69, @48, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@34, @92, @9, @49, @5, @60, @33, @75, @76) */
+  /* #839: {@69, @48, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@34, @93, @9, @49, @5, @60, @33, @75, @76) */
   arg1[0]=(&w34);
-  arg1[1]=(&w92);
+  arg1[1]=(&w93);
   arg1[2]=(&w09);
   arg1[3]=(&w49);
   arg1[4]=(&w05);
@@ -81118,23 +81790,23 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #839: @31 = (@31+@91) */
-  w31 += w91;
-  /* #840: @31 = (@31+@35) */
+  /* #840: @31 = (@31+@92) */
+  w31 += w92;
+  /* #841: @31 = (@31+@35) */
   w31 += w35;
-  /* #841: @37 = (@37+@70) */
+  /* #842: @37 = (@37+@70) */
   w37 += w70;
-  /* #842: @37 = (@37+@93) */
-  w37 += w93;
-  /* #843: @38 = (@38+@40) */
+  /* #843: @37 = (@37+@94) */
+  w37 += w94;
+  /* #844: @38 = (@38+@40) */
   w38 += w40;
-  /* #844: @38 = (@38+@67) */
-  w38 += w67;
-  /* #845: @39 = (@39+@23) */
+  /* #845: @38 = (@38+@78) */
+  w38 += w78;
+  /* #846: @39 = (@39+@23) */
   w39 += w23;
-  /* #846: @39 = (@39+@94) */
-  w39 += w94;
-  /* #847: {@94, @23} = shaft_newton_step(@44, @47, @69, @48, @31, @37, @38, @39, @90, @72, @36, @78, @71) */
+  /* #847: @39 = (@39+@95) */
+  w39 += w95;
+  /* #848: {@95, @23} = shaft_newton_step(@44, @47, @69, @48, @31, @37, @38, @39, @91, @72, @36, @79, @71) */
   arg1[0]=(&w44);
   arg1[1]=(&w47);
   arg1[2]=(&w69);
@@ -81143,31 +81815,31 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w37);
   arg1[6]=(&w38);
   arg1[7]=(&w39);
-  arg1[8]=(&w90);
+  arg1[8]=(&w91);
   arg1[9]=(&w72);
   arg1[10]=(&w36);
-  arg1[11]=(&w78);
+  arg1[11]=(&w79);
   arg1[12]=(&w71);
-  res1[0]=(&w94);
+  res1[0]=(&w95);
   res1[1]=(&w23);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #848: @44 = (@1+@94) */
-  w44  = (w01+w94);
-  /* #849: @44 = (@44-@2) */
+  /* #849: @44 = (@1+@95) */
+  w44  = (w01+w95);
+  /* #850: @44 = (@44-@2) */
   w44 -= w02;
-  /* #850: @44 = (@44+@8) */
+  /* #851: @44 = (@44+@8) */
   w44 += w08;
-  /* #851: @44 = (@44-@11) */
+  /* #852: @44 = (@44-@11) */
   w44 -= w11;
-  /* #852: @47 = (@12+@23) */
+  /* #853: @47 = (@12+@23) */
   w47  = (w12+w23);
-  /* #853: @47 = (@47-@13) */
+  /* #854: @47 = (@47-@13) */
   w47 -= w13;
-  /* #854: @47 = (@47+@10) */
+  /* #855: @47 = (@47+@10) */
   w47 += w10;
-  /* #855: @47 = (@47-@15) */
+  /* #856: @47 = (@47-@15) */
   w47 -= w15;
-  /* #856: {@69, @48, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@44, @47, @7, @26, @29, @28, @59, @16) */
+  /* #857: {@69, @48, NULL, NULL, NULL, NULL, NULL, @31, @37, @38, @39} = centrifugal_force(@44, @47, @7, @26, @29, @28, @59, @16) */
   arg1[0]=(&w44);
   arg1[1]=(&w47);
   arg1[2]=(&w07);
@@ -81188,44 +81860,44 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w38);
   res1[10]=(&w39);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #857: @44 = (@1+@94) */
-  w44  = (w01+w94);
-  /* #858: @44 = (@44-@2) */
+  /* #858: @44 = (@1+@95) */
+  w44  = (w01+w95);
+  /* #859: @44 = (@44-@2) */
   w44 -= w02;
-  /* #859: @44 = (@44+@8) */
+  /* #860: @44 = (@44+@8) */
   w44 += w08;
-  /* #860: @44 = (@44+@20) */
+  /* #861: @44 = (@44+@20) */
   w44 += w20;
-  /* #861: @44 = (@44-@11) */
+  /* #862: @44 = (@44-@11) */
   w44 -= w11;
-  /* #862: @47 = (@12+@23) */
+  /* #863: @47 = (@12+@23) */
   w47  = (w12+w23);
-  /* #863: @47 = (@47-@13) */
+  /* #864: @47 = (@47-@13) */
   w47 -= w13;
-  /* #864: @47 = (@47+@10) */
+  /* #865: @47 = (@47+@10) */
   w47 += w10;
-  /* #865: @47 = (@47+@41) */
+  /* #866: @47 = (@47+@41) */
   w47 += w41;
-  /* #866: @47 = (@47-@15) */
+  /* #867: @47 = (@47-@15) */
   w47 -= w15;
-  /* #867: {@90, @67, NULL, @40, @93, @70, @35} = rub_force(@44, @47, @29, @59, @42, @43) */
+  /* #868: {@91, @78, NULL, @40, @94, @70, @35} = rub_force(@44, @47, @29, @59, @42, @43) */
   arg1[0]=(&w44);
   arg1[1]=(&w47);
   arg1[2]=(&w29);
   arg1[3]=(&w59);
   arg1[4]=(&w42);
   arg1[5]=(&w43);
-  res1[0]=(&w90);
-  res1[1]=(&w67);
+  res1[0]=(&w91);
+  res1[1]=(&w78);
   res1[2]=0;
   res1[3]=(&w40);
-  res1[4]=(&w93);
+  res1[4]=(&w94);
   res1[5]=(&w70);
   res1[6]=(&w35);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #868: @69 = (@69+@90) */
-  w69 += w90;
-  /* #869: {@90, @91, NULL, NULL, NULL, NULL, NULL, @34, @92, @9, @49} = ump(@44, @47, @30, @29, @59, @32, @45, @46, @50, @51) */
+  /* #869: @69 = (@69+@91) */
+  w69 += w91;
+  /* #870: {@91, @92, NULL, NULL, NULL, NULL, NULL, @34, @93, @9, @49} = ump(@44, @47, @30, @29, @59, @32, @45, @46, @50, @51) */
   arg1[0]=(&w44);
   arg1[1]=(&w47);
   arg1[2]=(&w30);
@@ -81236,89 +81908,89 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w46);
   arg1[8]=(&w50);
   arg1[9]=(&w51);
-  res1[0]=(&w90);
-  res1[1]=(&w91);
+  res1[0]=(&w91);
+  res1[1]=(&w92);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
   res1[5]=0;
   res1[6]=0;
   res1[7]=(&w34);
-  res1[8]=(&w92);
+  res1[8]=(&w93);
   res1[9]=(&w09);
   res1[10]=(&w49);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #870: @69 = (@69+@90) */
-  w69 += w90;
-  /* #871: @48 = (@48+@67) */
-  w48 += w67;
-  /* #872: @48 = (@48+@91) */
-  w48 += w91;
-  /* #873: @48 = (@48-@68) */
+  /* #871: @69 = (@69+@91) */
+  w69 += w91;
+  /* #872: @48 = (@48+@78) */
+  w48 += w78;
+  /* #873: @48 = (@48+@92) */
+  w48 += w92;
+  /* #874: @48 = (@48-@68) */
   w48 -= w68;
-  /* #874: @91 = (@1-@6) */
-  w91  = (w01-w06);
-  /* #875: @67 = -10.6667 */
-  w67 = -1.0666666666666666e+01;
-  /* #876: @67 = (@67*@33) */
-  w67 *= w33;
-  /* #877: @67 = (@67*@5) */
-  w67 *= w05;
-  /* #878: @67 = (@67*@73) */
-  w67 *= w73;
-  /* #879: @67 = (@67*@21) */
-  w67 *= w21;
-  /* #880: @67 = (@67*@69) */
-  w67 *= w69;
-  /* #881: @90 = 3.14159 */
-  w90 = 3.1415926535897931e+00;
-  /* #882: @90 = (@90*@60) */
-  w90 *= w60;
-  /* #883: @44 = 4 */
+  /* #875: @92 = (@1-@6) */
+  w92  = (w01-w06);
+  /* #876: @78 = -10.6667 */
+  w78 = -1.0666666666666666e+01;
+  /* #877: @78 = (@78*@33) */
+  w78 *= w33;
+  /* #878: @78 = (@78*@5) */
+  w78 *= w05;
+  /* #879: @78 = (@78*@73) */
+  w78 *= w73;
+  /* #880: @78 = (@78*@21) */
+  w78 *= w21;
+  /* #881: @78 = (@78*@69) */
+  w78 *= w69;
+  /* #882: @91 = 3.14159 */
+  w91 = 3.1415926535897931e+00;
+  /* #883: @91 = (@91*@60) */
+  w91 *= w60;
+  /* #884: @44 = 4 */
   w44 = 4.;
-  /* #884: @44 = pow(@75,@44) */
+  /* #885: @44 = pow(@75,@44) */
   w44  = pow(w75,w44);
-  /* #885: @90 = (@90*@44) */
-  w90 *= w44;
-  /* #886: @90 = (@90*@76) */
-  w90 *= w76;
-  /* #887: @67 = (@67/@90) */
-  w67 /= w90;
-  /* #888: @91 = (@91+@67) */
-  w91 += w67;
-  /* #889: @67 = (@12+@17) */
-  w67  = (w12+w17);
-  /* #890: @90 = -10.6667 */
-  w90 = -1.0666666666666666e+01;
-  /* #891: @90 = (@90*@33) */
-  w90 *= w33;
-  /* #892: @90 = (@90*@5) */
-  w90 *= w05;
-  /* #893: @90 = (@90*@73) */
-  w90 *= w73;
-  /* #894: @90 = (@90*@21) */
-  w90 *= w21;
-  /* #895: @90 = (@90*@48) */
-  w90 *= w48;
-  /* #896: @44 = 3.14159 */
+  /* #886: @91 = (@91*@44) */
+  w91 *= w44;
+  /* #887: @91 = (@91*@76) */
+  w91 *= w76;
+  /* #888: @78 = (@78/@91) */
+  w78 /= w91;
+  /* #889: @92 = (@92+@78) */
+  w92 += w78;
+  /* #890: @78 = (@12+@17) */
+  w78  = (w12+w17);
+  /* #891: @91 = -10.6667 */
+  w91 = -1.0666666666666666e+01;
+  /* #892: @91 = (@91*@33) */
+  w91 *= w33;
+  /* #893: @91 = (@91*@5) */
+  w91 *= w05;
+  /* #894: @91 = (@91*@73) */
+  w91 *= w73;
+  /* #895: @91 = (@91*@21) */
+  w91 *= w21;
+  /* #896: @91 = (@91*@48) */
+  w91 *= w48;
+  /* #897: @44 = 3.14159 */
   w44 = 3.1415926535897931e+00;
-  /* #897: @44 = (@44*@60) */
+  /* #898: @44 = (@44*@60) */
   w44 *= w60;
-  /* #898: @47 = 4 */
+  /* #899: @47 = 4 */
   w47 = 4.;
-  /* #899: @47 = pow(@75,@47) */
+  /* #900: @47 = pow(@75,@47) */
   w47  = pow(w75,w47);
-  /* #900: @44 = (@44*@47) */
+  /* #901: @44 = (@44*@47) */
   w44 *= w47;
-  /* #901: @44 = (@44*@76) */
+  /* #902: @44 = (@44*@76) */
   w44 *= w76;
-  /* #902: @90 = (@90/@44) */
-  w90 /= w44;
-  /* #903: @67 = (@67+@90) */
-  w67 += w90;
-  /* #904: {NULL, @90, @44, NULL, NULL, @47} = mesh_force_outputs(@91, @67, @18, @25, @24, @77, @29, @30, @22, @74, @78, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89) */
-  arg1[0]=(&w91);
-  arg1[1]=(&w67);
+  /* #903: @91 = (@91/@44) */
+  w91 /= w44;
+  /* #904: @78 = (@78+@91) */
+  w78 += w91;
+  /* #905: {NULL, @91, @44, NULL, NULL, @47} = mesh_force_outputs(@92, @78, @18, @25, @24, @77, @29, @30, @22, @67, @74, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89, @90) */
+  arg1[0]=(&w92);
+  arg1[1]=(&w78);
   arg1[2]=(&w18);
   arg1[3]=(&w25);
   arg1[4]=(&w24);
@@ -81326,8 +81998,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w74);
-  arg1[10]=(&w78);
+  arg1[9]=(&w67);
+  arg1[10]=(&w74);
   arg1[11]=(&w79);
   arg1[12]=(&w80);
   arg1[13]=(&w81);
@@ -81339,25 +82011,26 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w87);
   arg1[20]=(&w88);
   arg1[21]=(&w89);
+  arg1[22]=(&w90);
   res1[0]=0;
-  res1[1]=(&w90);
+  res1[1]=(&w91);
   res1[2]=(&w44);
   res1[3]=0;
   res1[4]=0;
   res1[5]=(&w47);
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #905: {@91, @67, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@69, @48, @90, @44, @5, @60, @33, @75, @76) */
+  /* #906: {@92, @78, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@69, @48, @91, @44, @5, @60, @33, @75, @76) */
   arg1[0]=(&w69);
   arg1[1]=(&w48);
-  arg1[2]=(&w90);
+  arg1[2]=(&w91);
   arg1[3]=(&w44);
   arg1[4]=(&w05);
   arg1[5]=(&w60);
   arg1[6]=(&w33);
   arg1[7]=(&w75);
   arg1[8]=(&w76);
-  res1[0]=(&w91);
-  res1[1]=(&w67);
+  res1[0]=(&w92);
+  res1[1]=(&w78);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -81365,27 +82038,27 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #906: @31 = (@31+@40) */
+  /* #907: @31 = (@31+@40) */
   w31 += w40;
-  /* #907: @31 = (@31+@34) */
+  /* #908: @31 = (@31+@34) */
   w31 += w34;
-  /* #908: @37 = (@37+@93) */
+  /* #909: @37 = (@37+@94) */
+  w37 += w94;
+  /* #910: @37 = (@37+@93) */
   w37 += w93;
-  /* #909: @37 = (@37+@92) */
-  w37 += w92;
-  /* #910: @38 = (@38+@70) */
+  /* #911: @38 = (@38+@70) */
   w38 += w70;
-  /* #911: @38 = (@38+@9) */
+  /* #912: @38 = (@38+@9) */
   w38 += w09;
-  /* #912: @39 = (@39+@35) */
+  /* #913: @39 = (@39+@35) */
   w39 += w35;
-  /* #913: @39 = (@39+@49) */
+  /* #914: @39 = (@39+@49) */
   w39 += w49;
-  /* #914: {@49, @35} = shaft_newton_step(@94, @23, @91, @67, @31, @37, @38, @39, @47, @72, @36, @78, @71) */
-  arg1[0]=(&w94);
+  /* #915: {@49, @35} = shaft_newton_step(@95, @23, @92, @78, @31, @37, @38, @39, @47, @72, @36, @79, @71) */
+  arg1[0]=(&w95);
   arg1[1]=(&w23);
-  arg1[2]=(&w91);
-  arg1[3]=(&w67);
+  arg1[2]=(&w92);
+  arg1[3]=(&w78);
   arg1[4]=(&w31);
   arg1[5]=(&w37);
   arg1[6]=(&w38);
@@ -81393,29 +82066,29 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w47);
   arg1[9]=(&w72);
   arg1[10]=(&w36);
-  arg1[11]=(&w78);
+  arg1[11]=(&w79);
   arg1[12]=(&w71);
   res1[0]=(&w49);
   res1[1]=(&w35);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #915: @94 = (@1+@49) */
-  w94  = (w01+w49);
-  /* #916: @94 = (@94-@2) */
-  w94 -= w02;
-  /* #917: @94 = (@94+@8) */
-  w94 += w08;
-  /* #918: @94 = (@94-@11) */
-  w94 -= w11;
-  /* #919: @23 = (@12+@35) */
+  /* #916: @95 = (@1+@49) */
+  w95  = (w01+w49);
+  /* #917: @95 = (@95-@2) */
+  w95 -= w02;
+  /* #918: @95 = (@95+@8) */
+  w95 += w08;
+  /* #919: @95 = (@95-@11) */
+  w95 -= w11;
+  /* #920: @23 = (@12+@35) */
   w23  = (w12+w35);
-  /* #920: @23 = (@23-@13) */
+  /* #921: @23 = (@23-@13) */
   w23 -= w13;
-  /* #921: @23 = (@23+@10) */
+  /* #922: @23 = (@23+@10) */
   w23 += w10;
-  /* #922: @23 = (@23-@15) */
+  /* #923: @23 = (@23-@15) */
   w23 -= w15;
-  /* #923: {@91, @67, @31, @37, @38, @39, @47, NULL, NULL, NULL, NULL} = centrifugal_force(@94, @23, @7, @26, @29, @28, @59, @16) */
-  arg1[0]=(&w94);
+  /* #924: {@92, @78, @31, @37, @38, @39, @47, NULL, NULL, NULL, NULL} = centrifugal_force(@95, @23, @7, @26, @29, @28, @59, @16) */
+  arg1[0]=(&w95);
   arg1[1]=(&w23);
   arg1[2]=(&w07);
   arg1[3]=(&w26);
@@ -81423,8 +82096,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w28);
   arg1[6]=(&w59);
   arg1[7]=(&w16);
-  res1[0]=(&w91);
-  res1[1]=(&w67);
+  res1[0]=(&w92);
+  res1[1]=(&w78);
   res1[2]=(&w31);
   res1[3]=(&w37);
   res1[4]=(&w38);
@@ -81435,41 +82108,41 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=0;
   res1[10]=0;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #924: output[0][146] = @91 */
-  if (res[0]) res[0][146] = w91;
-  /* #925: output[0][147] = @67 */
-  if (res[0]) res[0][147] = w67;
-  /* #926: output[0][148] = @31 */
+  /* #925: output[0][146] = @92 */
+  if (res[0]) res[0][146] = w92;
+  /* #926: output[0][147] = @78 */
+  if (res[0]) res[0][147] = w78;
+  /* #927: output[0][148] = @31 */
   if (res[0]) res[0][148] = w31;
-  /* #927: output[0][149] = @37 */
+  /* #928: output[0][149] = @37 */
   if (res[0]) res[0][149] = w37;
-  /* #928: output[0][150] = @38 */
+  /* #929: output[0][150] = @38 */
   if (res[0]) res[0][150] = w38;
-  /* #929: output[0][151] = @39 */
+  /* #930: output[0][151] = @39 */
   if (res[0]) res[0][151] = w39;
-  /* #930: output[0][152] = @47 */
+  /* #931: output[0][152] = @47 */
   if (res[0]) res[0][152] = w47;
-  /* #931: @47 = (@1+@49) */
+  /* #932: @47 = (@1+@49) */
   w47  = (w01+w49);
-  /* #932: @47 = (@47-@2) */
+  /* #933: @47 = (@47-@2) */
   w47 -= w02;
-  /* #933: @47 = (@47+@8) */
+  /* #934: @47 = (@47+@8) */
   w47 += w08;
-  /* #934: @47 = (@47+@20) */
+  /* #935: @47 = (@47+@20) */
   w47 += w20;
-  /* #935: @47 = (@47-@11) */
+  /* #936: @47 = (@47-@11) */
   w47 -= w11;
-  /* #936: @11 = (@12+@35) */
+  /* #937: @11 = (@12+@35) */
   w11  = (w12+w35);
-  /* #937: @11 = (@11-@13) */
+  /* #938: @11 = (@11-@13) */
   w11 -= w13;
-  /* #938: @11 = (@11+@10) */
+  /* #939: @11 = (@11+@10) */
   w11 += w10;
-  /* #939: @11 = (@11+@41) */
+  /* #940: @11 = (@11+@41) */
   w11 += w41;
-  /* #940: @11 = (@11-@15) */
+  /* #941: @11 = (@11-@15) */
   w11 -= w15;
-  /* #941: {@15, @41, @10, @13, @20, @8, @2, NULL, NULL, NULL, NULL} = ump(@47, @11, @30, @29, @59, @32, @45, @46, @50, @51) */
+  /* #942: {@15, @41, @10, @13, @20, @8, @2, NULL, NULL, NULL, NULL} = ump(@47, @11, @30, @29, @59, @32, @45, @46, @50, @51) */
   arg1[0]=(&w47);
   arg1[1]=(&w11);
   arg1[2]=(&w30);
@@ -81492,21 +82165,21 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=0;
   res1[10]=0;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #942: output[0][153] = @15 */
+  /* #943: output[0][153] = @15 */
   if (res[0]) res[0][153] = w15;
-  /* #943: output[0][154] = @41 */
+  /* #944: output[0][154] = @41 */
   if (res[0]) res[0][154] = w41;
-  /* #944: output[0][155] = @10 */
+  /* #945: output[0][155] = @10 */
   if (res[0]) res[0][155] = w10;
-  /* #945: output[0][156] = @13 */
+  /* #946: output[0][156] = @13 */
   if (res[0]) res[0][156] = w13;
-  /* #946: output[0][157] = @20 */
+  /* #947: output[0][157] = @20 */
   if (res[0]) res[0][157] = w20;
-  /* #947: output[0][158] = @8 */
+  /* #948: output[0][158] = @8 */
   if (res[0]) res[0][158] = w08;
-  /* #948: output[0][159] = @2 */
+  /* #949: output[0][159] = @2 */
   if (res[0]) res[0][159] = w02;
-  /* #949: {@2, @8, @20, NULL, NULL, NULL, NULL} = rub_force(@47, @11, @29, @59, @42, @43) */
+  /* #950: {@2, @8, @20, NULL, NULL, NULL, NULL} = rub_force(@47, @11, @29, @59, @42, @43) */
   arg1[0]=(&w47);
   arg1[1]=(&w11);
   arg1[2]=(&w29);
@@ -81521,83 +82194,83 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[5]=0;
   res1[6]=0;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #950: output[0][160] = @2 */
+  /* #951: output[0][160] = @2 */
   if (res[0]) res[0][160] = w02;
-  /* #951: output[0][161] = @8 */
+  /* #952: output[0][161] = @8 */
   if (res[0]) res[0][161] = w08;
-  /* #952: output[0][162] = @20 */
+  /* #953: output[0][162] = @20 */
   if (res[0]) res[0][162] = w20;
-  /* #953: @20 = (@1-@6) */
+  /* #954: @20 = (@1-@6) */
   w20  = (w01-w06);
-  /* #954: @47 = -10.6667 */
+  /* #955: @47 = -10.6667 */
   w47 = -1.0666666666666666e+01;
-  /* #955: @47 = (@47*@33) */
+  /* #956: @47 = (@47*@33) */
   w47 *= w33;
-  /* #956: @47 = (@47*@5) */
+  /* #957: @47 = (@47*@5) */
   w47 *= w05;
-  /* #957: @47 = (@47*@73) */
+  /* #958: @47 = (@47*@73) */
   w47 *= w73;
-  /* #958: @47 = (@47*@21) */
+  /* #959: @47 = (@47*@21) */
   w47 *= w21;
-  /* #959: @91 = (@91+@2) */
-  w91 += w02;
-  /* #960: @91 = (@91+@15) */
-  w91 += w15;
-  /* #961: @47 = (@47*@91) */
-  w47 *= w91;
-  /* #962: @15 = 3.14159 */
+  /* #960: @92 = (@92+@2) */
+  w92 += w02;
+  /* #961: @92 = (@92+@15) */
+  w92 += w15;
+  /* #962: @47 = (@47*@92) */
+  w47 *= w92;
+  /* #963: @15 = 3.14159 */
   w15 = 3.1415926535897931e+00;
-  /* #963: @15 = (@15*@60) */
+  /* #964: @15 = (@15*@60) */
   w15 *= w60;
-  /* #964: @2 = 4 */
+  /* #965: @2 = 4 */
   w02 = 4.;
-  /* #965: @2 = pow(@75,@2) */
+  /* #966: @2 = pow(@75,@2) */
   w02  = pow(w75,w02);
-  /* #966: @15 = (@15*@2) */
+  /* #967: @15 = (@15*@2) */
   w15 *= w02;
-  /* #967: @15 = (@15*@76) */
+  /* #968: @15 = (@15*@76) */
   w15 *= w76;
-  /* #968: @47 = (@47/@15) */
+  /* #969: @47 = (@47/@15) */
   w47 /= w15;
-  /* #969: @20 = (@20+@47) */
+  /* #970: @20 = (@20+@47) */
   w20 += w47;
-  /* #970: @47 = (@12+@17) */
+  /* #971: @47 = (@12+@17) */
   w47  = (w12+w17);
-  /* #971: @15 = -10.6667 */
+  /* #972: @15 = -10.6667 */
   w15 = -1.0666666666666666e+01;
-  /* #972: @15 = (@15*@33) */
+  /* #973: @15 = (@15*@33) */
   w15 *= w33;
-  /* #973: @15 = (@15*@5) */
+  /* #974: @15 = (@15*@5) */
   w15 *= w05;
-  /* #974: @15 = (@15*@73) */
+  /* #975: @15 = (@15*@73) */
   w15 *= w73;
-  /* #975: @15 = (@15*@21) */
+  /* #976: @15 = (@15*@21) */
   w15 *= w21;
-  /* #976: @67 = (@67+@8) */
-  w67 += w08;
-  /* #977: @67 = (@67+@41) */
-  w67 += w41;
-  /* #978: @67 = (@67-@68) */
-  w67 -= w68;
-  /* #979: @15 = (@15*@67) */
-  w15 *= w67;
-  /* #980: @68 = 3.14159 */
+  /* #977: @78 = (@78+@8) */
+  w78 += w08;
+  /* #978: @78 = (@78+@41) */
+  w78 += w41;
+  /* #979: @78 = (@78-@68) */
+  w78 -= w68;
+  /* #980: @15 = (@15*@78) */
+  w15 *= w78;
+  /* #981: @68 = 3.14159 */
   w68 = 3.1415926535897931e+00;
-  /* #981: @68 = (@68*@60) */
+  /* #982: @68 = (@68*@60) */
   w68 *= w60;
-  /* #982: @41 = 4 */
+  /* #983: @41 = 4 */
   w41 = 4.;
-  /* #983: @41 = pow(@75,@41) */
+  /* #984: @41 = pow(@75,@41) */
   w41  = pow(w75,w41);
-  /* #984: @68 = (@68*@41) */
+  /* #985: @68 = (@68*@41) */
   w68 *= w41;
-  /* #985: @68 = (@68*@76) */
+  /* #986: @68 = (@68*@76) */
   w68 *= w76;
-  /* #986: @15 = (@15/@68) */
+  /* #987: @15 = (@15/@68) */
   w15 /= w68;
-  /* #987: @47 = (@47+@15) */
+  /* #988: @47 = (@47+@15) */
   w47 += w15;
-  /* #988: {@15, @68, @41, @8, @21, NULL} = mesh_force_outputs(@20, @47, @18, @25, @24, @77, @29, @30, @22, @74, @78, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89) */
+  /* #989: {@15, @68, @41, @8, @21, NULL} = mesh_force_outputs(@20, @47, @18, @25, @24, @77, @29, @30, @22, @67, @74, @79, @80, @81, @82, @83, @84, @85, @86, @87, @88, @89, @90) */
   arg1[0]=(&w20);
   arg1[1]=(&w47);
   arg1[2]=(&w18);
@@ -81607,8 +82280,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w29);
   arg1[7]=(&w30);
   arg1[8]=(&w22);
-  arg1[9]=(&w74);
-  arg1[10]=(&w78);
+  arg1[9]=(&w67);
+  arg1[10]=(&w74);
   arg1[11]=(&w79);
   arg1[12]=(&w80);
   arg1[13]=(&w81);
@@ -81620,6 +82293,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w87);
   arg1[20]=(&w88);
   arg1[21]=(&w89);
+  arg1[22]=(&w90);
   res1[0]=(&w15);
   res1[1]=(&w68);
   res1[2]=(&w41);
@@ -81627,15 +82301,15 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=(&w21);
   res1[5]=0;
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #989: output[0][163] = @15 */
+  /* #990: output[0][163] = @15 */
   if (res[0]) res[0][163] = w15;
-  /* #990: output[0][164] = @8 */
+  /* #991: output[0][164] = @8 */
   if (res[0]) res[0][164] = w08;
-  /* #991: output[0][165] = @21 */
+  /* #992: output[0][165] = @21 */
   if (res[0]) res[0][165] = w21;
-  /* #992: {@21, @8, @15, @20, @47, @18, @25, @24} = shaft_deflection(@91, @67, @68, @41, @5, @60, @33, @75, @76) */
-  arg1[0]=(&w91);
-  arg1[1]=(&w67);
+  /* #993: {@21, @8, @15, @20, @47, @18, @25, @24} = shaft_deflection(@92, @78, @68, @41, @5, @60, @33, @75, @76) */
+  arg1[0]=(&w92);
+  arg1[1]=(&w78);
   arg1[2]=(&w68);
   arg1[3]=(&w41);
   arg1[4]=(&w05);
@@ -81652,55 +82326,55 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=(&w25);
   res1[7]=(&w24);
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #993: output[0][166] = @21 */
+  /* #994: output[0][166] = @21 */
   if (res[0]) res[0][166] = w21;
-  /* #994: output[0][167] = @8 */
+  /* #995: output[0][167] = @8 */
   if (res[0]) res[0][167] = w08;
-  /* #995: output[0][168] = @15 */
+  /* #996: output[0][168] = @15 */
   if (res[0]) res[0][168] = w15;
-  /* #996: output[0][169] = @20 */
+  /* #997: output[0][169] = @20 */
   if (res[0]) res[0][169] = w20;
-  /* #997: output[0][170] = @47 */
+  /* #998: output[0][170] = @47 */
   if (res[0]) res[0][170] = w47;
-  /* #998: output[0][171] = @18 */
+  /* #999: output[0][171] = @18 */
   if (res[0]) res[0][171] = w18;
-  /* #999: output[0][172] = @25 */
+  /* #1000: output[0][172] = @25 */
   if (res[0]) res[0][172] = w25;
-  /* #1000: output[0][173] = @24 */
+  /* #1001: output[0][173] = @24 */
   if (res[0]) res[0][173] = w24;
-  /* #1001: @1 = (@1+@15) */
+  /* #1002: @1 = (@1+@15) */
   w01 += w15;
-  /* #1002: @1 = (@1-@6) */
+  /* #1003: @1 = (@1-@6) */
   w01 -= w06;
-  /* #1003: output[0][174] = @1 */
+  /* #1004: output[0][174] = @1 */
   if (res[0]) res[0][174] = w01;
-  /* #1004: @12 = (@12+@20) */
+  /* #1005: @12 = (@12+@20) */
   w12 += w20;
-  /* #1005: @12 = (@12+@17) */
+  /* #1006: @12 = (@12+@17) */
   w12 += w17;
-  /* #1006: output[0][175] = @12 */
+  /* #1007: output[0][175] = @12 */
   if (res[0]) res[0][175] = w12;
-  /* #1007: @49 = (@49-@21) */
+  /* #1008: @49 = (@49-@21) */
   w49 -= w21;
-  /* #1008: @49 = sq(@49) */
+  /* #1009: @49 = sq(@49) */
   w49 = casadi_sq( w49 );
-  /* #1009: @35 = (@35-@8) */
+  /* #1010: @35 = (@35-@8) */
   w35 -= w08;
-  /* #1010: @35 = sq(@35) */
+  /* #1011: @35 = sq(@35) */
   w35 = casadi_sq( w35 );
-  /* #1011: @49 = (@49+@35) */
+  /* #1012: @49 = (@49+@35) */
   w49 += w35;
-  /* #1012: @49 = sqrt(@49) */
+  /* #1013: @49 = sqrt(@49) */
   w49 = sqrt( w49 );
-  /* #1013: output[0][176] = @49 */
+  /* #1014: output[0][176] = @49 */
   if (res[0]) res[0][176] = w49;
-  /* #1014: output[0][177] = @3 */
+  /* #1015: output[0][177] = @3 */
   if (res[0]) res[0][177] = w03;
-  /* #1015: output[0][178] = @14 */
+  /* #1016: output[0][178] = @14 */
   if (res[0]) res[0][178] = w14;
-  /* #1016: output[0][179] = @65 */
+  /* #1017: output[0][179] = @65 */
   if (res[0]) res[0][179] = w65;
-  /* #1017: output[0][180] = @27 */
+  /* #1018: output[0][180] = @27 */
   if (res[0]) res[0][180] = w27;
   return 0;
 }
@@ -98796,7 +99470,7 @@ static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* solver_memory:(q[10],q_dot[10],time,parameters[89])->(solver_memory[132]) */
+/* solver_memory:(q[10],q_dot[10],time,parameters[90])->(solver_memory[132]) */
 static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, w01, w02, w03, w05, w06, w07, w08, w09, w10, w11, w12;
   casadi_real w13, w14, w15, w16, w17, w18, w19, w20, w21, w22, w23, w24;
@@ -99212,10 +99886,10 @@ CASADI_SYMBOL_EXPORT int solver_memory_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* step_zhai:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* step_zhai:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *rr, *w01=w+838, *w02=w+848, w03, *w04=w+858, *w05=w+868, w06, *w09=w+878, *w10=w+888;
+  casadi_real **res1=res+1, *rr, *w01=w+840, *w02=w+850, w03, *w04=w+860, *w05=w+870, w06, *w09=w+880, *w10=w+890;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -99366,7 +100040,7 @@ CASADI_SYMBOL_EXPORT int step_zhai_work(casadi_int *sz_arg, casadi_int* sz_res, 
   if (sz_arg) *sz_arg = 41;
   if (sz_res) *sz_res = 11;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 1020;
+  if (sz_w) *sz_w = 1022;
   return 0;
 }
 
@@ -99374,15 +100048,15 @@ CASADI_SYMBOL_EXPORT int step_zhai_work_bytes(casadi_int *sz_arg, casadi_int* sz
   if (sz_arg) *sz_arg = 41*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 11*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 1020*sizeof(casadi_real);
+  if (sz_w) *sz_w = 1022*sizeof(casadi_real);
   return 0;
 }
 
-/* step_rk4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* step_rk4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *rr, *w01=w+838, w02, w03, *w04=w+848, w05, *w06=w+858, *w07=w+868, w08, *w10=w+878, *w11=w+1010;
-  casadi_real *w12=w+1020, *w13=w+1152, w14, w15, *w16=w+1162, *w17=w+1172;
+  casadi_real **res1=res+1, *rr, *w01=w+840, w02, w03, *w04=w+850, w05, *w06=w+860, *w07=w+870, w08, *w10=w+880, *w11=w+1012;
+  casadi_real *w12=w+1022, *w13=w+1154, w14, w15, *w16=w+1164, *w17=w+1174;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -99614,7 +100288,7 @@ CASADI_SYMBOL_EXPORT int step_rk4_work(casadi_int *sz_arg, casadi_int* sz_res, c
   if (sz_arg) *sz_arg = 41;
   if (sz_res) *sz_res = 11;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 1182;
+  if (sz_w) *sz_w = 1184;
   return 0;
 }
 
@@ -99622,11 +100296,11 @@ CASADI_SYMBOL_EXPORT int step_rk4_work_bytes(casadi_int *sz_arg, casadi_int* sz_
   if (sz_arg) *sz_arg = 41*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 11*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 1182*sizeof(casadi_real);
+  if (sz_w) *sz_w = 1184*sizeof(casadi_real);
   return 0;
 }
 
-/* acceleration_outputs_warm:(q[10],q_dot[10],time,parameters[89],solver_memory[132])->(q_ddot[10],solver_memory_next[132],y[181]) */
+/* acceleration_outputs_warm:(q[10],q_dot[10],time,parameters[90],solver_memory[132])->(q_ddot[10],solver_memory_next[132],y[181]) */
 static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+3, *rr, *w000=w+312, w001, w002, w003, w004, w006, w007, w008, w009, w010;
@@ -99639,7 +100313,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_real *w090=w+562, *w091=w+576, *w092=w+590, w093, w094, w095, w096, w097, w098, w099, w100, w101;
   casadi_real w102, w103, w104, w105, w106, w107, w108, w109, w110, w111, w112, w113;
   casadi_real w114, w115, w116, w117, w118, w119, w120, w121, w122, w123, w124, w125;
-  casadi_real w126, w127, w128, w129, w130, w131, w132, w133;
+  casadi_real w126, w127, w128, w129, w130, w131, w132, w133, w134;
   const casadi_real **arg1=arg+5, *cs, *wr000, *wr005, *wr023, *wr058, *wr059, *wr060, *wr061, *wr062, *wr063, *wr064;
   /* #0: @0 = input[0][0] */
   wr000 = arg[0] ? arg[0] : casadi_zeros;
@@ -100252,53 +100926,55 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   w114 *= w112;
   /* #231: @114 = (@114/@113) */
   w114 /= w113;
-  /* #232: @115 = 21.3333 */
-  w115 = 2.1333333333333332e+01;
-  /* #233: @116 = sq(@93) */
-  w116 = casadi_sq( w093 );
-  /* #234: @115 = (@115*@116) */
-  w115 *= w116;
-  /* #235: @117 = (@6+@93) */
-  w117  = (w006+w093);
-  /* #236: @115 = (@115*@117) */
-  w115 *= w117;
-  /* #237: @117 = 3.14159 */
-  w117 = 3.1415926535897931e+00;
-  /* #238: @118 = 4 */
-  w118 = 4.;
-  /* #239: @118 = pow(@110,@118) */
-  w118  = pow(w110,w118);
-  /* #240: @117 = (@117*@118) */
-  w117 *= w118;
-  /* #241: @117 = (@117*@111) */
-  w117 *= w111;
-  /* #242: @115 = (@115/@117) */
-  w115 /= w117;
-  /* #243: @117 = @5[73] */
-  w117 = wr005[73];
-  /* #244: @118 = @5[75] */
-  w118 = wr005[75];
-  /* #245: @119 = @5[76] */
-  w119 = wr005[76];
-  /* #246: @120 = @5[77] */
-  w120 = wr005[77];
-  /* #247: @121 = @5[78] */
-  w121 = wr005[78];
-  /* #248: @122 = @5[79] */
-  w122 = wr005[79];
-  /* #249: @123 = @5[81] */
-  w123 = wr005[81];
-  /* #250: @124 = @5[83] */
-  w124 = wr005[83];
-  /* #251: @125 = @5[84] */
-  w125 = wr005[84];
-  /* #252: @126 = @5[85] */
-  w126 = wr005[85];
-  /* #253: @127 = @5[86] */
-  w127 = wr005[86];
-  /* #254: @128 = @5[87] */
-  w128 = wr005[87];
-  /* #255: {NULL, @129, @130, NULL, NULL, @131} = mesh_force_outputs(@38, @53, @22, @30, @102, @114, @8, @36, @115, @113, @117, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128) */
+  /* #232: @115 = @5[89] */
+  w115 = wr005[89];
+  /* #233: @116 = 21.3333 */
+  w116 = 2.1333333333333332e+01;
+  /* #234: @117 = sq(@93) */
+  w117 = casadi_sq( w093 );
+  /* #235: @116 = (@116*@117) */
+  w116 *= w117;
+  /* #236: @118 = (@6+@93) */
+  w118  = (w006+w093);
+  /* #237: @116 = (@116*@118) */
+  w116 *= w118;
+  /* #238: @118 = 3.14159 */
+  w118 = 3.1415926535897931e+00;
+  /* #239: @119 = 4 */
+  w119 = 4.;
+  /* #240: @119 = pow(@110,@119) */
+  w119  = pow(w110,w119);
+  /* #241: @118 = (@118*@119) */
+  w118 *= w119;
+  /* #242: @118 = (@118*@111) */
+  w118 *= w111;
+  /* #243: @116 = (@116/@118) */
+  w116 /= w118;
+  /* #244: @118 = @5[73] */
+  w118 = wr005[73];
+  /* #245: @119 = @5[75] */
+  w119 = wr005[75];
+  /* #246: @120 = @5[76] */
+  w120 = wr005[76];
+  /* #247: @121 = @5[77] */
+  w121 = wr005[77];
+  /* #248: @122 = @5[78] */
+  w122 = wr005[78];
+  /* #249: @123 = @5[79] */
+  w123 = wr005[79];
+  /* #250: @124 = @5[81] */
+  w124 = wr005[81];
+  /* #251: @125 = @5[83] */
+  w125 = wr005[83];
+  /* #252: @126 = @5[84] */
+  w126 = wr005[84];
+  /* #253: @127 = @5[85] */
+  w127 = wr005[85];
+  /* #254: @128 = @5[86] */
+  w128 = wr005[86];
+  /* #255: @129 = @5[87] */
+  w129 = wr005[87];
+  /* #256: {NULL, @130, @131, NULL, NULL, @132} = mesh_force_outputs(@38, @53, @22, @30, @102, @114, @8, @36, @115, @116, @113, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128, @129) */
   arg1[0]=(&w038);
   arg1[1]=(&w053);
   arg1[2]=(&w022);
@@ -100308,8 +100984,8 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w115);
-  arg1[9]=(&w113);
-  arg1[10]=(&w117);
+  arg1[9]=(&w116);
+  arg1[10]=(&w113);
   arg1[11]=(&w118);
   arg1[12]=(&w119);
   arg1[13]=(&w120);
@@ -100321,18 +100997,19 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w126);
   arg1[20]=(&w127);
   arg1[21]=(&w128);
+  arg1[22]=(&w129);
   res1[0]=0;
-  res1[1]=(&w129);
-  res1[2]=(&w130);
+  res1[1]=(&w130);
+  res1[2]=(&w131);
   res1[3]=0;
   res1[4]=0;
-  res1[5]=(&w131);
+  res1[5]=(&w132);
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #256: {@38, @53, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@47, @48, @129, @130, @13, @6, @93, @110, @111) */
+  /* #257: {@38, @53, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@47, @48, @130, @131, @13, @6, @93, @110, @111) */
   arg1[0]=(&w047);
   arg1[1]=(&w048);
-  arg1[2]=(&w129);
-  arg1[3]=(&w130);
+  arg1[2]=(&w130);
+  arg1[3]=(&w131);
   arg1[4]=(&w013);
   arg1[5]=(&w006);
   arg1[6]=(&w093);
@@ -100347,81 +101024,81 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #257: @49 = (@49+@94) */
+  /* #258: @49 = (@49+@94) */
   w049 += w094;
-  /* #258: @49 = (@49+@104) */
+  /* #259: @49 = (@49+@104) */
   w049 += w104;
-  /* #259: @50 = (@50+@95) */
+  /* #260: @50 = (@50+@95) */
   w050 += w095;
-  /* #260: @50 = (@50+@105) */
+  /* #261: @50 = (@50+@105) */
   w050 += w105;
-  /* #261: @51 = (@51+@96) */
+  /* #262: @51 = (@51+@96) */
   w051 += w096;
-  /* #262: @51 = (@51+@106) */
+  /* #263: @51 = (@51+@106) */
   w051 += w106;
-  /* #263: @52 = (@52+@97) */
+  /* #264: @52 = (@52+@97) */
   w052 += w097;
-  /* #264: @52 = (@52+@107) */
+  /* #265: @52 = (@52+@107) */
   w052 += w107;
-  /* #265: @107 = 21.3333 */
+  /* #266: @107 = 21.3333 */
   w107 = 2.1333333333333332e+01;
-  /* #266: @97 = sq(@13) */
+  /* #267: @97 = sq(@13) */
   w097 = casadi_sq( w013 );
-  /* #267: @107 = (@107*@97) */
+  /* #268: @107 = (@107*@97) */
   w107 *= w097;
-  /* #268: @106 = sq(@14) */
+  /* #269: @106 = sq(@14) */
   w106 = casadi_sq( w014 );
-  /* #269: @107 = (@107*@106) */
+  /* #270: @107 = (@107*@106) */
   w107 *= w106;
-  /* #270: @96 = 3.14159 */
+  /* #271: @96 = 3.14159 */
   w096 = 3.1415926535897931e+00;
-  /* #271: @96 = (@96*@6) */
+  /* #272: @96 = (@96*@6) */
   w096 *= w006;
-  /* #272: @105 = 4 */
+  /* #273: @105 = 4 */
   w105 = 4.;
-  /* #273: @105 = pow(@110,@105) */
+  /* #274: @105 = pow(@110,@105) */
   w105  = pow(w110,w105);
-  /* #274: @96 = (@96*@105) */
+  /* #275: @96 = (@96*@105) */
   w096 *= w105;
-  /* #275: @96 = (@96*@111) */
+  /* #276: @96 = (@96*@111) */
   w096 *= w111;
-  /* #276: @107 = (@107/@96) */
+  /* #277: @107 = (@107/@96) */
   w107 /= w096;
-  /* #277: @96 = 113.778 */
+  /* #278: @96 = 113.778 */
   w096 = 1.1377777777777777e+02;
-  /* #278: @96 = (@96*@116) */
-  w096 *= w116;
-  /* #279: @96 = (@96*@97) */
+  /* #279: @96 = (@96*@117) */
+  w096 *= w117;
+  /* #280: @96 = (@96*@97) */
   w096 *= w097;
-  /* #280: @97 = sq(@108) */
+  /* #281: @97 = sq(@108) */
   w097 = casadi_sq( w108 );
-  /* #281: @96 = (@96*@97) */
+  /* #282: @96 = (@96*@97) */
   w096 *= w097;
-  /* #282: @96 = (@96*@106) */
+  /* #283: @96 = (@96*@106) */
   w096 *= w106;
-  /* #283: @106 = 9.8696 */
+  /* #284: @106 = 9.8696 */
   w106 = 9.8696044010893580e+00;
-  /* #284: @97 = sq(@6) */
+  /* #285: @97 = sq(@6) */
   w097 = casadi_sq( w006 );
-  /* #285: @106 = (@106*@97) */
+  /* #286: @106 = (@106*@97) */
   w106 *= w097;
-  /* #286: @97 = 8 */
+  /* #287: @97 = 8 */
   w097 = 8.;
-  /* #287: @97 = pow(@110,@97) */
+  /* #288: @97 = pow(@110,@97) */
   w097  = pow(w110,w097);
-  /* #288: @106 = (@106*@97) */
+  /* #289: @106 = (@106*@97) */
   w106 *= w097;
-  /* #289: @97 = sq(@111) */
+  /* #290: @97 = sq(@111) */
   w097 = casadi_sq( w111 );
-  /* #290: @106 = (@106*@97) */
+  /* #291: @106 = (@106*@97) */
   w106 *= w097;
-  /* #291: @96 = (@96/@106) */
+  /* #292: @96 = (@96/@106) */
   w096 /= w106;
-  /* #292: @106 = 0.25 */
+  /* #293: @106 = 0.25 */
   w106 = 2.5000000000000000e-01;
-  /* #293: @106 = (@106*@45) */
+  /* #294: @106 = (@106*@45) */
   w106 *= w045;
-  /* #294: {@97, @116} = shaft_newton_step(@28, @33, @38, @53, @49, @50, @51, @52, @131, @107, @96, @117, @106) */
+  /* #295: {@97, @117} = shaft_newton_step(@28, @33, @38, @53, @49, @50, @51, @52, @132, @107, @96, @118, @106) */
   arg1[0]=(&w028);
   arg1[1]=(&w033);
   arg1[2]=(&w038);
@@ -100430,31 +101107,31 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w050);
   arg1[6]=(&w051);
   arg1[7]=(&w052);
-  arg1[8]=(&w131);
+  arg1[8]=(&w132);
   arg1[9]=(&w107);
   arg1[10]=(&w096);
-  arg1[11]=(&w117);
+  arg1[11]=(&w118);
   arg1[12]=(&w106);
   res1[0]=(&w097);
-  res1[1]=(&w116);
+  res1[1]=(&w117);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #295: @28 = (@1+@97) */
+  /* #296: @28 = (@1+@97) */
   w028  = (w001+w097);
-  /* #296: @28 = (@28-@2) */
+  /* #297: @28 = (@28-@2) */
   w028 -= w002;
-  /* #297: @28 = (@28+@40) */
+  /* #298: @28 = (@28+@40) */
   w028 += w040;
-  /* #298: @28 = (@28-@11) */
+  /* #299: @28 = (@28-@11) */
   w028 -= w011;
-  /* #299: @33 = (@15+@116) */
-  w033  = (w015+w116);
-  /* #300: @33 = (@33-@16) */
+  /* #300: @33 = (@15+@117) */
+  w033  = (w015+w117);
+  /* #301: @33 = (@33-@16) */
   w033 -= w016;
-  /* #301: @33 = (@33+@19) */
+  /* #302: @33 = (@33+@19) */
   w033 += w019;
-  /* #302: @33 = (@33-@39) */
+  /* #303: @33 = (@33-@39) */
   w033 -= w039;
-  /* #303: {@38, @53, NULL, NULL, NULL, NULL, NULL, @49, @50, @51, @52} = centrifugal_force(@28, @33, @42, @43, @8, @44, @45, @46) */
+  /* #304: {@38, @53, NULL, NULL, NULL, NULL, NULL, @49, @50, @51, @52} = centrifugal_force(@28, @33, @42, @43, @8, @44, @45, @46) */
   arg1[0]=(&w028);
   arg1[1]=(&w033);
   arg1[2]=(&w042);
@@ -100475,34 +101152,34 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w051);
   res1[10]=(&w052);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #304: @28 = (@1+@97) */
+  /* #305: @28 = (@1+@97) */
   w028  = (w001+w097);
-  /* #305: @28 = (@28-@2) */
+  /* #306: @28 = (@28-@2) */
   w028 -= w002;
-  /* #306: @28 = (@28+@40) */
+  /* #307: @28 = (@28+@40) */
   w028 += w040;
-  /* #307: @28 = (@28+@41) */
+  /* #308: @28 = (@28+@41) */
   w028 += w041;
-  /* #308: @28 = (@28-@11) */
+  /* #309: @28 = (@28-@11) */
   w028 -= w011;
-  /* #309: @33 = (@15+@116) */
-  w033  = (w015+w116);
-  /* #310: @33 = (@33-@16) */
+  /* #310: @33 = (@15+@117) */
+  w033  = (w015+w117);
+  /* #311: @33 = (@33-@16) */
   w033 -= w016;
-  /* #311: @33 = (@33+@19) */
+  /* #312: @33 = (@33+@19) */
   w033 += w019;
-  /* #312: @33 = (@33+@54) */
+  /* #313: @33 = (@33+@54) */
   w033 += w054;
-  /* #313: @33 = (@33-@39) */
+  /* #314: @33 = (@33-@39) */
   w033 -= w039;
-  /* #314: {@131, @105, NULL, @95, @104, @94, @47} = rub_force(@28, @33, @8, @45, @55, @56) */
+  /* #315: {@132, @105, NULL, @95, @104, @94, @47} = rub_force(@28, @33, @8, @45, @55, @56) */
   arg1[0]=(&w028);
   arg1[1]=(&w033);
   arg1[2]=(&w008);
   arg1[3]=(&w045);
   arg1[4]=(&w055);
   arg1[5]=(&w056);
-  res1[0]=(&w131);
+  res1[0]=(&w132);
   res1[1]=(&w105);
   res1[2]=0;
   res1[3]=(&w095);
@@ -100510,9 +101187,9 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[5]=(&w094);
   res1[6]=(&w047);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #315: @38 = (@38+@131) */
-  w038 += w131;
-  /* #316: {@131, @48, NULL, NULL, NULL, NULL, NULL, @129, @130, @132, @133} = ump(@28, @33, @36, @8, @45, @57, @98, @99, @100, @101) */
+  /* #316: @38 = (@38+@132) */
+  w038 += w132;
+  /* #317: {@132, @48, NULL, NULL, NULL, NULL, NULL, @130, @131, @133, @134} = ump(@28, @33, @36, @8, @45, @57, @98, @99, @100, @101) */
   arg1[0]=(&w028);
   arg1[1]=(&w033);
   arg1[2]=(&w036);
@@ -100523,87 +101200,87 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w099);
   arg1[8]=(&w100);
   arg1[9]=(&w101);
-  res1[0]=(&w131);
+  res1[0]=(&w132);
   res1[1]=(&w048);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
   res1[5]=0;
   res1[6]=0;
-  res1[7]=(&w129);
-  res1[8]=(&w130);
-  res1[9]=(&w132);
-  res1[10]=(&w133);
+  res1[7]=(&w130);
+  res1[8]=(&w131);
+  res1[9]=(&w133);
+  res1[10]=(&w134);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #317: @38 = (@38+@131) */
-  w038 += w131;
-  /* #318: @53 = (@53+@105) */
+  /* #318: @38 = (@38+@132) */
+  w038 += w132;
+  /* #319: @53 = (@53+@105) */
   w053 += w105;
-  /* #319: @53 = (@53+@48) */
+  /* #320: @53 = (@53+@48) */
   w053 += w048;
-  /* #320: @53 = (@53-@103) */
+  /* #321: @53 = (@53-@103) */
   w053 -= w103;
-  /* #321: @48 = (@1-@12) */
+  /* #322: @48 = (@1-@12) */
   w048  = (w001-w012);
-  /* #322: @105 = -10.6667 */
+  /* #323: @105 = -10.6667 */
   w105 = -1.0666666666666666e+01;
-  /* #323: @105 = (@105*@93) */
+  /* #324: @105 = (@105*@93) */
   w105 *= w093;
-  /* #324: @105 = (@105*@13) */
+  /* #325: @105 = (@105*@13) */
   w105 *= w013;
-  /* #325: @105 = (@105*@108) */
+  /* #326: @105 = (@105*@108) */
   w105 *= w108;
-  /* #326: @105 = (@105*@14) */
+  /* #327: @105 = (@105*@14) */
   w105 *= w014;
-  /* #327: @105 = (@105*@38) */
+  /* #328: @105 = (@105*@38) */
   w105 *= w038;
-  /* #328: @131 = 3.14159 */
-  w131 = 3.1415926535897931e+00;
-  /* #329: @131 = (@131*@6) */
-  w131 *= w006;
-  /* #330: @28 = 4 */
+  /* #329: @132 = 3.14159 */
+  w132 = 3.1415926535897931e+00;
+  /* #330: @132 = (@132*@6) */
+  w132 *= w006;
+  /* #331: @28 = 4 */
   w028 = 4.;
-  /* #331: @28 = pow(@110,@28) */
+  /* #332: @28 = pow(@110,@28) */
   w028  = pow(w110,w028);
-  /* #332: @131 = (@131*@28) */
-  w131 *= w028;
-  /* #333: @131 = (@131*@111) */
-  w131 *= w111;
-  /* #334: @105 = (@105/@131) */
-  w105 /= w131;
-  /* #335: @48 = (@48+@105) */
+  /* #333: @132 = (@132*@28) */
+  w132 *= w028;
+  /* #334: @132 = (@132*@111) */
+  w132 *= w111;
+  /* #335: @105 = (@105/@132) */
+  w105 /= w132;
+  /* #336: @48 = (@48+@105) */
   w048 += w105;
-  /* #336: @105 = (@15+@20) */
+  /* #337: @105 = (@15+@20) */
   w105  = (w015+w020);
-  /* #337: @131 = -10.6667 */
-  w131 = -1.0666666666666666e+01;
-  /* #338: @131 = (@131*@93) */
-  w131 *= w093;
-  /* #339: @131 = (@131*@13) */
-  w131 *= w013;
-  /* #340: @131 = (@131*@108) */
-  w131 *= w108;
-  /* #341: @131 = (@131*@14) */
-  w131 *= w014;
-  /* #342: @131 = (@131*@53) */
-  w131 *= w053;
-  /* #343: @28 = 3.14159 */
+  /* #338: @132 = -10.6667 */
+  w132 = -1.0666666666666666e+01;
+  /* #339: @132 = (@132*@93) */
+  w132 *= w093;
+  /* #340: @132 = (@132*@13) */
+  w132 *= w013;
+  /* #341: @132 = (@132*@108) */
+  w132 *= w108;
+  /* #342: @132 = (@132*@14) */
+  w132 *= w014;
+  /* #343: @132 = (@132*@53) */
+  w132 *= w053;
+  /* #344: @28 = 3.14159 */
   w028 = 3.1415926535897931e+00;
-  /* #344: @28 = (@28*@6) */
+  /* #345: @28 = (@28*@6) */
   w028 *= w006;
-  /* #345: @33 = 4 */
+  /* #346: @33 = 4 */
   w033 = 4.;
-  /* #346: @33 = pow(@110,@33) */
+  /* #347: @33 = pow(@110,@33) */
   w033  = pow(w110,w033);
-  /* #347: @28 = (@28*@33) */
+  /* #348: @28 = (@28*@33) */
   w028 *= w033;
-  /* #348: @28 = (@28*@111) */
+  /* #349: @28 = (@28*@111) */
   w028 *= w111;
-  /* #349: @131 = (@131/@28) */
-  w131 /= w028;
-  /* #350: @105 = (@105+@131) */
-  w105 += w131;
-  /* #351: {NULL, @131, @28, NULL, NULL, @33} = mesh_force_outputs(@48, @105, @22, @30, @102, @114, @8, @36, @115, @113, @117, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128) */
+  /* #350: @132 = (@132/@28) */
+  w132 /= w028;
+  /* #351: @105 = (@105+@132) */
+  w105 += w132;
+  /* #352: {NULL, @132, @28, NULL, NULL, @33} = mesh_force_outputs(@48, @105, @22, @30, @102, @114, @8, @36, @115, @116, @113, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128, @129) */
   arg1[0]=(&w048);
   arg1[1]=(&w105);
   arg1[2]=(&w022);
@@ -100613,8 +101290,8 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w115);
-  arg1[9]=(&w113);
-  arg1[10]=(&w117);
+  arg1[9]=(&w116);
+  arg1[10]=(&w113);
   arg1[11]=(&w118);
   arg1[12]=(&w119);
   arg1[13]=(&w120);
@@ -100626,17 +101303,18 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w126);
   arg1[20]=(&w127);
   arg1[21]=(&w128);
+  arg1[22]=(&w129);
   res1[0]=0;
-  res1[1]=(&w131);
+  res1[1]=(&w132);
   res1[2]=(&w028);
   res1[3]=0;
   res1[4]=0;
   res1[5]=(&w033);
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #352: {@48, @105, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@38, @53, @131, @28, @13, @6, @93, @110, @111) */
+  /* #353: {@48, @105, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@38, @53, @132, @28, @13, @6, @93, @110, @111) */
   arg1[0]=(&w038);
   arg1[1]=(&w053);
-  arg1[2]=(&w131);
+  arg1[2]=(&w132);
   arg1[3]=(&w028);
   arg1[4]=(&w013);
   arg1[5]=(&w006);
@@ -100652,25 +101330,25 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #353: @49 = (@49+@95) */
+  /* #354: @49 = (@49+@95) */
   w049 += w095;
-  /* #354: @49 = (@49+@129) */
-  w049 += w129;
-  /* #355: @50 = (@50+@104) */
+  /* #355: @49 = (@49+@130) */
+  w049 += w130;
+  /* #356: @50 = (@50+@104) */
   w050 += w104;
-  /* #356: @50 = (@50+@130) */
-  w050 += w130;
-  /* #357: @51 = (@51+@94) */
+  /* #357: @50 = (@50+@131) */
+  w050 += w131;
+  /* #358: @51 = (@51+@94) */
   w051 += w094;
-  /* #358: @51 = (@51+@132) */
-  w051 += w132;
-  /* #359: @52 = (@52+@47) */
+  /* #359: @51 = (@51+@133) */
+  w051 += w133;
+  /* #360: @52 = (@52+@47) */
   w052 += w047;
-  /* #360: @52 = (@52+@133) */
-  w052 += w133;
-  /* #361: {@133, @47} = shaft_newton_step(@97, @116, @48, @105, @49, @50, @51, @52, @33, @107, @96, @117, @106) */
+  /* #361: @52 = (@52+@134) */
+  w052 += w134;
+  /* #362: {@134, @47} = shaft_newton_step(@97, @117, @48, @105, @49, @50, @51, @52, @33, @107, @96, @118, @106) */
   arg1[0]=(&w097);
-  arg1[1]=(&w116);
+  arg1[1]=(&w117);
   arg1[2]=(&w048);
   arg1[3]=(&w105);
   arg1[4]=(&w049);
@@ -100680,30 +101358,30 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w033);
   arg1[9]=(&w107);
   arg1[10]=(&w096);
-  arg1[11]=(&w117);
+  arg1[11]=(&w118);
   arg1[12]=(&w106);
-  res1[0]=(&w133);
+  res1[0]=(&w134);
   res1[1]=(&w047);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #362: @97 = (@1+@133) */
-  w097  = (w001+w133);
-  /* #363: @97 = (@97-@2) */
+  /* #363: @97 = (@1+@134) */
+  w097  = (w001+w134);
+  /* #364: @97 = (@97-@2) */
   w097 -= w002;
-  /* #364: @97 = (@97+@40) */
+  /* #365: @97 = (@97+@40) */
   w097 += w040;
-  /* #365: @97 = (@97-@11) */
+  /* #366: @97 = (@97-@11) */
   w097 -= w011;
-  /* #366: @116 = (@15+@47) */
-  w116  = (w015+w047);
-  /* #367: @116 = (@116-@16) */
-  w116 -= w016;
-  /* #368: @116 = (@116+@19) */
-  w116 += w019;
-  /* #369: @116 = (@116-@39) */
-  w116 -= w039;
-  /* #370: {@48, @105, NULL, NULL, NULL, NULL, NULL, @49, @50, @51, @52} = centrifugal_force(@97, @116, @42, @43, @8, @44, @45, @46) */
+  /* #367: @117 = (@15+@47) */
+  w117  = (w015+w047);
+  /* #368: @117 = (@117-@16) */
+  w117 -= w016;
+  /* #369: @117 = (@117+@19) */
+  w117 += w019;
+  /* #370: @117 = (@117-@39) */
+  w117 -= w039;
+  /* #371: {@48, @105, NULL, NULL, NULL, NULL, NULL, @49, @50, @51, @52} = centrifugal_force(@97, @117, @42, @43, @8, @44, @45, @46) */
   arg1[0]=(&w097);
-  arg1[1]=(&w116);
+  arg1[1]=(&w117);
   arg1[2]=(&w042);
   arg1[3]=(&w043);
   arg1[4]=(&w008);
@@ -100722,46 +101400,46 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w051);
   res1[10]=(&w052);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #371: @97 = (@1+@133) */
-  w097  = (w001+w133);
-  /* #372: @97 = (@97-@2) */
+  /* #372: @97 = (@1+@134) */
+  w097  = (w001+w134);
+  /* #373: @97 = (@97-@2) */
   w097 -= w002;
-  /* #373: @97 = (@97+@40) */
+  /* #374: @97 = (@97+@40) */
   w097 += w040;
-  /* #374: @97 = (@97+@41) */
+  /* #375: @97 = (@97+@41) */
   w097 += w041;
-  /* #375: @97 = (@97-@11) */
+  /* #376: @97 = (@97-@11) */
   w097 -= w011;
-  /* #376: @116 = (@15+@47) */
-  w116  = (w015+w047);
-  /* #377: @116 = (@116-@16) */
-  w116 -= w016;
-  /* #378: @116 = (@116+@19) */
-  w116 += w019;
-  /* #379: @116 = (@116+@54) */
-  w116 += w054;
-  /* #380: @116 = (@116-@39) */
-  w116 -= w039;
-  /* #381: {@33, @132, NULL, @94, @130, @104, @129} = rub_force(@97, @116, @8, @45, @55, @56) */
+  /* #377: @117 = (@15+@47) */
+  w117  = (w015+w047);
+  /* #378: @117 = (@117-@16) */
+  w117 -= w016;
+  /* #379: @117 = (@117+@19) */
+  w117 += w019;
+  /* #380: @117 = (@117+@54) */
+  w117 += w054;
+  /* #381: @117 = (@117-@39) */
+  w117 -= w039;
+  /* #382: {@33, @133, NULL, @94, @131, @104, @130} = rub_force(@97, @117, @8, @45, @55, @56) */
   arg1[0]=(&w097);
-  arg1[1]=(&w116);
+  arg1[1]=(&w117);
   arg1[2]=(&w008);
   arg1[3]=(&w045);
   arg1[4]=(&w055);
   arg1[5]=(&w056);
   res1[0]=(&w033);
-  res1[1]=(&w132);
+  res1[1]=(&w133);
   res1[2]=0;
   res1[3]=(&w094);
-  res1[4]=(&w130);
+  res1[4]=(&w131);
   res1[5]=(&w104);
-  res1[6]=(&w129);
+  res1[6]=(&w130);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #382: @48 = (@48+@33) */
+  /* #383: @48 = (@48+@33) */
   w048 += w033;
-  /* #383: {@33, @95, NULL, NULL, NULL, NULL, NULL, @38, @53, @131, @28} = ump(@97, @116, @36, @8, @45, @57, @98, @99, @100, @101) */
+  /* #384: {@33, @95, NULL, NULL, NULL, NULL, NULL, @38, @53, @132, @28} = ump(@97, @117, @36, @8, @45, @57, @98, @99, @100, @101) */
   arg1[0]=(&w097);
-  arg1[1]=(&w116);
+  arg1[1]=(&w117);
   arg1[2]=(&w036);
   arg1[3]=(&w008);
   arg1[4]=(&w045);
@@ -100779,80 +101457,80 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=(&w038);
   res1[8]=(&w053);
-  res1[9]=(&w131);
+  res1[9]=(&w132);
   res1[10]=(&w028);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #384: @48 = (@48+@33) */
+  /* #385: @48 = (@48+@33) */
   w048 += w033;
-  /* #385: @105 = (@105+@132) */
-  w105 += w132;
-  /* #386: @105 = (@105+@95) */
+  /* #386: @105 = (@105+@133) */
+  w105 += w133;
+  /* #387: @105 = (@105+@95) */
   w105 += w095;
-  /* #387: @105 = (@105-@103) */
+  /* #388: @105 = (@105-@103) */
   w105 -= w103;
-  /* #388: @95 = (@1-@12) */
+  /* #389: @95 = (@1-@12) */
   w095  = (w001-w012);
-  /* #389: @132 = -10.6667 */
-  w132 = -1.0666666666666666e+01;
-  /* #390: @132 = (@132*@93) */
-  w132 *= w093;
-  /* #391: @132 = (@132*@13) */
-  w132 *= w013;
-  /* #392: @132 = (@132*@108) */
-  w132 *= w108;
-  /* #393: @132 = (@132*@14) */
-  w132 *= w014;
-  /* #394: @132 = (@132*@48) */
-  w132 *= w048;
-  /* #395: @33 = 3.14159 */
+  /* #390: @133 = -10.6667 */
+  w133 = -1.0666666666666666e+01;
+  /* #391: @133 = (@133*@93) */
+  w133 *= w093;
+  /* #392: @133 = (@133*@13) */
+  w133 *= w013;
+  /* #393: @133 = (@133*@108) */
+  w133 *= w108;
+  /* #394: @133 = (@133*@14) */
+  w133 *= w014;
+  /* #395: @133 = (@133*@48) */
+  w133 *= w048;
+  /* #396: @33 = 3.14159 */
   w033 = 3.1415926535897931e+00;
-  /* #396: @33 = (@33*@6) */
+  /* #397: @33 = (@33*@6) */
   w033 *= w006;
-  /* #397: @97 = 4 */
+  /* #398: @97 = 4 */
   w097 = 4.;
-  /* #398: @97 = pow(@110,@97) */
+  /* #399: @97 = pow(@110,@97) */
   w097  = pow(w110,w097);
-  /* #399: @33 = (@33*@97) */
+  /* #400: @33 = (@33*@97) */
   w033 *= w097;
-  /* #400: @33 = (@33*@111) */
+  /* #401: @33 = (@33*@111) */
   w033 *= w111;
-  /* #401: @132 = (@132/@33) */
-  w132 /= w033;
-  /* #402: @95 = (@95+@132) */
-  w095 += w132;
-  /* #403: @132 = (@15+@20) */
-  w132  = (w015+w020);
-  /* #404: @33 = -10.6667 */
+  /* #402: @133 = (@133/@33) */
+  w133 /= w033;
+  /* #403: @95 = (@95+@133) */
+  w095 += w133;
+  /* #404: @133 = (@15+@20) */
+  w133  = (w015+w020);
+  /* #405: @33 = -10.6667 */
   w033 = -1.0666666666666666e+01;
-  /* #405: @33 = (@33*@93) */
+  /* #406: @33 = (@33*@93) */
   w033 *= w093;
-  /* #406: @33 = (@33*@13) */
+  /* #407: @33 = (@33*@13) */
   w033 *= w013;
-  /* #407: @33 = (@33*@108) */
+  /* #408: @33 = (@33*@108) */
   w033 *= w108;
-  /* #408: @33 = (@33*@14) */
+  /* #409: @33 = (@33*@14) */
   w033 *= w014;
-  /* #409: @33 = (@33*@105) */
+  /* #410: @33 = (@33*@105) */
   w033 *= w105;
-  /* #410: @97 = 3.14159 */
+  /* #411: @97 = 3.14159 */
   w097 = 3.1415926535897931e+00;
-  /* #411: @97 = (@97*@6) */
+  /* #412: @97 = (@97*@6) */
   w097 *= w006;
-  /* #412: @116 = 4 */
-  w116 = 4.;
-  /* #413: @116 = pow(@110,@116) */
-  w116  = pow(w110,w116);
-  /* #414: @97 = (@97*@116) */
-  w097 *= w116;
-  /* #415: @97 = (@97*@111) */
+  /* #413: @117 = 4 */
+  w117 = 4.;
+  /* #414: @117 = pow(@110,@117) */
+  w117  = pow(w110,w117);
+  /* #415: @97 = (@97*@117) */
+  w097 *= w117;
+  /* #416: @97 = (@97*@111) */
   w097 *= w111;
-  /* #416: @33 = (@33/@97) */
+  /* #417: @33 = (@33/@97) */
   w033 /= w097;
-  /* #417: @132 = (@132+@33) */
-  w132 += w033;
-  /* #418: {NULL, @33, @97, NULL, NULL, @116} = mesh_force_outputs(@95, @132, @22, @30, @102, @114, @8, @36, @115, @113, @117, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128) */
+  /* #418: @133 = (@133+@33) */
+  w133 += w033;
+  /* #419: {NULL, @33, @97, NULL, NULL, @117} = mesh_force_outputs(@95, @133, @22, @30, @102, @114, @8, @36, @115, @116, @113, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128, @129) */
   arg1[0]=(&w095);
-  arg1[1]=(&w132);
+  arg1[1]=(&w133);
   arg1[2]=(&w022);
   arg1[3]=(&w030);
   arg1[4]=(&w102);
@@ -100860,8 +101538,8 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w115);
-  arg1[9]=(&w113);
-  arg1[10]=(&w117);
+  arg1[9]=(&w116);
+  arg1[10]=(&w113);
   arg1[11]=(&w118);
   arg1[12]=(&w119);
   arg1[13]=(&w120);
@@ -100873,14 +101551,15 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w126);
   arg1[20]=(&w127);
   arg1[21]=(&w128);
+  arg1[22]=(&w129);
   res1[0]=0;
   res1[1]=(&w033);
   res1[2]=(&w097);
   res1[3]=0;
   res1[4]=0;
-  res1[5]=(&w116);
+  res1[5]=(&w117);
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #419: {@95, @132, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@48, @105, @33, @97, @13, @6, @93, @110, @111) */
+  /* #420: {@95, @133, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@48, @105, @33, @97, @13, @6, @93, @110, @111) */
   arg1[0]=(&w048);
   arg1[1]=(&w105);
   arg1[2]=(&w033);
@@ -100891,7 +101570,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w110);
   arg1[8]=(&w111);
   res1[0]=(&w095);
-  res1[1]=(&w132);
+  res1[1]=(&w133);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -100899,57 +101578,57 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #420: @49 = (@49+@94) */
+  /* #421: @49 = (@49+@94) */
   w049 += w094;
-  /* #421: @49 = (@49+@38) */
+  /* #422: @49 = (@49+@38) */
   w049 += w038;
-  /* #422: @50 = (@50+@130) */
-  w050 += w130;
-  /* #423: @50 = (@50+@53) */
+  /* #423: @50 = (@50+@131) */
+  w050 += w131;
+  /* #424: @50 = (@50+@53) */
   w050 += w053;
-  /* #424: @51 = (@51+@104) */
+  /* #425: @51 = (@51+@104) */
   w051 += w104;
-  /* #425: @51 = (@51+@131) */
-  w051 += w131;
-  /* #426: @52 = (@52+@129) */
-  w052 += w129;
-  /* #427: @52 = (@52+@28) */
+  /* #426: @51 = (@51+@132) */
+  w051 += w132;
+  /* #427: @52 = (@52+@130) */
+  w052 += w130;
+  /* #428: @52 = (@52+@28) */
   w052 += w028;
-  /* #428: {@28, @129} = shaft_newton_step(@133, @47, @95, @132, @49, @50, @51, @52, @116, @107, @96, @117, @106) */
-  arg1[0]=(&w133);
+  /* #429: {@28, @130} = shaft_newton_step(@134, @47, @95, @133, @49, @50, @51, @52, @117, @107, @96, @118, @106) */
+  arg1[0]=(&w134);
   arg1[1]=(&w047);
   arg1[2]=(&w095);
-  arg1[3]=(&w132);
+  arg1[3]=(&w133);
   arg1[4]=(&w049);
   arg1[5]=(&w050);
   arg1[6]=(&w051);
   arg1[7]=(&w052);
-  arg1[8]=(&w116);
+  arg1[8]=(&w117);
   arg1[9]=(&w107);
   arg1[10]=(&w096);
-  arg1[11]=(&w117);
+  arg1[11]=(&w118);
   arg1[12]=(&w106);
   res1[0]=(&w028);
-  res1[1]=(&w129);
+  res1[1]=(&w130);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #429: @133 = (@1+@28) */
-  w133  = (w001+w028);
-  /* #430: @133 = (@133-@2) */
-  w133 -= w002;
-  /* #431: @133 = (@133+@40) */
-  w133 += w040;
-  /* #432: @133 = (@133-@11) */
-  w133 -= w011;
-  /* #433: @47 = (@15+@129) */
-  w047  = (w015+w129);
-  /* #434: @47 = (@47-@16) */
+  /* #430: @134 = (@1+@28) */
+  w134  = (w001+w028);
+  /* #431: @134 = (@134-@2) */
+  w134 -= w002;
+  /* #432: @134 = (@134+@40) */
+  w134 += w040;
+  /* #433: @134 = (@134-@11) */
+  w134 -= w011;
+  /* #434: @47 = (@15+@130) */
+  w047  = (w015+w130);
+  /* #435: @47 = (@47-@16) */
   w047 -= w016;
-  /* #435: @47 = (@47+@19) */
+  /* #436: @47 = (@47+@19) */
   w047 += w019;
-  /* #436: @47 = (@47-@39) */
+  /* #437: @47 = (@47-@39) */
   w047 -= w039;
-  /* #437: {@95, @132, NULL, NULL, NULL, NULL, NULL, @49, @50, @51, @52} = centrifugal_force(@133, @47, @42, @43, @8, @44, @45, @46) */
-  arg1[0]=(&w133);
+  /* #438: {@95, @133, NULL, NULL, NULL, NULL, NULL, @49, @50, @51, @52} = centrifugal_force(@134, @47, @42, @43, @8, @44, @45, @46) */
+  arg1[0]=(&w134);
   arg1[1]=(&w047);
   arg1[2]=(&w042);
   arg1[3]=(&w043);
@@ -100958,7 +101637,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w045);
   arg1[7]=(&w046);
   res1[0]=(&w095);
-  res1[1]=(&w132);
+  res1[1]=(&w133);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -100969,45 +101648,45 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w051);
   res1[10]=(&w052);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #438: @133 = (@1+@28) */
-  w133  = (w001+w028);
-  /* #439: @133 = (@133-@2) */
-  w133 -= w002;
-  /* #440: @133 = (@133+@40) */
-  w133 += w040;
-  /* #441: @133 = (@133+@41) */
-  w133 += w041;
-  /* #442: @133 = (@133-@11) */
-  w133 -= w011;
-  /* #443: @47 = (@15+@129) */
-  w047  = (w015+w129);
-  /* #444: @47 = (@47-@16) */
+  /* #439: @134 = (@1+@28) */
+  w134  = (w001+w028);
+  /* #440: @134 = (@134-@2) */
+  w134 -= w002;
+  /* #441: @134 = (@134+@40) */
+  w134 += w040;
+  /* #442: @134 = (@134+@41) */
+  w134 += w041;
+  /* #443: @134 = (@134-@11) */
+  w134 -= w011;
+  /* #444: @47 = (@15+@130) */
+  w047  = (w015+w130);
+  /* #445: @47 = (@47-@16) */
   w047 -= w016;
-  /* #445: @47 = (@47+@19) */
+  /* #446: @47 = (@47+@19) */
   w047 += w019;
-  /* #446: @47 = (@47+@54) */
+  /* #447: @47 = (@47+@54) */
   w047 += w054;
-  /* #447: @47 = (@47-@39) */
+  /* #448: @47 = (@47-@39) */
   w047 -= w039;
-  /* #448: {@116, @131, NULL, @104, @53, @130, @38} = rub_force(@133, @47, @8, @45, @55, @56) */
-  arg1[0]=(&w133);
+  /* #449: {@117, @132, NULL, @104, @53, @131, @38} = rub_force(@134, @47, @8, @45, @55, @56) */
+  arg1[0]=(&w134);
   arg1[1]=(&w047);
   arg1[2]=(&w008);
   arg1[3]=(&w045);
   arg1[4]=(&w055);
   arg1[5]=(&w056);
-  res1[0]=(&w116);
-  res1[1]=(&w131);
+  res1[0]=(&w117);
+  res1[1]=(&w132);
   res1[2]=0;
   res1[3]=(&w104);
   res1[4]=(&w053);
-  res1[5]=(&w130);
+  res1[5]=(&w131);
   res1[6]=(&w038);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #449: @95 = (@95+@116) */
-  w095 += w116;
-  /* #450: {@116, @94, NULL, NULL, NULL, NULL, NULL, @48, @105, @33, @97} = ump(@133, @47, @36, @8, @45, @57, @98, @99, @100, @101) */
-  arg1[0]=(&w133);
+  /* #450: @95 = (@95+@117) */
+  w095 += w117;
+  /* #451: {@117, @94, NULL, NULL, NULL, NULL, NULL, @48, @105, @33, @97} = ump(@134, @47, @36, @8, @45, @57, @98, @99, @100, @101) */
+  arg1[0]=(&w134);
   arg1[1]=(&w047);
   arg1[2]=(&w036);
   arg1[3]=(&w008);
@@ -101017,7 +101696,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w099);
   arg1[8]=(&w100);
   arg1[9]=(&w101);
-  res1[0]=(&w116);
+  res1[0]=(&w117);
   res1[1]=(&w094);
   res1[2]=0;
   res1[3]=0;
@@ -101029,77 +101708,77 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w033);
   res1[10]=(&w097);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #451: @95 = (@95+@116) */
-  w095 += w116;
-  /* #452: @132 = (@132+@131) */
-  w132 += w131;
-  /* #453: @132 = (@132+@94) */
-  w132 += w094;
-  /* #454: @132 = (@132-@103) */
-  w132 -= w103;
-  /* #455: @94 = (@1-@12) */
+  /* #452: @95 = (@95+@117) */
+  w095 += w117;
+  /* #453: @133 = (@133+@132) */
+  w133 += w132;
+  /* #454: @133 = (@133+@94) */
+  w133 += w094;
+  /* #455: @133 = (@133-@103) */
+  w133 -= w103;
+  /* #456: @94 = (@1-@12) */
   w094  = (w001-w012);
-  /* #456: @131 = -10.6667 */
-  w131 = -1.0666666666666666e+01;
-  /* #457: @131 = (@131*@93) */
-  w131 *= w093;
-  /* #458: @131 = (@131*@13) */
-  w131 *= w013;
-  /* #459: @131 = (@131*@108) */
-  w131 *= w108;
-  /* #460: @131 = (@131*@14) */
-  w131 *= w014;
-  /* #461: @131 = (@131*@95) */
-  w131 *= w095;
-  /* #462: @116 = 3.14159 */
-  w116 = 3.1415926535897931e+00;
-  /* #463: @116 = (@116*@6) */
-  w116 *= w006;
-  /* #464: @133 = 4 */
-  w133 = 4.;
-  /* #465: @133 = pow(@110,@133) */
-  w133  = pow(w110,w133);
-  /* #466: @116 = (@116*@133) */
-  w116 *= w133;
-  /* #467: @116 = (@116*@111) */
-  w116 *= w111;
-  /* #468: @131 = (@131/@116) */
-  w131 /= w116;
-  /* #469: @94 = (@94+@131) */
-  w094 += w131;
-  /* #470: @131 = (@15+@20) */
-  w131  = (w015+w020);
-  /* #471: @116 = -10.6667 */
-  w116 = -1.0666666666666666e+01;
-  /* #472: @116 = (@116*@93) */
-  w116 *= w093;
-  /* #473: @116 = (@116*@13) */
-  w116 *= w013;
-  /* #474: @116 = (@116*@108) */
-  w116 *= w108;
-  /* #475: @116 = (@116*@14) */
-  w116 *= w014;
-  /* #476: @116 = (@116*@132) */
-  w116 *= w132;
-  /* #477: @133 = 3.14159 */
-  w133 = 3.1415926535897931e+00;
-  /* #478: @133 = (@133*@6) */
-  w133 *= w006;
-  /* #479: @47 = 4 */
+  /* #457: @132 = -10.6667 */
+  w132 = -1.0666666666666666e+01;
+  /* #458: @132 = (@132*@93) */
+  w132 *= w093;
+  /* #459: @132 = (@132*@13) */
+  w132 *= w013;
+  /* #460: @132 = (@132*@108) */
+  w132 *= w108;
+  /* #461: @132 = (@132*@14) */
+  w132 *= w014;
+  /* #462: @132 = (@132*@95) */
+  w132 *= w095;
+  /* #463: @117 = 3.14159 */
+  w117 = 3.1415926535897931e+00;
+  /* #464: @117 = (@117*@6) */
+  w117 *= w006;
+  /* #465: @134 = 4 */
+  w134 = 4.;
+  /* #466: @134 = pow(@110,@134) */
+  w134  = pow(w110,w134);
+  /* #467: @117 = (@117*@134) */
+  w117 *= w134;
+  /* #468: @117 = (@117*@111) */
+  w117 *= w111;
+  /* #469: @132 = (@132/@117) */
+  w132 /= w117;
+  /* #470: @94 = (@94+@132) */
+  w094 += w132;
+  /* #471: @132 = (@15+@20) */
+  w132  = (w015+w020);
+  /* #472: @117 = -10.6667 */
+  w117 = -1.0666666666666666e+01;
+  /* #473: @117 = (@117*@93) */
+  w117 *= w093;
+  /* #474: @117 = (@117*@13) */
+  w117 *= w013;
+  /* #475: @117 = (@117*@108) */
+  w117 *= w108;
+  /* #476: @117 = (@117*@14) */
+  w117 *= w014;
+  /* #477: @117 = (@117*@133) */
+  w117 *= w133;
+  /* #478: @134 = 3.14159 */
+  w134 = 3.1415926535897931e+00;
+  /* #479: @134 = (@134*@6) */
+  w134 *= w006;
+  /* #480: @47 = 4 */
   w047 = 4.;
-  /* #480: @47 = pow(@110,@47) */
+  /* #481: @47 = pow(@110,@47) */
   w047  = pow(w110,w047);
-  /* #481: @133 = (@133*@47) */
-  w133 *= w047;
-  /* #482: @133 = (@133*@111) */
-  w133 *= w111;
-  /* #483: @116 = (@116/@133) */
-  w116 /= w133;
-  /* #484: @131 = (@131+@116) */
-  w131 += w116;
-  /* #485: {NULL, @116, @133, NULL, NULL, @47} = mesh_force_outputs(@94, @131, @22, @30, @102, @114, @8, @36, @115, @113, @117, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128) */
+  /* #482: @134 = (@134*@47) */
+  w134 *= w047;
+  /* #483: @134 = (@134*@111) */
+  w134 *= w111;
+  /* #484: @117 = (@117/@134) */
+  w117 /= w134;
+  /* #485: @132 = (@132+@117) */
+  w132 += w117;
+  /* #486: {NULL, @117, @134, NULL, NULL, @47} = mesh_force_outputs(@94, @132, @22, @30, @102, @114, @8, @36, @115, @116, @113, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128, @129) */
   arg1[0]=(&w094);
-  arg1[1]=(&w131);
+  arg1[1]=(&w132);
   arg1[2]=(&w022);
   arg1[3]=(&w030);
   arg1[4]=(&w102);
@@ -101107,8 +101786,8 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w115);
-  arg1[9]=(&w113);
-  arg1[10]=(&w117);
+  arg1[9]=(&w116);
+  arg1[10]=(&w113);
   arg1[11]=(&w118);
   arg1[12]=(&w119);
   arg1[13]=(&w120);
@@ -101120,25 +101799,26 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w126);
   arg1[20]=(&w127);
   arg1[21]=(&w128);
+  arg1[22]=(&w129);
   res1[0]=0;
-  res1[1]=(&w116);
-  res1[2]=(&w133);
+  res1[1]=(&w117);
+  res1[2]=(&w134);
   res1[3]=0;
   res1[4]=0;
   res1[5]=(&w047);
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #486: {@94, @131, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@95, @132, @116, @133, @13, @6, @93, @110, @111) */
+  /* #487: {@94, @132, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@95, @133, @117, @134, @13, @6, @93, @110, @111) */
   arg1[0]=(&w095);
-  arg1[1]=(&w132);
-  arg1[2]=(&w116);
-  arg1[3]=(&w133);
+  arg1[1]=(&w133);
+  arg1[2]=(&w117);
+  arg1[3]=(&w134);
   arg1[4]=(&w013);
   arg1[5]=(&w006);
   arg1[6]=(&w093);
   arg1[7]=(&w110);
   arg1[8]=(&w111);
   res1[0]=(&w094);
-  res1[1]=(&w131);
+  res1[1]=(&w132);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -101146,27 +101826,27 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #487: @49 = (@49+@104) */
+  /* #488: @49 = (@49+@104) */
   w049 += w104;
-  /* #488: @49 = (@49+@48) */
+  /* #489: @49 = (@49+@48) */
   w049 += w048;
-  /* #489: @50 = (@50+@53) */
+  /* #490: @50 = (@50+@53) */
   w050 += w053;
-  /* #490: @50 = (@50+@105) */
+  /* #491: @50 = (@50+@105) */
   w050 += w105;
-  /* #491: @51 = (@51+@130) */
-  w051 += w130;
-  /* #492: @51 = (@51+@33) */
+  /* #492: @51 = (@51+@131) */
+  w051 += w131;
+  /* #493: @51 = (@51+@33) */
   w051 += w033;
-  /* #493: @52 = (@52+@38) */
+  /* #494: @52 = (@52+@38) */
   w052 += w038;
-  /* #494: @52 = (@52+@97) */
+  /* #495: @52 = (@52+@97) */
   w052 += w097;
-  /* #495: {@97, @38} = shaft_newton_step(@28, @129, @94, @131, @49, @50, @51, @52, @47, @107, @96, @117, @106) */
+  /* #496: {@97, @38} = shaft_newton_step(@28, @130, @94, @132, @49, @50, @51, @52, @47, @107, @96, @118, @106) */
   arg1[0]=(&w028);
-  arg1[1]=(&w129);
+  arg1[1]=(&w130);
   arg1[2]=(&w094);
-  arg1[3]=(&w131);
+  arg1[3]=(&w132);
   arg1[4]=(&w049);
   arg1[5]=(&w050);
   arg1[6]=(&w051);
@@ -101174,30 +101854,30 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w047);
   arg1[9]=(&w107);
   arg1[10]=(&w096);
-  arg1[11]=(&w117);
+  arg1[11]=(&w118);
   arg1[12]=(&w106);
   res1[0]=(&w097);
   res1[1]=(&w038);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #496: @28 = (@1+@97) */
+  /* #497: @28 = (@1+@97) */
   w028  = (w001+w097);
-  /* #497: @28 = (@28-@2) */
+  /* #498: @28 = (@28-@2) */
   w028 -= w002;
-  /* #498: @28 = (@28+@40) */
+  /* #499: @28 = (@28+@40) */
   w028 += w040;
-  /* #499: @28 = (@28-@11) */
+  /* #500: @28 = (@28-@11) */
   w028 -= w011;
-  /* #500: @129 = (@15+@38) */
-  w129  = (w015+w038);
-  /* #501: @129 = (@129-@16) */
-  w129 -= w016;
-  /* #502: @129 = (@129+@19) */
-  w129 += w019;
-  /* #503: @129 = (@129-@39) */
-  w129 -= w039;
-  /* #504: {@94, @131, NULL, NULL, NULL, NULL, NULL, @49, @50, @51, @52} = centrifugal_force(@28, @129, @42, @43, @8, @44, @45, @46) */
+  /* #501: @130 = (@15+@38) */
+  w130  = (w015+w038);
+  /* #502: @130 = (@130-@16) */
+  w130 -= w016;
+  /* #503: @130 = (@130+@19) */
+  w130 += w019;
+  /* #504: @130 = (@130-@39) */
+  w130 -= w039;
+  /* #505: {@94, @132, NULL, NULL, NULL, NULL, NULL, @49, @50, @51, @52} = centrifugal_force(@28, @130, @42, @43, @8, @44, @45, @46) */
   arg1[0]=(&w028);
-  arg1[1]=(&w129);
+  arg1[1]=(&w130);
   arg1[2]=(&w042);
   arg1[3]=(&w043);
   arg1[4]=(&w008);
@@ -101205,7 +101885,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w045);
   arg1[7]=(&w046);
   res1[0]=(&w094);
-  res1[1]=(&w131);
+  res1[1]=(&w132);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -101216,29 +101896,29 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w051);
   res1[10]=(&w052);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #505: @28 = (@1+@97) */
+  /* #506: @28 = (@1+@97) */
   w028  = (w001+w097);
-  /* #506: @28 = (@28-@2) */
+  /* #507: @28 = (@28-@2) */
   w028 -= w002;
-  /* #507: @28 = (@28+@40) */
+  /* #508: @28 = (@28+@40) */
   w028 += w040;
-  /* #508: @28 = (@28+@41) */
+  /* #509: @28 = (@28+@41) */
   w028 += w041;
-  /* #509: @28 = (@28-@11) */
+  /* #510: @28 = (@28-@11) */
   w028 -= w011;
-  /* #510: @129 = (@15+@38) */
-  w129  = (w015+w038);
-  /* #511: @129 = (@129-@16) */
-  w129 -= w016;
-  /* #512: @129 = (@129+@19) */
-  w129 += w019;
-  /* #513: @129 = (@129+@54) */
-  w129 += w054;
-  /* #514: @129 = (@129-@39) */
-  w129 -= w039;
-  /* #515: {@47, @33, NULL, @130, @105, @53, @48} = rub_force(@28, @129, @8, @45, @55, @56) */
+  /* #511: @130 = (@15+@38) */
+  w130  = (w015+w038);
+  /* #512: @130 = (@130-@16) */
+  w130 -= w016;
+  /* #513: @130 = (@130+@19) */
+  w130 += w019;
+  /* #514: @130 = (@130+@54) */
+  w130 += w054;
+  /* #515: @130 = (@130-@39) */
+  w130 -= w039;
+  /* #516: {@47, @33, NULL, @131, @105, @53, @48} = rub_force(@28, @130, @8, @45, @55, @56) */
   arg1[0]=(&w028);
-  arg1[1]=(&w129);
+  arg1[1]=(&w130);
   arg1[2]=(&w008);
   arg1[3]=(&w045);
   arg1[4]=(&w055);
@@ -101246,16 +101926,16 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[0]=(&w047);
   res1[1]=(&w033);
   res1[2]=0;
-  res1[3]=(&w130);
+  res1[3]=(&w131);
   res1[4]=(&w105);
   res1[5]=(&w053);
   res1[6]=(&w048);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #516: @94 = (@94+@47) */
+  /* #517: @94 = (@94+@47) */
   w094 += w047;
-  /* #517: {@47, @104, NULL, NULL, NULL, NULL, NULL, @95, @132, @116, @133} = ump(@28, @129, @36, @8, @45, @57, @98, @99, @100, @101) */
+  /* #518: {@47, @104, NULL, NULL, NULL, NULL, NULL, @95, @133, @117, @134} = ump(@28, @130, @36, @8, @45, @57, @98, @99, @100, @101) */
   arg1[0]=(&w028);
-  arg1[1]=(&w129);
+  arg1[1]=(&w130);
   arg1[2]=(&w036);
   arg1[3]=(&w008);
   arg1[4]=(&w045);
@@ -101272,79 +101952,79 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[5]=0;
   res1[6]=0;
   res1[7]=(&w095);
-  res1[8]=(&w132);
-  res1[9]=(&w116);
-  res1[10]=(&w133);
+  res1[8]=(&w133);
+  res1[9]=(&w117);
+  res1[10]=(&w134);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #518: @94 = (@94+@47) */
+  /* #519: @94 = (@94+@47) */
   w094 += w047;
-  /* #519: @131 = (@131+@33) */
-  w131 += w033;
-  /* #520: @131 = (@131+@104) */
-  w131 += w104;
-  /* #521: @131 = (@131-@103) */
-  w131 -= w103;
-  /* #522: @104 = (@1-@12) */
+  /* #520: @132 = (@132+@33) */
+  w132 += w033;
+  /* #521: @132 = (@132+@104) */
+  w132 += w104;
+  /* #522: @132 = (@132-@103) */
+  w132 -= w103;
+  /* #523: @104 = (@1-@12) */
   w104  = (w001-w012);
-  /* #523: @33 = -10.6667 */
+  /* #524: @33 = -10.6667 */
   w033 = -1.0666666666666666e+01;
-  /* #524: @33 = (@33*@93) */
+  /* #525: @33 = (@33*@93) */
   w033 *= w093;
-  /* #525: @33 = (@33*@13) */
+  /* #526: @33 = (@33*@13) */
   w033 *= w013;
-  /* #526: @33 = (@33*@108) */
+  /* #527: @33 = (@33*@108) */
   w033 *= w108;
-  /* #527: @33 = (@33*@14) */
+  /* #528: @33 = (@33*@14) */
   w033 *= w014;
-  /* #528: @33 = (@33*@94) */
+  /* #529: @33 = (@33*@94) */
   w033 *= w094;
-  /* #529: @47 = 3.14159 */
+  /* #530: @47 = 3.14159 */
   w047 = 3.1415926535897931e+00;
-  /* #530: @47 = (@47*@6) */
+  /* #531: @47 = (@47*@6) */
   w047 *= w006;
-  /* #531: @28 = 4 */
+  /* #532: @28 = 4 */
   w028 = 4.;
-  /* #532: @28 = pow(@110,@28) */
+  /* #533: @28 = pow(@110,@28) */
   w028  = pow(w110,w028);
-  /* #533: @47 = (@47*@28) */
+  /* #534: @47 = (@47*@28) */
   w047 *= w028;
-  /* #534: @47 = (@47*@111) */
+  /* #535: @47 = (@47*@111) */
   w047 *= w111;
-  /* #535: @33 = (@33/@47) */
+  /* #536: @33 = (@33/@47) */
   w033 /= w047;
-  /* #536: @104 = (@104+@33) */
+  /* #537: @104 = (@104+@33) */
   w104 += w033;
-  /* #537: @33 = (@15+@20) */
+  /* #538: @33 = (@15+@20) */
   w033  = (w015+w020);
-  /* #538: @47 = -10.6667 */
+  /* #539: @47 = -10.6667 */
   w047 = -1.0666666666666666e+01;
-  /* #539: @47 = (@47*@93) */
+  /* #540: @47 = (@47*@93) */
   w047 *= w093;
-  /* #540: @47 = (@47*@13) */
+  /* #541: @47 = (@47*@13) */
   w047 *= w013;
-  /* #541: @47 = (@47*@108) */
+  /* #542: @47 = (@47*@108) */
   w047 *= w108;
-  /* #542: @47 = (@47*@14) */
+  /* #543: @47 = (@47*@14) */
   w047 *= w014;
-  /* #543: @47 = (@47*@131) */
-  w047 *= w131;
-  /* #544: @28 = 3.14159 */
+  /* #544: @47 = (@47*@132) */
+  w047 *= w132;
+  /* #545: @28 = 3.14159 */
   w028 = 3.1415926535897931e+00;
-  /* #545: @28 = (@28*@6) */
+  /* #546: @28 = (@28*@6) */
   w028 *= w006;
-  /* #546: @129 = 4 */
-  w129 = 4.;
-  /* #547: @129 = pow(@110,@129) */
-  w129  = pow(w110,w129);
-  /* #548: @28 = (@28*@129) */
-  w028 *= w129;
-  /* #549: @28 = (@28*@111) */
+  /* #547: @130 = 4 */
+  w130 = 4.;
+  /* #548: @130 = pow(@110,@130) */
+  w130  = pow(w110,w130);
+  /* #549: @28 = (@28*@130) */
+  w028 *= w130;
+  /* #550: @28 = (@28*@111) */
   w028 *= w111;
-  /* #550: @47 = (@47/@28) */
+  /* #551: @47 = (@47/@28) */
   w047 /= w028;
-  /* #551: @33 = (@33+@47) */
+  /* #552: @33 = (@33+@47) */
   w033 += w047;
-  /* #552: {NULL, @47, @28, NULL, NULL, @129} = mesh_force_outputs(@104, @33, @22, @30, @102, @114, @8, @36, @115, @113, @117, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128) */
+  /* #553: {NULL, @47, @28, NULL, NULL, @130} = mesh_force_outputs(@104, @33, @22, @30, @102, @114, @8, @36, @115, @116, @113, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128, @129) */
   arg1[0]=(&w104);
   arg1[1]=(&w033);
   arg1[2]=(&w022);
@@ -101354,8 +102034,8 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w115);
-  arg1[9]=(&w113);
-  arg1[10]=(&w117);
+  arg1[9]=(&w116);
+  arg1[10]=(&w113);
   arg1[11]=(&w118);
   arg1[12]=(&w119);
   arg1[13]=(&w120);
@@ -101367,16 +102047,17 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w126);
   arg1[20]=(&w127);
   arg1[21]=(&w128);
+  arg1[22]=(&w129);
   res1[0]=0;
   res1[1]=(&w047);
   res1[2]=(&w028);
   res1[3]=0;
   res1[4]=0;
-  res1[5]=(&w129);
+  res1[5]=(&w130);
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #553: {@104, @33, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@94, @131, @47, @28, @13, @6, @93, @110, @111) */
+  /* #554: {@104, @33, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@94, @132, @47, @28, @13, @6, @93, @110, @111) */
   arg1[0]=(&w094);
-  arg1[1]=(&w131);
+  arg1[1]=(&w132);
   arg1[2]=(&w047);
   arg1[3]=(&w028);
   arg1[4]=(&w013);
@@ -101393,23 +102074,23 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #554: @49 = (@49+@130) */
-  w049 += w130;
-  /* #555: @49 = (@49+@95) */
+  /* #555: @49 = (@49+@131) */
+  w049 += w131;
+  /* #556: @49 = (@49+@95) */
   w049 += w095;
-  /* #556: @50 = (@50+@105) */
+  /* #557: @50 = (@50+@105) */
   w050 += w105;
-  /* #557: @50 = (@50+@132) */
-  w050 += w132;
-  /* #558: @51 = (@51+@53) */
+  /* #558: @50 = (@50+@133) */
+  w050 += w133;
+  /* #559: @51 = (@51+@53) */
   w051 += w053;
-  /* #559: @51 = (@51+@116) */
-  w051 += w116;
-  /* #560: @52 = (@52+@48) */
+  /* #560: @51 = (@51+@117) */
+  w051 += w117;
+  /* #561: @52 = (@52+@48) */
   w052 += w048;
-  /* #561: @52 = (@52+@133) */
-  w052 += w133;
-  /* #562: {@133, @48} = shaft_newton_step(@97, @38, @104, @33, @49, @50, @51, @52, @129, @107, @96, @117, @106) */
+  /* #562: @52 = (@52+@134) */
+  w052 += w134;
+  /* #563: {@134, @48} = shaft_newton_step(@97, @38, @104, @33, @49, @50, @51, @52, @130, @107, @96, @118, @106) */
   arg1[0]=(&w097);
   arg1[1]=(&w038);
   arg1[2]=(&w104);
@@ -101418,31 +102099,31 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w050);
   arg1[6]=(&w051);
   arg1[7]=(&w052);
-  arg1[8]=(&w129);
+  arg1[8]=(&w130);
   arg1[9]=(&w107);
   arg1[10]=(&w096);
-  arg1[11]=(&w117);
+  arg1[11]=(&w118);
   arg1[12]=(&w106);
-  res1[0]=(&w133);
+  res1[0]=(&w134);
   res1[1]=(&w048);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #563: @97 = (@1+@133) */
-  w097  = (w001+w133);
-  /* #564: @97 = (@97-@2) */
+  /* #564: @97 = (@1+@134) */
+  w097  = (w001+w134);
+  /* #565: @97 = (@97-@2) */
   w097 -= w002;
-  /* #565: @97 = (@97+@40) */
+  /* #566: @97 = (@97+@40) */
   w097 += w040;
-  /* #566: @97 = (@97-@11) */
+  /* #567: @97 = (@97-@11) */
   w097 -= w011;
-  /* #567: @38 = (@15+@48) */
+  /* #568: @38 = (@15+@48) */
   w038  = (w015+w048);
-  /* #568: @38 = (@38-@16) */
+  /* #569: @38 = (@38-@16) */
   w038 -= w016;
-  /* #569: @38 = (@38+@19) */
+  /* #570: @38 = (@38+@19) */
   w038 += w019;
-  /* #570: @38 = (@38-@39) */
+  /* #571: @38 = (@38-@39) */
   w038 -= w039;
-  /* #571: {@104, @33, NULL, NULL, NULL, NULL, NULL, @49, @50, @51, @52} = centrifugal_force(@97, @38, @42, @43, @8, @44, @45, @46) */
+  /* #572: {@104, @33, NULL, NULL, NULL, NULL, NULL, @49, @50, @51, @52} = centrifugal_force(@97, @38, @42, @43, @8, @44, @45, @46) */
   arg1[0]=(&w097);
   arg1[1]=(&w038);
   arg1[2]=(&w042);
@@ -101463,44 +102144,44 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=(&w051);
   res1[10]=(&w052);
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #572: @97 = (@1+@133) */
-  w097  = (w001+w133);
-  /* #573: @97 = (@97-@2) */
+  /* #573: @97 = (@1+@134) */
+  w097  = (w001+w134);
+  /* #574: @97 = (@97-@2) */
   w097 -= w002;
-  /* #574: @97 = (@97+@40) */
+  /* #575: @97 = (@97+@40) */
   w097 += w040;
-  /* #575: @97 = (@97+@41) */
+  /* #576: @97 = (@97+@41) */
   w097 += w041;
-  /* #576: @97 = (@97-@11) */
+  /* #577: @97 = (@97-@11) */
   w097 -= w011;
-  /* #577: @38 = (@15+@48) */
+  /* #578: @38 = (@15+@48) */
   w038  = (w015+w048);
-  /* #578: @38 = (@38-@16) */
+  /* #579: @38 = (@38-@16) */
   w038 -= w016;
-  /* #579: @38 = (@38+@19) */
+  /* #580: @38 = (@38+@19) */
   w038 += w019;
-  /* #580: @38 = (@38+@54) */
+  /* #581: @38 = (@38+@54) */
   w038 += w054;
-  /* #581: @38 = (@38-@39) */
+  /* #582: @38 = (@38-@39) */
   w038 -= w039;
-  /* #582: {@129, @116, NULL, @53, @132, @105, @95} = rub_force(@97, @38, @8, @45, @55, @56) */
+  /* #583: {@130, @117, NULL, @53, @133, @105, @95} = rub_force(@97, @38, @8, @45, @55, @56) */
   arg1[0]=(&w097);
   arg1[1]=(&w038);
   arg1[2]=(&w008);
   arg1[3]=(&w045);
   arg1[4]=(&w055);
   arg1[5]=(&w056);
-  res1[0]=(&w129);
-  res1[1]=(&w116);
+  res1[0]=(&w130);
+  res1[1]=(&w117);
   res1[2]=0;
   res1[3]=(&w053);
-  res1[4]=(&w132);
+  res1[4]=(&w133);
   res1[5]=(&w105);
   res1[6]=(&w095);
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #583: @104 = (@104+@129) */
-  w104 += w129;
-  /* #584: {@129, @130, NULL, NULL, NULL, NULL, NULL, @94, @131, @47, @28} = ump(@97, @38, @36, @8, @45, @57, @98, @99, @100, @101) */
+  /* #584: @104 = (@104+@130) */
+  w104 += w130;
+  /* #585: {@130, @131, NULL, NULL, NULL, NULL, NULL, @94, @132, @47, @28} = ump(@97, @38, @36, @8, @45, @57, @98, @99, @100, @101) */
   arg1[0]=(&w097);
   arg1[1]=(&w038);
   arg1[2]=(&w036);
@@ -101511,89 +102192,89 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[7]=(&w099);
   arg1[8]=(&w100);
   arg1[9]=(&w101);
-  res1[0]=(&w129);
-  res1[1]=(&w130);
+  res1[0]=(&w130);
+  res1[1]=(&w131);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
   res1[5]=0;
   res1[6]=0;
   res1[7]=(&w094);
-  res1[8]=(&w131);
+  res1[8]=(&w132);
   res1[9]=(&w047);
   res1[10]=(&w028);
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #585: @104 = (@104+@129) */
-  w104 += w129;
-  /* #586: @33 = (@33+@116) */
-  w033 += w116;
-  /* #587: @33 = (@33+@130) */
-  w033 += w130;
-  /* #588: @33 = (@33-@103) */
+  /* #586: @104 = (@104+@130) */
+  w104 += w130;
+  /* #587: @33 = (@33+@117) */
+  w033 += w117;
+  /* #588: @33 = (@33+@131) */
+  w033 += w131;
+  /* #589: @33 = (@33-@103) */
   w033 -= w103;
-  /* #589: @130 = (@1-@12) */
-  w130  = (w001-w012);
-  /* #590: @116 = -10.6667 */
-  w116 = -1.0666666666666666e+01;
-  /* #591: @116 = (@116*@93) */
-  w116 *= w093;
-  /* #592: @116 = (@116*@13) */
-  w116 *= w013;
-  /* #593: @116 = (@116*@108) */
-  w116 *= w108;
-  /* #594: @116 = (@116*@14) */
-  w116 *= w014;
-  /* #595: @116 = (@116*@104) */
-  w116 *= w104;
-  /* #596: @129 = 3.14159 */
-  w129 = 3.1415926535897931e+00;
-  /* #597: @129 = (@129*@6) */
-  w129 *= w006;
-  /* #598: @97 = 4 */
+  /* #590: @131 = (@1-@12) */
+  w131  = (w001-w012);
+  /* #591: @117 = -10.6667 */
+  w117 = -1.0666666666666666e+01;
+  /* #592: @117 = (@117*@93) */
+  w117 *= w093;
+  /* #593: @117 = (@117*@13) */
+  w117 *= w013;
+  /* #594: @117 = (@117*@108) */
+  w117 *= w108;
+  /* #595: @117 = (@117*@14) */
+  w117 *= w014;
+  /* #596: @117 = (@117*@104) */
+  w117 *= w104;
+  /* #597: @130 = 3.14159 */
+  w130 = 3.1415926535897931e+00;
+  /* #598: @130 = (@130*@6) */
+  w130 *= w006;
+  /* #599: @97 = 4 */
   w097 = 4.;
-  /* #599: @97 = pow(@110,@97) */
+  /* #600: @97 = pow(@110,@97) */
   w097  = pow(w110,w097);
-  /* #600: @129 = (@129*@97) */
-  w129 *= w097;
-  /* #601: @129 = (@129*@111) */
-  w129 *= w111;
-  /* #602: @116 = (@116/@129) */
-  w116 /= w129;
-  /* #603: @130 = (@130+@116) */
-  w130 += w116;
-  /* #604: @116 = (@15+@20) */
-  w116  = (w015+w020);
-  /* #605: @129 = -10.6667 */
-  w129 = -1.0666666666666666e+01;
-  /* #606: @129 = (@129*@93) */
-  w129 *= w093;
-  /* #607: @129 = (@129*@13) */
-  w129 *= w013;
-  /* #608: @129 = (@129*@108) */
-  w129 *= w108;
-  /* #609: @129 = (@129*@14) */
-  w129 *= w014;
-  /* #610: @129 = (@129*@33) */
-  w129 *= w033;
-  /* #611: @97 = 3.14159 */
+  /* #601: @130 = (@130*@97) */
+  w130 *= w097;
+  /* #602: @130 = (@130*@111) */
+  w130 *= w111;
+  /* #603: @117 = (@117/@130) */
+  w117 /= w130;
+  /* #604: @131 = (@131+@117) */
+  w131 += w117;
+  /* #605: @117 = (@15+@20) */
+  w117  = (w015+w020);
+  /* #606: @130 = -10.6667 */
+  w130 = -1.0666666666666666e+01;
+  /* #607: @130 = (@130*@93) */
+  w130 *= w093;
+  /* #608: @130 = (@130*@13) */
+  w130 *= w013;
+  /* #609: @130 = (@130*@108) */
+  w130 *= w108;
+  /* #610: @130 = (@130*@14) */
+  w130 *= w014;
+  /* #611: @130 = (@130*@33) */
+  w130 *= w033;
+  /* #612: @97 = 3.14159 */
   w097 = 3.1415926535897931e+00;
-  /* #612: @97 = (@97*@6) */
+  /* #613: @97 = (@97*@6) */
   w097 *= w006;
-  /* #613: @38 = 4 */
+  /* #614: @38 = 4 */
   w038 = 4.;
-  /* #614: @38 = pow(@110,@38) */
+  /* #615: @38 = pow(@110,@38) */
   w038  = pow(w110,w038);
-  /* #615: @97 = (@97*@38) */
+  /* #616: @97 = (@97*@38) */
   w097 *= w038;
-  /* #616: @97 = (@97*@111) */
+  /* #617: @97 = (@97*@111) */
   w097 *= w111;
-  /* #617: @129 = (@129/@97) */
-  w129 /= w097;
-  /* #618: @116 = (@116+@129) */
-  w116 += w129;
-  /* #619: {NULL, @129, @97, NULL, NULL, @38} = mesh_force_outputs(@130, @116, @22, @30, @102, @114, @8, @36, @115, @113, @117, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128) */
-  arg1[0]=(&w130);
-  arg1[1]=(&w116);
+  /* #618: @130 = (@130/@97) */
+  w130 /= w097;
+  /* #619: @117 = (@117+@130) */
+  w117 += w130;
+  /* #620: {NULL, @130, @97, NULL, NULL, @38} = mesh_force_outputs(@131, @117, @22, @30, @102, @114, @8, @36, @115, @116, @113, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128, @129) */
+  arg1[0]=(&w131);
+  arg1[1]=(&w117);
   arg1[2]=(&w022);
   arg1[3]=(&w030);
   arg1[4]=(&w102);
@@ -101601,8 +102282,8 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w115);
-  arg1[9]=(&w113);
-  arg1[10]=(&w117);
+  arg1[9]=(&w116);
+  arg1[10]=(&w113);
   arg1[11]=(&w118);
   arg1[12]=(&w119);
   arg1[13]=(&w120);
@@ -101614,25 +102295,26 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w126);
   arg1[20]=(&w127);
   arg1[21]=(&w128);
+  arg1[22]=(&w129);
   res1[0]=0;
-  res1[1]=(&w129);
+  res1[1]=(&w130);
   res1[2]=(&w097);
   res1[3]=0;
   res1[4]=0;
   res1[5]=(&w038);
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #620: {@130, @116, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@104, @33, @129, @97, @13, @6, @93, @110, @111) */
+  /* #621: {@131, @117, NULL, NULL, NULL, NULL, NULL, NULL} = shaft_deflection(@104, @33, @130, @97, @13, @6, @93, @110, @111) */
   arg1[0]=(&w104);
   arg1[1]=(&w033);
-  arg1[2]=(&w129);
+  arg1[2]=(&w130);
   arg1[3]=(&w097);
   arg1[4]=(&w013);
   arg1[5]=(&w006);
   arg1[6]=(&w093);
   arg1[7]=(&w110);
   arg1[8]=(&w111);
-  res1[0]=(&w130);
-  res1[1]=(&w116);
+  res1[0]=(&w131);
+  res1[1]=(&w117);
   res1[2]=0;
   res1[3]=0;
   res1[4]=0;
@@ -101640,27 +102322,27 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=0;
   res1[7]=0;
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #621: @49 = (@49+@53) */
+  /* #622: @49 = (@49+@53) */
   w049 += w053;
-  /* #622: @49 = (@49+@94) */
+  /* #623: @49 = (@49+@94) */
   w049 += w094;
-  /* #623: @50 = (@50+@132) */
+  /* #624: @50 = (@50+@133) */
+  w050 += w133;
+  /* #625: @50 = (@50+@132) */
   w050 += w132;
-  /* #624: @50 = (@50+@131) */
-  w050 += w131;
-  /* #625: @51 = (@51+@105) */
+  /* #626: @51 = (@51+@105) */
   w051 += w105;
-  /* #626: @51 = (@51+@47) */
+  /* #627: @51 = (@51+@47) */
   w051 += w047;
-  /* #627: @52 = (@52+@95) */
+  /* #628: @52 = (@52+@95) */
   w052 += w095;
-  /* #628: @52 = (@52+@28) */
+  /* #629: @52 = (@52+@28) */
   w052 += w028;
-  /* #629: {@28, @95} = shaft_newton_step(@133, @48, @130, @116, @49, @50, @51, @52, @38, @107, @96, @117, @106) */
-  arg1[0]=(&w133);
+  /* #630: {@28, @95} = shaft_newton_step(@134, @48, @131, @117, @49, @50, @51, @52, @38, @107, @96, @118, @106) */
+  arg1[0]=(&w134);
   arg1[1]=(&w048);
-  arg1[2]=(&w130);
-  arg1[3]=(&w116);
+  arg1[2]=(&w131);
+  arg1[3]=(&w117);
   arg1[4]=(&w049);
   arg1[5]=(&w050);
   arg1[6]=(&w051);
@@ -101668,29 +102350,29 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[8]=(&w038);
   arg1[9]=(&w107);
   arg1[10]=(&w096);
-  arg1[11]=(&w117);
+  arg1[11]=(&w118);
   arg1[12]=(&w106);
   res1[0]=(&w028);
   res1[1]=(&w095);
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #630: @133 = (@1+@28) */
-  w133  = (w001+w028);
-  /* #631: @133 = (@133-@2) */
-  w133 -= w002;
-  /* #632: @133 = (@133+@40) */
-  w133 += w040;
-  /* #633: @133 = (@133-@11) */
-  w133 -= w011;
-  /* #634: @48 = (@15+@95) */
+  /* #631: @134 = (@1+@28) */
+  w134  = (w001+w028);
+  /* #632: @134 = (@134-@2) */
+  w134 -= w002;
+  /* #633: @134 = (@134+@40) */
+  w134 += w040;
+  /* #634: @134 = (@134-@11) */
+  w134 -= w011;
+  /* #635: @48 = (@15+@95) */
   w048  = (w015+w095);
-  /* #635: @48 = (@48-@16) */
+  /* #636: @48 = (@48-@16) */
   w048 -= w016;
-  /* #636: @48 = (@48+@19) */
+  /* #637: @48 = (@48+@19) */
   w048 += w019;
-  /* #637: @48 = (@48-@39) */
+  /* #638: @48 = (@48-@39) */
   w048 -= w039;
-  /* #638: {@130, @116, @49, @50, @51, @52, @38, NULL, NULL, NULL, NULL} = centrifugal_force(@133, @48, @42, @43, @8, @44, @45, @46) */
-  arg1[0]=(&w133);
+  /* #639: {@131, @117, @49, @50, @51, @52, @38, NULL, NULL, NULL, NULL} = centrifugal_force(@134, @48, @42, @43, @8, @44, @45, @46) */
+  arg1[0]=(&w134);
   arg1[1]=(&w048);
   arg1[2]=(&w042);
   arg1[3]=(&w043);
@@ -101698,8 +102380,8 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[5]=(&w044);
   arg1[6]=(&w045);
   arg1[7]=(&w046);
-  res1[0]=(&w130);
-  res1[1]=(&w116);
+  res1[0]=(&w131);
+  res1[1]=(&w117);
   res1[2]=(&w049);
   res1[3]=(&w050);
   res1[4]=(&w051);
@@ -101710,41 +102392,41 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=0;
   res1[10]=0;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #639: @37 = (@37+@130) */
-  w037 += w130;
-  /* #640: @133 = (@1-@12) */
-  w133  = (w001-w012);
-  /* #641: @48 = -10.6667 */
+  /* #640: @37 = (@37+@131) */
+  w037 += w131;
+  /* #641: @134 = (@1-@12) */
+  w134  = (w001-w012);
+  /* #642: @48 = -10.6667 */
   w048 = -1.0666666666666666e+01;
-  /* #642: @48 = (@48*@93) */
+  /* #643: @48 = (@48*@93) */
   w048 *= w093;
-  /* #643: @48 = (@48*@13) */
+  /* #644: @48 = (@48*@13) */
   w048 *= w013;
-  /* #644: @48 = (@48*@108) */
+  /* #645: @48 = (@48*@108) */
   w048 *= w108;
-  /* #645: @48 = (@48*@14) */
+  /* #646: @48 = (@48*@14) */
   w048 *= w014;
-  /* #646: @42 = (@1+@28) */
+  /* #647: @42 = (@1+@28) */
   w042  = (w001+w028);
-  /* #647: @42 = (@42-@2) */
+  /* #648: @42 = (@42-@2) */
   w042 -= w002;
-  /* #648: @42 = (@42+@40) */
+  /* #649: @42 = (@42+@40) */
   w042 += w040;
-  /* #649: @42 = (@42+@41) */
+  /* #650: @42 = (@42+@41) */
   w042 += w041;
-  /* #650: @42 = (@42-@11) */
+  /* #651: @42 = (@42-@11) */
   w042 -= w011;
-  /* #651: @11 = (@15+@95) */
+  /* #652: @11 = (@15+@95) */
   w011  = (w015+w095);
-  /* #652: @11 = (@11-@16) */
+  /* #653: @11 = (@11-@16) */
   w011 -= w016;
-  /* #653: @11 = (@11+@19) */
+  /* #654: @11 = (@11+@19) */
   w011 += w019;
-  /* #654: @11 = (@11+@54) */
+  /* #655: @11 = (@11+@54) */
   w011 += w054;
-  /* #655: @11 = (@11-@39) */
+  /* #656: @11 = (@11-@39) */
   w011 -= w039;
-  /* #656: {@39, @54, @19, NULL, NULL, NULL, NULL} = rub_force(@42, @11, @8, @45, @55, @56) */
+  /* #657: {@39, @54, @19, NULL, NULL, NULL, NULL} = rub_force(@42, @11, @8, @45, @55, @56) */
   arg1[0]=(&w042);
   arg1[1]=(&w011);
   arg1[2]=(&w008);
@@ -101759,9 +102441,9 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[5]=0;
   res1[6]=0;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #657: @55 = (@130+@39) */
-  w055  = (w130+w039);
-  /* #658: {@56, @41, @40, @44, @107, @96, @106, NULL, NULL, NULL, NULL} = ump(@42, @11, @36, @8, @45, @57, @98, @99, @100, @101) */
+  /* #658: @55 = (@131+@39) */
+  w055  = (w131+w039);
+  /* #659: {@56, @41, @40, @44, @107, @96, @106, NULL, NULL, NULL, NULL} = ump(@42, @11, @36, @8, @45, @57, @98, @99, @100, @101) */
   arg1[0]=(&w042);
   arg1[1]=(&w011);
   arg1[2]=(&w036);
@@ -101784,64 +102466,64 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[9]=0;
   res1[10]=0;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
-  /* #659: @55 = (@55+@56) */
+  /* #660: @55 = (@55+@56) */
   w055 += w056;
-  /* #660: @48 = (@48*@55) */
+  /* #661: @48 = (@48*@55) */
   w048 *= w055;
-  /* #661: @42 = 3.14159 */
+  /* #662: @42 = 3.14159 */
   w042 = 3.1415926535897931e+00;
-  /* #662: @42 = (@42*@6) */
+  /* #663: @42 = (@42*@6) */
   w042 *= w006;
-  /* #663: @11 = 4 */
+  /* #664: @11 = 4 */
   w011 = 4.;
-  /* #664: @11 = pow(@110,@11) */
+  /* #665: @11 = pow(@110,@11) */
   w011  = pow(w110,w011);
-  /* #665: @42 = (@42*@11) */
+  /* #666: @42 = (@42*@11) */
   w042 *= w011;
-  /* #666: @42 = (@42*@111) */
+  /* #667: @42 = (@42*@111) */
   w042 *= w111;
-  /* #667: @48 = (@48/@42) */
+  /* #668: @48 = (@48/@42) */
   w048 /= w042;
-  /* #668: @133 = (@133+@48) */
-  w133 += w048;
-  /* #669: @48 = (@15+@20) */
+  /* #669: @134 = (@134+@48) */
+  w134 += w048;
+  /* #670: @48 = (@15+@20) */
   w048  = (w015+w020);
-  /* #670: @42 = -10.6667 */
+  /* #671: @42 = -10.6667 */
   w042 = -1.0666666666666666e+01;
-  /* #671: @42 = (@42*@93) */
+  /* #672: @42 = (@42*@93) */
   w042 *= w093;
-  /* #672: @42 = (@42*@13) */
+  /* #673: @42 = (@42*@13) */
   w042 *= w013;
-  /* #673: @42 = (@42*@108) */
+  /* #674: @42 = (@42*@108) */
   w042 *= w108;
-  /* #674: @42 = (@42*@14) */
+  /* #675: @42 = (@42*@14) */
   w042 *= w014;
-  /* #675: @14 = (@116+@54) */
-  w014  = (w116+w054);
-  /* #676: @14 = (@14+@41) */
+  /* #676: @14 = (@117+@54) */
+  w014  = (w117+w054);
+  /* #677: @14 = (@14+@41) */
   w014 += w041;
-  /* #677: @14 = (@14-@103) */
+  /* #678: @14 = (@14-@103) */
   w014 -= w103;
-  /* #678: @42 = (@42*@14) */
+  /* #679: @42 = (@42*@14) */
   w042 *= w014;
-  /* #679: @108 = 3.14159 */
+  /* #680: @108 = 3.14159 */
   w108 = 3.1415926535897931e+00;
-  /* #680: @108 = (@108*@6) */
+  /* #681: @108 = (@108*@6) */
   w108 *= w006;
-  /* #681: @11 = 4 */
+  /* #682: @11 = 4 */
   w011 = 4.;
-  /* #682: @11 = pow(@110,@11) */
+  /* #683: @11 = pow(@110,@11) */
   w011  = pow(w110,w011);
-  /* #683: @108 = (@108*@11) */
+  /* #684: @108 = (@108*@11) */
   w108 *= w011;
-  /* #684: @108 = (@108*@111) */
+  /* #685: @108 = (@108*@111) */
   w108 *= w111;
-  /* #685: @42 = (@42/@108) */
+  /* #686: @42 = (@42/@108) */
   w042 /= w108;
-  /* #686: @48 = (@48+@42) */
+  /* #687: @48 = (@48+@42) */
   w048 += w042;
-  /* #687: {@42, @108, @11, @45, @57, NULL} = mesh_force_outputs(@133, @48, @22, @30, @102, @114, @8, @36, @115, @113, @117, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128) */
-  arg1[0]=(&w133);
+  /* #688: {@42, @108, @11, @45, @57, NULL} = mesh_force_outputs(@134, @48, @22, @30, @102, @114, @8, @36, @115, @116, @113, @118, @119, @120, @121, @122, @123, @124, @125, @126, @127, @128, @129) */
+  arg1[0]=(&w134);
   arg1[1]=(&w048);
   arg1[2]=(&w022);
   arg1[3]=(&w030);
@@ -101850,8 +102532,8 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[6]=(&w008);
   arg1[7]=(&w036);
   arg1[8]=(&w115);
-  arg1[9]=(&w113);
-  arg1[10]=(&w117);
+  arg1[9]=(&w116);
+  arg1[10]=(&w113);
   arg1[11]=(&w118);
   arg1[12]=(&w119);
   arg1[13]=(&w120);
@@ -101863,6 +102545,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[19]=(&w126);
   arg1[20]=(&w127);
   arg1[21]=(&w128);
+  arg1[22]=(&w129);
   res1[0]=(&w042);
   res1[1]=(&w108);
   res1[2]=(&w011);
@@ -101870,266 +102553,266 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=(&w057);
   res1[5]=0;
   if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
-  /* #688: @37 = (@37+@108) */
+  /* #689: @37 = (@37+@108) */
   w037 += w108;
-  /* #689: @37 = (@37+@39) */
+  /* #690: @37 = (@37+@39) */
   w037 += w039;
-  /* #690: @37 = (@37+@56) */
+  /* #691: @37 = (@37+@56) */
   w037 += w056;
-  /* #691: @133 = (@66+@80) */
-  w133  = (w066+w080);
-  /* #692: @133 = (@133+@116) */
-  w133 += w116;
-  /* #693: @133 = (@133+@11) */
-  w133 += w011;
-  /* #694: @133 = (@133+@54) */
-  w133 += w054;
-  /* #695: @133 = (@133+@41) */
-  w133 += w041;
-  /* #696: @133 = (@133-@103) */
-  w133 -= w103;
-  /* #697: @103 = (@66*@6) */
+  /* #692: @134 = (@66+@80) */
+  w134  = (w066+w080);
+  /* #693: @134 = (@134+@117) */
+  w134 += w117;
+  /* #694: @134 = (@134+@11) */
+  w134 += w011;
+  /* #695: @134 = (@134+@54) */
+  w134 += w054;
+  /* #696: @134 = (@134+@41) */
+  w134 += w041;
+  /* #697: @134 = (@134-@103) */
+  w134 -= w103;
+  /* #698: @103 = (@66*@6) */
   w103  = (w066*w006);
-  /* #698: @48 = (@6*@11) */
+  /* #699: @48 = (@6*@11) */
   w048  = (w006*w011);
-  /* #699: @103 = (@103+@48) */
+  /* #700: @103 = (@103+@48) */
   w103 += w048;
-  /* #700: @48 = (@11*@93) */
+  /* #701: @48 = (@11*@93) */
   w048  = (w011*w093);
-  /* #701: @103 = (@103+@48) */
+  /* #702: @103 = (@103+@48) */
   w103 += w048;
-  /* #702: @48 = (@66*@13) */
+  /* #703: @48 = (@66*@13) */
   w048  = (w066*w013);
-  /* #703: @103 = (@103-@48) */
+  /* #704: @103 = (@103-@48) */
   w103 -= w048;
-  /* #704: @48 = (@80*@13) */
+  /* #705: @48 = (@80*@13) */
   w048  = (w080*w013);
-  /* #705: @103 = (@103-@48) */
+  /* #706: @103 = (@103-@48) */
   w103 -= w048;
-  /* #706: @48 = (@11*@13) */
+  /* #707: @48 = (@11*@13) */
   w048  = (w011*w013);
-  /* #707: @103 = (@103-@48) */
+  /* #708: @103 = (@103-@48) */
   w103 -= w048;
-  /* #708: @48 = @5[1] */
+  /* #709: @48 = @5[1] */
   w048 = wr005[1];
-  /* #709: @22 = (@48*@8) */
+  /* #710: @22 = (@48*@8) */
   w022  = (w048*w008);
-  /* #710: @22 = (@22*@29) */
+  /* #711: @22 = (@22*@29) */
   w022 *= w029;
-  /* #711: @103 = (@103+@22) */
+  /* #712: @103 = (@103+@22) */
   w103 += w022;
-  /* #712: @22 = (@65*@13) */
+  /* #713: @22 = (@65*@13) */
   w022  = (w065*w013);
-  /* #713: @29 = (@79*@13) */
+  /* #714: @29 = (@79*@13) */
   w029  = (w079*w013);
-  /* #714: @22 = (@22+@29) */
+  /* #715: @22 = (@22+@29) */
   w022 += w029;
-  /* #715: @29 = (@108*@13) */
+  /* #716: @29 = (@108*@13) */
   w029  = (w108*w013);
-  /* #716: @22 = (@22+@29) */
+  /* #717: @22 = (@22+@29) */
   w022 += w029;
-  /* #717: @29 = (@65*@6) */
+  /* #718: @29 = (@65*@6) */
   w029  = (w065*w006);
-  /* #718: @22 = (@22-@29) */
+  /* #719: @22 = (@22-@29) */
   w022 -= w029;
-  /* #719: @29 = (@6*@108) */
+  /* #720: @29 = (@6*@108) */
   w029  = (w006*w108);
-  /* #720: @22 = (@22-@29) */
+  /* #721: @22 = (@22-@29) */
   w022 -= w029;
-  /* #721: @29 = (@108*@93) */
+  /* #722: @29 = (@108*@93) */
   w029  = (w108*w093);
-  /* #722: @22 = (@22-@29) */
+  /* #723: @22 = (@22-@29) */
   w022 -= w029;
-  /* #723: @48 = (@48*@34) */
+  /* #724: @48 = (@48*@34) */
   w048 *= w034;
-  /* #724: @48 = (@48*@8) */
+  /* #725: @48 = (@48*@8) */
   w048 *= w008;
-  /* #725: @22 = (@22-@48) */
+  /* #726: @22 = (@22-@48) */
   w022 -= w048;
-  /* #726: @48 = @5[31] */
+  /* #727: @48 = @5[31] */
   w048 = wr005[31];
-  /* #727: @24 = (@24*@48) */
+  /* #728: @24 = (@24*@48) */
   w024 *= w048;
-  /* #728: @48 = @5[26] */
+  /* #729: @48 = @5[26] */
   w048 = wr005[26];
-  /* #729: @2 = (@2*@48) */
+  /* #730: @2 = (@2*@48) */
   w002 *= w048;
-  /* #730: @48 = (@79+@65) */
+  /* #731: @48 = (@79+@65) */
   w048  = (w079+w065);
-  /* #731: @48 = (@39+@48) */
+  /* #732: @48 = (@39+@48) */
   w048  = (w039+w048);
-  /* #732: @48 = (@56+@48) */
+  /* #733: @48 = (@56+@48) */
   w048  = (w056+w048);
-  /* #733: @2 = (@2+@48) */
+  /* #734: @2 = (@2+@48) */
   w002 += w048;
-  /* #734: @24 = (@24+@2) */
+  /* #735: @24 = (@24+@2) */
   w024 += w002;
-  /* #735: @24 = (-@24) */
+  /* #736: @24 = (-@24) */
   w024 = (- w024 );
-  /* #736: @2 = @5[32] */
+  /* #737: @2 = @5[32] */
   w002 = wr005[32];
-  /* #737: @31 = (@31*@2) */
+  /* #738: @31 = (@31*@2) */
   w031 *= w002;
-  /* #738: @2 = @5[27] */
+  /* #739: @2 = @5[27] */
   w002 = wr005[27];
-  /* #739: @16 = (@16*@2) */
+  /* #740: @16 = (@16*@2) */
   w016 *= w002;
-  /* #740: @2 = @5[19] */
+  /* #741: @2 = @5[19] */
   w002 = wr005[19];
-  /* #741: @46 = (@46*@2) */
+  /* #742: @46 = (@46*@2) */
   w046 *= w002;
-  /* #742: @48 = (@80+@66) */
+  /* #743: @48 = (@80+@66) */
   w048  = (w080+w066);
-  /* #743: @48 = (@54+@48) */
+  /* #744: @48 = (@54+@48) */
   w048  = (w054+w048);
-  /* #744: @48 = (@41+@48) */
+  /* #745: @48 = (@41+@48) */
   w048  = (w041+w048);
-  /* #745: @46 = (@46+@48) */
+  /* #746: @46 = (@46+@48) */
   w046 += w048;
-  /* #746: @16 = (@16+@46) */
+  /* #747: @16 = (@16+@46) */
   w016 += w046;
-  /* #747: @31 = (@31+@16) */
+  /* #748: @31 = (@31+@16) */
   w031 += w016;
-  /* #748: @31 = (-@31) */
+  /* #749: @31 = (-@31) */
   w031 = (- w031 );
-  /* #749: @16 = (@66*@7) */
+  /* #750: @16 = (@66*@7) */
   w016  = (w066*w007);
-  /* #750: @46 = (@80*@7) */
+  /* #751: @46 = (@80*@7) */
   w046  = (w080*w007);
-  /* #751: @16 = (@16+@46) */
+  /* #752: @16 = (@16+@46) */
   w016 += w046;
-  /* #752: @46 = (@7*@54) */
+  /* #753: @46 = (@7*@54) */
   w046  = (w007*w054);
-  /* #753: @16 = (@16+@46) */
+  /* #754: @16 = (@16+@46) */
   w016 += w046;
-  /* #754: @46 = (@7*@41) */
+  /* #755: @46 = (@7*@41) */
   w046  = (w007*w041);
-  /* #755: @16 = (@16+@46) */
+  /* #756: @16 = (@16+@46) */
   w016 += w046;
-  /* #756: @46 = (@66*@6) */
+  /* #757: @46 = (@66*@6) */
   w046  = (w066*w006);
-  /* #757: @16 = (@16-@46) */
+  /* #758: @16 = (@16-@46) */
   w016 -= w046;
-  /* #758: @46 = @5[28] */
+  /* #759: @46 = @5[28] */
   w046 = wr005[28];
-  /* #759: @21 = (@21*@46) */
+  /* #760: @21 = (@21*@46) */
   w021 *= w046;
-  /* #760: @16 = (@16-@21) */
+  /* #761: @16 = (@16-@21) */
   w016 -= w021;
-  /* #761: @21 = @5[33] */
+  /* #762: @21 = @5[33] */
   w021 = wr005[33];
-  /* #762: @35 = (@35*@21) */
+  /* #763: @35 = (@35*@21) */
   w035 *= w021;
-  /* #763: @16 = (@16-@35) */
+  /* #764: @16 = (@16-@35) */
   w016 -= w035;
-  /* #764: @35 = (@13*@54) */
+  /* #765: @35 = (@13*@54) */
   w035  = (w013*w054);
-  /* #765: @16 = (@16-@35) */
+  /* #766: @16 = (@16-@35) */
   w016 -= w035;
-  /* #766: @35 = (@13*@41) */
+  /* #767: @35 = (@13*@41) */
   w035  = (w013*w041);
-  /* #767: @16 = (@16-@35) */
+  /* #768: @16 = (@16-@35) */
   w016 -= w035;
-  /* #768: @35 = (@66*@18) */
+  /* #769: @35 = (@66*@18) */
   w035  = (w066*w018);
-  /* #769: @21 = @5[80] */
+  /* #770: @21 = @5[80] */
   w021 = wr005[80];
-  /* #770: @35 = (@35-@21) */
+  /* #771: @35 = (@35-@21) */
   w035 -= w021;
-  /* #771: @46 = (@80*@18) */
+  /* #772: @46 = (@80*@18) */
   w046  = (w080*w018);
-  /* #772: @35 = (@35+@46) */
+  /* #773: @35 = (@35+@46) */
   w035 += w046;
-  /* #773: @46 = (@18*@54) */
+  /* #774: @46 = (@18*@54) */
   w046  = (w018*w054);
-  /* #774: @35 = (@35+@46) */
+  /* #775: @35 = (@35+@46) */
   w035 += w046;
-  /* #775: @18 = (@18*@41) */
+  /* #776: @18 = (@18*@41) */
   w018 *= w041;
-  /* #776: @35 = (@35+@18) */
+  /* #777: @35 = (@35+@18) */
   w035 += w018;
-  /* #777: @18 = (@65*@9) */
+  /* #778: @18 = (@65*@9) */
   w018  = (w065*w009);
-  /* #778: @35 = (@35-@18) */
+  /* #779: @35 = (@35-@18) */
   w035 -= w018;
-  /* #779: @18 = (@79*@9) */
+  /* #780: @18 = (@79*@9) */
   w018  = (w079*w009);
-  /* #780: @35 = (@35-@18) */
+  /* #781: @35 = (@35-@18) */
   w035 -= w018;
-  /* #781: @18 = (@9*@39) */
+  /* #782: @18 = (@9*@39) */
   w018  = (w009*w039);
-  /* #782: @35 = (@35-@18) */
+  /* #783: @35 = (@35-@18) */
   w035 -= w018;
-  /* #783: @9 = (@9*@56) */
+  /* #784: @9 = (@9*@56) */
   w009 *= w056;
-  /* #784: @35 = (@35-@9) */
+  /* #785: @35 = (@35-@9) */
   w035 -= w009;
-  /* #785: @9 = @5[29] */
+  /* #786: @9 = @5[29] */
   w009 = wr005[29];
-  /* #786: @10 = (@10*@9) */
+  /* #787: @10 = (@10*@9) */
   w010 *= w009;
-  /* #787: @35 = (@35-@10) */
+  /* #788: @35 = (@35-@10) */
   w035 -= w010;
-  /* #788: @10 = @5[34] */
+  /* #789: @10 = @5[34] */
   w010 = wr005[34];
-  /* #789: @27 = (@27*@10) */
+  /* #790: @27 = (@27*@10) */
   w027 *= w010;
-  /* #790: @35 = (@35-@27) */
+  /* #791: @35 = (@35-@27) */
   w035 -= w027;
-  /* #791: @27 = (@65*@6) */
+  /* #792: @27 = (@65*@6) */
   w027  = (w065*w006);
-  /* #792: @10 = (@13*@39) */
+  /* #793: @10 = (@13*@39) */
   w010  = (w013*w039);
-  /* #793: @27 = (@27+@10) */
+  /* #794: @27 = (@27+@10) */
   w027 += w010;
-  /* #794: @10 = (@13*@56) */
+  /* #795: @10 = (@13*@56) */
   w010  = (w013*w056);
-  /* #795: @27 = (@27+@10) */
+  /* #796: @27 = (@27+@10) */
   w027 += w010;
-  /* #796: @10 = (@65*@7) */
+  /* #797: @10 = (@65*@7) */
   w010  = (w065*w007);
-  /* #797: @27 = (@27-@10) */
+  /* #798: @27 = (@27-@10) */
   w027 -= w010;
-  /* #798: @10 = (@79*@7) */
+  /* #799: @10 = (@79*@7) */
   w010  = (w079*w007);
-  /* #799: @27 = (@27-@10) */
+  /* #800: @27 = (@27-@10) */
   w027 -= w010;
-  /* #800: @10 = (@7*@39) */
+  /* #801: @10 = (@7*@39) */
   w010  = (w007*w039);
-  /* #801: @27 = (@27-@10) */
+  /* #802: @27 = (@27-@10) */
   w027 -= w010;
-  /* #802: @7 = (@7*@56) */
+  /* #803: @7 = (@7*@56) */
   w007 *= w056;
-  /* #803: @27 = (@27-@7) */
+  /* #804: @27 = (@27-@7) */
   w027 -= w007;
-  /* #804: @7 = @5[30] */
+  /* #805: @7 = @5[30] */
   w007 = wr005[30];
-  /* #805: @4 = (@4*@7) */
+  /* #806: @4 = (@4*@7) */
   w004 *= w007;
-  /* #806: @27 = (@27-@4) */
+  /* #807: @27 = (@27-@4) */
   w027 -= w004;
-  /* #807: @4 = @5[35] */
+  /* #808: @4 = @5[35] */
   w004 = wr005[35];
-  /* #808: @26 = (@26*@4) */
+  /* #809: @26 = (@26*@4) */
   w026 *= w004;
-  /* #809: @27 = (@27-@26) */
+  /* #810: @27 = (@27-@26) */
   w027 -= w026;
-  /* #810: @21 = (@109*@21) */
+  /* #811: @21 = (@109*@21) */
   w021  = (w109*w021);
-  /* #811: @21 = (@21/@113) */
+  /* #812: @21 = (@21/@113) */
   w021 /= w113;
-  /* #812: @109 = (@109*@42) */
+  /* #813: @109 = (@109*@42) */
   w109 *= w042;
-  /* #813: @109 = (@109*@112) */
+  /* #814: @109 = (@109*@112) */
   w109 *= w112;
-  /* #814: @109 = (@109/@113) */
+  /* #815: @109 = (@109/@113) */
   w109 /= w113;
-  /* #815: @21 = (@21-@109) */
+  /* #816: @21 = (@21-@109) */
   w021 -= w109;
-  /* #816: @23 = vertcat(@37, @133, @103, @22, @24, @31, @16, @35, @27, @21) */
+  /* #817: @23 = vertcat(@37, @134, @103, @22, @24, @31, @16, @35, @27, @21) */
   rr=w023;
   *rr++ = w037;
-  *rr++ = w133;
+  *rr++ = w134;
   *rr++ = w103;
   *rr++ = w022;
   *rr++ = w024;
@@ -102138,17 +102821,17 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w035;
   *rr++ = w027;
   *rr++ = w021;
-  /* #817: @37 = @5[2] */
+  /* #818: @37 = @5[2] */
   w037 = wr005[2];
-  /* #818: @133 = @5[20] */
-  w133 = wr005[20];
-  /* #819: @103 = @5[21] */
+  /* #819: @134 = @5[20] */
+  w134 = wr005[20];
+  /* #820: @103 = @5[21] */
   w103 = wr005[21];
-  /* #820: @22 = @5[22] */
+  /* #821: @22 = @5[22] */
   w022 = wr005[22];
-  /* #821: @24 = @5[82] */
+  /* #822: @24 = @5[82] */
   w024 = wr005[82];
-  /* #822: @0 = vertcat(@43, @43, @37, @37, @2, @2, @133, @103, @22, @24) */
+  /* #823: @0 = vertcat(@43, @43, @37, @37, @2, @2, @134, @103, @22, @24) */
   rr=w000;
   *rr++ = w043;
   *rr++ = w043;
@@ -102156,651 +102839,651 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w037;
   *rr++ = w002;
   *rr++ = w002;
-  *rr++ = w133;
+  *rr++ = w134;
   *rr++ = w103;
   *rr++ = w022;
   *rr++ = w024;
-  /* #823: @23 = (@23/@0) */
+  /* #824: @23 = (@23/@0) */
   for (i=0, rr=w023, cs=w000; i<10; ++i) (*rr++) /= (*cs++);
-  /* #824: output[0][0] = @23 */
+  /* #825: output[0][0] = @23 */
   casadi_copy(w023, 10, res[0]);
-  /* #825: output[1][0] = @87 */
+  /* #826: output[1][0] = @87 */
   casadi_copy(w087, 5, res[1]);
-  /* #826: output[1][1] = @88 */
+  /* #827: output[1][1] = @88 */
   if (res[1]) casadi_copy(w088, 5, res[1]+5);
-  /* #827: output[1][2] = @89 */
+  /* #828: output[1][2] = @89 */
   if (res[1]) casadi_copy(w089, 14, res[1]+10);
-  /* #828: output[1][3] = @90 */
+  /* #829: output[1][3] = @90 */
   if (res[1]) casadi_copy(w090, 14, res[1]+24);
-  /* #829: output[1][4] = @91 */
+  /* #830: output[1][4] = @91 */
   if (res[1]) casadi_copy(w091, 14, res[1]+38);
-  /* #830: output[1][5] = @92 */
+  /* #831: output[1][5] = @92 */
   if (res[1]) casadi_copy(w092, 14, res[1]+52);
-  /* #831: output[1][6] = @73 */
+  /* #832: output[1][6] = @73 */
   if (res[1]) casadi_copy(w073, 5, res[1]+66);
-  /* #832: output[1][7] = @74 */
+  /* #833: output[1][7] = @74 */
   if (res[1]) casadi_copy(w074, 5, res[1]+71);
-  /* #833: output[1][8] = @75 */
+  /* #834: output[1][8] = @75 */
   if (res[1]) casadi_copy(w075, 14, res[1]+76);
-  /* #834: output[1][9] = @76 */
+  /* #835: output[1][9] = @76 */
   if (res[1]) casadi_copy(w076, 14, res[1]+90);
-  /* #835: output[1][10] = @77 */
+  /* #836: output[1][10] = @77 */
   if (res[1]) casadi_copy(w077, 14, res[1]+104);
-  /* #836: output[1][11] = @78 */
+  /* #837: output[1][11] = @78 */
   if (res[1]) casadi_copy(w078, 14, res[1]+118);
-  /* #837: output[2][0] = @79 */
+  /* #838: output[2][0] = @79 */
   if (res[2]) res[2][0] = w079;
-  /* #838: output[2][1] = @80 */
+  /* #839: output[2][1] = @80 */
   if (res[2]) res[2][1] = w080;
-  /* #839: @80 = @81[0] */
+  /* #840: @80 = @81[0] */
   for (rr=(&w080), cs=w081+0; cs!=w081+1; cs+=1) *rr++ = *cs;
-  /* #840: output[2][2] = @80 */
+  /* #841: output[2][2] = @80 */
   if (res[2]) res[2][2] = w080;
-  /* #841: @80 = @81[1] */
+  /* #842: @80 = @81[1] */
   for (rr=(&w080), cs=w081+1; cs!=w081+2; cs+=1) *rr++ = *cs;
-  /* #842: output[2][3] = @80 */
+  /* #843: output[2][3] = @80 */
   if (res[2]) res[2][3] = w080;
-  /* #843: @80 = @81[2] */
+  /* #844: @80 = @81[2] */
   for (rr=(&w080), cs=w081+2; cs!=w081+3; cs+=1) *rr++ = *cs;
-  /* #844: output[2][4] = @80 */
+  /* #845: output[2][4] = @80 */
   if (res[2]) res[2][4] = w080;
-  /* #845: @80 = @81[3] */
+  /* #846: @80 = @81[3] */
   for (rr=(&w080), cs=w081+3; cs!=w081+4; cs+=1) *rr++ = *cs;
-  /* #846: output[2][5] = @80 */
+  /* #847: output[2][5] = @80 */
   if (res[2]) res[2][5] = w080;
-  /* #847: @80 = @81[4] */
+  /* #848: @80 = @81[4] */
   for (rr=(&w080), cs=w081+4; cs!=w081+5; cs+=1) *rr++ = *cs;
-  /* #848: output[2][6] = @80 */
+  /* #849: output[2][6] = @80 */
   if (res[2]) res[2][6] = w080;
-  /* #849: @80 = @81[5] */
+  /* #850: @80 = @81[5] */
   for (rr=(&w080), cs=w081+5; cs!=w081+6; cs+=1) *rr++ = *cs;
-  /* #850: output[2][7] = @80 */
+  /* #851: output[2][7] = @80 */
   if (res[2]) res[2][7] = w080;
-  /* #851: @80 = @81[6] */
+  /* #852: @80 = @81[6] */
   for (rr=(&w080), cs=w081+6; cs!=w081+7; cs+=1) *rr++ = *cs;
-  /* #852: output[2][8] = @80 */
+  /* #853: output[2][8] = @80 */
   if (res[2]) res[2][8] = w080;
-  /* #853: @80 = @81[7] */
+  /* #854: @80 = @81[7] */
   for (rr=(&w080), cs=w081+7; cs!=w081+8; cs+=1) *rr++ = *cs;
-  /* #854: output[2][9] = @80 */
+  /* #855: output[2][9] = @80 */
   if (res[2]) res[2][9] = w080;
-  /* #855: @80 = @81[8] */
+  /* #856: @80 = @81[8] */
   for (rr=(&w080), cs=w081+8; cs!=w081+9; cs+=1) *rr++ = *cs;
-  /* #856: output[2][10] = @80 */
+  /* #857: output[2][10] = @80 */
   if (res[2]) res[2][10] = w080;
-  /* #857: @80 = @81[9] */
+  /* #858: @80 = @81[9] */
   for (rr=(&w080), cs=w081+9; cs!=w081+10; cs+=1) *rr++ = *cs;
-  /* #858: output[2][11] = @80 */
+  /* #859: output[2][11] = @80 */
   if (res[2]) res[2][11] = w080;
-  /* #859: @80 = @81[10] */
+  /* #860: @80 = @81[10] */
   for (rr=(&w080), cs=w081+10; cs!=w081+11; cs+=1) *rr++ = *cs;
-  /* #860: output[2][12] = @80 */
+  /* #861: output[2][12] = @80 */
   if (res[2]) res[2][12] = w080;
-  /* #861: @80 = @81[11] */
+  /* #862: @80 = @81[11] */
   for (rr=(&w080), cs=w081+11; cs!=w081+12; cs+=1) *rr++ = *cs;
-  /* #862: output[2][13] = @80 */
+  /* #863: output[2][13] = @80 */
   if (res[2]) res[2][13] = w080;
-  /* #863: @80 = @81[12] */
+  /* #864: @80 = @81[12] */
   for (rr=(&w080), cs=w081+12; cs!=w081+13; cs+=1) *rr++ = *cs;
-  /* #864: output[2][14] = @80 */
+  /* #865: output[2][14] = @80 */
   if (res[2]) res[2][14] = w080;
-  /* #865: @80 = @81[13] */
+  /* #866: @80 = @81[13] */
   for (rr=(&w080), cs=w081+13; cs!=w081+14; cs+=1) *rr++ = *cs;
-  /* #866: output[2][15] = @80 */
+  /* #867: output[2][15] = @80 */
   if (res[2]) res[2][15] = w080;
-  /* #867: @80 = @82[0] */
+  /* #868: @80 = @82[0] */
   for (rr=(&w080), cs=w082+0; cs!=w082+1; cs+=1) *rr++ = *cs;
-  /* #868: output[2][16] = @80 */
+  /* #869: output[2][16] = @80 */
   if (res[2]) res[2][16] = w080;
-  /* #869: @80 = @82[1] */
+  /* #870: @80 = @82[1] */
   for (rr=(&w080), cs=w082+1; cs!=w082+2; cs+=1) *rr++ = *cs;
-  /* #870: output[2][17] = @80 */
+  /* #871: output[2][17] = @80 */
   if (res[2]) res[2][17] = w080;
-  /* #871: @80 = @82[2] */
+  /* #872: @80 = @82[2] */
   for (rr=(&w080), cs=w082+2; cs!=w082+3; cs+=1) *rr++ = *cs;
-  /* #872: output[2][18] = @80 */
+  /* #873: output[2][18] = @80 */
   if (res[2]) res[2][18] = w080;
-  /* #873: @80 = @82[3] */
+  /* #874: @80 = @82[3] */
   for (rr=(&w080), cs=w082+3; cs!=w082+4; cs+=1) *rr++ = *cs;
-  /* #874: output[2][19] = @80 */
+  /* #875: output[2][19] = @80 */
   if (res[2]) res[2][19] = w080;
-  /* #875: @80 = @82[4] */
+  /* #876: @80 = @82[4] */
   for (rr=(&w080), cs=w082+4; cs!=w082+5; cs+=1) *rr++ = *cs;
-  /* #876: output[2][20] = @80 */
+  /* #877: output[2][20] = @80 */
   if (res[2]) res[2][20] = w080;
-  /* #877: @80 = @82[5] */
+  /* #878: @80 = @82[5] */
   for (rr=(&w080), cs=w082+5; cs!=w082+6; cs+=1) *rr++ = *cs;
-  /* #878: output[2][21] = @80 */
+  /* #879: output[2][21] = @80 */
   if (res[2]) res[2][21] = w080;
-  /* #879: @80 = @82[6] */
+  /* #880: @80 = @82[6] */
   for (rr=(&w080), cs=w082+6; cs!=w082+7; cs+=1) *rr++ = *cs;
-  /* #880: output[2][22] = @80 */
+  /* #881: output[2][22] = @80 */
   if (res[2]) res[2][22] = w080;
-  /* #881: @80 = @82[7] */
+  /* #882: @80 = @82[7] */
   for (rr=(&w080), cs=w082+7; cs!=w082+8; cs+=1) *rr++ = *cs;
-  /* #882: output[2][23] = @80 */
+  /* #883: output[2][23] = @80 */
   if (res[2]) res[2][23] = w080;
-  /* #883: @80 = @82[8] */
+  /* #884: @80 = @82[8] */
   for (rr=(&w080), cs=w082+8; cs!=w082+9; cs+=1) *rr++ = *cs;
-  /* #884: output[2][24] = @80 */
+  /* #885: output[2][24] = @80 */
   if (res[2]) res[2][24] = w080;
-  /* #885: @80 = @82[9] */
+  /* #886: @80 = @82[9] */
   for (rr=(&w080), cs=w082+9; cs!=w082+10; cs+=1) *rr++ = *cs;
-  /* #886: output[2][25] = @80 */
+  /* #887: output[2][25] = @80 */
   if (res[2]) res[2][25] = w080;
-  /* #887: @80 = @82[10] */
+  /* #888: @80 = @82[10] */
   for (rr=(&w080), cs=w082+10; cs!=w082+11; cs+=1) *rr++ = *cs;
-  /* #888: output[2][26] = @80 */
+  /* #889: output[2][26] = @80 */
   if (res[2]) res[2][26] = w080;
-  /* #889: @80 = @82[11] */
+  /* #890: @80 = @82[11] */
   for (rr=(&w080), cs=w082+11; cs!=w082+12; cs+=1) *rr++ = *cs;
-  /* #890: output[2][27] = @80 */
+  /* #891: output[2][27] = @80 */
   if (res[2]) res[2][27] = w080;
-  /* #891: @80 = @82[12] */
+  /* #892: @80 = @82[12] */
   for (rr=(&w080), cs=w082+12; cs!=w082+13; cs+=1) *rr++ = *cs;
-  /* #892: output[2][28] = @80 */
+  /* #893: output[2][28] = @80 */
   if (res[2]) res[2][28] = w080;
-  /* #893: @80 = @82[13] */
+  /* #894: @80 = @82[13] */
   for (rr=(&w080), cs=w082+13; cs!=w082+14; cs+=1) *rr++ = *cs;
-  /* #894: output[2][29] = @80 */
+  /* #895: output[2][29] = @80 */
   if (res[2]) res[2][29] = w080;
-  /* #895: @80 = @83[0] */
+  /* #896: @80 = @83[0] */
   for (rr=(&w080), cs=w083+0; cs!=w083+1; cs+=1) *rr++ = *cs;
-  /* #896: output[2][30] = @80 */
+  /* #897: output[2][30] = @80 */
   if (res[2]) res[2][30] = w080;
-  /* #897: @80 = @83[1] */
+  /* #898: @80 = @83[1] */
   for (rr=(&w080), cs=w083+1; cs!=w083+2; cs+=1) *rr++ = *cs;
-  /* #898: output[2][31] = @80 */
+  /* #899: output[2][31] = @80 */
   if (res[2]) res[2][31] = w080;
-  /* #899: @80 = @83[2] */
+  /* #900: @80 = @83[2] */
   for (rr=(&w080), cs=w083+2; cs!=w083+3; cs+=1) *rr++ = *cs;
-  /* #900: output[2][32] = @80 */
+  /* #901: output[2][32] = @80 */
   if (res[2]) res[2][32] = w080;
-  /* #901: @80 = @83[3] */
+  /* #902: @80 = @83[3] */
   for (rr=(&w080), cs=w083+3; cs!=w083+4; cs+=1) *rr++ = *cs;
-  /* #902: output[2][33] = @80 */
+  /* #903: output[2][33] = @80 */
   if (res[2]) res[2][33] = w080;
-  /* #903: @80 = @83[4] */
+  /* #904: @80 = @83[4] */
   for (rr=(&w080), cs=w083+4; cs!=w083+5; cs+=1) *rr++ = *cs;
-  /* #904: output[2][34] = @80 */
+  /* #905: output[2][34] = @80 */
   if (res[2]) res[2][34] = w080;
-  /* #905: @80 = @83[5] */
+  /* #906: @80 = @83[5] */
   for (rr=(&w080), cs=w083+5; cs!=w083+6; cs+=1) *rr++ = *cs;
-  /* #906: output[2][35] = @80 */
+  /* #907: output[2][35] = @80 */
   if (res[2]) res[2][35] = w080;
-  /* #907: @80 = @83[6] */
+  /* #908: @80 = @83[6] */
   for (rr=(&w080), cs=w083+6; cs!=w083+7; cs+=1) *rr++ = *cs;
-  /* #908: output[2][36] = @80 */
+  /* #909: output[2][36] = @80 */
   if (res[2]) res[2][36] = w080;
-  /* #909: @80 = @83[7] */
+  /* #910: @80 = @83[7] */
   for (rr=(&w080), cs=w083+7; cs!=w083+8; cs+=1) *rr++ = *cs;
-  /* #910: output[2][37] = @80 */
+  /* #911: output[2][37] = @80 */
   if (res[2]) res[2][37] = w080;
-  /* #911: @80 = @83[8] */
+  /* #912: @80 = @83[8] */
   for (rr=(&w080), cs=w083+8; cs!=w083+9; cs+=1) *rr++ = *cs;
-  /* #912: output[2][38] = @80 */
+  /* #913: output[2][38] = @80 */
   if (res[2]) res[2][38] = w080;
-  /* #913: @80 = @83[9] */
+  /* #914: @80 = @83[9] */
   for (rr=(&w080), cs=w083+9; cs!=w083+10; cs+=1) *rr++ = *cs;
-  /* #914: output[2][39] = @80 */
+  /* #915: output[2][39] = @80 */
   if (res[2]) res[2][39] = w080;
-  /* #915: @80 = @83[10] */
+  /* #916: @80 = @83[10] */
   for (rr=(&w080), cs=w083+10; cs!=w083+11; cs+=1) *rr++ = *cs;
-  /* #916: output[2][40] = @80 */
+  /* #917: output[2][40] = @80 */
   if (res[2]) res[2][40] = w080;
-  /* #917: @80 = @83[11] */
+  /* #918: @80 = @83[11] */
   for (rr=(&w080), cs=w083+11; cs!=w083+12; cs+=1) *rr++ = *cs;
-  /* #918: output[2][41] = @80 */
+  /* #919: output[2][41] = @80 */
   if (res[2]) res[2][41] = w080;
-  /* #919: @80 = @83[12] */
+  /* #920: @80 = @83[12] */
   for (rr=(&w080), cs=w083+12; cs!=w083+13; cs+=1) *rr++ = *cs;
-  /* #920: output[2][42] = @80 */
+  /* #921: output[2][42] = @80 */
   if (res[2]) res[2][42] = w080;
-  /* #921: @80 = @83[13] */
+  /* #922: @80 = @83[13] */
   for (rr=(&w080), cs=w083+13; cs!=w083+14; cs+=1) *rr++ = *cs;
-  /* #922: output[2][43] = @80 */
+  /* #923: output[2][43] = @80 */
   if (res[2]) res[2][43] = w080;
-  /* #923: @80 = @84[0] */
+  /* #924: @80 = @84[0] */
   for (rr=(&w080), cs=w084+0; cs!=w084+1; cs+=1) *rr++ = *cs;
-  /* #924: output[2][44] = @80 */
+  /* #925: output[2][44] = @80 */
   if (res[2]) res[2][44] = w080;
-  /* #925: @80 = @84[1] */
+  /* #926: @80 = @84[1] */
   for (rr=(&w080), cs=w084+1; cs!=w084+2; cs+=1) *rr++ = *cs;
-  /* #926: output[2][45] = @80 */
+  /* #927: output[2][45] = @80 */
   if (res[2]) res[2][45] = w080;
-  /* #927: @80 = @84[2] */
+  /* #928: @80 = @84[2] */
   for (rr=(&w080), cs=w084+2; cs!=w084+3; cs+=1) *rr++ = *cs;
-  /* #928: output[2][46] = @80 */
+  /* #929: output[2][46] = @80 */
   if (res[2]) res[2][46] = w080;
-  /* #929: @80 = @84[3] */
+  /* #930: @80 = @84[3] */
   for (rr=(&w080), cs=w084+3; cs!=w084+4; cs+=1) *rr++ = *cs;
-  /* #930: output[2][47] = @80 */
+  /* #931: output[2][47] = @80 */
   if (res[2]) res[2][47] = w080;
-  /* #931: @80 = @84[4] */
+  /* #932: @80 = @84[4] */
   for (rr=(&w080), cs=w084+4; cs!=w084+5; cs+=1) *rr++ = *cs;
-  /* #932: output[2][48] = @80 */
+  /* #933: output[2][48] = @80 */
   if (res[2]) res[2][48] = w080;
-  /* #933: @80 = @84[5] */
+  /* #934: @80 = @84[5] */
   for (rr=(&w080), cs=w084+5; cs!=w084+6; cs+=1) *rr++ = *cs;
-  /* #934: output[2][49] = @80 */
+  /* #935: output[2][49] = @80 */
   if (res[2]) res[2][49] = w080;
-  /* #935: @80 = @84[6] */
+  /* #936: @80 = @84[6] */
   for (rr=(&w080), cs=w084+6; cs!=w084+7; cs+=1) *rr++ = *cs;
-  /* #936: output[2][50] = @80 */
+  /* #937: output[2][50] = @80 */
   if (res[2]) res[2][50] = w080;
-  /* #937: @80 = @84[7] */
+  /* #938: @80 = @84[7] */
   for (rr=(&w080), cs=w084+7; cs!=w084+8; cs+=1) *rr++ = *cs;
-  /* #938: output[2][51] = @80 */
+  /* #939: output[2][51] = @80 */
   if (res[2]) res[2][51] = w080;
-  /* #939: @80 = @84[8] */
+  /* #940: @80 = @84[8] */
   for (rr=(&w080), cs=w084+8; cs!=w084+9; cs+=1) *rr++ = *cs;
-  /* #940: output[2][52] = @80 */
+  /* #941: output[2][52] = @80 */
   if (res[2]) res[2][52] = w080;
-  /* #941: @80 = @84[9] */
+  /* #942: @80 = @84[9] */
   for (rr=(&w080), cs=w084+9; cs!=w084+10; cs+=1) *rr++ = *cs;
-  /* #942: output[2][53] = @80 */
+  /* #943: output[2][53] = @80 */
   if (res[2]) res[2][53] = w080;
-  /* #943: @80 = @84[10] */
+  /* #944: @80 = @84[10] */
   for (rr=(&w080), cs=w084+10; cs!=w084+11; cs+=1) *rr++ = *cs;
-  /* #944: output[2][54] = @80 */
+  /* #945: output[2][54] = @80 */
   if (res[2]) res[2][54] = w080;
-  /* #945: @80 = @84[11] */
+  /* #946: @80 = @84[11] */
   for (rr=(&w080), cs=w084+11; cs!=w084+12; cs+=1) *rr++ = *cs;
-  /* #946: output[2][55] = @80 */
+  /* #947: output[2][55] = @80 */
   if (res[2]) res[2][55] = w080;
-  /* #947: @80 = @84[12] */
+  /* #948: @80 = @84[12] */
   for (rr=(&w080), cs=w084+12; cs!=w084+13; cs+=1) *rr++ = *cs;
-  /* #948: output[2][56] = @80 */
+  /* #949: output[2][56] = @80 */
   if (res[2]) res[2][56] = w080;
-  /* #949: @80 = @84[13] */
+  /* #950: @80 = @84[13] */
   for (rr=(&w080), cs=w084+13; cs!=w084+14; cs+=1) *rr++ = *cs;
-  /* #950: output[2][57] = @80 */
+  /* #951: output[2][57] = @80 */
   if (res[2]) res[2][57] = w080;
-  /* #951: output[2][58] = @85 */
+  /* #952: output[2][58] = @85 */
   if (res[2]) res[2][58] = w085;
-  /* #952: @85 = @86[0] */
+  /* #953: @85 = @86[0] */
   for (rr=(&w085), cs=w086+0; cs!=w086+1; cs+=1) *rr++ = *cs;
-  /* #953: output[2][59] = @85 */
+  /* #954: output[2][59] = @85 */
   if (res[2]) res[2][59] = w085;
-  /* #954: @85 = @86[1] */
+  /* #955: @85 = @86[1] */
   for (rr=(&w085), cs=w086+1; cs!=w086+2; cs+=1) *rr++ = *cs;
-  /* #955: output[2][60] = @85 */
+  /* #956: output[2][60] = @85 */
   if (res[2]) res[2][60] = w085;
-  /* #956: @85 = @86[2] */
+  /* #957: @85 = @86[2] */
   for (rr=(&w085), cs=w086+2; cs!=w086+3; cs+=1) *rr++ = *cs;
-  /* #957: output[2][61] = @85 */
+  /* #958: output[2][61] = @85 */
   if (res[2]) res[2][61] = w085;
-  /* #958: @85 = @86[3] */
+  /* #959: @85 = @86[3] */
   for (rr=(&w085), cs=w086+3; cs!=w086+4; cs+=1) *rr++ = *cs;
-  /* #959: output[2][62] = @85 */
+  /* #960: output[2][62] = @85 */
   if (res[2]) res[2][62] = w085;
-  /* #960: @85 = @86[4] */
+  /* #961: @85 = @86[4] */
   for (rr=(&w085), cs=w086+4; cs!=w086+5; cs+=1) *rr++ = *cs;
-  /* #961: output[2][63] = @85 */
+  /* #962: output[2][63] = @85 */
   if (res[2]) res[2][63] = w085;
-  /* #962: @85 = @86[5] */
+  /* #963: @85 = @86[5] */
   for (rr=(&w085), cs=w086+5; cs!=w086+6; cs+=1) *rr++ = *cs;
-  /* #963: output[2][64] = @85 */
+  /* #964: output[2][64] = @85 */
   if (res[2]) res[2][64] = w085;
-  /* #964: @85 = @86[6] */
+  /* #965: @85 = @86[6] */
   for (rr=(&w085), cs=w086+6; cs!=w086+7; cs+=1) *rr++ = *cs;
-  /* #965: output[2][65] = @85 */
+  /* #966: output[2][65] = @85 */
   if (res[2]) res[2][65] = w085;
-  /* #966: @85 = @86[7] */
+  /* #967: @85 = @86[7] */
   for (rr=(&w085), cs=w086+7; cs!=w086+8; cs+=1) *rr++ = *cs;
-  /* #967: output[2][66] = @85 */
+  /* #968: output[2][66] = @85 */
   if (res[2]) res[2][66] = w085;
-  /* #968: @85 = @86[8] */
+  /* #969: @85 = @86[8] */
   for (rr=(&w085), cs=w086+8; cs!=w086+9; cs+=1) *rr++ = *cs;
-  /* #969: output[2][67] = @85 */
+  /* #970: output[2][67] = @85 */
   if (res[2]) res[2][67] = w085;
-  /* #970: @85 = @86[9] */
+  /* #971: @85 = @86[9] */
   for (rr=(&w085), cs=w086+9; cs!=w086+10; cs+=1) *rr++ = *cs;
-  /* #971: output[2][68] = @85 */
+  /* #972: output[2][68] = @85 */
   if (res[2]) res[2][68] = w085;
-  /* #972: @85 = @86[10] */
+  /* #973: @85 = @86[10] */
   for (rr=(&w085), cs=w086+10; cs!=w086+11; cs+=1) *rr++ = *cs;
-  /* #973: output[2][69] = @85 */
+  /* #974: output[2][69] = @85 */
   if (res[2]) res[2][69] = w085;
-  /* #974: @85 = @86[11] */
+  /* #975: @85 = @86[11] */
   for (rr=(&w085), cs=w086+11; cs!=w086+12; cs+=1) *rr++ = *cs;
-  /* #975: output[2][70] = @85 */
+  /* #976: output[2][70] = @85 */
   if (res[2]) res[2][70] = w085;
-  /* #976: @85 = @86[12] */
+  /* #977: @85 = @86[12] */
   for (rr=(&w085), cs=w086+12; cs!=w086+13; cs+=1) *rr++ = *cs;
-  /* #977: output[2][71] = @85 */
+  /* #978: output[2][71] = @85 */
   if (res[2]) res[2][71] = w085;
-  /* #978: @85 = @86[13] */
+  /* #979: @85 = @86[13] */
   for (rr=(&w085), cs=w086+13; cs!=w086+14; cs+=1) *rr++ = *cs;
-  /* #979: output[2][72] = @85 */
+  /* #980: output[2][72] = @85 */
   if (res[2]) res[2][72] = w085;
-  /* #980: output[2][73] = @65 */
+  /* #981: output[2][73] = @65 */
   if (res[2]) res[2][73] = w065;
-  /* #981: output[2][74] = @66 */
+  /* #982: output[2][74] = @66 */
   if (res[2]) res[2][74] = w066;
-  /* #982: @66 = @67[0] */
+  /* #983: @66 = @67[0] */
   for (rr=(&w066), cs=w067+0; cs!=w067+1; cs+=1) *rr++ = *cs;
-  /* #983: output[2][75] = @66 */
+  /* #984: output[2][75] = @66 */
   if (res[2]) res[2][75] = w066;
-  /* #984: @66 = @67[1] */
+  /* #985: @66 = @67[1] */
   for (rr=(&w066), cs=w067+1; cs!=w067+2; cs+=1) *rr++ = *cs;
-  /* #985: output[2][76] = @66 */
+  /* #986: output[2][76] = @66 */
   if (res[2]) res[2][76] = w066;
-  /* #986: @66 = @67[2] */
+  /* #987: @66 = @67[2] */
   for (rr=(&w066), cs=w067+2; cs!=w067+3; cs+=1) *rr++ = *cs;
-  /* #987: output[2][77] = @66 */
+  /* #988: output[2][77] = @66 */
   if (res[2]) res[2][77] = w066;
-  /* #988: @66 = @67[3] */
+  /* #989: @66 = @67[3] */
   for (rr=(&w066), cs=w067+3; cs!=w067+4; cs+=1) *rr++ = *cs;
-  /* #989: output[2][78] = @66 */
+  /* #990: output[2][78] = @66 */
   if (res[2]) res[2][78] = w066;
-  /* #990: @66 = @67[4] */
+  /* #991: @66 = @67[4] */
   for (rr=(&w066), cs=w067+4; cs!=w067+5; cs+=1) *rr++ = *cs;
-  /* #991: output[2][79] = @66 */
+  /* #992: output[2][79] = @66 */
   if (res[2]) res[2][79] = w066;
-  /* #992: @66 = @67[5] */
+  /* #993: @66 = @67[5] */
   for (rr=(&w066), cs=w067+5; cs!=w067+6; cs+=1) *rr++ = *cs;
-  /* #993: output[2][80] = @66 */
+  /* #994: output[2][80] = @66 */
   if (res[2]) res[2][80] = w066;
-  /* #994: @66 = @67[6] */
+  /* #995: @66 = @67[6] */
   for (rr=(&w066), cs=w067+6; cs!=w067+7; cs+=1) *rr++ = *cs;
-  /* #995: output[2][81] = @66 */
+  /* #996: output[2][81] = @66 */
   if (res[2]) res[2][81] = w066;
-  /* #996: @66 = @67[7] */
+  /* #997: @66 = @67[7] */
   for (rr=(&w066), cs=w067+7; cs!=w067+8; cs+=1) *rr++ = *cs;
-  /* #997: output[2][82] = @66 */
+  /* #998: output[2][82] = @66 */
   if (res[2]) res[2][82] = w066;
-  /* #998: @66 = @67[8] */
+  /* #999: @66 = @67[8] */
   for (rr=(&w066), cs=w067+8; cs!=w067+9; cs+=1) *rr++ = *cs;
-  /* #999: output[2][83] = @66 */
+  /* #1000: output[2][83] = @66 */
   if (res[2]) res[2][83] = w066;
-  /* #1000: @66 = @67[9] */
+  /* #1001: @66 = @67[9] */
   for (rr=(&w066), cs=w067+9; cs!=w067+10; cs+=1) *rr++ = *cs;
-  /* #1001: output[2][84] = @66 */
+  /* #1002: output[2][84] = @66 */
   if (res[2]) res[2][84] = w066;
-  /* #1002: @66 = @67[10] */
+  /* #1003: @66 = @67[10] */
   for (rr=(&w066), cs=w067+10; cs!=w067+11; cs+=1) *rr++ = *cs;
-  /* #1003: output[2][85] = @66 */
+  /* #1004: output[2][85] = @66 */
   if (res[2]) res[2][85] = w066;
-  /* #1004: @66 = @67[11] */
+  /* #1005: @66 = @67[11] */
   for (rr=(&w066), cs=w067+11; cs!=w067+12; cs+=1) *rr++ = *cs;
-  /* #1005: output[2][86] = @66 */
+  /* #1006: output[2][86] = @66 */
   if (res[2]) res[2][86] = w066;
-  /* #1006: @66 = @67[12] */
+  /* #1007: @66 = @67[12] */
   for (rr=(&w066), cs=w067+12; cs!=w067+13; cs+=1) *rr++ = *cs;
-  /* #1007: output[2][87] = @66 */
+  /* #1008: output[2][87] = @66 */
   if (res[2]) res[2][87] = w066;
-  /* #1008: @66 = @67[13] */
+  /* #1009: @66 = @67[13] */
   for (rr=(&w066), cs=w067+13; cs!=w067+14; cs+=1) *rr++ = *cs;
-  /* #1009: output[2][88] = @66 */
+  /* #1010: output[2][88] = @66 */
   if (res[2]) res[2][88] = w066;
-  /* #1010: @66 = @68[0] */
+  /* #1011: @66 = @68[0] */
   for (rr=(&w066), cs=w068+0; cs!=w068+1; cs+=1) *rr++ = *cs;
-  /* #1011: output[2][89] = @66 */
+  /* #1012: output[2][89] = @66 */
   if (res[2]) res[2][89] = w066;
-  /* #1012: @66 = @68[1] */
+  /* #1013: @66 = @68[1] */
   for (rr=(&w066), cs=w068+1; cs!=w068+2; cs+=1) *rr++ = *cs;
-  /* #1013: output[2][90] = @66 */
+  /* #1014: output[2][90] = @66 */
   if (res[2]) res[2][90] = w066;
-  /* #1014: @66 = @68[2] */
+  /* #1015: @66 = @68[2] */
   for (rr=(&w066), cs=w068+2; cs!=w068+3; cs+=1) *rr++ = *cs;
-  /* #1015: output[2][91] = @66 */
+  /* #1016: output[2][91] = @66 */
   if (res[2]) res[2][91] = w066;
-  /* #1016: @66 = @68[3] */
+  /* #1017: @66 = @68[3] */
   for (rr=(&w066), cs=w068+3; cs!=w068+4; cs+=1) *rr++ = *cs;
-  /* #1017: output[2][92] = @66 */
+  /* #1018: output[2][92] = @66 */
   if (res[2]) res[2][92] = w066;
-  /* #1018: @66 = @68[4] */
+  /* #1019: @66 = @68[4] */
   for (rr=(&w066), cs=w068+4; cs!=w068+5; cs+=1) *rr++ = *cs;
-  /* #1019: output[2][93] = @66 */
+  /* #1020: output[2][93] = @66 */
   if (res[2]) res[2][93] = w066;
-  /* #1020: @66 = @68[5] */
+  /* #1021: @66 = @68[5] */
   for (rr=(&w066), cs=w068+5; cs!=w068+6; cs+=1) *rr++ = *cs;
-  /* #1021: output[2][94] = @66 */
+  /* #1022: output[2][94] = @66 */
   if (res[2]) res[2][94] = w066;
-  /* #1022: @66 = @68[6] */
+  /* #1023: @66 = @68[6] */
   for (rr=(&w066), cs=w068+6; cs!=w068+7; cs+=1) *rr++ = *cs;
-  /* #1023: output[2][95] = @66 */
+  /* #1024: output[2][95] = @66 */
   if (res[2]) res[2][95] = w066;
-  /* #1024: @66 = @68[7] */
+  /* #1025: @66 = @68[7] */
   for (rr=(&w066), cs=w068+7; cs!=w068+8; cs+=1) *rr++ = *cs;
-  /* #1025: output[2][96] = @66 */
+  /* #1026: output[2][96] = @66 */
   if (res[2]) res[2][96] = w066;
-  /* #1026: @66 = @68[8] */
+  /* #1027: @66 = @68[8] */
   for (rr=(&w066), cs=w068+8; cs!=w068+9; cs+=1) *rr++ = *cs;
-  /* #1027: output[2][97] = @66 */
+  /* #1028: output[2][97] = @66 */
   if (res[2]) res[2][97] = w066;
-  /* #1028: @66 = @68[9] */
+  /* #1029: @66 = @68[9] */
   for (rr=(&w066), cs=w068+9; cs!=w068+10; cs+=1) *rr++ = *cs;
-  /* #1029: output[2][98] = @66 */
+  /* #1030: output[2][98] = @66 */
   if (res[2]) res[2][98] = w066;
-  /* #1030: @66 = @68[10] */
+  /* #1031: @66 = @68[10] */
   for (rr=(&w066), cs=w068+10; cs!=w068+11; cs+=1) *rr++ = *cs;
-  /* #1031: output[2][99] = @66 */
+  /* #1032: output[2][99] = @66 */
   if (res[2]) res[2][99] = w066;
-  /* #1032: @66 = @68[11] */
+  /* #1033: @66 = @68[11] */
   for (rr=(&w066), cs=w068+11; cs!=w068+12; cs+=1) *rr++ = *cs;
-  /* #1033: output[2][100] = @66 */
+  /* #1034: output[2][100] = @66 */
   if (res[2]) res[2][100] = w066;
-  /* #1034: @66 = @68[12] */
+  /* #1035: @66 = @68[12] */
   for (rr=(&w066), cs=w068+12; cs!=w068+13; cs+=1) *rr++ = *cs;
-  /* #1035: output[2][101] = @66 */
+  /* #1036: output[2][101] = @66 */
   if (res[2]) res[2][101] = w066;
-  /* #1036: @66 = @68[13] */
+  /* #1037: @66 = @68[13] */
   for (rr=(&w066), cs=w068+13; cs!=w068+14; cs+=1) *rr++ = *cs;
-  /* #1037: output[2][102] = @66 */
+  /* #1038: output[2][102] = @66 */
   if (res[2]) res[2][102] = w066;
-  /* #1038: @66 = @69[0] */
+  /* #1039: @66 = @69[0] */
   for (rr=(&w066), cs=w069+0; cs!=w069+1; cs+=1) *rr++ = *cs;
-  /* #1039: output[2][103] = @66 */
+  /* #1040: output[2][103] = @66 */
   if (res[2]) res[2][103] = w066;
-  /* #1040: @66 = @69[1] */
+  /* #1041: @66 = @69[1] */
   for (rr=(&w066), cs=w069+1; cs!=w069+2; cs+=1) *rr++ = *cs;
-  /* #1041: output[2][104] = @66 */
+  /* #1042: output[2][104] = @66 */
   if (res[2]) res[2][104] = w066;
-  /* #1042: @66 = @69[2] */
+  /* #1043: @66 = @69[2] */
   for (rr=(&w066), cs=w069+2; cs!=w069+3; cs+=1) *rr++ = *cs;
-  /* #1043: output[2][105] = @66 */
+  /* #1044: output[2][105] = @66 */
   if (res[2]) res[2][105] = w066;
-  /* #1044: @66 = @69[3] */
+  /* #1045: @66 = @69[3] */
   for (rr=(&w066), cs=w069+3; cs!=w069+4; cs+=1) *rr++ = *cs;
-  /* #1045: output[2][106] = @66 */
+  /* #1046: output[2][106] = @66 */
   if (res[2]) res[2][106] = w066;
-  /* #1046: @66 = @69[4] */
+  /* #1047: @66 = @69[4] */
   for (rr=(&w066), cs=w069+4; cs!=w069+5; cs+=1) *rr++ = *cs;
-  /* #1047: output[2][107] = @66 */
+  /* #1048: output[2][107] = @66 */
   if (res[2]) res[2][107] = w066;
-  /* #1048: @66 = @69[5] */
+  /* #1049: @66 = @69[5] */
   for (rr=(&w066), cs=w069+5; cs!=w069+6; cs+=1) *rr++ = *cs;
-  /* #1049: output[2][108] = @66 */
+  /* #1050: output[2][108] = @66 */
   if (res[2]) res[2][108] = w066;
-  /* #1050: @66 = @69[6] */
+  /* #1051: @66 = @69[6] */
   for (rr=(&w066), cs=w069+6; cs!=w069+7; cs+=1) *rr++ = *cs;
-  /* #1051: output[2][109] = @66 */
+  /* #1052: output[2][109] = @66 */
   if (res[2]) res[2][109] = w066;
-  /* #1052: @66 = @69[7] */
+  /* #1053: @66 = @69[7] */
   for (rr=(&w066), cs=w069+7; cs!=w069+8; cs+=1) *rr++ = *cs;
-  /* #1053: output[2][110] = @66 */
+  /* #1054: output[2][110] = @66 */
   if (res[2]) res[2][110] = w066;
-  /* #1054: @66 = @69[8] */
+  /* #1055: @66 = @69[8] */
   for (rr=(&w066), cs=w069+8; cs!=w069+9; cs+=1) *rr++ = *cs;
-  /* #1055: output[2][111] = @66 */
+  /* #1056: output[2][111] = @66 */
   if (res[2]) res[2][111] = w066;
-  /* #1056: @66 = @69[9] */
+  /* #1057: @66 = @69[9] */
   for (rr=(&w066), cs=w069+9; cs!=w069+10; cs+=1) *rr++ = *cs;
-  /* #1057: output[2][112] = @66 */
+  /* #1058: output[2][112] = @66 */
   if (res[2]) res[2][112] = w066;
-  /* #1058: @66 = @69[10] */
+  /* #1059: @66 = @69[10] */
   for (rr=(&w066), cs=w069+10; cs!=w069+11; cs+=1) *rr++ = *cs;
-  /* #1059: output[2][113] = @66 */
+  /* #1060: output[2][113] = @66 */
   if (res[2]) res[2][113] = w066;
-  /* #1060: @66 = @69[11] */
+  /* #1061: @66 = @69[11] */
   for (rr=(&w066), cs=w069+11; cs!=w069+12; cs+=1) *rr++ = *cs;
-  /* #1061: output[2][114] = @66 */
+  /* #1062: output[2][114] = @66 */
   if (res[2]) res[2][114] = w066;
-  /* #1062: @66 = @69[12] */
+  /* #1063: @66 = @69[12] */
   for (rr=(&w066), cs=w069+12; cs!=w069+13; cs+=1) *rr++ = *cs;
-  /* #1063: output[2][115] = @66 */
+  /* #1064: output[2][115] = @66 */
   if (res[2]) res[2][115] = w066;
-  /* #1064: @66 = @69[13] */
+  /* #1065: @66 = @69[13] */
   for (rr=(&w066), cs=w069+13; cs!=w069+14; cs+=1) *rr++ = *cs;
-  /* #1065: output[2][116] = @66 */
+  /* #1066: output[2][116] = @66 */
   if (res[2]) res[2][116] = w066;
-  /* #1066: @66 = @70[0] */
+  /* #1067: @66 = @70[0] */
   for (rr=(&w066), cs=w070+0; cs!=w070+1; cs+=1) *rr++ = *cs;
-  /* #1067: output[2][117] = @66 */
+  /* #1068: output[2][117] = @66 */
   if (res[2]) res[2][117] = w066;
-  /* #1068: @66 = @70[1] */
+  /* #1069: @66 = @70[1] */
   for (rr=(&w066), cs=w070+1; cs!=w070+2; cs+=1) *rr++ = *cs;
-  /* #1069: output[2][118] = @66 */
+  /* #1070: output[2][118] = @66 */
   if (res[2]) res[2][118] = w066;
-  /* #1070: @66 = @70[2] */
+  /* #1071: @66 = @70[2] */
   for (rr=(&w066), cs=w070+2; cs!=w070+3; cs+=1) *rr++ = *cs;
-  /* #1071: output[2][119] = @66 */
+  /* #1072: output[2][119] = @66 */
   if (res[2]) res[2][119] = w066;
-  /* #1072: @66 = @70[3] */
+  /* #1073: @66 = @70[3] */
   for (rr=(&w066), cs=w070+3; cs!=w070+4; cs+=1) *rr++ = *cs;
-  /* #1073: output[2][120] = @66 */
+  /* #1074: output[2][120] = @66 */
   if (res[2]) res[2][120] = w066;
-  /* #1074: @66 = @70[4] */
+  /* #1075: @66 = @70[4] */
   for (rr=(&w066), cs=w070+4; cs!=w070+5; cs+=1) *rr++ = *cs;
-  /* #1075: output[2][121] = @66 */
+  /* #1076: output[2][121] = @66 */
   if (res[2]) res[2][121] = w066;
-  /* #1076: @66 = @70[5] */
+  /* #1077: @66 = @70[5] */
   for (rr=(&w066), cs=w070+5; cs!=w070+6; cs+=1) *rr++ = *cs;
-  /* #1077: output[2][122] = @66 */
+  /* #1078: output[2][122] = @66 */
   if (res[2]) res[2][122] = w066;
-  /* #1078: @66 = @70[6] */
+  /* #1079: @66 = @70[6] */
   for (rr=(&w066), cs=w070+6; cs!=w070+7; cs+=1) *rr++ = *cs;
-  /* #1079: output[2][123] = @66 */
+  /* #1080: output[2][123] = @66 */
   if (res[2]) res[2][123] = w066;
-  /* #1080: @66 = @70[7] */
+  /* #1081: @66 = @70[7] */
   for (rr=(&w066), cs=w070+7; cs!=w070+8; cs+=1) *rr++ = *cs;
-  /* #1081: output[2][124] = @66 */
+  /* #1082: output[2][124] = @66 */
   if (res[2]) res[2][124] = w066;
-  /* #1082: @66 = @70[8] */
+  /* #1083: @66 = @70[8] */
   for (rr=(&w066), cs=w070+8; cs!=w070+9; cs+=1) *rr++ = *cs;
-  /* #1083: output[2][125] = @66 */
+  /* #1084: output[2][125] = @66 */
   if (res[2]) res[2][125] = w066;
-  /* #1084: @66 = @70[9] */
+  /* #1085: @66 = @70[9] */
   for (rr=(&w066), cs=w070+9; cs!=w070+10; cs+=1) *rr++ = *cs;
-  /* #1085: output[2][126] = @66 */
+  /* #1086: output[2][126] = @66 */
   if (res[2]) res[2][126] = w066;
-  /* #1086: @66 = @70[10] */
+  /* #1087: @66 = @70[10] */
   for (rr=(&w066), cs=w070+10; cs!=w070+11; cs+=1) *rr++ = *cs;
-  /* #1087: output[2][127] = @66 */
+  /* #1088: output[2][127] = @66 */
   if (res[2]) res[2][127] = w066;
-  /* #1088: @66 = @70[11] */
+  /* #1089: @66 = @70[11] */
   for (rr=(&w066), cs=w070+11; cs!=w070+12; cs+=1) *rr++ = *cs;
-  /* #1089: output[2][128] = @66 */
+  /* #1090: output[2][128] = @66 */
   if (res[2]) res[2][128] = w066;
-  /* #1090: @66 = @70[12] */
+  /* #1091: @66 = @70[12] */
   for (rr=(&w066), cs=w070+12; cs!=w070+13; cs+=1) *rr++ = *cs;
-  /* #1091: output[2][129] = @66 */
+  /* #1092: output[2][129] = @66 */
   if (res[2]) res[2][129] = w066;
-  /* #1092: @66 = @70[13] */
+  /* #1093: @66 = @70[13] */
   for (rr=(&w066), cs=w070+13; cs!=w070+14; cs+=1) *rr++ = *cs;
-  /* #1093: output[2][130] = @66 */
+  /* #1094: output[2][130] = @66 */
   if (res[2]) res[2][130] = w066;
-  /* #1094: output[2][131] = @71 */
+  /* #1095: output[2][131] = @71 */
   if (res[2]) res[2][131] = w071;
-  /* #1095: @71 = @72[0] */
+  /* #1096: @71 = @72[0] */
   for (rr=(&w071), cs=w072+0; cs!=w072+1; cs+=1) *rr++ = *cs;
-  /* #1096: output[2][132] = @71 */
+  /* #1097: output[2][132] = @71 */
   if (res[2]) res[2][132] = w071;
-  /* #1097: @71 = @72[1] */
+  /* #1098: @71 = @72[1] */
   for (rr=(&w071), cs=w072+1; cs!=w072+2; cs+=1) *rr++ = *cs;
-  /* #1098: output[2][133] = @71 */
+  /* #1099: output[2][133] = @71 */
   if (res[2]) res[2][133] = w071;
-  /* #1099: @71 = @72[2] */
+  /* #1100: @71 = @72[2] */
   for (rr=(&w071), cs=w072+2; cs!=w072+3; cs+=1) *rr++ = *cs;
-  /* #1100: output[2][134] = @71 */
+  /* #1101: output[2][134] = @71 */
   if (res[2]) res[2][134] = w071;
-  /* #1101: @71 = @72[3] */
+  /* #1102: @71 = @72[3] */
   for (rr=(&w071), cs=w072+3; cs!=w072+4; cs+=1) *rr++ = *cs;
-  /* #1102: output[2][135] = @71 */
+  /* #1103: output[2][135] = @71 */
   if (res[2]) res[2][135] = w071;
-  /* #1103: @71 = @72[4] */
+  /* #1104: @71 = @72[4] */
   for (rr=(&w071), cs=w072+4; cs!=w072+5; cs+=1) *rr++ = *cs;
-  /* #1104: output[2][136] = @71 */
+  /* #1105: output[2][136] = @71 */
   if (res[2]) res[2][136] = w071;
-  /* #1105: @71 = @72[5] */
+  /* #1106: @71 = @72[5] */
   for (rr=(&w071), cs=w072+5; cs!=w072+6; cs+=1) *rr++ = *cs;
-  /* #1106: output[2][137] = @71 */
+  /* #1107: output[2][137] = @71 */
   if (res[2]) res[2][137] = w071;
-  /* #1107: @71 = @72[6] */
+  /* #1108: @71 = @72[6] */
   for (rr=(&w071), cs=w072+6; cs!=w072+7; cs+=1) *rr++ = *cs;
-  /* #1108: output[2][138] = @71 */
+  /* #1109: output[2][138] = @71 */
   if (res[2]) res[2][138] = w071;
-  /* #1109: @71 = @72[7] */
+  /* #1110: @71 = @72[7] */
   for (rr=(&w071), cs=w072+7; cs!=w072+8; cs+=1) *rr++ = *cs;
-  /* #1110: output[2][139] = @71 */
+  /* #1111: output[2][139] = @71 */
   if (res[2]) res[2][139] = w071;
-  /* #1111: @71 = @72[8] */
+  /* #1112: @71 = @72[8] */
   for (rr=(&w071), cs=w072+8; cs!=w072+9; cs+=1) *rr++ = *cs;
-  /* #1112: output[2][140] = @71 */
+  /* #1113: output[2][140] = @71 */
   if (res[2]) res[2][140] = w071;
-  /* #1113: @71 = @72[9] */
+  /* #1114: @71 = @72[9] */
   for (rr=(&w071), cs=w072+9; cs!=w072+10; cs+=1) *rr++ = *cs;
-  /* #1114: output[2][141] = @71 */
+  /* #1115: output[2][141] = @71 */
   if (res[2]) res[2][141] = w071;
-  /* #1115: @71 = @72[10] */
+  /* #1116: @71 = @72[10] */
   for (rr=(&w071), cs=w072+10; cs!=w072+11; cs+=1) *rr++ = *cs;
-  /* #1116: output[2][142] = @71 */
+  /* #1117: output[2][142] = @71 */
   if (res[2]) res[2][142] = w071;
-  /* #1117: @71 = @72[11] */
+  /* #1118: @71 = @72[11] */
   for (rr=(&w071), cs=w072+11; cs!=w072+12; cs+=1) *rr++ = *cs;
-  /* #1118: output[2][143] = @71 */
+  /* #1119: output[2][143] = @71 */
   if (res[2]) res[2][143] = w071;
-  /* #1119: @71 = @72[12] */
+  /* #1120: @71 = @72[12] */
   for (rr=(&w071), cs=w072+12; cs!=w072+13; cs+=1) *rr++ = *cs;
-  /* #1120: output[2][144] = @71 */
+  /* #1121: output[2][144] = @71 */
   if (res[2]) res[2][144] = w071;
-  /* #1121: @71 = @72[13] */
+  /* #1122: @71 = @72[13] */
   for (rr=(&w071), cs=w072+13; cs!=w072+14; cs+=1) *rr++ = *cs;
-  /* #1122: output[2][145] = @71 */
+  /* #1123: output[2][145] = @71 */
   if (res[2]) res[2][145] = w071;
-  /* #1123: output[2][146] = @130 */
-  if (res[2]) res[2][146] = w130;
-  /* #1124: output[2][147] = @116 */
-  if (res[2]) res[2][147] = w116;
-  /* #1125: output[2][148] = @49 */
+  /* #1124: output[2][146] = @131 */
+  if (res[2]) res[2][146] = w131;
+  /* #1125: output[2][147] = @117 */
+  if (res[2]) res[2][147] = w117;
+  /* #1126: output[2][148] = @49 */
   if (res[2]) res[2][148] = w049;
-  /* #1126: output[2][149] = @50 */
+  /* #1127: output[2][149] = @50 */
   if (res[2]) res[2][149] = w050;
-  /* #1127: output[2][150] = @51 */
+  /* #1128: output[2][150] = @51 */
   if (res[2]) res[2][150] = w051;
-  /* #1128: output[2][151] = @52 */
+  /* #1129: output[2][151] = @52 */
   if (res[2]) res[2][151] = w052;
-  /* #1129: output[2][152] = @38 */
+  /* #1130: output[2][152] = @38 */
   if (res[2]) res[2][152] = w038;
-  /* #1130: output[2][153] = @56 */
+  /* #1131: output[2][153] = @56 */
   if (res[2]) res[2][153] = w056;
-  /* #1131: output[2][154] = @41 */
+  /* #1132: output[2][154] = @41 */
   if (res[2]) res[2][154] = w041;
-  /* #1132: output[2][155] = @40 */
+  /* #1133: output[2][155] = @40 */
   if (res[2]) res[2][155] = w040;
-  /* #1133: output[2][156] = @44 */
+  /* #1134: output[2][156] = @44 */
   if (res[2]) res[2][156] = w044;
-  /* #1134: output[2][157] = @107 */
+  /* #1135: output[2][157] = @107 */
   if (res[2]) res[2][157] = w107;
-  /* #1135: output[2][158] = @96 */
+  /* #1136: output[2][158] = @96 */
   if (res[2]) res[2][158] = w096;
-  /* #1136: output[2][159] = @106 */
+  /* #1137: output[2][159] = @106 */
   if (res[2]) res[2][159] = w106;
-  /* #1137: output[2][160] = @39 */
+  /* #1138: output[2][160] = @39 */
   if (res[2]) res[2][160] = w039;
-  /* #1138: output[2][161] = @54 */
+  /* #1139: output[2][161] = @54 */
   if (res[2]) res[2][161] = w054;
-  /* #1139: output[2][162] = @19 */
+  /* #1140: output[2][162] = @19 */
   if (res[2]) res[2][162] = w019;
-  /* #1140: output[2][163] = @42 */
+  /* #1141: output[2][163] = @42 */
   if (res[2]) res[2][163] = w042;
-  /* #1141: output[2][164] = @45 */
+  /* #1142: output[2][164] = @45 */
   if (res[2]) res[2][164] = w045;
-  /* #1142: output[2][165] = @57 */
+  /* #1143: output[2][165] = @57 */
   if (res[2]) res[2][165] = w057;
-  /* #1143: {@57, @45, @42, @19, @54, @39, @106, @96} = shaft_deflection(@55, @14, @108, @11, @13, @6, @93, @110, @111) */
+  /* #1144: {@57, @45, @42, @19, @54, @39, @106, @96} = shaft_deflection(@55, @14, @108, @11, @13, @6, @93, @110, @111) */
   arg1[0]=(&w055);
   arg1[1]=(&w014);
   arg1[2]=(&w108);
@@ -102819,64 +103502,64 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[6]=(&w106);
   res1[7]=(&w096);
   if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
-  /* #1144: output[2][166] = @57 */
+  /* #1145: output[2][166] = @57 */
   if (res[2]) res[2][166] = w057;
-  /* #1145: output[2][167] = @45 */
+  /* #1146: output[2][167] = @45 */
   if (res[2]) res[2][167] = w045;
-  /* #1146: output[2][168] = @42 */
+  /* #1147: output[2][168] = @42 */
   if (res[2]) res[2][168] = w042;
-  /* #1147: output[2][169] = @19 */
+  /* #1148: output[2][169] = @19 */
   if (res[2]) res[2][169] = w019;
-  /* #1148: output[2][170] = @54 */
+  /* #1149: output[2][170] = @54 */
   if (res[2]) res[2][170] = w054;
-  /* #1149: output[2][171] = @39 */
+  /* #1150: output[2][171] = @39 */
   if (res[2]) res[2][171] = w039;
-  /* #1150: output[2][172] = @106 */
+  /* #1151: output[2][172] = @106 */
   if (res[2]) res[2][172] = w106;
-  /* #1151: output[2][173] = @96 */
+  /* #1152: output[2][173] = @96 */
   if (res[2]) res[2][173] = w096;
-  /* #1152: @1 = (@1+@42) */
+  /* #1153: @1 = (@1+@42) */
   w001 += w042;
-  /* #1153: @1 = (@1-@12) */
+  /* #1154: @1 = (@1-@12) */
   w001 -= w012;
-  /* #1154: output[2][174] = @1 */
+  /* #1155: output[2][174] = @1 */
   if (res[2]) res[2][174] = w001;
-  /* #1155: @15 = (@15+@19) */
+  /* #1156: @15 = (@15+@19) */
   w015 += w019;
-  /* #1156: @15 = (@15+@20) */
+  /* #1157: @15 = (@15+@20) */
   w015 += w020;
-  /* #1157: output[2][175] = @15 */
+  /* #1158: output[2][175] = @15 */
   if (res[2]) res[2][175] = w015;
-  /* #1158: @28 = (@28-@57) */
+  /* #1159: @28 = (@28-@57) */
   w028 -= w057;
-  /* #1159: @28 = sq(@28) */
+  /* #1160: @28 = sq(@28) */
   w028 = casadi_sq( w028 );
-  /* #1160: @95 = (@95-@45) */
+  /* #1161: @95 = (@95-@45) */
   w095 -= w045;
-  /* #1161: @95 = sq(@95) */
+  /* #1162: @95 = sq(@95) */
   w095 = casadi_sq( w095 );
-  /* #1162: @28 = (@28+@95) */
+  /* #1163: @28 = (@28+@95) */
   w028 += w095;
-  /* #1163: @28 = sqrt(@28) */
+  /* #1164: @28 = sqrt(@28) */
   w028 = sqrt( w028 );
-  /* #1164: output[2][176] = @28 */
+  /* #1165: output[2][176] = @28 */
   if (res[2]) res[2][176] = w028;
-  /* #1165: output[2][177] = @25 */
+  /* #1166: output[2][177] = @25 */
   if (res[2]) res[2][177] = w025;
-  /* #1166: output[2][178] = @32 */
+  /* #1167: output[2][178] = @32 */
   if (res[2]) res[2][178] = w032;
-  /* #1167: output[2][179] = @3 */
+  /* #1168: output[2][179] = @3 */
   if (res[2]) res[2][179] = w003;
-  /* #1168: output[2][180] = @17 */
+  /* #1169: output[2][180] = @17 */
   if (res[2]) res[2][180] = w017;
   return 0;
 }
 
-/* sample_zhai_1:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_zhai_1:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w01=w+993, *w02=w+1003, w03, *w04=w+1013, w06, *w09=w+1023, *w10=w+1033, *w11=w+1165, w12, *w13=w+1346;
-  casadi_real *w14=w+1356;
+  casadi_real **res1=res+2, *rr, *w01=w+995, *w02=w+1005, w03, *w04=w+1015, w06, *w09=w+1025, *w10=w+1035, *w11=w+1167, w12, *w13=w+1348;
+  casadi_real *w14=w+1358;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -102973,15 +103656,15 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_1:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_zhai_1:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1763, *w01=w+1926, *w02=w+1936, w03, *w04=w+1946, w06, *w09=w+1956, *w10=w+1966, *w11=w+2098, w12;
-  casadi_real *w13=w+2279, *w14=w+2289, w15, *w16=w+2299, *w17=w+2462, *w18=w+2664, *w19=w+2866, *w20=w+3068, *w21=w+3270, *w22=w+3472, *w23=w+3674, *w24=w+3876;
-  casadi_real *w25=w+4078, *w26=w+4280, *w27=w+4482, *w28=w+4684, *w29=w+4886, *w30=w+5088, *w31=w+5290, *w32=w+5492, *w33=w+5694, *w34=w+5896, *w35=w+6098, *w36=w+6300;
-  casadi_real *w37=w+6502, *w38=w+6704, *w39=w+6906, *w40=w+7108, *w41=w+7310, *w42=w+7512, *w43=w+7714, *w44=w+7916, *w45=w+8118, *w46=w+8320, *w47=w+8522, *w48=w+8724;
-  casadi_real *w49=w+8926, *w50=w+9128, *w51=w+9330, *w52=w+9532, *w53=w+9734, *w54=w+9936, *w55=w+10138, *w56=w+10340, *w57=w+10542, *w58=w+10744, *w59=w+10946, *w60=w+11148;
-  casadi_real *w61=w+11350, *w62=w+11552, *w63=w+11754, *w64=w+11956, *w65=w+12158;
+  casadi_real **res1=res+2, *rr, *w00=w+1766, *w01=w+1929, *w02=w+1939, w03, *w04=w+1949, w06, *w09=w+1959, *w10=w+1969, *w11=w+2101, w12;
+  casadi_real *w13=w+2282, *w14=w+2292, w15, *w16=w+2302, *w17=w+2465, *w18=w+2667, *w19=w+2869, *w20=w+3071, *w21=w+3273, *w22=w+3475, *w23=w+3677, *w24=w+3879;
+  casadi_real *w25=w+4081, *w26=w+4283, *w27=w+4485, *w28=w+4687, *w29=w+4889, *w30=w+5091, *w31=w+5293, *w32=w+5495, *w33=w+5697, *w34=w+5899, *w35=w+6101, *w36=w+6303;
+  casadi_real *w37=w+6505, *w38=w+6707, *w39=w+6909, *w40=w+7111, *w41=w+7313, *w42=w+7515, *w43=w+7717, *w44=w+7919, *w45=w+8121, *w46=w+8323, *w47=w+8525, *w48=w+8727;
+  casadi_real *w49=w+8929, *w50=w+9131, *w51=w+9333, *w52=w+9535, *w53=w+9737, *w54=w+9939, *w55=w+10141, *w56=w+10343, *w57=w+10545, *w58=w+10747, *w59=w+10949, *w60=w+11151;
+  casadi_real *w61=w+11353, *w62=w+11555, *w63=w+11757, *w64=w+11959, *w65=w+12161;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -103583,7 +104266,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_1_work(casadi_int *sz_arg, casadi_int* sz_re
   if (sz_arg) *sz_arg = 44;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 12360;
+  if (sz_w) *sz_w = 12363;
   return 0;
 }
 
@@ -103591,15 +104274,15 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_1_work_bytes(casadi_int *sz_arg, casadi_int*
   if (sz_arg) *sz_arg = 44*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 12360*sizeof(casadi_real);
+  if (sz_w) *sz_w = 12363*sizeof(casadi_real);
   return 0;
 }
 
-/* sample_zhai_2:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1406, *w01=w+1569, *w02=w+1579, w03, *w04=w+1589, w06, *w09=w+1599, *w10=w+1609, *w11=w+1741, w12;
-  casadi_real *w13=w+1922, *w14=w+1932, w15, *w16=w+1942;
+  casadi_real **res1=res+2, *rr, *w00=w+1409, *w01=w+1572, *w02=w+1582, w03, *w04=w+1592, w06, *w09=w+1602, *w10=w+1612, *w11=w+1744, w12;
+  casadi_real *w13=w+1925, *w14=w+1935, w15, *w16=w+1945;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -103701,15 +104384,15 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_2:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_zhai_2:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+2340, *w01=w+2503, *w02=w+2513, w03, *w04=w+2523, w06, *w09=w+2533, *w10=w+2543, *w11=w+2675, w12;
-  casadi_real *w13=w+2856, *w14=w+2866, w15, *w16=w+2876, *w17=w+3039, *w18=w+3241, *w19=w+3443, *w20=w+3645, *w21=w+3847, *w22=w+4049, *w23=w+4251, *w24=w+4453;
-  casadi_real *w25=w+4655, *w26=w+4857, *w27=w+5059, *w28=w+5261, *w29=w+5463, *w30=w+5665, *w31=w+5867, *w32=w+6069, *w33=w+6271, *w34=w+6473, *w35=w+6675, *w36=w+6877;
-  casadi_real *w37=w+7079, *w38=w+7281, *w39=w+7483, *w40=w+7685, *w41=w+7887, *w42=w+8089, *w43=w+8291, *w44=w+8493, *w45=w+8695, *w46=w+8897, *w47=w+9099, *w48=w+9301;
-  casadi_real *w49=w+9503, *w50=w+9705, *w51=w+9907, *w52=w+10109, *w53=w+10311, *w54=w+10513, *w55=w+10715, *w56=w+10917, *w57=w+11119, *w58=w+11321, *w59=w+11523, *w60=w+11725;
-  casadi_real *w61=w+11927, *w62=w+12129, *w63=w+12331, *w64=w+12533, *w65=w+12735;
+  casadi_real **res1=res+2, *rr, *w00=w+2344, *w01=w+2507, *w02=w+2517, w03, *w04=w+2527, w06, *w09=w+2537, *w10=w+2547, *w11=w+2679, w12;
+  casadi_real *w13=w+2860, *w14=w+2870, w15, *w16=w+2880, *w17=w+3043, *w18=w+3245, *w19=w+3447, *w20=w+3649, *w21=w+3851, *w22=w+4053, *w23=w+4255, *w24=w+4457;
+  casadi_real *w25=w+4659, *w26=w+4861, *w27=w+5063, *w28=w+5265, *w29=w+5467, *w30=w+5669, *w31=w+5871, *w32=w+6073, *w33=w+6275, *w34=w+6477, *w35=w+6679, *w36=w+6881;
+  casadi_real *w37=w+7083, *w38=w+7285, *w39=w+7487, *w40=w+7689, *w41=w+7891, *w42=w+8093, *w43=w+8295, *w44=w+8497, *w45=w+8699, *w46=w+8901, *w47=w+9103, *w48=w+9305;
+  casadi_real *w49=w+9507, *w50=w+9709, *w51=w+9911, *w52=w+10113, *w53=w+10315, *w54=w+10517, *w55=w+10719, *w56=w+10921, *w57=w+11123, *w58=w+11325, *w59=w+11527, *w60=w+11729;
+  casadi_real *w61=w+11931, *w62=w+12133, *w63=w+12335, *w64=w+12537, *w65=w+12739;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -104317,7 +105000,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_2_work(casadi_int *sz_arg, casadi_int* sz_re
   if (sz_arg) *sz_arg = 47;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 12937;
+  if (sz_w) *sz_w = 12941;
   return 0;
 }
 
@@ -104325,13 +105008,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_2_work_bytes(casadi_int *sz_arg, casadi_int*
   if (sz_arg) *sz_arg = 47*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 12937*sizeof(casadi_real);
+  if (sz_w) *sz_w = 12941*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1406, w1, *w3=w+1569;
+  casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -104356,9 +105039,9 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1822, w1, *w3=w+1985;
+  casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -104389,11 +105072,11 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_5:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_zhai_5:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+2238, *w01=w+2401, *w02=w+2411, w03, *w04=w+2421, w06, *w09=w+2431, *w10=w+2441, *w11=w+2573, w12;
-  casadi_real *w13=w+2754, *w14=w+2764, w15, *w16=w+2774;
+  casadi_real **res1=res+2, *rr, *w00=w+2243, *w01=w+2406, *w02=w+2416, w03, *w04=w+2426, w06, *w09=w+2436, *w10=w+2446, *w11=w+2578, w12;
+  casadi_real *w13=w+2759, *w14=w+2769, w15, *w16=w+2779;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -104495,15 +105178,15 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_5:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_zhai_5:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+3172, *w01=w+3335, *w02=w+3345, w03, *w04=w+3355, w06, *w09=w+3365, *w10=w+3375, *w11=w+3507, w12;
-  casadi_real *w13=w+3688, *w14=w+3698, w15, *w16=w+3708, *w17=w+3871, *w18=w+4073, *w19=w+4275, *w20=w+4477, *w21=w+4679, *w22=w+4881, *w23=w+5083, *w24=w+5285;
-  casadi_real *w25=w+5487, *w26=w+5689, *w27=w+5891, *w28=w+6093, *w29=w+6295, *w30=w+6497, *w31=w+6699, *w32=w+6901, *w33=w+7103, *w34=w+7305, *w35=w+7507, *w36=w+7709;
-  casadi_real *w37=w+7911, *w38=w+8113, *w39=w+8315, *w40=w+8517, *w41=w+8719, *w42=w+8921, *w43=w+9123, *w44=w+9325, *w45=w+9527, *w46=w+9729, *w47=w+9931, *w48=w+10133;
-  casadi_real *w49=w+10335, *w50=w+10537, *w51=w+10739, *w52=w+10941, *w53=w+11143, *w54=w+11345, *w55=w+11547, *w56=w+11749, *w57=w+11951, *w58=w+12153, *w59=w+12355, *w60=w+12557;
-  casadi_real *w61=w+12759, *w62=w+12961, *w63=w+13163, *w64=w+13365, *w65=w+13567;
+  casadi_real **res1=res+2, *rr, *w00=w+3178, *w01=w+3341, *w02=w+3351, w03, *w04=w+3361, w06, *w09=w+3371, *w10=w+3381, *w11=w+3513, w12;
+  casadi_real *w13=w+3694, *w14=w+3704, w15, *w16=w+3714, *w17=w+3877, *w18=w+4079, *w19=w+4281, *w20=w+4483, *w21=w+4685, *w22=w+4887, *w23=w+5089, *w24=w+5291;
+  casadi_real *w25=w+5493, *w26=w+5695, *w27=w+5897, *w28=w+6099, *w29=w+6301, *w30=w+6503, *w31=w+6705, *w32=w+6907, *w33=w+7109, *w34=w+7311, *w35=w+7513, *w36=w+7715;
+  casadi_real *w37=w+7917, *w38=w+8119, *w39=w+8321, *w40=w+8523, *w41=w+8725, *w42=w+8927, *w43=w+9129, *w44=w+9331, *w45=w+9533, *w46=w+9735, *w47=w+9937, *w48=w+10139;
+  casadi_real *w49=w+10341, *w50=w+10543, *w51=w+10745, *w52=w+10947, *w53=w+11149, *w54=w+11351, *w55=w+11553, *w56=w+11755, *w57=w+11957, *w58=w+12159, *w59=w+12361, *w60=w+12563;
+  casadi_real *w61=w+12765, *w62=w+12967, *w63=w+13169, *w64=w+13371, *w65=w+13573;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -105111,7 +105794,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_5_work(casadi_int *sz_arg, casadi_int* sz_re
   if (sz_arg) *sz_arg = 53;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 13769;
+  if (sz_w) *sz_w = 13775;
   return 0;
 }
 
@@ -105119,13 +105802,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_5_work_bytes(casadi_int *sz_arg, casadi_int*
   if (sz_arg) *sz_arg = 53*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 13769*sizeof(casadi_real);
+  if (sz_w) *sz_w = 13775*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1406, w1, *w3=w+1569;
+  casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -105150,9 +105833,9 @@ static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1822, w1, *w3=w+1985;
+  casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -105183,9 +105866,9 @@ static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_9:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_9:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2238, w1, *w3=w+2401;
+  casadi_real **res1=res+1, *w0=w+2243, w1, *w3=w+2406;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -105228,11 +105911,11 @@ static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_10:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_zhai_10:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+2654, *w01=w+2817, *w02=w+2827, w03, *w04=w+2837, w06, *w09=w+2847, *w10=w+2857, *w11=w+2989, w12;
-  casadi_real *w13=w+3170, *w14=w+3180, w15, *w16=w+3190;
+  casadi_real **res1=res+2, *rr, *w00=w+2660, *w01=w+2823, *w02=w+2833, w03, *w04=w+2843, w06, *w09=w+2853, *w10=w+2863, *w11=w+2995, w12;
+  casadi_real *w13=w+3176, *w14=w+3186, w15, *w16=w+3196;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -105334,15 +106017,15 @@ static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_10:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_zhai_10:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+3588, *w01=w+3751, *w02=w+3761, w03, *w04=w+3771, w06, *w09=w+3781, *w10=w+3791, *w11=w+3923, w12;
-  casadi_real *w13=w+4104, *w14=w+4114, w15, *w16=w+4124, *w17=w+4287, *w18=w+4489, *w19=w+4691, *w20=w+4893, *w21=w+5095, *w22=w+5297, *w23=w+5499, *w24=w+5701;
-  casadi_real *w25=w+5903, *w26=w+6105, *w27=w+6307, *w28=w+6509, *w29=w+6711, *w30=w+6913, *w31=w+7115, *w32=w+7317, *w33=w+7519, *w34=w+7721, *w35=w+7923, *w36=w+8125;
-  casadi_real *w37=w+8327, *w38=w+8529, *w39=w+8731, *w40=w+8933, *w41=w+9135, *w42=w+9337, *w43=w+9539, *w44=w+9741, *w45=w+9943, *w46=w+10145, *w47=w+10347, *w48=w+10549;
-  casadi_real *w49=w+10751, *w50=w+10953, *w51=w+11155, *w52=w+11357, *w53=w+11559, *w54=w+11761, *w55=w+11963, *w56=w+12165, *w57=w+12367, *w58=w+12569, *w59=w+12771, *w60=w+12973;
-  casadi_real *w61=w+13175, *w62=w+13377, *w63=w+13579, *w64=w+13781, *w65=w+13983;
+  casadi_real **res1=res+2, *rr, *w00=w+3595, *w01=w+3758, *w02=w+3768, w03, *w04=w+3778, w06, *w09=w+3788, *w10=w+3798, *w11=w+3930, w12;
+  casadi_real *w13=w+4111, *w14=w+4121, w15, *w16=w+4131, *w17=w+4294, *w18=w+4496, *w19=w+4698, *w20=w+4900, *w21=w+5102, *w22=w+5304, *w23=w+5506, *w24=w+5708;
+  casadi_real *w25=w+5910, *w26=w+6112, *w27=w+6314, *w28=w+6516, *w29=w+6718, *w30=w+6920, *w31=w+7122, *w32=w+7324, *w33=w+7526, *w34=w+7728, *w35=w+7930, *w36=w+8132;
+  casadi_real *w37=w+8334, *w38=w+8536, *w39=w+8738, *w40=w+8940, *w41=w+9142, *w42=w+9344, *w43=w+9546, *w44=w+9748, *w45=w+9950, *w46=w+10152, *w47=w+10354, *w48=w+10556;
+  casadi_real *w49=w+10758, *w50=w+10960, *w51=w+11162, *w52=w+11364, *w53=w+11566, *w54=w+11768, *w55=w+11970, *w56=w+12172, *w57=w+12374, *w58=w+12576, *w59=w+12778, *w60=w+12980;
+  casadi_real *w61=w+13182, *w62=w+13384, *w63=w+13586, *w64=w+13788, *w65=w+13990;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -105950,7 +106633,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_10_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 56;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 14185;
+  if (sz_w) *sz_w = 14192;
   return 0;
 }
 
@@ -105958,13 +106641,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_10_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 56*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 14185*sizeof(casadi_real);
+  if (sz_w) *sz_w = 14192*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1406, w1, *w3=w+1569;
+  casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -105989,9 +106672,9 @@ static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1822, w1, *w3=w+1985;
+  casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -106022,9 +106705,9 @@ static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2238, w1, *w3=w+2401;
+  casadi_real **res1=res+1, *w0=w+2243, w1, *w3=w+2406;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -106061,9 +106744,9 @@ static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_19:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_19:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2654, w1, *w3=w+2817;
+  casadi_real **res1=res+1, *w0=w+2660, w1, *w3=w+2823;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -106118,11 +106801,11 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_20:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_zhai_20:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+3070, *w01=w+3233, *w02=w+3243, w03, *w04=w+3253, w06, *w09=w+3263, *w10=w+3273, *w11=w+3405, w12;
-  casadi_real *w13=w+3586, *w14=w+3596, w15, *w16=w+3606;
+  casadi_real **res1=res+2, *rr, *w00=w+3077, *w01=w+3240, *w02=w+3250, w03, *w04=w+3260, w06, *w09=w+3270, *w10=w+3280, *w11=w+3412, w12;
+  casadi_real *w13=w+3593, *w14=w+3603, w15, *w16=w+3613;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -106224,15 +106907,15 @@ static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_20:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_zhai_20:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+4004, *w01=w+4167, *w02=w+4177, w03, *w04=w+4187, w06, *w09=w+4197, *w10=w+4207, *w11=w+4339, w12;
-  casadi_real *w13=w+4520, *w14=w+4530, w15, *w16=w+4540, *w17=w+4703, *w18=w+4905, *w19=w+5107, *w20=w+5309, *w21=w+5511, *w22=w+5713, *w23=w+5915, *w24=w+6117;
-  casadi_real *w25=w+6319, *w26=w+6521, *w27=w+6723, *w28=w+6925, *w29=w+7127, *w30=w+7329, *w31=w+7531, *w32=w+7733, *w33=w+7935, *w34=w+8137, *w35=w+8339, *w36=w+8541;
-  casadi_real *w37=w+8743, *w38=w+8945, *w39=w+9147, *w40=w+9349, *w41=w+9551, *w42=w+9753, *w43=w+9955, *w44=w+10157, *w45=w+10359, *w46=w+10561, *w47=w+10763, *w48=w+10965;
-  casadi_real *w49=w+11167, *w50=w+11369, *w51=w+11571, *w52=w+11773, *w53=w+11975, *w54=w+12177, *w55=w+12379, *w56=w+12581, *w57=w+12783, *w58=w+12985, *w59=w+13187, *w60=w+13389;
-  casadi_real *w61=w+13591, *w62=w+13793, *w63=w+13995, *w64=w+14197, *w65=w+14399;
+  casadi_real **res1=res+2, *rr, *w00=w+4012, *w01=w+4175, *w02=w+4185, w03, *w04=w+4195, w06, *w09=w+4205, *w10=w+4215, *w11=w+4347, w12;
+  casadi_real *w13=w+4528, *w14=w+4538, w15, *w16=w+4548, *w17=w+4711, *w18=w+4913, *w19=w+5115, *w20=w+5317, *w21=w+5519, *w22=w+5721, *w23=w+5923, *w24=w+6125;
+  casadi_real *w25=w+6327, *w26=w+6529, *w27=w+6731, *w28=w+6933, *w29=w+7135, *w30=w+7337, *w31=w+7539, *w32=w+7741, *w33=w+7943, *w34=w+8145, *w35=w+8347, *w36=w+8549;
+  casadi_real *w37=w+8751, *w38=w+8953, *w39=w+9155, *w40=w+9357, *w41=w+9559, *w42=w+9761, *w43=w+9963, *w44=w+10165, *w45=w+10367, *w46=w+10569, *w47=w+10771, *w48=w+10973;
+  casadi_real *w49=w+11175, *w50=w+11377, *w51=w+11579, *w52=w+11781, *w53=w+11983, *w54=w+12185, *w55=w+12387, *w56=w+12589, *w57=w+12791, *w58=w+12993, *w59=w+13195, *w60=w+13397;
+  casadi_real *w61=w+13599, *w62=w+13801, *w63=w+14003, *w64=w+14205, *w65=w+14407;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -106840,7 +107523,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_20_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 59;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 14601;
+  if (sz_w) *sz_w = 14609;
   return 0;
 }
 
@@ -106848,13 +107531,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_20_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 59*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 14601*sizeof(casadi_real);
+  if (sz_w) *sz_w = 14609*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1406, w1, *w3=w+1569;
+  casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -106879,9 +107562,9 @@ static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1822, w1, *w3=w+1985;
+  casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -106912,9 +107595,9 @@ static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2238, w1, *w3=w+2401;
+  casadi_real **res1=res+1, *w0=w+2243, w1, *w3=w+2406;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -106951,9 +107634,9 @@ static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_16:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2654, w1, *w3=w+2817;
+  casadi_real **res1=res+1, *w0=w+2660, w1, *w3=w+2823;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -106996,9 +107679,9 @@ static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_49:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_49:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3070, w1, *w3=w+3233;
+  casadi_real **res1=res+1, *w0=w+3077, w1, *w3=w+3240;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -107059,11 +107742,11 @@ static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_50:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_zhai_50:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+3486, *w01=w+3649, *w02=w+3659, w03, *w04=w+3669, w06, *w09=w+3679, *w10=w+3689, *w11=w+3821, w12;
-  casadi_real *w13=w+4002, *w14=w+4012, w15, *w16=w+4022;
+  casadi_real **res1=res+2, *rr, *w00=w+3494, *w01=w+3657, *w02=w+3667, w03, *w04=w+3677, w06, *w09=w+3687, *w10=w+3697, *w11=w+3829, w12;
+  casadi_real *w13=w+4010, *w14=w+4020, w15, *w16=w+4030;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -107165,15 +107848,15 @@ static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_50:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_zhai_50:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+4420, *w01=w+4583, *w02=w+4593, w03, *w04=w+4603, w06, *w09=w+4613, *w10=w+4623, *w11=w+4755, w12;
-  casadi_real *w13=w+4936, *w14=w+4946, w15, *w16=w+4956, *w17=w+5119, *w18=w+5321, *w19=w+5523, *w20=w+5725, *w21=w+5927, *w22=w+6129, *w23=w+6331, *w24=w+6533;
-  casadi_real *w25=w+6735, *w26=w+6937, *w27=w+7139, *w28=w+7341, *w29=w+7543, *w30=w+7745, *w31=w+7947, *w32=w+8149, *w33=w+8351, *w34=w+8553, *w35=w+8755, *w36=w+8957;
-  casadi_real *w37=w+9159, *w38=w+9361, *w39=w+9563, *w40=w+9765, *w41=w+9967, *w42=w+10169, *w43=w+10371, *w44=w+10573, *w45=w+10775, *w46=w+10977, *w47=w+11179, *w48=w+11381;
-  casadi_real *w49=w+11583, *w50=w+11785, *w51=w+11987, *w52=w+12189, *w53=w+12391, *w54=w+12593, *w55=w+12795, *w56=w+12997, *w57=w+13199, *w58=w+13401, *w59=w+13603, *w60=w+13805;
-  casadi_real *w61=w+14007, *w62=w+14209, *w63=w+14411, *w64=w+14613, *w65=w+14815;
+  casadi_real **res1=res+2, *rr, *w00=w+4429, *w01=w+4592, *w02=w+4602, w03, *w04=w+4612, w06, *w09=w+4622, *w10=w+4632, *w11=w+4764, w12;
+  casadi_real *w13=w+4945, *w14=w+4955, w15, *w16=w+4965, *w17=w+5128, *w18=w+5330, *w19=w+5532, *w20=w+5734, *w21=w+5936, *w22=w+6138, *w23=w+6340, *w24=w+6542;
+  casadi_real *w25=w+6744, *w26=w+6946, *w27=w+7148, *w28=w+7350, *w29=w+7552, *w30=w+7754, *w31=w+7956, *w32=w+8158, *w33=w+8360, *w34=w+8562, *w35=w+8764, *w36=w+8966;
+  casadi_real *w37=w+9168, *w38=w+9370, *w39=w+9572, *w40=w+9774, *w41=w+9976, *w42=w+10178, *w43=w+10380, *w44=w+10582, *w45=w+10784, *w46=w+10986, *w47=w+11188, *w48=w+11390;
+  casadi_real *w49=w+11592, *w50=w+11794, *w51=w+11996, *w52=w+12198, *w53=w+12400, *w54=w+12602, *w55=w+12804, *w56=w+13006, *w57=w+13208, *w58=w+13410, *w59=w+13612, *w60=w+13814;
+  casadi_real *w61=w+14016, *w62=w+14218, *w63=w+14420, *w64=w+14622, *w65=w+14824;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -107781,7 +108464,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_50_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 62;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 15017;
+  if (sz_w) *sz_w = 15026;
   return 0;
 }
 
@@ -107789,13 +108472,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_50_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 62*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 15017*sizeof(casadi_real);
+  if (sz_w) *sz_w = 15026*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1406, w1, *w3=w+1569;
+  casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -107820,9 +108503,9 @@ static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1822, w1, *w3=w+1985;
+  casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -107853,9 +108536,9 @@ static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2238, w1, *w3=w+2401;
+  casadi_real **res1=res+1, *w0=w+2243, w1, *w3=w+2406;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -107892,9 +108575,9 @@ static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_16:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2654, w1, *w3=w+2817;
+  casadi_real **res1=res+1, *w0=w+2660, w1, *w3=w+2823;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -107937,9 +108620,9 @@ static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_32:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_32:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3070, w1, *w3=w+3233;
+  casadi_real **res1=res+1, *w0=w+3077, w1, *w3=w+3240;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -107988,9 +108671,9 @@ static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_99:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_99:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3486, w1, *w3=w+3649;
+  casadi_real **res1=res+1, *w0=w+3494, w1, *w3=w+3657;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -108063,11 +108746,11 @@ static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_100:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_zhai_100:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+3902, *w01=w+4065, *w02=w+4075, w03, *w04=w+4085, w06, *w09=w+4095, *w10=w+4105, *w11=w+4237, w12;
-  casadi_real *w13=w+4418, *w14=w+4428, w15, *w16=w+4438;
+  casadi_real **res1=res+2, *rr, *w00=w+3911, *w01=w+4074, *w02=w+4084, w03, *w04=w+4094, w06, *w09=w+4104, *w10=w+4114, *w11=w+4246, w12;
+  casadi_real *w13=w+4427, *w14=w+4437, w15, *w16=w+4447;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -108169,15 +108852,15 @@ static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_100:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_zhai_100:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+4836, *w01=w+4999, *w02=w+5009, w03, *w04=w+5019, w06, *w09=w+5029, *w10=w+5039, *w11=w+5171, w12;
-  casadi_real *w13=w+5352, *w14=w+5362, w15, *w16=w+5372, *w17=w+5535, *w18=w+5737, *w19=w+5939, *w20=w+6141, *w21=w+6343, *w22=w+6545, *w23=w+6747, *w24=w+6949;
-  casadi_real *w25=w+7151, *w26=w+7353, *w27=w+7555, *w28=w+7757, *w29=w+7959, *w30=w+8161, *w31=w+8363, *w32=w+8565, *w33=w+8767, *w34=w+8969, *w35=w+9171, *w36=w+9373;
-  casadi_real *w37=w+9575, *w38=w+9777, *w39=w+9979, *w40=w+10181, *w41=w+10383, *w42=w+10585, *w43=w+10787, *w44=w+10989, *w45=w+11191, *w46=w+11393, *w47=w+11595, *w48=w+11797;
-  casadi_real *w49=w+11999, *w50=w+12201, *w51=w+12403, *w52=w+12605, *w53=w+12807, *w54=w+13009, *w55=w+13211, *w56=w+13413, *w57=w+13615, *w58=w+13817, *w59=w+14019, *w60=w+14221;
-  casadi_real *w61=w+14423, *w62=w+14625, *w63=w+14827, *w64=w+15029, *w65=w+15231;
+  casadi_real **res1=res+2, *rr, *w00=w+4846, *w01=w+5009, *w02=w+5019, w03, *w04=w+5029, w06, *w09=w+5039, *w10=w+5049, *w11=w+5181, w12;
+  casadi_real *w13=w+5362, *w14=w+5372, w15, *w16=w+5382, *w17=w+5545, *w18=w+5747, *w19=w+5949, *w20=w+6151, *w21=w+6353, *w22=w+6555, *w23=w+6757, *w24=w+6959;
+  casadi_real *w25=w+7161, *w26=w+7363, *w27=w+7565, *w28=w+7767, *w29=w+7969, *w30=w+8171, *w31=w+8373, *w32=w+8575, *w33=w+8777, *w34=w+8979, *w35=w+9181, *w36=w+9383;
+  casadi_real *w37=w+9585, *w38=w+9787, *w39=w+9989, *w40=w+10191, *w41=w+10393, *w42=w+10595, *w43=w+10797, *w44=w+10999, *w45=w+11201, *w46=w+11403, *w47=w+11605, *w48=w+11807;
+  casadi_real *w49=w+12009, *w50=w+12211, *w51=w+12413, *w52=w+12615, *w53=w+12817, *w54=w+13019, *w55=w+13221, *w56=w+13423, *w57=w+13625, *w58=w+13827, *w59=w+14029, *w60=w+14231;
+  casadi_real *w61=w+14433, *w62=w+14635, *w63=w+14837, *w64=w+15039, *w65=w+15241;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -108785,7 +109468,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_100_work(casadi_int *sz_arg, casadi_int* sz_
   if (sz_arg) *sz_arg = 65;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 15433;
+  if (sz_w) *sz_w = 15443;
   return 0;
 }
 
@@ -108793,13 +109476,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_100_work_bytes(casadi_int *sz_arg, casadi_in
   if (sz_arg) *sz_arg = 65*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 15433*sizeof(casadi_real);
+  if (sz_w) *sz_w = 15443*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1406, w1, *w3=w+1569;
+  casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -108824,9 +109507,9 @@ static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1822, w1, *w3=w+1985;
+  casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -108857,9 +109540,9 @@ static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2238, w1, *w3=w+2401;
+  casadi_real **res1=res+1, *w0=w+2243, w1, *w3=w+2406;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -108896,9 +109579,9 @@ static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_16:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2654, w1, *w3=w+2817;
+  casadi_real **res1=res+1, *w0=w+2660, w1, *w3=w+2823;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -108941,9 +109624,9 @@ static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_32:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_32:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3070, w1, *w3=w+3233;
+  casadi_real **res1=res+1, *w0=w+3077, w1, *w3=w+3240;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -108992,9 +109675,9 @@ static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_64:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_64:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3486, w1, *w3=w+3649;
+  casadi_real **res1=res+1, *w0=w+3494, w1, *w3=w+3657;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -109049,9 +109732,9 @@ static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_199:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_199:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3902, w1, *w3=w+4065;
+  casadi_real **res1=res+1, *w0=w+3911, w1, *w3=w+4074;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -109136,11 +109819,11 @@ static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_200:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_zhai_200:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+4318, *w01=w+4481, *w02=w+4491, w03, *w04=w+4501, w06, *w09=w+4511, *w10=w+4521, *w11=w+4653, w12;
-  casadi_real *w13=w+4834, *w14=w+4844, w15, *w16=w+4854;
+  casadi_real **res1=res+2, *rr, *w00=w+4328, *w01=w+4491, *w02=w+4501, w03, *w04=w+4511, w06, *w09=w+4521, *w10=w+4531, *w11=w+4663, w12;
+  casadi_real *w13=w+4844, *w14=w+4854, w15, *w16=w+4864;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -109242,15 +109925,15 @@ static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_200:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_zhai_200:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+5252, *w01=w+5415, *w02=w+5425, w03, *w04=w+5435, w06, *w09=w+5445, *w10=w+5455, *w11=w+5587, w12;
-  casadi_real *w13=w+5768, *w14=w+5778, w15, *w16=w+5788, *w17=w+5951, *w18=w+6153, *w19=w+6355, *w20=w+6557, *w21=w+6759, *w22=w+6961, *w23=w+7163, *w24=w+7365;
-  casadi_real *w25=w+7567, *w26=w+7769, *w27=w+7971, *w28=w+8173, *w29=w+8375, *w30=w+8577, *w31=w+8779, *w32=w+8981, *w33=w+9183, *w34=w+9385, *w35=w+9587, *w36=w+9789;
-  casadi_real *w37=w+9991, *w38=w+10193, *w39=w+10395, *w40=w+10597, *w41=w+10799, *w42=w+11001, *w43=w+11203, *w44=w+11405, *w45=w+11607, *w46=w+11809, *w47=w+12011, *w48=w+12213;
-  casadi_real *w49=w+12415, *w50=w+12617, *w51=w+12819, *w52=w+13021, *w53=w+13223, *w54=w+13425, *w55=w+13627, *w56=w+13829, *w57=w+14031, *w58=w+14233, *w59=w+14435, *w60=w+14637;
-  casadi_real *w61=w+14839, *w62=w+15041, *w63=w+15243, *w64=w+15445, *w65=w+15647;
+  casadi_real **res1=res+2, *rr, *w00=w+5263, *w01=w+5426, *w02=w+5436, w03, *w04=w+5446, w06, *w09=w+5456, *w10=w+5466, *w11=w+5598, w12;
+  casadi_real *w13=w+5779, *w14=w+5789, w15, *w16=w+5799, *w17=w+5962, *w18=w+6164, *w19=w+6366, *w20=w+6568, *w21=w+6770, *w22=w+6972, *w23=w+7174, *w24=w+7376;
+  casadi_real *w25=w+7578, *w26=w+7780, *w27=w+7982, *w28=w+8184, *w29=w+8386, *w30=w+8588, *w31=w+8790, *w32=w+8992, *w33=w+9194, *w34=w+9396, *w35=w+9598, *w36=w+9800;
+  casadi_real *w37=w+10002, *w38=w+10204, *w39=w+10406, *w40=w+10608, *w41=w+10810, *w42=w+11012, *w43=w+11214, *w44=w+11416, *w45=w+11618, *w46=w+11820, *w47=w+12022, *w48=w+12224;
+  casadi_real *w49=w+12426, *w50=w+12628, *w51=w+12830, *w52=w+13032, *w53=w+13234, *w54=w+13436, *w55=w+13638, *w56=w+13840, *w57=w+14042, *w58=w+14244, *w59=w+14446, *w60=w+14648;
+  casadi_real *w61=w+14850, *w62=w+15052, *w63=w+15254, *w64=w+15456, *w65=w+15658;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -109858,7 +110541,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_200_work(casadi_int *sz_arg, casadi_int* sz_
   if (sz_arg) *sz_arg = 68;
   if (sz_res) *sz_res = 22;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 15849;
+  if (sz_w) *sz_w = 15860;
   return 0;
 }
 
@@ -109866,13 +110549,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_200_work_bytes(casadi_int *sz_arg, casadi_in
   if (sz_arg) *sz_arg = 68*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 22*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 15849*sizeof(casadi_real);
+  if (sz_w) *sz_w = 15860*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1406, w1, *w3=w+1569;
+  casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -109897,9 +110580,9 @@ static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1822, w1, *w3=w+1985;
+  casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -109930,9 +110613,9 @@ static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2238, w1, *w3=w+2401;
+  casadi_real **res1=res+1, *w0=w+2243, w1, *w3=w+2406;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -109969,9 +110652,9 @@ static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_16:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2654, w1, *w3=w+2817;
+  casadi_real **res1=res+1, *w0=w+2660, w1, *w3=w+2823;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -110014,9 +110697,9 @@ static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_32:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_32:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3070, w1, *w3=w+3233;
+  casadi_real **res1=res+1, *w0=w+3077, w1, *w3=w+3240;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -110065,9 +110748,9 @@ static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_64:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_64:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3486, w1, *w3=w+3649;
+  casadi_real **res1=res+1, *w0=w+3494, w1, *w3=w+3657;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -110122,9 +110805,9 @@ static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_128:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_128:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3902, w1, *w3=w+4065;
+  casadi_real **res1=res+1, *w0=w+3911, w1, *w3=w+4074;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -110185,9 +110868,9 @@ static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_499:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_zhai_499:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+4318, w1, *w3=w+4481;
+  casadi_real **res1=res+1, *w0=w+4328, w1, *w3=w+4491;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -110290,11 +110973,11 @@ static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_500:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_zhai_500:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+4734, *w01=w+4897, *w02=w+4907, w03, *w04=w+4917, w06, *w09=w+4927, *w10=w+4937, *w11=w+5069, w12;
-  casadi_real *w13=w+5250, *w14=w+5260, w15, *w16=w+5270;
+  casadi_real **res1=res+2, *rr, *w00=w+4745, *w01=w+4908, *w02=w+4918, w03, *w04=w+4928, w06, *w09=w+4938, *w10=w+4948, *w11=w+5080, w12;
+  casadi_real *w13=w+5261, *w14=w+5271, w15, *w16=w+5281;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -110396,15 +111079,15 @@ static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_500:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_zhai_500:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+5668, *w01=w+5831, *w02=w+5841, w03, *w04=w+5851, w06, *w09=w+5861, *w10=w+5871, *w11=w+6003, w12;
-  casadi_real *w13=w+6184, *w14=w+6194, w15, *w16=w+6204, *w17=w+6367, *w18=w+6569, *w19=w+6771, *w20=w+6973, *w21=w+7175, *w22=w+7377, *w23=w+7579, *w24=w+7781;
-  casadi_real *w25=w+7983, *w26=w+8185, *w27=w+8387, *w28=w+8589, *w29=w+8791, *w30=w+8993, *w31=w+9195, *w32=w+9397, *w33=w+9599, *w34=w+9801, *w35=w+10003, *w36=w+10205;
-  casadi_real *w37=w+10407, *w38=w+10609, *w39=w+10811, *w40=w+11013, *w41=w+11215, *w42=w+11417, *w43=w+11619, *w44=w+11821, *w45=w+12023, *w46=w+12225, *w47=w+12427, *w48=w+12629;
-  casadi_real *w49=w+12831, *w50=w+13033, *w51=w+13235, *w52=w+13437, *w53=w+13639, *w54=w+13841, *w55=w+14043, *w56=w+14245, *w57=w+14447, *w58=w+14649, *w59=w+14851, *w60=w+15053;
-  casadi_real *w61=w+15255, *w62=w+15457, *w63=w+15659, *w64=w+15861, *w65=w+16063;
+  casadi_real **res1=res+2, *rr, *w00=w+5680, *w01=w+5843, *w02=w+5853, w03, *w04=w+5863, w06, *w09=w+5873, *w10=w+5883, *w11=w+6015, w12;
+  casadi_real *w13=w+6196, *w14=w+6206, w15, *w16=w+6216, *w17=w+6379, *w18=w+6581, *w19=w+6783, *w20=w+6985, *w21=w+7187, *w22=w+7389, *w23=w+7591, *w24=w+7793;
+  casadi_real *w25=w+7995, *w26=w+8197, *w27=w+8399, *w28=w+8601, *w29=w+8803, *w30=w+9005, *w31=w+9207, *w32=w+9409, *w33=w+9611, *w34=w+9813, *w35=w+10015, *w36=w+10217;
+  casadi_real *w37=w+10419, *w38=w+10621, *w39=w+10823, *w40=w+11025, *w41=w+11227, *w42=w+11429, *w43=w+11631, *w44=w+11833, *w45=w+12035, *w46=w+12237, *w47=w+12439, *w48=w+12641;
+  casadi_real *w49=w+12843, *w50=w+13045, *w51=w+13247, *w52=w+13449, *w53=w+13651, *w54=w+13853, *w55=w+14055, *w56=w+14257, *w57=w+14459, *w58=w+14661, *w59=w+14863, *w60=w+15065;
+  casadi_real *w61=w+15267, *w62=w+15469, *w63=w+15671, *w64=w+15873, *w65=w+16075;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -111012,7 +111695,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_500_work(casadi_int *sz_arg, casadi_int* sz_
   if (sz_arg) *sz_arg = 71;
   if (sz_res) *sz_res = 23;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 16265;
+  if (sz_w) *sz_w = 16277;
   return 0;
 }
 
@@ -111020,15 +111703,15 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_500_work_bytes(casadi_int *sz_arg, casadi_in
   if (sz_arg) *sz_arg = 71*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 23*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 16265*sizeof(casadi_real);
+  if (sz_w) *sz_w = 16277*sizeof(casadi_real);
   return 0;
 }
 
-/* sample_rk4_1:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_rk4_1:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w01=w+993, w02, w03, *w04=w+1003, w05, w08, *w10=w+1013, *w11=w+1145, *w12=w+1155, *w13=w+1287;
-  casadi_real *w14=w+1468, *w15=w+1478, w16, *w17=w+1488, w18, w19, *w20=w+1498, *w21=w+1508;
+  casadi_real **res1=res+2, *rr, *w01=w+995, w02, w03, *w04=w+1005, w05, w08, *w10=w+1015, *w11=w+1147, *w12=w+1157, *w13=w+1289;
+  casadi_real *w14=w+1470, *w15=w+1480, w16, *w17=w+1490, w18, w19, *w20=w+1500, *w21=w+1510;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -111206,15 +111889,15 @@ static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_rk4_1:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_rk4_1:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1797, *w01=w+1960, w02, w03, *w04=w+1970, w05, w08, *w10=w+1980, *w11=w+2112, *w12=w+2122;
-  casadi_real *w13=w+2254, *w14=w+2435, *w15=w+2445, w16, *w17=w+2455, w18, w19, *w20=w+2465, *w21=w+2475, *w22=w+2485, *w23=w+2648, *w24=w+2850;
-  casadi_real *w25=w+3052, *w26=w+3254, *w27=w+3456, *w28=w+3658, *w29=w+3860, *w30=w+4062, *w31=w+4264, *w32=w+4466, *w33=w+4668, *w34=w+4870, *w35=w+5072, *w36=w+5274;
-  casadi_real *w37=w+5476, *w38=w+5678, *w39=w+5880, *w40=w+6082, *w41=w+6284, *w42=w+6486, *w43=w+6688, *w44=w+6890, *w45=w+7092, *w46=w+7294, *w47=w+7496, *w48=w+7698;
-  casadi_real *w49=w+7900, *w50=w+8102, *w51=w+8304, *w52=w+8506, *w53=w+8708, *w54=w+8910, *w55=w+9112, *w56=w+9314, *w57=w+9516, *w58=w+9718, *w59=w+9920, *w60=w+10122;
-  casadi_real *w61=w+10324, *w62=w+10526, *w63=w+10728, *w64=w+10930, *w65=w+11132, *w66=w+11334, *w67=w+11536, *w68=w+11738, *w69=w+11940, *w70=w+12142, *w71=w+12344;
+  casadi_real **res1=res+2, *rr, *w00=w+1800, *w01=w+1963, w02, w03, *w04=w+1973, w05, w08, *w10=w+1983, *w11=w+2115, *w12=w+2125;
+  casadi_real *w13=w+2257, *w14=w+2438, *w15=w+2448, w16, *w17=w+2458, w18, w19, *w20=w+2468, *w21=w+2478, *w22=w+2488, *w23=w+2651, *w24=w+2853;
+  casadi_real *w25=w+3055, *w26=w+3257, *w27=w+3459, *w28=w+3661, *w29=w+3863, *w30=w+4065, *w31=w+4267, *w32=w+4469, *w33=w+4671, *w34=w+4873, *w35=w+5075, *w36=w+5277;
+  casadi_real *w37=w+5479, *w38=w+5681, *w39=w+5883, *w40=w+6085, *w41=w+6287, *w42=w+6489, *w43=w+6691, *w44=w+6893, *w45=w+7095, *w46=w+7297, *w47=w+7499, *w48=w+7701;
+  casadi_real *w49=w+7903, *w50=w+8105, *w51=w+8307, *w52=w+8509, *w53=w+8711, *w54=w+8913, *w55=w+9115, *w56=w+9317, *w57=w+9519, *w58=w+9721, *w59=w+9923, *w60=w+10125;
+  casadi_real *w61=w+10327, *w62=w+10529, *w63=w+10731, *w64=w+10933, *w65=w+11135, *w66=w+11337, *w67=w+11539, *w68=w+11741, *w69=w+11943, *w70=w+12145, *w71=w+12347;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -111897,7 +112580,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_1_work(casadi_int *sz_arg, casadi_int* sz_res
   if (sz_arg) *sz_arg = 44;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 12546;
+  if (sz_w) *sz_w = 12549;
   return 0;
 }
 
@@ -111905,15 +112588,15 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_1_work_bytes(casadi_int *sz_arg, casadi_int* 
   if (sz_arg) *sz_arg = 44*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 12546*sizeof(casadi_real);
+  if (sz_w) *sz_w = 12549*sizeof(casadi_real);
   return 0;
 }
 
-/* sample_rk4_2:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1440, *w01=w+1603, w02, w03, *w04=w+1613, w05, w08, *w10=w+1623, *w11=w+1755, *w12=w+1765;
-  casadi_real *w13=w+1897, *w14=w+2078, *w15=w+2088, w16, *w17=w+2098, w18, w19, *w20=w+2108, *w21=w+2118, *w22=w+2128;
+  casadi_real **res1=res+2, *rr, *w00=w+1443, *w01=w+1606, w02, w03, *w04=w+1616, w05, w08, *w10=w+1626, *w11=w+1758, *w12=w+1768;
+  casadi_real *w13=w+1900, *w14=w+2081, *w15=w+2091, w16, *w17=w+2101, w18, w19, *w20=w+2111, *w21=w+2121, *w22=w+2131;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -112096,15 +112779,15 @@ static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_rk4_2:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_rk4_2:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+2407, *w01=w+2570, w02, w03, *w04=w+2580, w05, w08, *w10=w+2590, *w11=w+2722, *w12=w+2732;
-  casadi_real *w13=w+2864, *w14=w+3045, *w15=w+3055, w16, *w17=w+3065, w18, w19, *w20=w+3075, *w21=w+3085, *w22=w+3095, *w23=w+3258, *w24=w+3460;
-  casadi_real *w25=w+3662, *w26=w+3864, *w27=w+4066, *w28=w+4268, *w29=w+4470, *w30=w+4672, *w31=w+4874, *w32=w+5076, *w33=w+5278, *w34=w+5480, *w35=w+5682, *w36=w+5884;
-  casadi_real *w37=w+6086, *w38=w+6288, *w39=w+6490, *w40=w+6692, *w41=w+6894, *w42=w+7096, *w43=w+7298, *w44=w+7500, *w45=w+7702, *w46=w+7904, *w47=w+8106, *w48=w+8308;
-  casadi_real *w49=w+8510, *w50=w+8712, *w51=w+8914, *w52=w+9116, *w53=w+9318, *w54=w+9520, *w55=w+9722, *w56=w+9924, *w57=w+10126, *w58=w+10328, *w59=w+10530, *w60=w+10732;
-  casadi_real *w61=w+10934, *w62=w+11136, *w63=w+11338, *w64=w+11540, *w65=w+11742, *w66=w+11944, *w67=w+12146, *w68=w+12348, *w69=w+12550, *w70=w+12752, *w71=w+12954;
+  casadi_real **res1=res+2, *rr, *w00=w+2411, *w01=w+2574, w02, w03, *w04=w+2584, w05, w08, *w10=w+2594, *w11=w+2726, *w12=w+2736;
+  casadi_real *w13=w+2868, *w14=w+3049, *w15=w+3059, w16, *w17=w+3069, w18, w19, *w20=w+3079, *w21=w+3089, *w22=w+3099, *w23=w+3262, *w24=w+3464;
+  casadi_real *w25=w+3666, *w26=w+3868, *w27=w+4070, *w28=w+4272, *w29=w+4474, *w30=w+4676, *w31=w+4878, *w32=w+5080, *w33=w+5282, *w34=w+5484, *w35=w+5686, *w36=w+5888;
+  casadi_real *w37=w+6090, *w38=w+6292, *w39=w+6494, *w40=w+6696, *w41=w+6898, *w42=w+7100, *w43=w+7302, *w44=w+7504, *w45=w+7706, *w46=w+7908, *w47=w+8110, *w48=w+8312;
+  casadi_real *w49=w+8514, *w50=w+8716, *w51=w+8918, *w52=w+9120, *w53=w+9322, *w54=w+9524, *w55=w+9726, *w56=w+9928, *w57=w+10130, *w58=w+10332, *w59=w+10534, *w60=w+10736;
+  casadi_real *w61=w+10938, *w62=w+11140, *w63=w+11342, *w64=w+11544, *w65=w+11746, *w66=w+11948, *w67=w+12150, *w68=w+12352, *w69=w+12554, *w70=w+12756, *w71=w+12958;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -112793,7 +113476,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_2_work(casadi_int *sz_arg, casadi_int* sz_res
   if (sz_arg) *sz_arg = 47;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 13156;
+  if (sz_w) *sz_w = 13160;
   return 0;
 }
 
@@ -112801,13 +113484,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_2_work_bytes(casadi_int *sz_arg, casadi_int* 
   if (sz_arg) *sz_arg = 47*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 13156*sizeof(casadi_real);
+  if (sz_w) *sz_w = 13160*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1440, w1, *w3=w+1603;
+  casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -112832,9 +113515,9 @@ static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1856, w1, *w3=w+2019;
+  casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -112865,11 +113548,11 @@ static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_5:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_rk4_5:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+2272, *w01=w+2435, w02, w03, *w04=w+2445, w05, w08, *w10=w+2455, *w11=w+2587, *w12=w+2597;
-  casadi_real *w13=w+2729, *w14=w+2910, *w15=w+2920, w16, *w17=w+2930, w18, w19, *w20=w+2940, *w21=w+2950, *w22=w+2960;
+  casadi_real **res1=res+2, *rr, *w00=w+2277, *w01=w+2440, w02, w03, *w04=w+2450, w05, w08, *w10=w+2460, *w11=w+2592, *w12=w+2602;
+  casadi_real *w13=w+2734, *w14=w+2915, *w15=w+2925, w16, *w17=w+2935, w18, w19, *w20=w+2945, *w21=w+2955, *w22=w+2965;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -113052,15 +113735,15 @@ static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_rk4_5:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_rk4_5:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+3239, *w01=w+3402, w02, w03, *w04=w+3412, w05, w08, *w10=w+3422, *w11=w+3554, *w12=w+3564;
-  casadi_real *w13=w+3696, *w14=w+3877, *w15=w+3887, w16, *w17=w+3897, w18, w19, *w20=w+3907, *w21=w+3917, *w22=w+3927, *w23=w+4090, *w24=w+4292;
-  casadi_real *w25=w+4494, *w26=w+4696, *w27=w+4898, *w28=w+5100, *w29=w+5302, *w30=w+5504, *w31=w+5706, *w32=w+5908, *w33=w+6110, *w34=w+6312, *w35=w+6514, *w36=w+6716;
-  casadi_real *w37=w+6918, *w38=w+7120, *w39=w+7322, *w40=w+7524, *w41=w+7726, *w42=w+7928, *w43=w+8130, *w44=w+8332, *w45=w+8534, *w46=w+8736, *w47=w+8938, *w48=w+9140;
-  casadi_real *w49=w+9342, *w50=w+9544, *w51=w+9746, *w52=w+9948, *w53=w+10150, *w54=w+10352, *w55=w+10554, *w56=w+10756, *w57=w+10958, *w58=w+11160, *w59=w+11362, *w60=w+11564;
-  casadi_real *w61=w+11766, *w62=w+11968, *w63=w+12170, *w64=w+12372, *w65=w+12574, *w66=w+12776, *w67=w+12978, *w68=w+13180, *w69=w+13382, *w70=w+13584, *w71=w+13786;
+  casadi_real **res1=res+2, *rr, *w00=w+3245, *w01=w+3408, w02, w03, *w04=w+3418, w05, w08, *w10=w+3428, *w11=w+3560, *w12=w+3570;
+  casadi_real *w13=w+3702, *w14=w+3883, *w15=w+3893, w16, *w17=w+3903, w18, w19, *w20=w+3913, *w21=w+3923, *w22=w+3933, *w23=w+4096, *w24=w+4298;
+  casadi_real *w25=w+4500, *w26=w+4702, *w27=w+4904, *w28=w+5106, *w29=w+5308, *w30=w+5510, *w31=w+5712, *w32=w+5914, *w33=w+6116, *w34=w+6318, *w35=w+6520, *w36=w+6722;
+  casadi_real *w37=w+6924, *w38=w+7126, *w39=w+7328, *w40=w+7530, *w41=w+7732, *w42=w+7934, *w43=w+8136, *w44=w+8338, *w45=w+8540, *w46=w+8742, *w47=w+8944, *w48=w+9146;
+  casadi_real *w49=w+9348, *w50=w+9550, *w51=w+9752, *w52=w+9954, *w53=w+10156, *w54=w+10358, *w55=w+10560, *w56=w+10762, *w57=w+10964, *w58=w+11166, *w59=w+11368, *w60=w+11570;
+  casadi_real *w61=w+11772, *w62=w+11974, *w63=w+12176, *w64=w+12378, *w65=w+12580, *w66=w+12782, *w67=w+12984, *w68=w+13186, *w69=w+13388, *w70=w+13590, *w71=w+13792;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -113749,7 +114432,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_5_work(casadi_int *sz_arg, casadi_int* sz_res
   if (sz_arg) *sz_arg = 53;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 13988;
+  if (sz_w) *sz_w = 13994;
   return 0;
 }
 
@@ -113757,13 +114440,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_5_work_bytes(casadi_int *sz_arg, casadi_int* 
   if (sz_arg) *sz_arg = 53*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 13988*sizeof(casadi_real);
+  if (sz_w) *sz_w = 13994*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1440, w1, *w3=w+1603;
+  casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -113788,9 +114471,9 @@ static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1856, w1, *w3=w+2019;
+  casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -113821,9 +114504,9 @@ static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_9:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_9:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2272, w1, *w3=w+2435;
+  casadi_real **res1=res+1, *w0=w+2277, w1, *w3=w+2440;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -113866,11 +114549,11 @@ static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_10:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_rk4_10:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+2688, *w01=w+2851, w02, w03, *w04=w+2861, w05, w08, *w10=w+2871, *w11=w+3003, *w12=w+3013;
-  casadi_real *w13=w+3145, *w14=w+3326, *w15=w+3336, w16, *w17=w+3346, w18, w19, *w20=w+3356, *w21=w+3366, *w22=w+3376;
+  casadi_real **res1=res+2, *rr, *w00=w+2694, *w01=w+2857, w02, w03, *w04=w+2867, w05, w08, *w10=w+2877, *w11=w+3009, *w12=w+3019;
+  casadi_real *w13=w+3151, *w14=w+3332, *w15=w+3342, w16, *w17=w+3352, w18, w19, *w20=w+3362, *w21=w+3372, *w22=w+3382;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -114053,15 +114736,15 @@ static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* chunk_rk4_10:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_rk4_10:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+3655, *w01=w+3818, w02, w03, *w04=w+3828, w05, w08, *w10=w+3838, *w11=w+3970, *w12=w+3980;
-  casadi_real *w13=w+4112, *w14=w+4293, *w15=w+4303, w16, *w17=w+4313, w18, w19, *w20=w+4323, *w21=w+4333, *w22=w+4343, *w23=w+4506, *w24=w+4708;
-  casadi_real *w25=w+4910, *w26=w+5112, *w27=w+5314, *w28=w+5516, *w29=w+5718, *w30=w+5920, *w31=w+6122, *w32=w+6324, *w33=w+6526, *w34=w+6728, *w35=w+6930, *w36=w+7132;
-  casadi_real *w37=w+7334, *w38=w+7536, *w39=w+7738, *w40=w+7940, *w41=w+8142, *w42=w+8344, *w43=w+8546, *w44=w+8748, *w45=w+8950, *w46=w+9152, *w47=w+9354, *w48=w+9556;
-  casadi_real *w49=w+9758, *w50=w+9960, *w51=w+10162, *w52=w+10364, *w53=w+10566, *w54=w+10768, *w55=w+10970, *w56=w+11172, *w57=w+11374, *w58=w+11576, *w59=w+11778, *w60=w+11980;
-  casadi_real *w61=w+12182, *w62=w+12384, *w63=w+12586, *w64=w+12788, *w65=w+12990, *w66=w+13192, *w67=w+13394, *w68=w+13596, *w69=w+13798, *w70=w+14000, *w71=w+14202;
+  casadi_real **res1=res+2, *rr, *w00=w+3662, *w01=w+3825, w02, w03, *w04=w+3835, w05, w08, *w10=w+3845, *w11=w+3977, *w12=w+3987;
+  casadi_real *w13=w+4119, *w14=w+4300, *w15=w+4310, w16, *w17=w+4320, w18, w19, *w20=w+4330, *w21=w+4340, *w22=w+4350, *w23=w+4513, *w24=w+4715;
+  casadi_real *w25=w+4917, *w26=w+5119, *w27=w+5321, *w28=w+5523, *w29=w+5725, *w30=w+5927, *w31=w+6129, *w32=w+6331, *w33=w+6533, *w34=w+6735, *w35=w+6937, *w36=w+7139;
+  casadi_real *w37=w+7341, *w38=w+7543, *w39=w+7745, *w40=w+7947, *w41=w+8149, *w42=w+8351, *w43=w+8553, *w44=w+8755, *w45=w+8957, *w46=w+9159, *w47=w+9361, *w48=w+9563;
+  casadi_real *w49=w+9765, *w50=w+9967, *w51=w+10169, *w52=w+10371, *w53=w+10573, *w54=w+10775, *w55=w+10977, *w56=w+11179, *w57=w+11381, *w58=w+11583, *w59=w+11785, *w60=w+11987;
+  casadi_real *w61=w+12189, *w62=w+12391, *w63=w+12593, *w64=w+12795, *w65=w+12997, *w66=w+13199, *w67=w+13401, *w68=w+13603, *w69=w+13805, *w70=w+14007, *w71=w+14209;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -114750,7 +115433,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_10_work(casadi_int *sz_arg, casadi_int* sz_re
   if (sz_arg) *sz_arg = 56;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 14404;
+  if (sz_w) *sz_w = 14411;
   return 0;
 }
 
@@ -114758,13 +115441,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_10_work_bytes(casadi_int *sz_arg, casadi_int*
   if (sz_arg) *sz_arg = 56*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 14404*sizeof(casadi_real);
+  if (sz_w) *sz_w = 14411*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1440, w1, *w3=w+1603;
+  casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -114789,9 +115472,9 @@ static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1856, w1, *w3=w+2019;
+  casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -114822,9 +115505,9 @@ static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_8:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2272, w1, *w3=w+2435;
+  casadi_real **res1=res+1, *w0=w+2277, w1, *w3=w+2440;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -114861,9 +115544,9 @@ static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_19:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_19:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2688, w1, *w3=w+2851;
+  casadi_real **res1=res+1, *w0=w+2694, w1, *w3=w+2857;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -114918,11 +115601,11 @@ static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* sample_rk4_20:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_rk4_20:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+3104, *w01=w+3267, w02, w03, *w04=w+3277, w05, w08, *w10=w+3287, *w11=w+3419, *w12=w+3429;
-  casadi_real *w13=w+3561, *w14=w+3742, *w15=w+3752, w16, *w17=w+3762, w18, w19, *w20=w+3772, *w21=w+3782, *w22=w+3792;
+  casadi_real **res1=res+2, *rr, *w00=w+3111, *w01=w+3274, w02, w03, *w04=w+3284, w05, w08, *w10=w+3294, *w11=w+3426, *w12=w+3436;
+  casadi_real *w13=w+3568, *w14=w+3749, *w15=w+3759, w16, *w17=w+3769, w18, w19, *w20=w+3779, *w21=w+3789, *w22=w+3799;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -115105,15 +115788,15 @@ static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* chunk_rk4_20:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_rk4_20:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+4071, *w01=w+4234, w02, w03, *w04=w+4244, w05, w08, *w10=w+4254, *w11=w+4386, *w12=w+4396;
-  casadi_real *w13=w+4528, *w14=w+4709, *w15=w+4719, w16, *w17=w+4729, w18, w19, *w20=w+4739, *w21=w+4749, *w22=w+4759, *w23=w+4922, *w24=w+5124;
-  casadi_real *w25=w+5326, *w26=w+5528, *w27=w+5730, *w28=w+5932, *w29=w+6134, *w30=w+6336, *w31=w+6538, *w32=w+6740, *w33=w+6942, *w34=w+7144, *w35=w+7346, *w36=w+7548;
-  casadi_real *w37=w+7750, *w38=w+7952, *w39=w+8154, *w40=w+8356, *w41=w+8558, *w42=w+8760, *w43=w+8962, *w44=w+9164, *w45=w+9366, *w46=w+9568, *w47=w+9770, *w48=w+9972;
-  casadi_real *w49=w+10174, *w50=w+10376, *w51=w+10578, *w52=w+10780, *w53=w+10982, *w54=w+11184, *w55=w+11386, *w56=w+11588, *w57=w+11790, *w58=w+11992, *w59=w+12194, *w60=w+12396;
-  casadi_real *w61=w+12598, *w62=w+12800, *w63=w+13002, *w64=w+13204, *w65=w+13406, *w66=w+13608, *w67=w+13810, *w68=w+14012, *w69=w+14214, *w70=w+14416, *w71=w+14618;
+  casadi_real **res1=res+2, *rr, *w00=w+4079, *w01=w+4242, w02, w03, *w04=w+4252, w05, w08, *w10=w+4262, *w11=w+4394, *w12=w+4404;
+  casadi_real *w13=w+4536, *w14=w+4717, *w15=w+4727, w16, *w17=w+4737, w18, w19, *w20=w+4747, *w21=w+4757, *w22=w+4767, *w23=w+4930, *w24=w+5132;
+  casadi_real *w25=w+5334, *w26=w+5536, *w27=w+5738, *w28=w+5940, *w29=w+6142, *w30=w+6344, *w31=w+6546, *w32=w+6748, *w33=w+6950, *w34=w+7152, *w35=w+7354, *w36=w+7556;
+  casadi_real *w37=w+7758, *w38=w+7960, *w39=w+8162, *w40=w+8364, *w41=w+8566, *w42=w+8768, *w43=w+8970, *w44=w+9172, *w45=w+9374, *w46=w+9576, *w47=w+9778, *w48=w+9980;
+  casadi_real *w49=w+10182, *w50=w+10384, *w51=w+10586, *w52=w+10788, *w53=w+10990, *w54=w+11192, *w55=w+11394, *w56=w+11596, *w57=w+11798, *w58=w+12000, *w59=w+12202, *w60=w+12404;
+  casadi_real *w61=w+12606, *w62=w+12808, *w63=w+13010, *w64=w+13212, *w65=w+13414, *w66=w+13616, *w67=w+13818, *w68=w+14020, *w69=w+14222, *w70=w+14424, *w71=w+14626;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -115802,7 +116485,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_20_work(casadi_int *sz_arg, casadi_int* sz_re
   if (sz_arg) *sz_arg = 59;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 14820;
+  if (sz_w) *sz_w = 14828;
   return 0;
 }
 
@@ -115810,13 +116493,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_20_work_bytes(casadi_int *sz_arg, casadi_int*
   if (sz_arg) *sz_arg = 59*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 14820*sizeof(casadi_real);
+  if (sz_w) *sz_w = 14828*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1440, w1, *w3=w+1603;
+  casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -115841,9 +116524,9 @@ static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1856, w1, *w3=w+2019;
+  casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -115874,9 +116557,9 @@ static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_8:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2272, w1, *w3=w+2435;
+  casadi_real **res1=res+1, *w0=w+2277, w1, *w3=w+2440;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -115913,9 +116596,9 @@ static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_16:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2688, w1, *w3=w+2851;
+  casadi_real **res1=res+1, *w0=w+2694, w1, *w3=w+2857;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -115958,9 +116641,9 @@ static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_49:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_49:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3104, w1, *w3=w+3267;
+  casadi_real **res1=res+1, *w0=w+3111, w1, *w3=w+3274;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -116021,11 +116704,11 @@ static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* sample_rk4_50:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_rk4_50:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+3520, *w01=w+3683, w02, w03, *w04=w+3693, w05, w08, *w10=w+3703, *w11=w+3835, *w12=w+3845;
-  casadi_real *w13=w+3977, *w14=w+4158, *w15=w+4168, w16, *w17=w+4178, w18, w19, *w20=w+4188, *w21=w+4198, *w22=w+4208;
+  casadi_real **res1=res+2, *rr, *w00=w+3528, *w01=w+3691, w02, w03, *w04=w+3701, w05, w08, *w10=w+3711, *w11=w+3843, *w12=w+3853;
+  casadi_real *w13=w+3985, *w14=w+4166, *w15=w+4176, w16, *w17=w+4186, w18, w19, *w20=w+4196, *w21=w+4206, *w22=w+4216;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -116208,15 +116891,15 @@ static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* chunk_rk4_50:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_rk4_50:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+4487, *w01=w+4650, w02, w03, *w04=w+4660, w05, w08, *w10=w+4670, *w11=w+4802, *w12=w+4812;
-  casadi_real *w13=w+4944, *w14=w+5125, *w15=w+5135, w16, *w17=w+5145, w18, w19, *w20=w+5155, *w21=w+5165, *w22=w+5175, *w23=w+5338, *w24=w+5540;
-  casadi_real *w25=w+5742, *w26=w+5944, *w27=w+6146, *w28=w+6348, *w29=w+6550, *w30=w+6752, *w31=w+6954, *w32=w+7156, *w33=w+7358, *w34=w+7560, *w35=w+7762, *w36=w+7964;
-  casadi_real *w37=w+8166, *w38=w+8368, *w39=w+8570, *w40=w+8772, *w41=w+8974, *w42=w+9176, *w43=w+9378, *w44=w+9580, *w45=w+9782, *w46=w+9984, *w47=w+10186, *w48=w+10388;
-  casadi_real *w49=w+10590, *w50=w+10792, *w51=w+10994, *w52=w+11196, *w53=w+11398, *w54=w+11600, *w55=w+11802, *w56=w+12004, *w57=w+12206, *w58=w+12408, *w59=w+12610, *w60=w+12812;
-  casadi_real *w61=w+13014, *w62=w+13216, *w63=w+13418, *w64=w+13620, *w65=w+13822, *w66=w+14024, *w67=w+14226, *w68=w+14428, *w69=w+14630, *w70=w+14832, *w71=w+15034;
+  casadi_real **res1=res+2, *rr, *w00=w+4496, *w01=w+4659, w02, w03, *w04=w+4669, w05, w08, *w10=w+4679, *w11=w+4811, *w12=w+4821;
+  casadi_real *w13=w+4953, *w14=w+5134, *w15=w+5144, w16, *w17=w+5154, w18, w19, *w20=w+5164, *w21=w+5174, *w22=w+5184, *w23=w+5347, *w24=w+5549;
+  casadi_real *w25=w+5751, *w26=w+5953, *w27=w+6155, *w28=w+6357, *w29=w+6559, *w30=w+6761, *w31=w+6963, *w32=w+7165, *w33=w+7367, *w34=w+7569, *w35=w+7771, *w36=w+7973;
+  casadi_real *w37=w+8175, *w38=w+8377, *w39=w+8579, *w40=w+8781, *w41=w+8983, *w42=w+9185, *w43=w+9387, *w44=w+9589, *w45=w+9791, *w46=w+9993, *w47=w+10195, *w48=w+10397;
+  casadi_real *w49=w+10599, *w50=w+10801, *w51=w+11003, *w52=w+11205, *w53=w+11407, *w54=w+11609, *w55=w+11811, *w56=w+12013, *w57=w+12215, *w58=w+12417, *w59=w+12619, *w60=w+12821;
+  casadi_real *w61=w+13023, *w62=w+13225, *w63=w+13427, *w64=w+13629, *w65=w+13831, *w66=w+14033, *w67=w+14235, *w68=w+14437, *w69=w+14639, *w70=w+14841, *w71=w+15043;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -116905,7 +117588,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_50_work(casadi_int *sz_arg, casadi_int* sz_re
   if (sz_arg) *sz_arg = 62;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 15236;
+  if (sz_w) *sz_w = 15245;
   return 0;
 }
 
@@ -116913,13 +117596,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_50_work_bytes(casadi_int *sz_arg, casadi_int*
   if (sz_arg) *sz_arg = 62*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 15236*sizeof(casadi_real);
+  if (sz_w) *sz_w = 15245*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1440, w1, *w3=w+1603;
+  casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -116944,9 +117627,9 @@ static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1856, w1, *w3=w+2019;
+  casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -116977,9 +117660,9 @@ static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_8:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2272, w1, *w3=w+2435;
+  casadi_real **res1=res+1, *w0=w+2277, w1, *w3=w+2440;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -117016,9 +117699,9 @@ static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_16:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2688, w1, *w3=w+2851;
+  casadi_real **res1=res+1, *w0=w+2694, w1, *w3=w+2857;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -117061,9 +117744,9 @@ static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_32:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_32:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f120(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3104, w1, *w3=w+3267;
+  casadi_real **res1=res+1, *w0=w+3111, w1, *w3=w+3274;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -117112,9 +117795,9 @@ static int casadi_f120(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_99:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_99:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3520, w1, *w3=w+3683;
+  casadi_real **res1=res+1, *w0=w+3528, w1, *w3=w+3691;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -117187,11 +117870,11 @@ static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* sample_rk4_100:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_rk4_100:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+3936, *w01=w+4099, w02, w03, *w04=w+4109, w05, w08, *w10=w+4119, *w11=w+4251, *w12=w+4261;
-  casadi_real *w13=w+4393, *w14=w+4574, *w15=w+4584, w16, *w17=w+4594, w18, w19, *w20=w+4604, *w21=w+4614, *w22=w+4624;
+  casadi_real **res1=res+2, *rr, *w00=w+3945, *w01=w+4108, w02, w03, *w04=w+4118, w05, w08, *w10=w+4128, *w11=w+4260, *w12=w+4270;
+  casadi_real *w13=w+4402, *w14=w+4583, *w15=w+4593, w16, *w17=w+4603, w18, w19, *w20=w+4613, *w21=w+4623, *w22=w+4633;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -117374,15 +118057,15 @@ static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* chunk_rk4_100:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_rk4_100:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+4903, *w01=w+5066, w02, w03, *w04=w+5076, w05, w08, *w10=w+5086, *w11=w+5218, *w12=w+5228;
-  casadi_real *w13=w+5360, *w14=w+5541, *w15=w+5551, w16, *w17=w+5561, w18, w19, *w20=w+5571, *w21=w+5581, *w22=w+5591, *w23=w+5754, *w24=w+5956;
-  casadi_real *w25=w+6158, *w26=w+6360, *w27=w+6562, *w28=w+6764, *w29=w+6966, *w30=w+7168, *w31=w+7370, *w32=w+7572, *w33=w+7774, *w34=w+7976, *w35=w+8178, *w36=w+8380;
-  casadi_real *w37=w+8582, *w38=w+8784, *w39=w+8986, *w40=w+9188, *w41=w+9390, *w42=w+9592, *w43=w+9794, *w44=w+9996, *w45=w+10198, *w46=w+10400, *w47=w+10602, *w48=w+10804;
-  casadi_real *w49=w+11006, *w50=w+11208, *w51=w+11410, *w52=w+11612, *w53=w+11814, *w54=w+12016, *w55=w+12218, *w56=w+12420, *w57=w+12622, *w58=w+12824, *w59=w+13026, *w60=w+13228;
-  casadi_real *w61=w+13430, *w62=w+13632, *w63=w+13834, *w64=w+14036, *w65=w+14238, *w66=w+14440, *w67=w+14642, *w68=w+14844, *w69=w+15046, *w70=w+15248, *w71=w+15450;
+  casadi_real **res1=res+2, *rr, *w00=w+4913, *w01=w+5076, w02, w03, *w04=w+5086, w05, w08, *w10=w+5096, *w11=w+5228, *w12=w+5238;
+  casadi_real *w13=w+5370, *w14=w+5551, *w15=w+5561, w16, *w17=w+5571, w18, w19, *w20=w+5581, *w21=w+5591, *w22=w+5601, *w23=w+5764, *w24=w+5966;
+  casadi_real *w25=w+6168, *w26=w+6370, *w27=w+6572, *w28=w+6774, *w29=w+6976, *w30=w+7178, *w31=w+7380, *w32=w+7582, *w33=w+7784, *w34=w+7986, *w35=w+8188, *w36=w+8390;
+  casadi_real *w37=w+8592, *w38=w+8794, *w39=w+8996, *w40=w+9198, *w41=w+9400, *w42=w+9602, *w43=w+9804, *w44=w+10006, *w45=w+10208, *w46=w+10410, *w47=w+10612, *w48=w+10814;
+  casadi_real *w49=w+11016, *w50=w+11218, *w51=w+11420, *w52=w+11622, *w53=w+11824, *w54=w+12026, *w55=w+12228, *w56=w+12430, *w57=w+12632, *w58=w+12834, *w59=w+13036, *w60=w+13238;
+  casadi_real *w61=w+13440, *w62=w+13642, *w63=w+13844, *w64=w+14046, *w65=w+14248, *w66=w+14450, *w67=w+14652, *w68=w+14854, *w69=w+15056, *w70=w+15258, *w71=w+15460;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -118071,7 +118754,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_100_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 65;
   if (sz_res) *sz_res = 21;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 15652;
+  if (sz_w) *sz_w = 15662;
   return 0;
 }
 
@@ -118079,13 +118762,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_100_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 65*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 21*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 15652*sizeof(casadi_real);
+  if (sz_w) *sz_w = 15662*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f124(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1440, w1, *w3=w+1603;
+  casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -118110,9 +118793,9 @@ static int casadi_f124(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f125(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1856, w1, *w3=w+2019;
+  casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -118143,9 +118826,9 @@ static int casadi_f125(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_8:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f126(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2272, w1, *w3=w+2435;
+  casadi_real **res1=res+1, *w0=w+2277, w1, *w3=w+2440;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -118182,9 +118865,9 @@ static int casadi_f126(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_16:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f127(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2688, w1, *w3=w+2851;
+  casadi_real **res1=res+1, *w0=w+2694, w1, *w3=w+2857;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -118227,9 +118910,9 @@ static int casadi_f127(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_32:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_32:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3104, w1, *w3=w+3267;
+  casadi_real **res1=res+1, *w0=w+3111, w1, *w3=w+3274;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -118278,9 +118961,9 @@ static int casadi_f128(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_64:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_64:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f129(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3520, w1, *w3=w+3683;
+  casadi_real **res1=res+1, *w0=w+3528, w1, *w3=w+3691;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -118335,9 +119018,9 @@ static int casadi_f129(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_199:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_199:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f123(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3936, w1, *w3=w+4099;
+  casadi_real **res1=res+1, *w0=w+3945, w1, *w3=w+4108;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -118422,11 +119105,11 @@ static int casadi_f123(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* sample_rk4_200:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_rk4_200:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f130(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+4352, *w01=w+4515, w02, w03, *w04=w+4525, w05, w08, *w10=w+4535, *w11=w+4667, *w12=w+4677;
-  casadi_real *w13=w+4809, *w14=w+4990, *w15=w+5000, w16, *w17=w+5010, w18, w19, *w20=w+5020, *w21=w+5030, *w22=w+5040;
+  casadi_real **res1=res+2, *rr, *w00=w+4362, *w01=w+4525, w02, w03, *w04=w+4535, w05, w08, *w10=w+4545, *w11=w+4677, *w12=w+4687;
+  casadi_real *w13=w+4819, *w14=w+5000, *w15=w+5010, w16, *w17=w+5020, w18, w19, *w20=w+5030, *w21=w+5040, *w22=w+5050;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -118609,15 +119292,15 @@ static int casadi_f130(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* chunk_rk4_200:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_rk4_200:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f122(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+5319, *w01=w+5482, w02, w03, *w04=w+5492, w05, w08, *w10=w+5502, *w11=w+5634, *w12=w+5644;
-  casadi_real *w13=w+5776, *w14=w+5957, *w15=w+5967, w16, *w17=w+5977, w18, w19, *w20=w+5987, *w21=w+5997, *w22=w+6007, *w23=w+6170, *w24=w+6372;
-  casadi_real *w25=w+6574, *w26=w+6776, *w27=w+6978, *w28=w+7180, *w29=w+7382, *w30=w+7584, *w31=w+7786, *w32=w+7988, *w33=w+8190, *w34=w+8392, *w35=w+8594, *w36=w+8796;
-  casadi_real *w37=w+8998, *w38=w+9200, *w39=w+9402, *w40=w+9604, *w41=w+9806, *w42=w+10008, *w43=w+10210, *w44=w+10412, *w45=w+10614, *w46=w+10816, *w47=w+11018, *w48=w+11220;
-  casadi_real *w49=w+11422, *w50=w+11624, *w51=w+11826, *w52=w+12028, *w53=w+12230, *w54=w+12432, *w55=w+12634, *w56=w+12836, *w57=w+13038, *w58=w+13240, *w59=w+13442, *w60=w+13644;
-  casadi_real *w61=w+13846, *w62=w+14048, *w63=w+14250, *w64=w+14452, *w65=w+14654, *w66=w+14856, *w67=w+15058, *w68=w+15260, *w69=w+15462, *w70=w+15664, *w71=w+15866;
+  casadi_real **res1=res+2, *rr, *w00=w+5330, *w01=w+5493, w02, w03, *w04=w+5503, w05, w08, *w10=w+5513, *w11=w+5645, *w12=w+5655;
+  casadi_real *w13=w+5787, *w14=w+5968, *w15=w+5978, w16, *w17=w+5988, w18, w19, *w20=w+5998, *w21=w+6008, *w22=w+6018, *w23=w+6181, *w24=w+6383;
+  casadi_real *w25=w+6585, *w26=w+6787, *w27=w+6989, *w28=w+7191, *w29=w+7393, *w30=w+7595, *w31=w+7797, *w32=w+7999, *w33=w+8201, *w34=w+8403, *w35=w+8605, *w36=w+8807;
+  casadi_real *w37=w+9009, *w38=w+9211, *w39=w+9413, *w40=w+9615, *w41=w+9817, *w42=w+10019, *w43=w+10221, *w44=w+10423, *w45=w+10625, *w46=w+10827, *w47=w+11029, *w48=w+11231;
+  casadi_real *w49=w+11433, *w50=w+11635, *w51=w+11837, *w52=w+12039, *w53=w+12241, *w54=w+12443, *w55=w+12645, *w56=w+12847, *w57=w+13049, *w58=w+13251, *w59=w+13453, *w60=w+13655;
+  casadi_real *w61=w+13857, *w62=w+14059, *w63=w+14261, *w64=w+14463, *w65=w+14665, *w66=w+14867, *w67=w+15069, *w68=w+15271, *w69=w+15473, *w70=w+15675, *w71=w+15877;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -119306,7 +119989,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_200_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 68;
   if (sz_res) *sz_res = 22;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 16068;
+  if (sz_w) *sz_w = 16079;
   return 0;
 }
 
@@ -119314,13 +119997,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_200_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 68*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 22*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 16068*sizeof(casadi_real);
+  if (sz_w) *sz_w = 16079*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f133(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1440, w1, *w3=w+1603;
+  casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -119345,9 +120028,9 @@ static int casadi_f133(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_4:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f134(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1856, w1, *w3=w+2019;
+  casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -119378,9 +120061,9 @@ static int casadi_f134(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_8:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f135(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2272, w1, *w3=w+2435;
+  casadi_real **res1=res+1, *w0=w+2277, w1, *w3=w+2440;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -119417,9 +120100,9 @@ static int casadi_f135(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_16:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+2688, w1, *w3=w+2851;
+  casadi_real **res1=res+1, *w0=w+2694, w1, *w3=w+2857;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -119462,9 +120145,9 @@ static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_32:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_32:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3104, w1, *w3=w+3267;
+  casadi_real **res1=res+1, *w0=w+3111, w1, *w3=w+3274;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -119513,9 +120196,9 @@ static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_64:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_64:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f138(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3520, w1, *w3=w+3683;
+  casadi_real **res1=res+1, *w0=w+3528, w1, *w3=w+3691;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -119570,9 +120253,9 @@ static int casadi_f138(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_128:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_128:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f139(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+3936, w1, *w3=w+4099;
+  casadi_real **res1=res+1, *w0=w+3945, w1, *w3=w+4108;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -119633,9 +120316,9 @@ static int casadi_f139(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_499:(carry[163],dt,parameters[89])->(carry_next[163]) */
+/* steps_rk4_499:(carry[163],dt,parameters[90])->(carry_next[163]) */
 static int casadi_f132(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+4352, w1, *w3=w+4515;
+  casadi_real **res1=res+1, *w0=w+4362, w1, *w3=w+4525;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -119738,11 +120421,11 @@ static int casadi_f132(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* sample_rk4_500:(carry[163],dt,parameters[89])->(carry_next[163],row[202]) */
+/* sample_rk4_500:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+4768, *w01=w+4931, w02, w03, *w04=w+4941, w05, w08, *w10=w+4951, *w11=w+5083, *w12=w+5093;
-  casadi_real *w13=w+5225, *w14=w+5406, *w15=w+5416, w16, *w17=w+5426, w18, w19, *w20=w+5436, *w21=w+5446, *w22=w+5456;
+  casadi_real **res1=res+2, *rr, *w00=w+4779, *w01=w+4942, w02, w03, *w04=w+4952, w05, w08, *w10=w+4962, *w11=w+5094, *w12=w+5104;
+  casadi_real *w13=w+5236, *w14=w+5417, *w15=w+5427, w16, *w17=w+5437, w18, w19, *w20=w+5447, *w21=w+5457, *w22=w+5467;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -119925,15 +120608,15 @@ static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* chunk_rk4_500:(carry[163],dt,parameters[89])->(carry_end[163],samples[202x50]) */
+/* chunk_rk4_500:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
 static int casadi_f131(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+5735, *w01=w+5898, w02, w03, *w04=w+5908, w05, w08, *w10=w+5918, *w11=w+6050, *w12=w+6060;
-  casadi_real *w13=w+6192, *w14=w+6373, *w15=w+6383, w16, *w17=w+6393, w18, w19, *w20=w+6403, *w21=w+6413, *w22=w+6423, *w23=w+6586, *w24=w+6788;
-  casadi_real *w25=w+6990, *w26=w+7192, *w27=w+7394, *w28=w+7596, *w29=w+7798, *w30=w+8000, *w31=w+8202, *w32=w+8404, *w33=w+8606, *w34=w+8808, *w35=w+9010, *w36=w+9212;
-  casadi_real *w37=w+9414, *w38=w+9616, *w39=w+9818, *w40=w+10020, *w41=w+10222, *w42=w+10424, *w43=w+10626, *w44=w+10828, *w45=w+11030, *w46=w+11232, *w47=w+11434, *w48=w+11636;
-  casadi_real *w49=w+11838, *w50=w+12040, *w51=w+12242, *w52=w+12444, *w53=w+12646, *w54=w+12848, *w55=w+13050, *w56=w+13252, *w57=w+13454, *w58=w+13656, *w59=w+13858, *w60=w+14060;
-  casadi_real *w61=w+14262, *w62=w+14464, *w63=w+14666, *w64=w+14868, *w65=w+15070, *w66=w+15272, *w67=w+15474, *w68=w+15676, *w69=w+15878, *w70=w+16080, *w71=w+16282;
+  casadi_real **res1=res+2, *rr, *w00=w+5747, *w01=w+5910, w02, w03, *w04=w+5920, w05, w08, *w10=w+5930, *w11=w+6062, *w12=w+6072;
+  casadi_real *w13=w+6204, *w14=w+6385, *w15=w+6395, w16, *w17=w+6405, w18, w19, *w20=w+6415, *w21=w+6425, *w22=w+6435, *w23=w+6598, *w24=w+6800;
+  casadi_real *w25=w+7002, *w26=w+7204, *w27=w+7406, *w28=w+7608, *w29=w+7810, *w30=w+8012, *w31=w+8214, *w32=w+8416, *w33=w+8618, *w34=w+8820, *w35=w+9022, *w36=w+9224;
+  casadi_real *w37=w+9426, *w38=w+9628, *w39=w+9830, *w40=w+10032, *w41=w+10234, *w42=w+10436, *w43=w+10638, *w44=w+10840, *w45=w+11042, *w46=w+11244, *w47=w+11446, *w48=w+11648;
+  casadi_real *w49=w+11850, *w50=w+12052, *w51=w+12254, *w52=w+12456, *w53=w+12658, *w54=w+12860, *w55=w+13062, *w56=w+13264, *w57=w+13466, *w58=w+13668, *w59=w+13870, *w60=w+14072;
+  casadi_real *w61=w+14274, *w62=w+14476, *w63=w+14678, *w64=w+14880, *w65=w+15082, *w66=w+15284, *w67=w+15486, *w68=w+15688, *w69=w+15890, *w70=w+16092, *w71=w+16294;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -120622,7 +121305,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_500_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 71;
   if (sz_res) *sz_res = 23;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 16484;
+  if (sz_w) *sz_w = 16496;
   return 0;
 }
 
@@ -120630,7 +121313,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_500_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 71*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 23*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 16484*sizeof(casadi_real);
+  if (sz_w) *sz_w = 16496*sizeof(casadi_real);
   return 0;
 }
 

@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest ba9bd10e38594ca39a5c9b529ab6060f58670ca530d29d6b00d9e7558cc176b7, CasADi 3.8.2
+ * symbolic source digest 5ac008eb58e8436cccd99afab022e3e2e3aca070f75b47563c1594930b73795b, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
@@ -79,6 +79,7 @@
  *    62 gear_back_profile_error_amplitude [m]
  *    63 gear_back_profile_error_phase [rad]
  *    64 gravitational_acceleration [m/s^2]
+ *   then the excitation table (if any) and the time step [s] (manifest parameter_vector)
  * outputs y (offset, size):
  *     0   1 bearing_force_x_ndb [N]
  *     1   1 bearing_force_z_ndb [N]
@@ -123,7 +124,7 @@
  *       delta_rot = |(X_rm + e sin psi, Z_rm + e cos psi)|, F_c = M_rot omega^2 delta_rot along it (paper Eqs. 14-15); T_g = M g delta_rot sin psi (Eq. 16); with its force Jacobian
  *   film_thickness(roller_load[1, 1], inner_ring_speed[1, 1], roller_diameter[1, 1], pitch_diameter[1, 1], roller_length[1, 1], roller_mass[1, 1], bearing_youngs_modulus[1, 1], bearing_poisson_ratio[1, 1], lubricant_viscosity[1, 1], lubricant_pressure_viscosity[1, 1]) -> (film_thickness_inner[1, 1], film_thickness_outer[1, 1], entrainment_speed[1, 1])
  *       EHL central film thickness h_c = 3.533 l^0.13 R^0.43 alpha^0.54 (eta0 u)^0.7 / (E'^0.03 Q^0.13) (paper Eq. 12 = 4/3 Dowson-Higginson minimum), u = (d_m/4)(1 - gamma^2)|omega_i|; outer contact load N_i + m_r omega_c^2 d_m/2 (paper Eq. 22)
- *   mesh_force(pinion_displacement_x[1, 1], pinion_displacement_z[1, 1], pinion_velocity_x[1, 1], pinion_velocity_z[1, 1], rotational_transmission_error[1, 1], rotational_transmission_error_rate[1, 1], rotor_speed[1, 1], time[1, 1], series_compliance[1, 1], pinion_teeth[1, 1], pressure_angle[1, 1], mesh_stiffness_single_pair[1, 1], mesh_stiffness_double_pair[1, 1], contact_ratio[1, 1], mesh_damping[1, 1], gear_half_backlash[1, 1], mesh_phase[1, 1], gear_assembly_error[1, 1], gear_profile_error_amplitude[1, 1], gear_profile_error_phase[1, 1], gear_back_profile_error_amplitude[1, 1], gear_back_profile_error_phase[1, 1]) -> (mesh_force[1, 1], force_x[1, 1], force_z[1, 1], mesh_stiffness[1, 1], transmission_error[1, 1], potential_energy[1, 1], contact_stiffness[1, 1])
+ *   mesh_force(pinion_displacement_x[1, 1], pinion_displacement_z[1, 1], pinion_velocity_x[1, 1], pinion_velocity_z[1, 1], rotational_transmission_error[1, 1], rotational_transmission_error_rate[1, 1], rotor_speed[1, 1], time[1, 1], time_step[1, 1], series_compliance[1, 1], pinion_teeth[1, 1], pressure_angle[1, 1], mesh_stiffness_single_pair[1, 1], mesh_stiffness_double_pair[1, 1], contact_ratio[1, 1], mesh_damping[1, 1], gear_half_backlash[1, 1], mesh_phase[1, 1], gear_assembly_error[1, 1], gear_profile_error_amplitude[1, 1], gear_profile_error_phase[1, 1], gear_back_profile_error_amplitude[1, 1], gear_back_profile_error_phase[1, 1]) -> (mesh_force[1, 1], force_x[1, 1], force_z[1, 1], mesh_stiffness[1, 1], transmission_error[1, 1], potential_energy[1, 1], contact_stiffness[1, 1])
  *       Gear mesh, two flanks (paper Eq. 21, i = 1): forward approach s_f = s_rot + n_f.(r_p - r_g), n_f = (sin a, -cos a); back approach -(s_rot + n_b.(r_p - r_g)), n_b = (-sin a, -cos a); flank deflection max(approach - b0 - e(t), 0), e = e_a + e_p sin(omega_m t + phi); F = k_s d + C_m d_dot in contact, k_s = k(t)/(1 + k(t) c_s); mesh_force = F_f - F_b; force on pinion -F_f n_f + F_b n_b
  *   mesh_stiffness(time[1, 1], rotor_speed[1, 1], pinion_teeth[1, 1], mesh_phase[1, 1], mesh_stiffness_mean[1, 1], mesh_stiffness_cos_1[1, 1], mesh_stiffness_cos_2[1, 1], mesh_stiffness_cos_3[1, 1], mesh_stiffness_cos_4[1, 1], mesh_stiffness_cos_5[1, 1], mesh_stiffness_cos_6[1, 1], mesh_stiffness_cos_7[1, 1], mesh_stiffness_cos_8[1, 1], mesh_stiffness_cos_9[1, 1], mesh_stiffness_cos_10[1, 1], mesh_stiffness_sin_1[1, 1], mesh_stiffness_sin_2[1, 1], mesh_stiffness_sin_3[1, 1], mesh_stiffness_sin_4[1, 1], mesh_stiffness_sin_5[1, 1], mesh_stiffness_sin_6[1, 1], mesh_stiffness_sin_7[1, 1], mesh_stiffness_sin_8[1, 1], mesh_stiffness_sin_9[1, 1], mesh_stiffness_sin_10[1, 1]) -> (mesh_stiffness[1, 1])
  *       k(t) = k0 + sum_(n=1..10) a_n cos(2 pi n phi) + b_n sin(2 pi n phi), phi = z_p omega t / (2 pi) + mesh_phase; coefficients from the potential-energy mesh cycle
@@ -135,17 +136,17 @@
  *       Elastic shaft, simply supported at the NDB (y = 0) and DB (y = L1), pinion on the overhang: per plane w_r = alpha_rr F_r + alpha_rm F_m, w_p = alpha_mr F_r + alpha_mm F_m with alpha_rr = a^2 (L1-a)^2/(3EI L1), alpha_mm = c^2 (L1+c)/(3EI), alpha_rm = alpha_mr = -a c (L1^2-a^2)/(6EI L1), I = pi d^4/64, derived from EI w'' = M(y); bearing forces on the shaft -[F_r (L1-a) - F_m c]/L1 (NDB), -[F_r a + F_m (L1+c)]/L1 (DB) (paper Eqs. 1-3; Roark Table 8.1, Gere App. G)
  *   ump(eccentricity_x[1, 1], eccentricity_z[1, 1], time[1, 1], rotor_speed[1, 1], air_gap[1, 1], rotor_radius[1, 1], rotor_core_length[1, 1], mmf_amplitude[1, 1], mmf_phase[1, 1], vacuum_permeability[1, 1]) -> (force_x[1, 1], force_z[1, 1], f1[1, 1], f3c[1, 1], f3s[1, 1], f4c[1, 1], f4s[1, 1], d_force_x_d_eccentricity_x[1, 1], d_force_x_d_eccentricity_z[1, 1], d_force_z_d_eccentricity_x[1, 1], d_force_z_d_eccentricity_z[1, 1])
  *       UMP of a 2-pole-pair motor, paper Eqs. 17-18 (force_z = Eq. 17, force_x = Eq. 18, gamma from +z towards +x), f1 = pi R L F_j^2 C_1/(4 mu0), f3/f4 = pi R L F_j^2 C_3/C_5 (cos 2phi, sin 2phi)/(8 mu0), C_k from the permeance series truncated at N = 10, omega_e = p omega_rot (Guo, Chu & Chen 2002); with its force Jacobian
- *   acceleration(q[10, 1], q_dot[10, 1], time[1, 1], parameters[65, 1]) -> (q_ddot[10, 1])
+ *   acceleration(q[10, 1], q_dot[10, 1], time[1, 1], parameters[66, 1]) -> (q_ddot[10, 1])
  *       q_ddot = M^-1 Q(q, q_dot, time, parameters): the equations of motion
- *   outputs(q[10, 1], q_dot[10, 1], time[1, 1], parameters[65, 1]) -> (y[114, 1])
+ *   outputs(q[10, 1], q_dot[10, 1], time[1, 1], parameters[66, 1]) -> (y[114, 1])
  *       y(q, q_dot, time, parameters): stacked outputs, layout in manifest 'outputs'
- *   step_zhai(carry[31, 1], dt[1, 1], parameters[65, 1]) -> (carry_next[31, 1])
+ *   step_zhai(carry[31, 1], dt[1, 1], parameters[66, 1]) -> (carry_next[31, 1])
  *       One step of Zhai's explicit two-step method on carry [q; q_dot; a_prev; step_count; solver_memory]
- *   step_rk4(carry[31, 1], dt[1, 1], parameters[65, 1]) -> (carry_next[31, 1])
+ *   step_rk4(carry[31, 1], dt[1, 1], parameters[66, 1]) -> (carry_next[31, 1])
  *       One classical Runge-Kutta step on carry [q; q_dot; a_prev; step_count; solver_memory]
- *   chunk_zhai_1(carry[31, 1], dt[1, 1], parameters[65, 1]) -> (carry_end[31, 1], samples[135, 50])
+ *   chunk_zhai_1(carry[31, 1], dt[1, 1], parameters[66, 1]) -> (carry_end[31, 1], samples[135, 50])
  *       50 samples of 1 zhai steps each, each sample taken at the start of its steps (rows: the carry's state, then every 1 steps)
- *   chunk_rk4_1(carry[31, 1], dt[1, 1], parameters[65, 1]) -> (carry_end[31, 1], samples[135, 50])
+ *   chunk_rk4_1(carry[31, 1], dt[1, 1], parameters[66, 1]) -> (carry_end[31, 1], samples[135, 50])
  *       50 samples of 1 rk4 steps each, each sample taken at the start of its steps (rows: the carry's state, then every 1 steps)
  *   chunk_<method>_<d> for every d in the manifest: same signature as chunk_<method>_1
  *   not compiled (serialized only): mechanical_energy, steady_velocity, excitation_positions; derived at load time: acceleration_jacobian
@@ -304,6 +305,7 @@ extern "C" {
 #define casadi_f99 CASADI_PREFIX(f99)
 #define casadi_fabs CASADI_PREFIX(fabs)
 #define casadi_fmax CASADI_PREFIX(fmax)
+#define casadi_fmin CASADI_PREFIX(fmin)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s2 CASADI_PREFIX(s2)
@@ -350,6 +352,15 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
+casadi_real casadi_fmin(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x<y ? x : y;
+#else
+  return fmin(x, y);
+#endif
+}
+
 casadi_real casadi_sign(casadi_real x) { return x<0 ? -1 : x>0 ? 1 : x;}
 
 void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
@@ -375,12 +386,12 @@ CASADI_SYMBOL_EXPORT int motor_rig_rigid_casadi_real_size(void) { return (int) s
 static const casadi_int casadi_s0[3] = {1, 1, 1};
 static const casadi_int casadi_s1[3] = {14, 1, 1};
 static const casadi_int casadi_s2[3] = {10, 1, 1};
-static const casadi_int casadi_s3[3] = {65, 1, 1};
+static const casadi_int casadi_s3[3] = {66, 1, 1};
 static const casadi_int casadi_s4[3] = {114, 1, 1};
 static const casadi_int casadi_s5[3] = {31, 1, 1};
 static const casadi_int casadi_s6[3] = {135, 50, 1};
 
-static const casadi_real casadi_zeros[65] = 
+static const casadi_real casadi_zeros[66] = 
   {0.};
 
 /* bearing_forces:(ring_displacement_x,ring_displacement_z,ring_velocity_x,ring_velocity_z,inner_ring_speed,time,radial_clearance,roller_diameter,pitch_diameter,roller_length,roller_mass,damping,palmgren_line_contact_coefficient)->(force_x,force_z,roller_load[14],roller_outer_load[14],roller_azimuth[14],potential_energy) */
@@ -1219,29 +1230,31 @@ CASADI_SYMBOL_EXPORT int film_thickness_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* mesh_force:(pinion_displacement_x,pinion_displacement_z,pinion_velocity_x,pinion_velocity_z,rotational_transmission_error,rotational_transmission_error_rate,rotor_speed,time,series_compliance,pinion_teeth,pressure_angle,mesh_stiffness_single_pair,mesh_stiffness_double_pair,contact_ratio,mesh_damping,gear_half_backlash,mesh_phase,gear_assembly_error,gear_profile_error_amplitude,gear_profile_error_phase,gear_back_profile_error_amplitude,gear_back_profile_error_phase)->(mesh_force,force_x,force_z,mesh_stiffness,transmission_error,potential_energy,contact_stiffness) */
+/* mesh_force:(pinion_displacement_x,pinion_displacement_z,pinion_velocity_x,pinion_velocity_z,rotational_transmission_error,rotational_transmission_error_rate,rotor_speed,time,time_step,series_compliance,pinion_teeth,pressure_angle,mesh_stiffness_single_pair,mesh_stiffness_double_pair,contact_ratio,mesh_damping,gear_half_backlash,mesh_phase,gear_assembly_error,gear_profile_error_amplitude,gear_profile_error_phase,gear_back_profile_error_amplitude,gear_back_profile_error_phase)->(mesh_force,force_x,force_z,mesh_stiffness,transmission_error,potential_energy,contact_stiffness) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44;
   a00=0.;
   a01=arg[4]? arg[4][0] : 0;
-  a02=arg[17]? arg[17][0] : 0;
+  a02=arg[18]? arg[18][0] : 0;
   a03=(a01-a02);
-  a04=arg[15]? arg[15][0] : 0;
+  a04=arg[16]? arg[16][0] : 0;
   a03=(a03-a04);
   a05=arg[0]? arg[0][0] : 0;
-  a06=arg[10]? arg[10][0] : 0;
+  a06=arg[11]? arg[11][0] : 0;
   a07=sin(a06);
   a05=(a05*a07);
   a03=(a03+a05);
-  a08=arg[18]? arg[18][0] : 0;
-  a09=arg[19]? arg[19][0] : 0;
-  a10=arg[9]? arg[9][0] : 0;
+  a08=arg[19]? arg[19][0] : 0;
+  a09=arg[20]? arg[20][0] : 0;
+  a10=arg[10]? arg[10][0] : 0;
   a11=arg[6]? arg[6][0] : 0;
   a12=(a10*a11);
   a13=arg[7]? arg[7][0] : 0;
-  a12=(a12*a13);
-  a09=(a09+a12);
+  a14=(a12*a13);
+  a09=(a09+a14);
   a09=sin(a09);
   a08=(a08*a09);
   a03=(a03-a08);
@@ -1251,99 +1264,224 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a03=(a03-a08);
   a03=casadi_fmax(a00,a03);
   a09=(a00<a03);
-  a14=arg[14]? arg[14][0] : 0;
-  a15=arg[5]? arg[5][0] : 0;
-  a16=arg[2]? arg[2][0] : 0;
-  a16=(a16*a07);
-  a17=(a15+a16);
-  a18=arg[3]? arg[3][0] : 0;
-  a18=(a18*a06);
-  a17=(a17-a18);
-  a17=(a14*a17);
-  a19=(a09?a17:0);
-  a20=1.;
-  a21=arg[16]? arg[16][0] : 0;
-  a22=(a20+a21);
-  a23=5.0000000000000000e-01;
-  a10=(a23*a10);
+  a15=arg[15]? arg[15][0] : 0;
+  a16=arg[5]? arg[5][0] : 0;
+  a17=arg[2]? arg[2][0] : 0;
+  a17=(a17*a07);
+  a18=(a16+a17);
+  a19=arg[3]? arg[3][0] : 0;
+  a19=(a19*a06);
+  a18=(a18-a19);
+  a18=(a15*a18);
+  a20=(a09?a18:0);
+  a21=arg[8]? arg[8][0] : 0;
+  a12=casadi_fabs(a12);
+  a22=(a21*a12);
+  a23=3.1415926535897931e+00;
+  a22=(a22/a23);
+  a22=(a00<a22);
+  a24=arg[12]? arg[12][0] : 0;
+  a25=arg[13]? arg[13][0] : 0;
+  a26=(a25-a24);
+  a27=(a13==a00);
+  a28=1.;
+  a29=-1.;
+  a30=arg[14]? arg[14][0] : 0;
+  a31=arg[17]? arg[17][0] : 0;
+  a32=(a30-a31);
+  a33=-5.0000000000000000e-01;
+  a34=(a33*a10);
+  a34=(a34*a11);
+  a34=(a34*a13);
+  a34=(a34/a23);
+  a32=(a32+a34);
+  a35=5.0000000000000000e-01;
+  a10=(a35*a10);
   a10=(a10*a11);
   a10=(a10*a13);
-  a13=3.1415926535897931e+00;
-  a10=(a10/a13);
-  a21=(a21+a10);
-  a21=floor(a21);
-  a22=(a22-a21);
-  a22=(a22+a10);
-  a10=arg[13]? arg[13][0] : 0;
-  a22=(a22<a10);
-  a10=arg[12]? arg[12][0] : 0;
-  a10=(a22?a10:0);
+  a10=(a10/a23);
+  a13=(a31+a10);
+  a13=floor(a13);
+  a32=(a32+a13);
+  a11=9.9999999999999998e-201;
+  a21=(a35*a21);
+  a21=(a21*a12);
+  a21=(a21/a23);
+  a11=casadi_fmax(a11,a21);
+  a11=casadi_fmin(a28,a11);
+  a32=(a32/a11);
+  a32=casadi_fmax(a29,a32);
+  a32=casadi_fmin(a28,a32);
+  a21=(2.*a32);
+  a23=casadi_fabs(a32);
+  a12=(a23*a32);
+  a21=(a21-a12);
+  a21=casadi_fmax(a00,a21);
+  a12=(a34-a31);
+  a12=(a12+a13);
+  a12=(a12/a11);
+  a12=casadi_fmax(a29,a12);
+  a12=casadi_fmin(a28,a12);
+  a36=(2.*a12);
+  a37=casadi_fabs(a12);
+  a38=(a37*a12);
+  a36=(a36-a38);
+  a36=casadi_fmax(a00,a36);
+  a38=(a28-a31);
+  a38=(a38+a34);
+  a38=(a38+a13);
+  a38=(a38/a11);
+  a38=casadi_fmax(a29,a38);
+  a38=casadi_fmin(a28,a38);
+  a39=(2.*a38);
+  a40=casadi_fabs(a38);
+  a41=(a40*a38);
+  a39=(a39-a41);
+  a39=casadi_fmax(a00,a39);
+  a36=(a36+a39);
+  a39=(a29-a31);
+  a39=(a39+a34);
+  a39=(a39+a13);
+  a39=(a39/a11);
+  a39=casadi_fmax(a29,a39);
+  a39=casadi_fmin(a28,a39);
+  a41=(2.*a39);
+  a42=casadi_fabs(a39);
+  a43=(a42*a39);
+  a41=(a41-a43);
+  a41=casadi_fmax(a00,a41);
+  a36=(a36+a41);
+  a21=(a21-a36);
+  a36=(a29+a30);
+  a36=(a36-a31);
+  a36=(a36+a34);
+  a36=(a36+a13);
+  a36=(a36/a11);
+  a36=casadi_fmax(a29,a36);
+  a36=casadi_fmin(a28,a36);
+  a41=(2.*a36);
+  a43=casadi_fabs(a36);
+  a44=(a43*a36);
+  a41=(a41-a44);
+  a41=casadi_fmax(a00,a41);
+  a21=(a21+a41);
+  a41=-2.;
+  a41=(a41+a30);
+  a41=(a41-a31);
+  a41=(a41+a34);
+  a41=(a41+a13);
+  a41=(a41/a11);
+  a29=casadi_fmax(a29,a41);
+  a29=casadi_fmin(a28,a29);
+  a41=(2.*a29);
+  a11=casadi_fabs(a29);
+  a34=(a11*a29);
+  a41=(a41-a34);
+  a41=casadi_fmax(a00,a41);
+  a21=(a21+a41);
+  a21=(a27?a21:0);
+  a27=(!a27);
+  a37=(a35*a37);
+  a37=(a37*a12);
+  a12=(a12+a38);
+  a12=(a12+a39);
+  a37=(a37-a12);
+  a40=(a35*a40);
+  a40=(a40*a38);
+  a37=(a37+a40);
+  a42=(a35*a42);
+  a42=(a42*a39);
+  a37=(a37+a42);
+  a23=(a33*a23);
+  a23=(a23*a32);
+  a37=(a37+a23);
+  a43=(a33*a43);
+  a43=(a43*a36);
+  a37=(a37+a43);
+  a33=(a33*a11);
+  a33=(a33*a29);
+  a37=(a37+a33);
+  a37=(a37+a32);
+  a37=(a37+a36);
+  a37=(a37+a29);
+  a27=(a27?a37:0);
+  a21=(a21+a27);
+  a26=(a26*a21);
+  a26=(a24+a26);
+  a26=(a22?a26:0);
   a22=(!a22);
-  a21=arg[11]? arg[11][0] : 0;
-  a22=(a22?a21:0);
-  a10=(a10+a22);
-  a22=(a03*a10);
-  a21=arg[8]? arg[8][0] : 0;
-  a13=(a21*a10);
-  a20=(a20+a13);
-  a22=(a22/a20);
-  a19=(a19+a22);
+  a31=(a28+a31);
+  a31=(a31-a13);
+  a31=(a31+a10);
+  a31=(a31<a30);
+  a25=(a31?a25:0);
+  a31=(!a31);
+  a31=(a31?a24:0);
+  a25=(a25+a31);
+  a22=(a22?a25:0);
+  a26=(a26+a22);
+  a22=(a03*a26);
+  a25=arg[9]? arg[9][0] : 0;
+  a31=(a25*a26);
+  a28=(a28+a31);
+  a22=(a22/a28);
+  a20=(a20+a22);
   a02=(a02+a04);
   a02=(a02+a01);
   a02=(a05-a02);
   a02=(a02+a08);
-  a04=arg[20]? arg[20][0] : 0;
-  a13=arg[21]? arg[21][0] : 0;
-  a13=(a13+a12);
-  a13=sin(a13);
-  a04=(a04*a13);
+  a04=arg[21]? arg[21][0] : 0;
+  a31=arg[22]? arg[22][0] : 0;
+  a31=(a31+a14);
+  a31=sin(a31);
+  a04=(a04*a31);
   a02=(a02-a04);
   a02=casadi_fmax(a00,a02);
   a00=(a00<a02);
-  a16=(a16-a15);
-  a16=(a16+a18);
-  a14=(a14*a16);
-  a16=(-a14);
-  a16=(a00?a16:0);
-  a19=(a19+a16);
-  a16=(a02*a10);
-  a16=(a16/a20);
-  a19=(a19-a16);
-  if (res[0]!=0) res[0][0]=a19;
-  a17=(-a17);
-  a17=(a09?a17:0);
-  a17=(a17-a22);
-  a22=(a17*a07);
-  a00=(a00?a14:0);
-  a00=(a00+a16);
+  a17=(a17-a16);
+  a17=(a17+a19);
+  a15=(a15*a17);
+  a17=(-a15);
+  a17=(a00?a17:0);
+  a20=(a20+a17);
+  a17=(a02*a26);
+  a17=(a17/a28);
+  a20=(a20-a17);
+  if (res[0]!=0) res[0][0]=a20;
+  a18=(-a18);
+  a18=(a09?a18:0);
+  a18=(a18-a22);
+  a22=(a18*a07);
+  a00=(a00?a15:0);
+  a00=(a00+a17);
   a07=(a00*a07);
   a22=(a22-a07);
   if (res[1]!=0) res[1][0]=a22;
   a00=(a00*a06);
-  a17=(a17*a06);
-  a00=(a00+a17);
+  a18=(a18*a06);
+  a00=(a00+a18);
   a00=(-a00);
   if (res[2]!=0) res[2][0]=a00;
-  if (res[3]!=0) res[3][0]=a10;
+  if (res[3]!=0) res[3][0]=a26;
   a01=(a01+a05);
   a01=(a01-a08);
-  a21=(a21*a03);
-  a21=(a21*a10);
-  a21=(a21/a20);
-  a01=(a01-a21);
+  a25=(a25*a03);
+  a25=(a25*a26);
+  a25=(a25/a28);
+  a01=(a01-a25);
   if (res[4]!=0) res[4][0]=a01;
   a03=casadi_sq(a03);
-  a03=(a23*a03);
-  a03=(a03*a10);
-  a03=(a03/a20);
+  a03=(a35*a03);
+  a03=(a03*a26);
+  a03=(a03/a28);
   a02=casadi_sq(a02);
-  a23=(a23*a02);
-  a23=(a23*a10);
-  a23=(a23/a20);
-  a03=(a03+a23);
+  a35=(a35*a02);
+  a35=(a35*a26);
+  a35=(a35/a28);
+  a03=(a03+a35);
   if (res[5]!=0) res[5][0]=a03;
-  a09=(a09?a10:0);
-  a09=(a09/a20);
+  a09=(a09?a26:0);
+  a09=(a09/a28);
   if (res[6]!=0) res[6][0]=a09;
   return 0;
 }
@@ -1365,7 +1503,7 @@ CASADI_SYMBOL_EXPORT void mesh_force_incref(void) {
 CASADI_SYMBOL_EXPORT void mesh_force_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int mesh_force_n_in(void) { return 22;}
+CASADI_SYMBOL_EXPORT casadi_int mesh_force_n_in(void) { return 23;}
 
 CASADI_SYMBOL_EXPORT casadi_int mesh_force_n_out(void) { return 7;}
 
@@ -1385,20 +1523,21 @@ CASADI_SYMBOL_EXPORT const char* mesh_force_name_in(casadi_int i) {
     case 5: return "rotational_transmission_error_rate";
     case 6: return "rotor_speed";
     case 7: return "time";
-    case 8: return "series_compliance";
-    case 9: return "pinion_teeth";
-    case 10: return "pressure_angle";
-    case 11: return "mesh_stiffness_single_pair";
-    case 12: return "mesh_stiffness_double_pair";
-    case 13: return "contact_ratio";
-    case 14: return "mesh_damping";
-    case 15: return "gear_half_backlash";
-    case 16: return "mesh_phase";
-    case 17: return "gear_assembly_error";
-    case 18: return "gear_profile_error_amplitude";
-    case 19: return "gear_profile_error_phase";
-    case 20: return "gear_back_profile_error_amplitude";
-    case 21: return "gear_back_profile_error_phase";
+    case 8: return "time_step";
+    case 9: return "series_compliance";
+    case 10: return "pinion_teeth";
+    case 11: return "pressure_angle";
+    case 12: return "mesh_stiffness_single_pair";
+    case 13: return "mesh_stiffness_double_pair";
+    case 14: return "contact_ratio";
+    case 15: return "mesh_damping";
+    case 16: return "gear_half_backlash";
+    case 17: return "mesh_phase";
+    case 18: return "gear_assembly_error";
+    case 19: return "gear_profile_error_amplitude";
+    case 20: return "gear_profile_error_phase";
+    case 21: return "gear_back_profile_error_amplitude";
+    case 22: return "gear_back_profile_error_phase";
     default: return 0;
   }
 }
@@ -1440,6 +1579,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mesh_force_sparsity_in(casadi_int i) {
     case 19: return casadi_s0;
     case 20: return casadi_s0;
     case 21: return casadi_s0;
+    case 22: return casadi_s0;
     default: return 0;
   }
 }
@@ -1458,7 +1598,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mesh_force_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int mesh_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 22;
+  if (sz_arg) *sz_arg = 23;
   if (sz_res) *sz_res = 7;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -1466,7 +1606,7 @@ CASADI_SYMBOL_EXPORT int mesh_force_work(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 CASADI_SYMBOL_EXPORT int mesh_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 22*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 23*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 7*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
@@ -3592,7 +3732,7 @@ CASADI_SYMBOL_EXPORT int ump_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, 
   return 0;
 }
 
-/* acceleration:(q[10],q_dot[10],time,parameters[65])->(q_ddot[10]) */
+/* acceleration:(q[10],q_dot[10],time,parameters[66])->(q_ddot[10]) */
 static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -3605,6 +3745,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104, a105, a106, a107;
   casadi_real a108, a109, a110, a111, a112, a113, a114, a115, a116, a117, a118, a119;
   casadi_real a120, a121, a122, a123, a124, a125, a126, a127, a128, a129, a130, a131;
+  casadi_real a132, a133, a134, a135, a136, a137, a138, a139, a140, a141, a142;
   a000=-4.6293735614364523e-01;
   a001=arg[3]? arg[3][46] : 0;
   a002=(a000*a001);
@@ -3863,321 +4004,445 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a010=pow(a010,a004);
   a000=(a000*a010);
   a004=arg[3]? arg[3][34] : 0;
-  a006=(a006*a004);
-  a004=(a008-a009);
-  a027=(a019*a018);
-  a004=(a004+a027);
-  a027=(a013*a011);
-  a004=(a004-a027);
-  a004=(a004-a017);
-  a027=(a022*a023);
-  a027=(a027*a025);
-  a035=arg[3]? arg[3][35] : 0;
-  a003=arg[3]? arg[3][36] : 0;
-  a035=(a035/a003);
-  a035=(a026-a035);
-  a027=(a027*a035);
-  a035=cos(a027);
-  a003=(a021*a035);
-  a027=sin(a027);
-  a060=(a029*a027);
-  a066=(a003+a060);
-  a040=(a004*a066);
-  a040=(a006+a040);
-  a068=(a033-a034);
-  a086=(a013*a039);
-  a068=(a068+a086);
-  a068=(a068+a037);
-  a086=(a019*a038);
-  a068=(a068-a086);
-  a029=(a029*a035);
-  a086=(a041*a027);
-  a087=(a029+a086);
-  a088=(a068*a087);
-  a040=(a040+a088);
-  a040=casadi_fmax(a005,a040);
-  a040=pow(a040,a044);
-  a040=(a000*a040);
-  a066=(a040*a066);
-  a088=arg[3]? arg[3][39] : 0;
-  a089=(a046-a047);
-  a090=(a019*a052);
-  a089=(a089+a090);
-  a090=(a013*a049);
-  a089=(a089-a090);
-  a089=(a089-a051);
-  a089=(a088*a089);
-  a066=(a066-a089);
-  a048=(a048*a027);
-  a003=(a003+a048);
-  a089=(a004*a003);
-  a089=(a006+a089);
-  a086=(a086-a029);
-  a051=(a068*a086);
-  a089=(a089+a051);
-  a089=casadi_fmax(a005,a089);
-  a089=pow(a089,a044);
-  a089=(a000*a089);
-  a003=(a089*a003);
-  a066=(a066+a003);
-  a003=(a028*a035);
-  a051=(a056*a027);
-  a090=(a003+a051);
-  a091=(a004*a090);
-  a091=(a006+a091);
-  a056=(a056*a035);
-  a092=(a061*a027);
-  a093=(a056+a092);
-  a094=(a068*a093);
-  a091=(a091+a094);
-  a091=casadi_fmax(a005,a091);
-  a091=pow(a091,a044);
-  a091=(a000*a091);
-  a090=(a091*a090);
-  a066=(a066+a090);
-  a058=(a058*a027);
-  a003=(a003+a058);
-  a090=(a004*a003);
-  a090=(a006+a090);
-  a092=(a092-a056);
-  a094=(a068*a092);
-  a090=(a090+a094);
+  a004=(a006*a004);
+  a027=(a008-a009);
+  a035=(a019*a018);
+  a027=(a027+a035);
+  a035=(a013*a011);
+  a027=(a027-a035);
+  a027=(a027-a017);
+  a035=(a022*a023);
+  a035=(a035*a025);
+  a003=arg[3]? arg[3][35] : 0;
+  a060=arg[3]? arg[3][36] : 0;
+  a003=(a003/a060);
+  a003=(a026-a003);
+  a035=(a035*a003);
+  a003=cos(a035);
+  a060=(a021*a003);
+  a035=sin(a035);
+  a066=(a029*a035);
+  a040=(a060+a066);
+  a068=(a027*a040);
+  a068=(a004+a068);
+  a086=(a033-a034);
+  a087=(a013*a039);
+  a086=(a086+a087);
+  a086=(a086+a037);
+  a087=(a019*a038);
+  a086=(a086-a087);
+  a029=(a029*a003);
+  a087=(a041*a035);
+  a088=(a029+a087);
+  a089=(a086*a088);
+  a068=(a068+a089);
+  a068=casadi_fmax(a005,a068);
+  a068=pow(a068,a044);
+  a068=(a000*a068);
+  a040=(a068*a040);
+  a089=arg[3]? arg[3][39] : 0;
+  a090=(a046-a047);
+  a091=(a019*a052);
+  a090=(a090+a091);
+  a091=(a013*a049);
+  a090=(a090-a091);
+  a090=(a090-a051);
+  a090=(a089*a090);
+  a040=(a040-a090);
+  a048=(a048*a035);
+  a060=(a060+a048);
+  a090=(a027*a060);
+  a090=(a004+a090);
+  a087=(a087-a029);
+  a051=(a086*a087);
+  a090=(a090+a051);
   a090=casadi_fmax(a005,a090);
   a090=pow(a090,a044);
   a090=(a000*a090);
-  a003=(a090*a003);
-  a066=(a066+a003);
-  a003=(a055*a035);
-  a094=(a067*a027);
-  a095=(a003+a094);
-  a096=(a004*a095);
-  a096=(a006+a096);
-  a067=(a067*a035);
-  a097=(a072*a027);
-  a098=(a067+a097);
-  a099=(a068*a098);
-  a096=(a096+a099);
+  a060=(a090*a060);
+  a040=(a040+a060);
+  a060=(a028*a003);
+  a051=(a056*a035);
+  a091=(a060+a051);
+  a092=(a027*a091);
+  a092=(a004+a092);
+  a056=(a056*a003);
+  a093=(a061*a035);
+  a094=(a056+a093);
+  a095=(a086*a094);
+  a092=(a092+a095);
+  a092=casadi_fmax(a005,a092);
+  a092=pow(a092,a044);
+  a092=(a000*a092);
+  a091=(a092*a091);
+  a040=(a040+a091);
+  a058=(a058*a035);
+  a060=(a060+a058);
+  a091=(a027*a060);
+  a091=(a004+a091);
+  a093=(a093-a056);
+  a095=(a086*a093);
+  a091=(a091+a095);
+  a091=casadi_fmax(a005,a091);
+  a091=pow(a091,a044);
+  a091=(a000*a091);
+  a060=(a091*a060);
+  a040=(a040+a060);
+  a060=(a055*a003);
+  a095=(a067*a035);
+  a096=(a060+a095);
+  a097=(a027*a096);
+  a097=(a004+a097);
+  a067=(a067*a003);
+  a098=(a072*a035);
+  a099=(a067+a098);
+  a100=(a086*a099);
+  a097=(a097+a100);
+  a097=casadi_fmax(a005,a097);
+  a097=pow(a097,a044);
+  a097=(a000*a097);
+  a096=(a097*a096);
+  a040=(a040+a096);
+  a069=(a069*a035);
+  a060=(a060+a069);
+  a096=(a027*a060);
+  a096=(a004+a096);
+  a098=(a098-a067);
+  a100=(a086*a098);
+  a096=(a096+a100);
   a096=casadi_fmax(a005,a096);
   a096=pow(a096,a044);
   a096=(a000*a096);
-  a095=(a096*a095);
-  a066=(a066+a095);
-  a069=(a069*a027);
-  a003=(a003+a069);
-  a095=(a004*a003);
-  a095=(a006+a095);
-  a097=(a097-a067);
-  a099=(a068*a097);
-  a095=(a095+a099);
-  a095=casadi_fmax(a005,a095);
-  a095=pow(a095,a044);
-  a095=(a000*a095);
-  a003=(a095*a003);
-  a066=(a066+a003);
-  a041=(a041*a035);
-  a060=(a060+a041);
-  a003=(a004*a060);
-  a003=(a006+a003);
-  a021=(a021*a027);
-  a099=(a021+a029);
-  a100=(a068*a099);
-  a003=(a003+a100);
-  a003=casadi_fmax(a005,a003);
-  a003=pow(a003,a044);
-  a003=(a000*a003);
-  a060=(a003*a060);
-  a066=(a066+a060);
-  a061=(a061*a035);
-  a051=(a051+a061);
-  a060=(a004*a051);
-  a060=(a006+a060);
-  a028=(a028*a027);
-  a100=(a028+a056);
-  a101=(a068*a100);
+  a060=(a096*a060);
+  a040=(a040+a060);
+  a041=(a041*a003);
+  a066=(a066+a041);
+  a060=(a027*a066);
+  a060=(a004+a060);
+  a021=(a021*a035);
+  a100=(a021+a029);
+  a101=(a086*a100);
   a060=(a060+a101);
   a060=casadi_fmax(a005,a060);
   a060=pow(a060,a044);
   a060=(a000*a060);
-  a051=(a060*a051);
-  a066=(a066+a051);
-  a072=(a072*a035);
-  a094=(a094+a072);
-  a051=(a004*a094);
-  a051=(a006+a051);
-  a055=(a055*a027);
-  a101=(a055+a067);
-  a102=(a068*a101);
-  a051=(a051+a102);
+  a066=(a060*a066);
+  a040=(a040+a066);
+  a061=(a061*a003);
+  a051=(a051+a061);
+  a066=(a027*a051);
+  a066=(a004+a066);
+  a028=(a028*a035);
+  a101=(a028+a056);
+  a102=(a086*a101);
+  a066=(a066+a102);
+  a066=casadi_fmax(a005,a066);
+  a066=pow(a066,a044);
+  a066=(a000*a066);
+  a051=(a066*a051);
+  a040=(a040+a051);
+  a072=(a072*a003);
+  a095=(a095+a072);
+  a051=(a027*a095);
+  a051=(a004+a051);
+  a055=(a055*a035);
+  a102=(a055+a067);
+  a103=(a086*a102);
+  a051=(a051+a103);
   a051=casadi_fmax(a005,a051);
   a051=pow(a051,a044);
   a051=(a000*a051);
-  a094=(a051*a094);
-  a066=(a066+a094);
+  a095=(a051*a095);
+  a040=(a040+a095);
   a041=(a041+a048);
-  a048=(a004*a041);
-  a048=(a006+a048);
+  a048=(a027*a041);
+  a048=(a004+a048);
   a021=(a021-a029);
-  a029=(a068*a021);
+  a029=(a086*a021);
   a048=(a048+a029);
   a048=casadi_fmax(a005,a048);
   a048=pow(a048,a044);
   a048=(a000*a048);
   a041=(a048*a041);
-  a066=(a066+a041);
+  a040=(a040+a041);
   a061=(a061+a058);
-  a058=(a004*a061);
-  a058=(a006+a058);
+  a058=(a027*a061);
+  a058=(a004+a058);
   a028=(a028-a056);
-  a056=(a068*a028);
+  a056=(a086*a028);
   a058=(a058+a056);
   a058=casadi_fmax(a005,a058);
   a058=pow(a058,a044);
   a058=(a000*a058);
   a061=(a058*a061);
-  a066=(a066+a061);
+  a040=(a040+a061);
   a072=(a072+a069);
-  a069=(a004*a072);
-  a069=(a006+a069);
+  a069=(a027*a072);
+  a069=(a004+a069);
   a055=(a055-a067);
-  a067=(a068*a055);
+  a067=(a086*a055);
   a069=(a069+a067);
   a069=casadi_fmax(a005,a069);
   a069=pow(a069,a044);
   a069=(a000*a069);
   a072=(a069*a072);
-  a066=(a066+a072);
-  a004=(a004*a035);
-  a072=(a006+a004);
-  a068=(a068*a027);
-  a072=(a072-a068);
+  a040=(a040+a072);
+  a027=(a027*a003);
+  a072=(a004+a027);
+  a086=(a086*a035);
+  a072=(a072-a086);
   a072=casadi_fmax(a005,a072);
   a072=pow(a072,a044);
   a067=(a000*a072);
-  a067=(a067*a035);
-  a066=(a066+a067);
+  a067=(a067*a003);
+  a040=(a040+a067);
   a071=(a071*a001);
   a071=(a071*a010);
-  a006=(a006+a068);
-  a006=(a006-a004);
-  a006=casadi_fmax(a005,a006);
-  a006=pow(a006,a044);
-  a044=(a071*a006);
-  a044=(a044*a035);
-  a066=(a066+a044);
-  a044=(a031+a066);
-  a035=arg[3]? arg[3][0] : 0;
-  a004=casadi_sq(a023);
-  a004=(a035*a004);
-  a068=(a008-a009);
+  a004=(a004+a086);
+  a004=(a004-a027);
+  a004=casadi_fmax(a005,a004);
+  a004=pow(a004,a044);
+  a044=(a071*a004);
+  a044=(a044*a003);
+  a040=(a040+a044);
+  a044=(a031+a040);
+  a003=arg[3]? arg[3][0] : 0;
+  a027=casadi_sq(a023);
+  a027=(a003*a027);
+  a086=(a008-a009);
   a010=(a019-a013);
   a001=(a011*a010);
-  a068=(a068+a001);
-  a068=(a068-a017);
+  a086=(a086+a001);
+  a086=(a086-a017);
   a067=arg[3]? arg[3][7] : 0;
   a061=arg[3]? arg[3][8] : 0;
   a056=(a023*a025);
   a061=(a061+a056);
   a056=sin(a061);
   a056=(a067*a056);
-  a068=(a068+a056);
-  a068=(a004*a068);
-  a044=(a044+a068);
-  a068=arg[0]? arg[0][9] : 0;
+  a086=(a086+a056);
+  a086=(a027*a086);
+  a044=(a044+a086);
+  a086=arg[0]? arg[0][9] : 0;
   a056=arg[3]? arg[3][48] : 0;
-  a068=(a068*a056);
+  a086=(a086*a056);
   a041=arg[3]? arg[3][50] : 0;
-  a068=(a068*a041);
+  a086=(a086*a041);
   a029=arg[3]? arg[3][47] : 0;
-  a068=(a068/a029);
-  a094=arg[3]? arg[3][59] : 0;
-  a102=(a068-a094);
-  a103=arg[3]? arg[3][55] : 0;
-  a102=(a102-a103);
-  a104=arg[3]? arg[3][6] : 0;
-  a105=(a012+a104);
-  a105=(a105-a019);
-  a018=(a018*a105);
+  a086=(a086/a029);
+  a095=arg[3]? arg[3][59] : 0;
+  a103=(a086-a095);
+  a104=arg[3]? arg[3][55] : 0;
+  a103=(a103-a104);
+  a105=arg[3]? arg[3][6] : 0;
+  a106=(a012+a105);
+  a106=(a106-a019);
+  a018=(a018*a106);
   a018=(a008-a018);
-  a106=arg[3]? arg[3][49] : 0;
-  a107=sin(a106);
-  a018=(a018*a107);
-  a102=(a102+a018);
-  a108=arg[3]? arg[3][60] : 0;
-  a109=arg[3]? arg[3][61] : 0;
-  a110=(a029*a023);
-  a110=(a110*a025);
-  a109=(a109+a110);
-  a109=sin(a109);
-  a108=(a108*a109);
-  a102=(a102-a108);
-  a038=(a038*a105);
-  a038=(a033+a038);
-  a106=cos(a106);
+  a107=arg[3]? arg[3][49] : 0;
+  a108=sin(a107);
+  a018=(a018*a108);
+  a103=(a103+a018);
+  a109=arg[3]? arg[3][60] : 0;
+  a110=arg[3]? arg[3][61] : 0;
+  a111=(a029*a023);
+  a112=(a111*a025);
+  a110=(a110+a112);
+  a110=sin(a110);
+  a109=(a109*a110);
+  a103=(a103-a109);
   a038=(a038*a106);
-  a102=(a102-a038);
-  a102=casadi_fmax(a005,a102);
-  a108=(a005<a102);
-  a109=arg[3]? arg[3][54] : 0;
-  a111=arg[1]? arg[1][9] : 0;
-  a111=(a111*a056);
-  a111=(a111*a041);
-  a111=(a111/a029);
-  a112=(a052*a105);
-  a046=(a046-a112);
-  a046=(a046*a107);
-  a112=(a111+a046);
-  a113=arg[1]? arg[1][1] : 0;
-  a114=arg[1]? arg[1][2] : 0;
-  a105=(a114*a105);
-  a105=(a113+a105);
-  a105=(a105*a106);
-  a112=(a112-a105);
-  a112=(a109*a112);
-  a115=(-a112);
-  a115=(a108?a115:0);
-  a116=arg[3]? arg[3][57] : 0;
-  a117=(a026+a116);
-  a022=(a022*a029);
-  a022=(a022*a023);
-  a022=(a022*a025);
-  a118=3.1415926535897931e+00;
-  a022=(a022/a118);
-  a116=(a116+a022);
-  a116=floor(a116);
-  a117=(a117-a116);
-  a117=(a117+a022);
-  a022=arg[3]? arg[3][53] : 0;
-  a117=(a117<a022);
-  a022=arg[3]? arg[3][52] : 0;
-  a022=(a117?a022:0);
-  a117=(!a117);
-  a116=arg[3]? arg[3][51] : 0;
-  a117=(a117?a116:0);
-  a022=(a022+a117);
-  a102=(a102*a022);
-  a115=(a115-a102);
-  a117=(a115*a107);
-  a094=(a094+a103);
-  a094=(a094+a068);
-  a018=(a018-a094);
+  a038=(a033+a038);
+  a107=cos(a107);
+  a038=(a038*a107);
+  a103=(a103-a038);
+  a103=casadi_fmax(a005,a103);
+  a109=(a005<a103);
+  a110=arg[3]? arg[3][54] : 0;
+  a113=arg[1]? arg[1][9] : 0;
+  a113=(a113*a056);
+  a113=(a113*a041);
+  a113=(a113/a029);
+  a114=(a052*a106);
+  a046=(a046-a114);
+  a046=(a046*a108);
+  a114=(a113+a046);
+  a115=arg[1]? arg[1][1] : 0;
+  a116=arg[1]? arg[1][2] : 0;
+  a106=(a116*a106);
+  a106=(a115+a106);
+  a106=(a106*a107);
+  a114=(a114-a106);
+  a114=(a110*a114);
+  a117=(-a114);
+  a117=(a109?a117:0);
+  a118=arg[3]? arg[3][65] : 0;
+  a111=casadi_fabs(a111);
+  a119=(a118*a111);
+  a120=3.1415926535897931e+00;
+  a119=(a119/a120);
+  a119=(a005<a119);
+  a121=arg[3]? arg[3][51] : 0;
+  a122=arg[3]? arg[3][52] : 0;
+  a123=(a122-a121);
+  a124=(a025==a005);
+  a125=-1.;
+  a126=arg[3]? arg[3][53] : 0;
+  a127=arg[3]? arg[3][57] : 0;
+  a128=(a126-a127);
+  a129=(a006*a029);
+  a129=(a129*a023);
+  a129=(a129*a025);
+  a129=(a129/a120);
+  a128=(a128+a129);
+  a130=(a022*a029);
+  a130=(a130*a023);
+  a130=(a130*a025);
+  a130=(a130/a120);
+  a131=(a127+a130);
+  a131=floor(a131);
+  a128=(a128+a131);
+  a132=9.9999999999999998e-201;
+  a118=(a022*a118);
+  a118=(a118*a111);
+  a118=(a118/a120);
+  a132=casadi_fmax(a132,a118);
+  a132=casadi_fmin(a026,a132);
+  a128=(a128/a132);
+  a128=casadi_fmax(a125,a128);
+  a128=casadi_fmin(a026,a128);
+  a118=(2.*a128);
+  a111=casadi_fabs(a128);
+  a133=(a111*a128);
+  a118=(a118-a133);
+  a118=casadi_fmax(a005,a118);
+  a133=(a129-a127);
+  a133=(a133+a131);
+  a133=(a133/a132);
+  a133=casadi_fmax(a125,a133);
+  a133=casadi_fmin(a026,a133);
+  a134=(2.*a133);
+  a135=casadi_fabs(a133);
+  a136=(a135*a133);
+  a134=(a134-a136);
+  a134=casadi_fmax(a005,a134);
+  a136=(a026-a127);
+  a136=(a136+a129);
+  a136=(a136+a131);
+  a136=(a136/a132);
+  a136=casadi_fmax(a125,a136);
+  a136=casadi_fmin(a026,a136);
+  a137=(2.*a136);
+  a138=casadi_fabs(a136);
+  a139=(a138*a136);
+  a137=(a137-a139);
+  a137=casadi_fmax(a005,a137);
+  a134=(a134+a137);
+  a137=(a125-a127);
+  a137=(a137+a129);
+  a137=(a137+a131);
+  a137=(a137/a132);
+  a137=casadi_fmax(a125,a137);
+  a137=casadi_fmin(a026,a137);
+  a139=(2.*a137);
+  a140=casadi_fabs(a137);
+  a141=(a140*a137);
+  a139=(a139-a141);
+  a139=casadi_fmax(a005,a139);
+  a134=(a134+a139);
+  a118=(a118-a134);
+  a134=(a125+a126);
+  a134=(a134-a127);
+  a134=(a134+a129);
+  a134=(a134+a131);
+  a134=(a134/a132);
+  a134=casadi_fmax(a125,a134);
+  a134=casadi_fmin(a026,a134);
+  a139=(2.*a134);
+  a141=casadi_fabs(a134);
+  a142=(a141*a134);
+  a139=(a139-a142);
+  a139=casadi_fmax(a005,a139);
+  a118=(a118+a139);
+  a139=-2.;
+  a139=(a139+a126);
+  a139=(a139-a127);
+  a139=(a139+a129);
+  a139=(a139+a131);
+  a139=(a139/a132);
+  a125=casadi_fmax(a125,a139);
+  a125=casadi_fmin(a026,a125);
+  a139=(2.*a125);
+  a132=casadi_fabs(a125);
+  a129=(a132*a125);
+  a139=(a139-a129);
+  a139=casadi_fmax(a005,a139);
+  a118=(a118+a139);
+  a118=(a124?a118:0);
+  a124=(!a124);
+  a135=(a022*a135);
+  a135=(a135*a133);
+  a133=(a133+a136);
+  a133=(a133+a137);
+  a135=(a135-a133);
+  a138=(a022*a138);
+  a138=(a138*a136);
+  a135=(a135+a138);
+  a022=(a022*a140);
+  a022=(a022*a137);
+  a135=(a135+a022);
+  a111=(a006*a111);
+  a111=(a111*a128);
+  a135=(a135+a111);
+  a141=(a006*a141);
+  a141=(a141*a134);
+  a135=(a135+a141);
+  a006=(a006*a132);
+  a006=(a006*a125);
+  a135=(a135+a006);
+  a135=(a135+a128);
+  a135=(a135+a134);
+  a135=(a135+a125);
+  a124=(a124?a135:0);
+  a118=(a118+a124);
+  a123=(a123*a118);
+  a123=(a121+a123);
+  a123=(a119?a123:0);
+  a119=(!a119);
+  a127=(a026+a127);
+  a127=(a127-a131);
+  a127=(a127+a130);
+  a127=(a127<a126);
+  a122=(a127?a122:0);
+  a127=(!a127);
+  a127=(a127?a121:0);
+  a122=(a122+a127);
+  a119=(a119?a122:0);
+  a123=(a123+a119);
+  a103=(a103*a123);
+  a117=(a117-a103);
+  a119=(a117*a108);
+  a095=(a095+a104);
+  a095=(a095+a086);
+  a018=(a018-a095);
   a018=(a018+a038);
   a038=arg[3]? arg[3][62] : 0;
-  a094=arg[3]? arg[3][63] : 0;
-  a094=(a094+a110);
-  a094=sin(a094);
-  a038=(a038*a094);
+  a095=arg[3]? arg[3][63] : 0;
+  a095=(a095+a112);
+  a095=sin(a095);
+  a038=(a038*a095);
   a018=(a018-a038);
   a018=casadi_fmax(a005,a018);
   a038=(a005<a018);
-  a046=(a046-a111);
-  a046=(a046+a105);
-  a109=(a109*a046);
-  a046=(a038?a109:0);
-  a018=(a018*a022);
+  a046=(a046-a113);
+  a046=(a046+a106);
+  a110=(a110*a046);
+  a046=(a038?a110:0);
+  a018=(a018*a123);
   a046=(a046+a018);
-  a107=(a046*a107);
-  a117=(a117-a107);
-  a044=(a044+a117);
+  a108=(a046*a108);
+  a119=(a119-a108);
+  a044=(a044+a119);
   a008=(a008-a009);
   a008=(a008+a001);
   a001=sin(a061);
@@ -4186,173 +4451,173 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a008=(a008-a017);
   a017=arg[3]? arg[3][15] : 0;
   a001=(a008*a017);
-  a107=arg[3]? arg[3][9] : 0;
-  a022=casadi_sq(a107);
-  a105=casadi_sq(a008);
-  a111=(a033-a034);
-  a111=(a111+a037);
-  a094=cos(a061);
-  a094=(a067*a094);
-  a111=(a111+a094);
+  a108=arg[3]? arg[3][9] : 0;
+  a123=casadi_sq(a108);
+  a106=casadi_sq(a008);
+  a113=(a033-a034);
+  a113=(a113+a037);
+  a095=cos(a061);
+  a095=(a067*a095);
+  a113=(a113+a095);
   a010=(a039*a010);
-  a111=(a111-a010);
-  a094=casadi_sq(a111);
-  a105=(a105+a094);
-  a022=casadi_fmax(a022,a105);
-  a022=sqrt(a022);
-  a105=(a022-a107);
-  a005=casadi_fmax(a005,a105);
-  a105=(a001*a005);
-  a105=(a105/a022);
-  a017=(a111*a017);
-  a094=arg[3]? arg[3][16] : 0;
-  a110=(a017*a094);
-  a110=(a110*a005);
-  a068=casadi_sign(a023);
-  a110=(a110*a068);
-  a110=(a110/a022);
-  a105=(a105+a110);
-  a044=(a044-a105);
-  a110=arg[3]? arg[3][10] : 0;
-  a118=(a118*a110);
-  a110=arg[3]? arg[3][11] : 0;
-  a118=(a118*a110);
-  a110=arg[3]? arg[3][12] : 0;
-  a110=casadi_sq(a110);
-  a118=(a118*a110);
-  a110=arg[3]? arg[3][14] : 0;
-  a118=(a118/a110);
-  a103=4.;
-  a116=(a118/a103);
-  a110=(a110/a107);
-  a110=casadi_sq(a110);
-  a119=9.0249999999999997e-01;
-  a120=casadi_sq(a008);
-  a121=casadi_sq(a111);
-  a120=(a120+a121);
-  a121=casadi_sq(a107);
-  a120=(a120/a121);
-  a121=(a119*a120);
-  a119=casadi_fmax(a119,a120);
-  a121=(a121/a119);
-  a120=(a026-a121);
-  a110=(a110/a120);
-  a120=sqrt(a120);
-  a026=(a026+a120);
-  a120=(a110/a026);
-  a122=(1./a026);
-  a122=casadi_sq(a122);
-  a121=(a121*a122);
-  a123=casadi_sq(a121);
-  a124=(a121+a123);
-  a123=(a123*a121);
-  a124=(a124+a123);
-  a123=(a123*a121);
-  a124=(a124+a123);
-  a123=(a123*a121);
-  a124=(a124+a123);
-  a123=(a123*a121);
-  a125=(a124+a123);
-  a123=(a123*a121);
-  a125=(a125+a123);
-  a123=(a123*a121);
-  a126=(a125+a123);
-  a123=(a123*a121);
-  a126=(a126+a123);
-  a126=(a103*a126);
-  a126=(a103+a126);
-  a120=(a120*a126);
-  a116=(a116*a120);
-  a120=9.4999999999999996e-01;
-  a119=sqrt(a119);
-  a120=(a120/a119);
-  a008=(a120*a008);
-  a008=(a008/a107);
-  a119=(a116*a008);
-  a126=8.;
-  a118=(a118/a126);
-  a123=(a122/a026);
-  a123=(a110*a123);
-  a125=(a103*a125);
-  a126=(a126+a125);
-  a123=(a123*a126);
-  a123=(a118*a123);
-  a126=arg[3]? arg[3][13] : 0;
-  a126=(2.*a126);
-  a125=cos(a126);
-  a121=(a123*a125);
-  a127=(2.*a023);
-  a127=(a127*a025);
-  a127=(2.*a127);
-  a025=sin(a127);
-  a111=(a120*a111);
-  a111=(a111/a107);
-  a107=casadi_sq(a111);
-  a128=casadi_sq(a008);
-  a107=(a107-a128);
-  a128=(a107*a111);
-  a129=(a111*a008);
-  a129=(2.*a129);
-  a130=(a129*a008);
-  a128=(a128-a130);
-  a130=(a025*a128);
-  a127=cos(a127);
-  a107=(a107*a008);
-  a129=(a129*a111);
-  a107=(a107+a129);
-  a129=(a127*a107);
-  a130=(a130-a129);
-  a129=(a121*a130);
-  a119=(a119+a129);
-  a126=sin(a126);
-  a123=(a123*a126);
-  a129=(a127*a128);
-  a131=(a025*a107);
-  a129=(a129+a131);
-  a131=(a123*a129);
-  a119=(a119-a131);
-  a122=casadi_sq(a122);
-  a122=(a122/a026);
-  a110=(a110*a122);
-  a122=12.;
-  a103=(a103*a124);
-  a122=(a122+a103);
-  a110=(a110*a122);
-  a118=(a118*a110);
-  a125=(a118*a125);
-  a110=(a128*a111);
-  a122=(a107*a008);
-  a110=(a110-a122);
-  a122=(a110*a111);
-  a128=(a128*a008);
-  a107=(a107*a111);
-  a128=(a128+a107);
-  a107=(a128*a008);
-  a122=(a122-a107);
-  a107=(a025*a122);
-  a110=(a110*a008);
-  a128=(a128*a111);
-  a110=(a110+a128);
-  a128=(a127*a110);
-  a107=(a107-a128);
-  a128=(a125*a107);
-  a119=(a119-a128);
-  a118=(a118*a126);
-  a127=(a127*a122);
-  a025=(a025*a110);
+  a113=(a113-a010);
+  a095=casadi_sq(a113);
+  a106=(a106+a095);
+  a123=casadi_fmax(a123,a106);
+  a123=sqrt(a123);
+  a106=(a123-a108);
+  a005=casadi_fmax(a005,a106);
+  a106=(a001*a005);
+  a106=(a106/a123);
+  a017=(a113*a017);
+  a095=arg[3]? arg[3][16] : 0;
+  a112=(a017*a095);
+  a112=(a112*a005);
+  a086=casadi_sign(a023);
+  a112=(a112*a086);
+  a112=(a112/a123);
+  a106=(a106+a112);
+  a044=(a044-a106);
+  a112=arg[3]? arg[3][10] : 0;
+  a120=(a120*a112);
+  a112=arg[3]? arg[3][11] : 0;
+  a120=(a120*a112);
+  a112=arg[3]? arg[3][12] : 0;
+  a112=casadi_sq(a112);
+  a120=(a120*a112);
+  a112=arg[3]? arg[3][14] : 0;
+  a120=(a120/a112);
+  a104=4.;
+  a122=(a120/a104);
+  a112=(a112/a108);
+  a112=casadi_sq(a112);
+  a127=9.0249999999999997e-01;
+  a121=casadi_sq(a008);
+  a126=casadi_sq(a113);
+  a121=(a121+a126);
+  a126=casadi_sq(a108);
+  a121=(a121/a126);
+  a126=(a127*a121);
+  a127=casadi_fmax(a127,a121);
+  a126=(a126/a127);
+  a121=(a026-a126);
+  a112=(a112/a121);
+  a121=sqrt(a121);
+  a026=(a026+a121);
+  a121=(a112/a026);
+  a130=(1./a026);
+  a130=casadi_sq(a130);
+  a126=(a126*a130);
+  a131=casadi_sq(a126);
+  a118=(a126+a131);
+  a131=(a131*a126);
+  a118=(a118+a131);
+  a131=(a131*a126);
+  a118=(a118+a131);
+  a131=(a131*a126);
+  a118=(a118+a131);
+  a131=(a131*a126);
+  a124=(a118+a131);
+  a131=(a131*a126);
+  a124=(a124+a131);
+  a131=(a131*a126);
+  a135=(a124+a131);
+  a131=(a131*a126);
+  a135=(a135+a131);
+  a135=(a104*a135);
+  a135=(a104+a135);
+  a121=(a121*a135);
+  a122=(a122*a121);
+  a121=9.4999999999999996e-01;
+  a127=sqrt(a127);
+  a121=(a121/a127);
+  a008=(a121*a008);
+  a008=(a008/a108);
+  a127=(a122*a008);
+  a135=8.;
+  a120=(a120/a135);
+  a131=(a130/a026);
+  a131=(a112*a131);
+  a124=(a104*a124);
+  a135=(a135+a124);
+  a131=(a131*a135);
+  a131=(a120*a131);
+  a135=arg[3]? arg[3][13] : 0;
+  a135=(2.*a135);
+  a124=cos(a135);
+  a126=(a131*a124);
+  a125=(2.*a023);
+  a125=(a125*a025);
+  a125=(2.*a125);
+  a025=sin(a125);
+  a113=(a121*a113);
+  a113=(a113/a108);
+  a108=casadi_sq(a113);
+  a134=casadi_sq(a008);
+  a108=(a108-a134);
+  a134=(a108*a113);
+  a128=(a113*a008);
+  a128=(2.*a128);
+  a006=(a128*a008);
+  a134=(a134-a006);
+  a006=(a025*a134);
+  a125=cos(a125);
+  a108=(a108*a008);
+  a128=(a128*a113);
+  a108=(a108+a128);
+  a128=(a125*a108);
+  a006=(a006-a128);
+  a128=(a126*a006);
+  a127=(a127+a128);
+  a135=sin(a135);
+  a131=(a131*a135);
+  a128=(a125*a134);
+  a132=(a025*a108);
+  a128=(a128+a132);
+  a132=(a131*a128);
+  a127=(a127-a132);
+  a130=casadi_sq(a130);
+  a130=(a130/a026);
+  a112=(a112*a130);
+  a130=12.;
+  a104=(a104*a118);
+  a130=(a130+a104);
+  a112=(a112*a130);
+  a120=(a120*a112);
+  a124=(a120*a124);
+  a112=(a134*a113);
+  a130=(a108*a008);
+  a112=(a112-a130);
+  a130=(a112*a113);
+  a134=(a134*a008);
+  a108=(a108*a113);
+  a134=(a134+a108);
+  a108=(a134*a008);
+  a130=(a130-a108);
+  a108=(a025*a130);
+  a112=(a112*a008);
+  a134=(a134*a113);
+  a112=(a112+a134);
+  a134=(a125*a112);
+  a108=(a108-a134);
+  a134=(a124*a108);
+  a127=(a127-a134);
+  a120=(a120*a135);
+  a125=(a125*a130);
+  a025=(a025*a112);
+  a125=(a125+a025);
+  a025=(a120*a125);
   a127=(a127+a025);
-  a025=(a118*a127);
-  a119=(a119+a025);
-  a119=(a119/a120);
-  a044=(a044+a119);
-  a044=(a044/a035);
+  a127=(a127/a121);
+  a044=(a044+a127);
+  a044=(a044/a003);
   if (res[0]!=0) res[0][0]=a044;
   a032=(a032*a043);
   a043=arg[1]? arg[1][5] : 0;
-  a044=(a113-a043);
+  a044=(a115-a043);
   a025=(a036*a050);
   a044=(a044+a025);
-  a020=(a114*a020);
+  a020=(a116*a020);
   a044=(a044+a020);
   a020=arg[1]? arg[1][6] : 0;
   a014=(a020*a014);
@@ -4387,121 +4652,121 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a030=(a030*a057);
   a030=(a030*a024);
   a032=(a032+a030);
-  a040=(a040*a087);
-  a113=(a113-a043);
-  a087=(a013*a020);
-  a113=(a113+a087);
-  a113=(a113+a025);
-  a025=(a019*a114);
-  a113=(a113-a025);
-  a088=(a088*a113);
-  a040=(a040-a088);
-  a089=(a089*a086);
-  a040=(a040+a089);
+  a068=(a068*a088);
+  a115=(a115-a043);
+  a088=(a013*a020);
+  a115=(a115+a088);
+  a115=(a115+a025);
+  a025=(a019*a116);
+  a115=(a115-a025);
+  a089=(a089*a115);
+  a068=(a068-a089);
+  a090=(a090*a087);
+  a068=(a068+a090);
+  a092=(a092*a094);
+  a068=(a068+a092);
   a091=(a091*a093);
-  a040=(a040+a091);
-  a090=(a090*a092);
-  a040=(a040+a090);
+  a068=(a068+a091);
+  a097=(a097*a099);
+  a068=(a068+a097);
   a096=(a096*a098);
-  a040=(a040+a096);
-  a095=(a095*a097);
-  a040=(a040+a095);
-  a003=(a003*a099);
-  a040=(a040+a003);
+  a068=(a068+a096);
   a060=(a060*a100);
-  a040=(a040+a060);
-  a051=(a051*a101);
-  a040=(a040+a051);
+  a068=(a068+a060);
+  a066=(a066*a101);
+  a068=(a068+a066);
+  a051=(a051*a102);
+  a068=(a068+a051);
   a048=(a048*a021);
-  a040=(a040+a048);
+  a068=(a068+a048);
   a058=(a058*a028);
-  a040=(a040+a058);
+  a068=(a068+a058);
   a069=(a069*a055);
-  a040=(a040+a069);
-  a000=(a000*a006);
-  a000=(a000*a027);
-  a040=(a040+a000);
+  a068=(a068+a069);
+  a000=(a000*a004);
+  a000=(a000*a035);
+  a068=(a068+a000);
   a071=(a071*a072);
-  a071=(a071*a027);
-  a040=(a040+a071);
-  a071=(a032+a040);
+  a071=(a071*a035);
+  a068=(a068+a071);
+  a071=(a032+a068);
   a033=(a033-a034);
   a033=(a033+a037);
   a033=(a033-a010);
   a061=cos(a061);
   a067=(a067*a061);
   a033=(a033+a067);
-  a004=(a004*a033);
-  a071=(a071+a004);
-  a046=(a046*a106);
-  a115=(a115*a106);
-  a046=(a046+a115);
+  a027=(a027*a033);
+  a071=(a071+a027);
+  a046=(a046*a107);
+  a117=(a117*a107);
+  a046=(a046+a117);
   a071=(a071-a046);
-  a001=(a001*a094);
+  a001=(a001*a095);
   a001=(a001*a005);
-  a001=(a001*a068);
-  a001=(a001/a022);
+  a001=(a001*a086);
+  a001=(a001/a123);
   a017=(a017*a005);
-  a017=(a017/a022);
+  a017=(a017/a123);
   a001=(a001-a017);
   a071=(a071+a001);
-  a116=(a116*a111);
-  a121=(a121*a129);
-  a116=(a116+a121);
-  a123=(a123*a130);
-  a116=(a116+a123);
-  a125=(a125*a127);
-  a116=(a116+a125);
-  a118=(a118*a107);
-  a116=(a116+a118);
-  a116=(a116/a120);
-  a071=(a071+a116);
-  a120=arg[3]? arg[3][64] : 0;
-  a118=(a120*a035);
-  a071=(a071-a118);
-  a071=(a071/a035);
+  a122=(a122*a113);
+  a126=(a126*a128);
+  a122=(a122+a126);
+  a131=(a131*a006);
+  a122=(a122+a131);
+  a124=(a124*a125);
+  a122=(a122+a124);
+  a120=(a120*a108);
+  a122=(a122+a120);
+  a122=(a122/a121);
+  a071=(a071+a122);
+  a121=arg[3]? arg[3][64] : 0;
+  a120=(a121*a003);
+  a071=(a071-a120);
+  a071=(a071/a003);
   if (res[0]!=0) res[0][1]=a071;
   a071=(a032*a012);
-  a035=(a012*a046);
-  a071=(a071-a035);
-  a035=(a046*a104);
-  a071=(a071-a035);
-  a035=(a032*a019);
-  a071=(a071-a035);
-  a035=(a040*a019);
-  a071=(a071-a035);
+  a003=(a012*a046);
+  a071=(a071-a003);
+  a003=(a046*a105);
+  a071=(a071-a003);
+  a003=(a032*a019);
+  a071=(a071-a003);
+  a003=(a068*a019);
+  a071=(a071-a003);
   a046=(a046*a019);
   a071=(a071+a046);
   a046=arg[3]? arg[3][1] : 0;
-  a035=(a046*a023);
-  a035=(a035*a052);
-  a071=(a071+a035);
-  a035=arg[3]? arg[3][2] : 0;
-  a071=(a071/a035);
+  a003=(a046*a023);
+  a003=(a003*a052);
+  a071=(a071+a003);
+  a003=arg[3]? arg[3][2] : 0;
+  a071=(a071/a003);
   if (res[0]!=0) res[0][2]=a071;
   a071=(a031*a019);
-  a052=(a066*a019);
+  a052=(a040*a019);
   a071=(a071+a052);
-  a052=(a117*a019);
+  a052=(a119*a019);
   a071=(a071+a052);
   a052=(a031*a012);
   a071=(a071-a052);
-  a052=(a012*a117);
+  a052=(a012*a119);
   a071=(a071-a052);
-  a117=(a117*a104);
-  a071=(a071-a117);
-  a046=(a046*a114);
+  a119=(a119*a105);
+  a071=(a071-a119);
+  a046=(a046*a116);
   a046=(a046*a023);
   a071=(a071-a046);
-  a071=(a071/a035);
+  a071=(a071/a003);
   if (res[0]!=0) res[0][3]=a071;
   a071=arg[3]? arg[3][29] : 0;
   a047=(a047*a071);
   a071=arg[3]? arg[3][24] : 0;
   a009=(a009*a071);
-  a071=(a066+a031);
-  a071=(a071-a105);
-  a071=(a119+a071);
+  a071=(a040+a031);
+  a071=(a071-a106);
+  a071=(a127+a071);
   a009=(a009+a071);
   a047=(a047+a009);
   a009=arg[3]? arg[3][17] : 0;
@@ -4512,22 +4777,22 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a043=(a043*a047);
   a047=arg[3]? arg[3][25] : 0;
   a034=(a034*a047);
-  a120=(a120*a009);
-  a047=(a040+a032);
+  a121=(a121*a009);
+  a047=(a068+a032);
   a047=(a001+a047);
-  a047=(a116+a047);
-  a120=(a120+a047);
-  a034=(a034+a120);
+  a047=(a122+a047);
+  a121=(a121+a047);
+  a034=(a034+a121);
   a043=(a043+a034);
   a043=(a043/a009);
   a043=(-a043);
   if (res[0]!=0) res[0][5]=a043;
   a043=(a032*a013);
-  a009=(a040*a013);
+  a009=(a068*a013);
   a043=(a043+a009);
   a009=(a013*a001);
   a043=(a043+a009);
-  a009=(a013*a116);
+  a009=(a013*a122);
   a043=(a043+a009);
   a009=(a032*a012);
   a043=(a043-a009);
@@ -4539,7 +4804,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a043=(a043-a020);
   a020=(a019*a001);
   a043=(a043-a020);
-  a020=(a019*a116);
+  a020=(a019*a122);
   a043=(a043-a020);
   a020=arg[3]? arg[3][18] : 0;
   a043=(a043/a020);
@@ -4547,19 +4812,19 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a032=(a032*a036);
   a043=arg[3]? arg[3][56] : 0;
   a032=(a032-a043);
-  a040=(a040*a036);
-  a032=(a032+a040);
+  a068=(a068*a036);
+  a032=(a032+a068);
   a001=(a036*a001);
   a032=(a032+a001);
-  a036=(a036*a116);
+  a036=(a036*a122);
   a032=(a032+a036);
   a036=(a031*a015);
   a032=(a032-a036);
-  a036=(a066*a015);
+  a036=(a040*a015);
   a032=(a032-a036);
-  a036=(a015*a105);
+  a036=(a015*a106);
   a032=(a032+a036);
-  a015=(a015*a119);
+  a015=(a015*a127);
   a032=(a032-a015);
   a015=arg[3]? arg[3][27] : 0;
   a016=(a016*a015);
@@ -4571,17 +4836,17 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a032=(a032/a050);
   if (res[0]!=0) res[0][7]=a032;
   a012=(a031*a012);
-  a032=(a019*a105);
+  a032=(a019*a106);
   a012=(a012-a032);
-  a019=(a019*a119);
+  a019=(a019*a127);
   a012=(a012+a019);
   a031=(a031*a013);
   a012=(a012-a031);
-  a066=(a066*a013);
-  a012=(a012-a066);
-  a105=(a013*a105);
-  a012=(a012+a105);
-  a013=(a013*a119);
+  a040=(a040*a013);
+  a012=(a012-a040);
+  a106=(a013*a106);
+  a012=(a012+a106);
+  a013=(a013*a127);
   a012=(a012-a013);
   a013=arg[3]? arg[3][28] : 0;
   a011=(a011*a013);
@@ -4594,13 +4859,13 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][8]=a012;
   a043=(a056*a043);
   a043=(a043/a029);
-  a108=(a108?a112:0);
-  a108=(a108+a102);
-  a109=(-a109);
-  a038=(a038?a109:0);
-  a108=(a108+a038);
-  a108=(a108-a018);
-  a056=(a056*a108);
+  a109=(a109?a114:0);
+  a109=(a109+a103);
+  a110=(-a110);
+  a038=(a038?a110:0);
+  a109=(a109+a038);
+  a109=(a109-a018);
+  a056=(a056*a109);
   a056=(a056*a041);
   a056=(a056/a029);
   a043=(a043-a056);
@@ -4687,7 +4952,7 @@ CASADI_SYMBOL_EXPORT int acceleration_work_bytes(casadi_int *sz_arg, casadi_int*
   return 0;
 }
 
-/* outputs:(q[10],q_dot[10],time,parameters[65])->(y[114]) */
+/* outputs:(q[10],q_dot[10],time,parameters[66])->(y[114]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -5406,39 +5671,39 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]!=0) res[0][72]=a82;
   a69=(a69+a52);
   if (res[0]!=0) res[0][73]=a69;
-  a06=(a06*a20);
-  a06=(a06*a22);
-  a06=(a06*a07);
-  if (res[0]!=0) res[0][74]=a06;
-  a24=(a24+a06);
+  a69=(a06*a20);
+  a69=(a69*a22);
+  a69=(a69*a07);
+  if (res[0]!=0) res[0][74]=a69;
+  a24=(a24+a69);
   if (res[0]!=0) res[0][75]=a24;
-  a25=(a25+a06);
+  a25=(a25+a69);
   if (res[0]!=0) res[0][76]=a25;
-  a65=(a65+a06);
+  a65=(a65+a69);
   if (res[0]!=0) res[0][77]=a65;
-  a78=(a78+a06);
+  a78=(a78+a69);
   if (res[0]!=0) res[0][78]=a78;
-  a77=(a77+a06);
+  a77=(a77+a69);
   if (res[0]!=0) res[0][79]=a77;
-  a64=(a64+a06);
+  a64=(a64+a69);
   if (res[0]!=0) res[0][80]=a64;
-  a64=(a51+a06);
+  a64=(a51+a69);
   if (res[0]!=0) res[0][81]=a64;
-  a56=(a56+a06);
+  a56=(a56+a69);
   if (res[0]!=0) res[0][82]=a56;
-  a80=(a80+a06);
+  a80=(a80+a69);
   if (res[0]!=0) res[0][83]=a80;
-  a84=(a84+a06);
+  a84=(a84+a69);
   if (res[0]!=0) res[0][84]=a84;
-  a88=(a88+a06);
+  a88=(a88+a69);
   if (res[0]!=0) res[0][85]=a88;
-  a71=(a71+a06);
+  a71=(a71+a69);
   if (res[0]!=0) res[0][86]=a71;
-  a58=(a58+a06);
+  a58=(a58+a69);
   if (res[0]!=0) res[0][87]=a58;
   a58=arg[0]? arg[0][9] : 0;
-  a06=arg[3]? arg[3][48] : 0;
-  a58=(a58*a06);
+  a69=arg[3]? arg[3][48] : 0;
+  a58=(a58*a69);
   a71=arg[3]? arg[3][50] : 0;
   a58=(a58*a71);
   a88=arg[3]? arg[3][47] : 0;
@@ -5459,8 +5724,8 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a65=arg[3]? arg[3][60] : 0;
   a25=arg[3]? arg[3][61] : 0;
   a24=(a88*a20);
-  a24=(a24*a22);
-  a25=(a25+a24);
+  a07=(a24*a22);
+  a25=(a25+a07);
   a25=sin(a25);
   a65=(a65*a25);
   a80=(a80-a65);
@@ -5471,40 +5736,164 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a80=(a80-a65);
   a80=casadi_fmax(a05,a80);
   a25=(a05<a80);
-  a07=arg[3]? arg[3][54] : 0;
-  a69=arg[1]? arg[1][9] : 0;
-  a69=(a69*a06);
-  a69=(a69*a71);
-  a69=(a69/a88);
+  a52=arg[3]? arg[3][54] : 0;
+  a82=arg[1]? arg[1][9] : 0;
+  a82=(a82*a69);
+  a82=(a82*a71);
+  a82=(a82/a88);
   a48=(a48*a29);
   a45=(a45-a48);
   a45=(a45*a77);
-  a77=(a69+a45);
+  a77=(a82+a45);
   a50=(a50*a29);
   a41=(a41+a50);
   a41=(a41*a64);
   a77=(a77-a41);
-  a77=(a07*a77);
+  a77=(a52*a77);
   a25=(a25?a77:0);
-  a77=arg[3]? arg[3][57] : 0;
-  a64=(a23+a77);
-  a19=(a19*a88);
-  a19=(a19*a20);
-  a19=(a19*a22);
-  a19=(a19/a51);
-  a77=(a77+a19);
-  a77=floor(a77);
-  a64=(a64-a77);
-  a64=(a64+a19);
-  a19=arg[3]? arg[3][53] : 0;
-  a64=(a64<a19);
-  a19=arg[3]? arg[3][52] : 0;
-  a19=(a64?a19:0);
+  a77=arg[3]? arg[3][65] : 0;
+  a24=casadi_fabs(a24);
+  a64=(a77*a24);
+  a64=(a64/a51);
+  a64=(a05<a64);
+  a50=arg[3]? arg[3][51] : 0;
+  a29=arg[3]? arg[3][52] : 0;
+  a48=(a29-a50);
+  a71=(a22==a05);
+  a69=-1.;
+  a63=arg[3]? arg[3][53] : 0;
+  a70=arg[3]? arg[3][57] : 0;
+  a57=(a63-a70);
+  a47=(a06*a88);
+  a47=(a47*a20);
+  a47=(a47*a22);
+  a47=(a47/a51);
+  a57=(a57+a47);
+  a88=(a19*a88);
+  a88=(a88*a20);
+  a88=(a88*a22);
+  a88=(a88/a51);
+  a42=(a70+a88);
+  a42=floor(a42);
+  a57=(a57+a42);
+  a59=9.9999999999999998e-201;
+  a77=(a19*a77);
+  a77=(a77*a24);
+  a77=(a77/a51);
+  a59=casadi_fmax(a59,a77);
+  a59=casadi_fmin(a23,a59);
+  a57=(a57/a59);
+  a57=casadi_fmax(a69,a57);
+  a57=casadi_fmin(a23,a57);
+  a77=(2.*a57);
+  a24=casadi_fabs(a57);
+  a85=(a24*a57);
+  a77=(a77-a85);
+  a77=casadi_fmax(a05,a77);
+  a85=(a47-a70);
+  a85=(a85+a42);
+  a85=(a85/a59);
+  a85=casadi_fmax(a69,a85);
+  a85=casadi_fmin(a23,a85);
+  a49=(2.*a85);
+  a62=casadi_fabs(a85);
+  a79=(a62*a85);
+  a49=(a49-a79);
+  a49=casadi_fmax(a05,a49);
+  a79=(a23-a70);
+  a79=(a79+a47);
+  a79=(a79+a42);
+  a79=(a79/a59);
+  a79=casadi_fmax(a69,a79);
+  a79=casadi_fmin(a23,a79);
+  a81=(2.*a79);
+  a60=casadi_fabs(a79);
+  a72=(a60*a79);
+  a81=(a81-a72);
+  a81=casadi_fmax(a05,a81);
+  a49=(a49+a81);
+  a81=(a69-a70);
+  a81=(a81+a47);
+  a81=(a81+a42);
+  a81=(a81/a59);
+  a81=casadi_fmax(a69,a81);
+  a81=casadi_fmin(a23,a81);
+  a72=(2.*a81);
+  a46=casadi_fabs(a81);
+  a86=(a46*a81);
+  a72=(a72-a86);
+  a72=casadi_fmax(a05,a72);
+  a49=(a49+a72);
+  a77=(a77-a49);
+  a49=(a69+a63);
+  a49=(a49-a70);
+  a49=(a49+a47);
+  a49=(a49+a42);
+  a49=(a49/a59);
+  a49=casadi_fmax(a69,a49);
+  a49=casadi_fmin(a23,a49);
+  a72=(2.*a49);
+  a86=casadi_fabs(a49);
+  a02=(a86*a49);
+  a72=(a72-a02);
+  a72=casadi_fmax(a05,a72);
+  a77=(a77+a72);
+  a72=-2.;
+  a72=(a72+a63);
+  a72=(a72-a70);
+  a72=(a72+a47);
+  a72=(a72+a42);
+  a72=(a72/a59);
+  a69=casadi_fmax(a69,a72);
+  a69=casadi_fmin(a23,a69);
+  a72=(2.*a69);
+  a59=casadi_fabs(a69);
+  a47=(a59*a69);
+  a72=(a72-a47);
+  a72=casadi_fmax(a05,a72);
+  a77=(a77+a72);
+  a77=(a71?a77:0);
+  a71=(!a71);
+  a62=(a19*a62);
+  a62=(a62*a85);
+  a85=(a85+a79);
+  a85=(a85+a81);
+  a62=(a62-a85);
+  a60=(a19*a60);
+  a60=(a60*a79);
+  a62=(a62+a60);
+  a19=(a19*a46);
+  a19=(a19*a81);
+  a62=(a62+a19);
+  a24=(a06*a24);
+  a24=(a24*a57);
+  a62=(a62+a24);
+  a86=(a06*a86);
+  a86=(a86*a49);
+  a62=(a62+a86);
+  a06=(a06*a59);
+  a06=(a06*a69);
+  a62=(a62+a06);
+  a62=(a62+a57);
+  a62=(a62+a49);
+  a62=(a62+a69);
+  a71=(a71?a62:0);
+  a77=(a77+a71);
+  a48=(a48*a77);
+  a48=(a50+a48);
+  a48=(a64?a48:0);
   a64=(!a64);
-  a77=arg[3]? arg[3][51] : 0;
-  a64=(a64?a77:0);
-  a19=(a19+a64);
-  a80=(a80*a19);
+  a70=(a23+a70);
+  a70=(a70-a42);
+  a70=(a70+a88);
+  a70=(a70<a63);
+  a29=(a70?a29:0);
+  a70=(!a70);
+  a70=(a70?a50:0);
+  a29=(a29+a70);
+  a64=(a64?a29:0);
+  a48=(a48+a64);
+  a80=(a80*a48);
   a25=(a25+a80);
   a84=(a84+a56);
   a84=(a84+a58);
@@ -5512,22 +5901,22 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a84=(a84+a65);
   a56=arg[3]? arg[3][62] : 0;
   a80=arg[3]? arg[3][63] : 0;
-  a80=(a80+a24);
+  a80=(a80+a07);
   a80=sin(a80);
   a56=(a56*a80);
   a84=(a84-a56);
   a84=casadi_fmax(a05,a84);
   a56=(a05<a84);
-  a45=(a45-a69);
+  a45=(a45-a82);
   a45=(a45+a41);
-  a07=(a07*a45);
-  a07=(-a07);
-  a56=(a56?a07:0);
+  a52=(a52*a45);
+  a52=(-a52);
+  a56=(a56?a52:0);
   a25=(a25+a56);
-  a84=(a84*a19);
+  a84=(a84*a48);
   a25=(a25-a84);
   if (res[0]!=0) res[0][88]=a25;
-  if (res[0]!=0) res[0][89]=a19;
+  if (res[0]!=0) res[0][89]=a48;
   a58=(a58+a78);
   a58=(a58-a65);
   if (res[0]!=0) res[0][90]=a58;
@@ -5540,10 +5929,10 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a78=(a78+a14);
   a78=(a78-a17);
   a13=arg[3]? arg[3][7] : 0;
-  a19=arg[3]? arg[3][8] : 0;
+  a48=arg[3]? arg[3][8] : 0;
   a25=(a20*a22);
-  a19=(a19+a25);
-  a25=sin(a19);
+  a48=(a48+a25);
+  a25=sin(a48);
   a84=(a13*a25);
   a78=(a78+a84);
   a84=(a65*a78);
@@ -5552,7 +5941,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a84=(a84+a16);
   a35=(a35*a11);
   a84=(a84-a35);
-  a11=cos(a19);
+  a11=cos(a48);
   a11=(a13*a11);
   a84=(a84+a11);
   a65=(a65*a84);
@@ -5588,15 +5977,15 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a58=9.0249999999999997e-01;
   a08=(a08-a09);
   a08=(a08+a14);
-  a14=sin(a19);
+  a14=sin(a48);
   a14=(a13*a14);
   a08=(a08+a14);
   a08=(a08-a17);
   a17=casadi_sq(a08);
   a32=(a32-a33);
   a32=(a32+a16);
-  a19=cos(a19);
-  a13=(a13*a19);
+  a48=cos(a48);
+  a13=(a13*a48);
   a32=(a32+a13);
   a32=(a32-a35);
   a35=casadi_sq(a32);
@@ -5611,9 +6000,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a13=sqrt(a13);
   a23=(a23+a13);
   a13=(a65/a23);
-  a19=(1./a23);
-  a19=casadi_sq(a19);
-  a35=(a35*a19);
+  a48=(1./a23);
+  a48=casadi_sq(a48);
+  a35=(a35*a48);
   a16=casadi_sq(a35);
   a33=(a35+a16);
   a16=(a16*a35);
@@ -5642,7 +6031,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a09=(a78*a58);
   a16=8.;
   a51=(a51/a16);
-  a35=(a19/a23);
+  a35=(a48/a23);
   a35=(a65*a35);
   a14=(a25*a14);
   a16=(a16+a14);
@@ -5656,88 +6045,88 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a56=(a56*a22);
   a56=(2.*a56);
   a22=sin(a56);
-  a07=(a13*a32);
-  a07=(a07/a84);
-  a45=casadi_sq(a07);
+  a52=(a13*a32);
+  a52=(a52/a84);
+  a45=casadi_sq(a52);
   a41=casadi_sq(a58);
   a45=(a45-a41);
-  a41=(a45*a07);
-  a69=(a07*a58);
-  a69=(2.*a69);
-  a80=(a69*a58);
+  a41=(a45*a52);
+  a82=(a52*a58);
+  a82=(2.*a82);
+  a80=(a82*a58);
   a41=(a41-a80);
   a80=(a22*a41);
   a56=cos(a56);
   a45=(a45*a58);
-  a69=(a69*a07);
-  a45=(a45+a69);
-  a69=(a56*a45);
-  a80=(a80-a69);
-  a69=(a11*a80);
-  a09=(a09+a69);
+  a82=(a82*a52);
+  a45=(a45+a82);
+  a82=(a56*a45);
+  a80=(a80-a82);
+  a82=(a11*a80);
+  a09=(a09+a82);
   a16=sin(a16);
   a35=(a35*a16);
-  a69=(a56*a41);
-  a24=(a22*a45);
-  a69=(a69+a24);
-  a24=(a35*a69);
-  a09=(a09-a24);
-  a19=casadi_sq(a19);
-  a19=(a19/a23);
-  a65=(a65*a19);
-  a19=12.;
+  a82=(a56*a41);
+  a07=(a22*a45);
+  a82=(a82+a07);
+  a07=(a35*a82);
+  a09=(a09-a07);
+  a48=casadi_sq(a48);
+  a48=(a48/a23);
+  a65=(a65*a48);
+  a48=12.;
   a25=(a25*a33);
-  a19=(a19+a25);
-  a65=(a65*a19);
+  a48=(a48+a25);
+  a65=(a65*a48);
   a51=(a51*a65);
   a14=(a51*a14);
-  a65=(a41*a07);
-  a19=(a45*a58);
-  a65=(a65-a19);
-  a19=(a65*a07);
+  a65=(a41*a52);
+  a48=(a45*a58);
+  a65=(a65-a48);
+  a48=(a65*a52);
   a41=(a41*a58);
-  a45=(a45*a07);
+  a45=(a45*a52);
   a41=(a41+a45);
   a45=(a41*a58);
-  a19=(a19-a45);
-  a45=(a22*a19);
+  a48=(a48-a45);
+  a45=(a22*a48);
   a65=(a65*a58);
-  a41=(a41*a07);
+  a41=(a41*a52);
   a65=(a65+a41);
   a41=(a56*a65);
   a45=(a45-a41);
   a41=(a14*a45);
   a09=(a09-a41);
   a51=(a51*a16);
-  a56=(a56*a19);
+  a56=(a56*a48);
   a22=(a22*a65);
   a56=(a56+a22);
   a22=(a51*a56);
   a09=(a09+a22);
   a09=(a09/a13);
   if (res[0]!=0) res[0][98]=a09;
-  a07=(a78*a07);
-  a69=(a11*a69);
-  a07=(a07+a69);
+  a52=(a78*a52);
+  a82=(a11*a82);
+  a52=(a52+a82);
   a80=(a35*a80);
-  a07=(a07+a80);
+  a52=(a52+a80);
   a56=(a14*a56);
-  a07=(a07+a56);
+  a52=(a52+a56);
   a45=(a51*a45);
-  a07=(a07+a45);
-  a07=(a07/a13);
-  if (res[0]!=0) res[0][99]=a07;
+  a52=(a52+a45);
+  a52=(a52/a13);
+  if (res[0]!=0) res[0][99]=a52;
   a17=sqrt(a17);
   a17=(a13*a17);
   a78=(a78*a17);
   a78=(a78/a13);
   if (res[0]!=0) res[0][100]=a78;
   a78=casadi_sq(a17);
-  a07=(a17*a78);
-  a11=(a11*a07);
+  a52=(a17*a78);
+  a11=(a11*a52);
   a11=(a11/a13);
   if (res[0]!=0) res[0][101]=a11;
-  a35=(a35*a07);
+  a35=(a35*a52);
   a35=(a35/a13);
   if (res[0]!=0) res[0][102]=a35;
   a78=casadi_sq(a78);
@@ -5866,10 +6255,10 @@ CASADI_SYMBOL_EXPORT int outputs_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
   return 0;
 }
 
-/* step_zhai:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* step_zhai:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *rr, *w1=w+132, *w2=w+142, w3, *w4=w+152, *w5=w+162, w6, *w8=w+172;
+  casadi_real **res1=res+1, *rr, *w1=w+143, *w2=w+153, w3, *w4=w+163, *w5=w+173, w6, *w8=w+183;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr0, *wr1, *wr2, *wr4, *wr5, *wr7;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -6014,7 +6403,7 @@ CASADI_SYMBOL_EXPORT int step_zhai_work(casadi_int *sz_arg, casadi_int* sz_res, 
   if (sz_arg) *sz_arg = 7;
   if (sz_res) *sz_res = 2;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 182;
+  if (sz_w) *sz_w = 193;
   return 0;
 }
 
@@ -6022,15 +6411,15 @@ CASADI_SYMBOL_EXPORT int step_zhai_work_bytes(casadi_int *sz_arg, casadi_int* sz
   if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 2*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 182*sizeof(casadi_real);
+  if (sz_w) *sz_w = 193*sizeof(casadi_real);
   return 0;
 }
 
-/* step_rk4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* step_rk4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *rr, *w01=w+132, w02, w03, *w04=w+142, w05, *w06=w+152, *w07=w+162, w08, *w10=w+172, *w11=w+182;
-  casadi_real w12, w13, *w14=w+192, *w15=w+202;
+  casadi_real **res1=res+1, *rr, *w01=w+143, w02, w03, *w04=w+153, w05, *w06=w+163, *w07=w+173, w08, *w10=w+183, *w11=w+193;
+  casadi_real w12, w13, *w14=w+203, *w15=w+213;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -6250,7 +6639,7 @@ CASADI_SYMBOL_EXPORT int step_rk4_work(casadi_int *sz_arg, casadi_int* sz_res, c
   if (sz_arg) *sz_arg = 7;
   if (sz_res) *sz_res = 2;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 212;
+  if (sz_w) *sz_w = 223;
   return 0;
 }
 
@@ -6258,11 +6647,11 @@ CASADI_SYMBOL_EXPORT int step_rk4_work_bytes(casadi_int *sz_arg, casadi_int* sz_
   if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 2*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 212*sizeof(casadi_real);
+  if (sz_w) *sz_w = 223*sizeof(casadi_real);
   return 0;
 }
 
-/* acceleration_outputs:(q[10],q_dot[10],time,parameters[65])->(q_ddot[10],y[114]) */
+/* acceleration_outputs:(q[10],q_dot[10],time,parameters[66])->(q_ddot[10],y[114]) */
 static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -6279,7 +6668,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_real a144, a145, a146, a147, a148, a149, a150, a151, a152, a153, a154, a155;
   casadi_real a156, a157, a158, a159, a160, a161, a162, a163, a164, a165, a166, a167;
   casadi_real a168, a169, a170, a171, a172, a173, a174, a175, a176, a177, a178, a179;
-  casadi_real a180;
+  casadi_real a180, a181;
   a000=-4.6293735614364523e-01;
   a001=arg[3]? arg[3][46] : 0;
   a002=(a000*a001);
@@ -6780,8 +7169,8 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a147=arg[3]? arg[3][60] : 0;
   a148=arg[3]? arg[3][61] : 0;
   a149=(a138*a023);
-  a149=(a149*a025);
-  a148=(a148+a149);
+  a150=(a149*a025);
+  a148=(a148+a150);
   a148=sin(a148);
   a147=(a147*a148);
   a140=(a140-a147);
@@ -6792,67 +7181,191 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a140=(a140-a147);
   a140=casadi_fmax(a005,a140);
   a148=(a005<a140);
-  a150=arg[3]? arg[3][54] : 0;
-  a151=arg[1]? arg[1][9] : 0;
-  a151=(a151*a136);
-  a151=(a151*a137);
-  a151=(a151/a138);
-  a152=(a055*a143);
-  a049=(a049-a152);
+  a151=arg[3]? arg[3][54] : 0;
+  a152=arg[1]? arg[1][9] : 0;
+  a152=(a152*a136);
+  a152=(a152*a137);
+  a152=(a152/a138);
+  a153=(a055*a143);
+  a049=(a049-a153);
   a049=(a049*a145);
-  a152=(a151+a049);
-  a153=arg[1]? arg[1][1] : 0;
-  a154=arg[1]? arg[1][2] : 0;
-  a143=(a154*a143);
-  a143=(a153+a143);
+  a153=(a152+a049);
+  a154=arg[1]? arg[1][1] : 0;
+  a155=arg[1]? arg[1][2] : 0;
+  a143=(a155*a143);
+  a143=(a154+a143);
   a143=(a143*a144);
-  a152=(a152-a143);
-  a152=(a150*a152);
-  a155=(-a152);
-  a155=(a148?a155:0);
-  a156=arg[3]? arg[3][57] : 0;
-  a157=(a026+a156);
-  a022=(a022*a138);
-  a022=(a022*a023);
-  a022=(a022*a025);
-  a158=3.1415926535897931e+00;
-  a022=(a022/a158);
-  a156=(a156+a022);
-  a156=floor(a156);
-  a157=(a157-a156);
-  a157=(a157+a022);
-  a022=arg[3]? arg[3][53] : 0;
-  a157=(a157<a022);
-  a022=arg[3]? arg[3][52] : 0;
-  a022=(a157?a022:0);
-  a157=(!a157);
-  a156=arg[3]? arg[3][51] : 0;
-  a157=(a157?a156:0);
-  a022=(a022+a157);
-  a140=(a140*a022);
-  a155=(a155-a140);
-  a157=(a155*a145);
+  a153=(a153-a143);
+  a153=(a151*a153);
+  a156=(-a153);
+  a156=(a148?a156:0);
+  a157=arg[3]? arg[3][65] : 0;
+  a149=casadi_fabs(a149);
+  a158=(a157*a149);
+  a159=3.1415926535897931e+00;
+  a158=(a158/a159);
+  a158=(a005<a158);
+  a160=arg[3]? arg[3][51] : 0;
+  a161=arg[3]? arg[3][52] : 0;
+  a162=(a161-a160);
+  a163=(a025==a005);
+  a164=-1.;
+  a165=arg[3]? arg[3][53] : 0;
+  a166=arg[3]? arg[3][57] : 0;
+  a167=(a165-a166);
+  a168=(a006*a138);
+  a168=(a168*a023);
+  a168=(a168*a025);
+  a168=(a168/a159);
+  a167=(a167+a168);
+  a169=(a022*a138);
+  a169=(a169*a023);
+  a169=(a169*a025);
+  a169=(a169/a159);
+  a170=(a166+a169);
+  a170=floor(a170);
+  a167=(a167+a170);
+  a171=9.9999999999999998e-201;
+  a157=(a022*a157);
+  a157=(a157*a149);
+  a157=(a157/a159);
+  a171=casadi_fmax(a171,a157);
+  a171=casadi_fmin(a026,a171);
+  a167=(a167/a171);
+  a167=casadi_fmax(a164,a167);
+  a167=casadi_fmin(a026,a167);
+  a157=(2.*a167);
+  a149=casadi_fabs(a167);
+  a172=(a149*a167);
+  a157=(a157-a172);
+  a157=casadi_fmax(a005,a157);
+  a172=(a168-a166);
+  a172=(a172+a170);
+  a172=(a172/a171);
+  a172=casadi_fmax(a164,a172);
+  a172=casadi_fmin(a026,a172);
+  a173=(2.*a172);
+  a174=casadi_fabs(a172);
+  a175=(a174*a172);
+  a173=(a173-a175);
+  a173=casadi_fmax(a005,a173);
+  a175=(a026-a166);
+  a175=(a175+a168);
+  a175=(a175+a170);
+  a175=(a175/a171);
+  a175=casadi_fmax(a164,a175);
+  a175=casadi_fmin(a026,a175);
+  a176=(2.*a175);
+  a177=casadi_fabs(a175);
+  a178=(a177*a175);
+  a176=(a176-a178);
+  a176=casadi_fmax(a005,a176);
+  a173=(a173+a176);
+  a176=(a164-a166);
+  a176=(a176+a168);
+  a176=(a176+a170);
+  a176=(a176/a171);
+  a176=casadi_fmax(a164,a176);
+  a176=casadi_fmin(a026,a176);
+  a178=(2.*a176);
+  a179=casadi_fabs(a176);
+  a180=(a179*a176);
+  a178=(a178-a180);
+  a178=casadi_fmax(a005,a178);
+  a173=(a173+a178);
+  a157=(a157-a173);
+  a173=(a164+a165);
+  a173=(a173-a166);
+  a173=(a173+a168);
+  a173=(a173+a170);
+  a173=(a173/a171);
+  a173=casadi_fmax(a164,a173);
+  a173=casadi_fmin(a026,a173);
+  a178=(2.*a173);
+  a180=casadi_fabs(a173);
+  a181=(a180*a173);
+  a178=(a178-a181);
+  a178=casadi_fmax(a005,a178);
+  a157=(a157+a178);
+  a178=-2.;
+  a178=(a178+a165);
+  a178=(a178-a166);
+  a178=(a178+a168);
+  a178=(a178+a170);
+  a178=(a178/a171);
+  a164=casadi_fmax(a164,a178);
+  a164=casadi_fmin(a026,a164);
+  a178=(2.*a164);
+  a171=casadi_fabs(a164);
+  a168=(a171*a164);
+  a178=(a178-a168);
+  a178=casadi_fmax(a005,a178);
+  a157=(a157+a178);
+  a157=(a163?a157:0);
+  a163=(!a163);
+  a174=(a022*a174);
+  a174=(a174*a172);
+  a172=(a172+a175);
+  a172=(a172+a176);
+  a174=(a174-a172);
+  a177=(a022*a177);
+  a177=(a177*a175);
+  a174=(a174+a177);
+  a022=(a022*a179);
+  a022=(a022*a176);
+  a174=(a174+a022);
+  a149=(a006*a149);
+  a149=(a149*a167);
+  a174=(a174+a149);
+  a180=(a006*a180);
+  a180=(a180*a173);
+  a174=(a174+a180);
+  a171=(a006*a171);
+  a171=(a171*a164);
+  a174=(a174+a171);
+  a174=(a174+a167);
+  a174=(a174+a173);
+  a174=(a174+a164);
+  a163=(a163?a174:0);
+  a157=(a157+a163);
+  a162=(a162*a157);
+  a162=(a160+a162);
+  a162=(a158?a162:0);
+  a158=(!a158);
+  a166=(a026+a166);
+  a166=(a166-a170);
+  a166=(a166+a169);
+  a166=(a166<a165);
+  a161=(a166?a161:0);
+  a166=(!a166);
+  a166=(a166?a160:0);
+  a161=(a161+a166);
+  a158=(a158?a161:0);
+  a162=(a162+a158);
+  a140=(a140*a162);
+  a156=(a156-a140);
+  a158=(a156*a145);
   a139=(a139+a141);
   a139=(a139+a135);
   a139=(a146-a139);
   a139=(a139+a147);
   a141=arg[3]? arg[3][62] : 0;
-  a156=arg[3]? arg[3][63] : 0;
-  a156=(a156+a149);
-  a156=sin(a156);
-  a141=(a141*a156);
+  a161=arg[3]? arg[3][63] : 0;
+  a161=(a161+a150);
+  a161=sin(a161);
+  a141=(a141*a161);
   a139=(a139-a141);
   a139=casadi_fmax(a005,a139);
   a141=(a005<a139);
-  a049=(a049-a151);
+  a049=(a049-a152);
   a049=(a049+a143);
-  a150=(a150*a049);
-  a049=(a141?a150:0);
-  a139=(a139*a022);
+  a151=(a151*a049);
+  a049=(a141?a151:0);
+  a139=(a139*a162);
   a049=(a049+a139);
   a145=(a049*a145);
-  a157=(a157-a145);
-  a100=(a100+a157);
+  a158=(a158-a145);
+  a100=(a100+a158);
   a008=(a008-a009);
   a008=(a008+a118);
   a118=sin(a132);
@@ -6863,171 +7376,171 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a118=(a008*a017);
   a145=arg[3]? arg[3][9] : 0;
   a143=casadi_sq(a145);
-  a151=casadi_sq(a008);
-  a156=(a035-a036);
-  a156=(a156+a039);
-  a149=cos(a132);
-  a149=(a131*a149);
-  a156=(a156+a149);
+  a152=casadi_sq(a008);
+  a161=(a035-a036);
+  a161=(a161+a039);
+  a150=cos(a132);
+  a150=(a131*a150);
+  a161=(a161+a150);
   a001=(a041*a001);
-  a156=(a156-a001);
-  a149=casadi_sq(a156);
-  a151=(a151+a149);
-  a143=casadi_fmax(a143,a151);
+  a161=(a161-a001);
+  a150=casadi_sq(a161);
+  a152=(a152+a150);
+  a143=casadi_fmax(a143,a152);
   a143=sqrt(a143);
-  a151=(a143-a145);
-  a005=casadi_fmax(a005,a151);
-  a151=(a118*a005);
-  a151=(a151/a143);
-  a149=(a156*a017);
-  a159=arg[3]? arg[3][16] : 0;
-  a160=(a149*a159);
+  a152=(a143-a145);
+  a005=casadi_fmax(a005,a152);
+  a152=(a118*a005);
+  a152=(a152/a143);
+  a150=(a161*a017);
+  a166=arg[3]? arg[3][16] : 0;
+  a160=(a150*a166);
   a160=(a160*a005);
-  a161=casadi_sign(a023);
-  a160=(a160*a161);
+  a165=casadi_sign(a023);
+  a160=(a160*a165);
   a160=(a160/a143);
-  a151=(a151+a160);
-  a100=(a100-a151);
+  a152=(a152+a160);
+  a100=(a100-a152);
   a160=arg[3]? arg[3][10] : 0;
-  a160=(a158*a160);
-  a162=arg[3]? arg[3][11] : 0;
-  a160=(a160*a162);
-  a162=arg[3]? arg[3][12] : 0;
-  a162=casadi_sq(a162);
-  a160=(a160*a162);
-  a162=arg[3]? arg[3][14] : 0;
-  a160=(a160/a162);
-  a163=4.;
-  a164=(a160/a163);
-  a162=(a162/a145);
-  a162=casadi_sq(a162);
-  a165=9.0249999999999997e-01;
-  a166=casadi_sq(a008);
-  a167=casadi_sq(a156);
-  a166=(a166+a167);
-  a167=casadi_sq(a145);
-  a166=(a166/a167);
-  a167=(a165*a166);
-  a165=casadi_fmax(a165,a166);
-  a167=(a167/a165);
-  a168=(a026-a167);
-  a162=(a162/a168);
-  a168=sqrt(a168);
-  a026=(a026+a168);
-  a168=(a162/a026);
-  a169=(1./a026);
+  a160=(a159*a160);
+  a169=arg[3]? arg[3][11] : 0;
+  a160=(a160*a169);
+  a169=arg[3]? arg[3][12] : 0;
   a169=casadi_sq(a169);
-  a167=(a167*a169);
-  a170=casadi_sq(a167);
-  a171=(a167+a170);
-  a170=(a170*a167);
-  a171=(a171+a170);
-  a170=(a170*a167);
-  a171=(a171+a170);
-  a170=(a170*a167);
-  a171=(a171+a170);
-  a170=(a170*a167);
-  a172=(a171+a170);
-  a170=(a170*a167);
-  a172=(a172+a170);
-  a170=(a170*a167);
-  a173=(a172+a170);
-  a170=(a170*a167);
-  a173=(a173+a170);
-  a173=(a163*a173);
-  a173=(a163+a173);
-  a168=(a168*a173);
-  a164=(a164*a168);
-  a168=9.4999999999999996e-01;
-  a165=sqrt(a165);
-  a168=(a168/a165);
-  a008=(a168*a008);
+  a160=(a160*a169);
+  a169=arg[3]? arg[3][14] : 0;
+  a160=(a160/a169);
+  a170=4.;
+  a157=(a160/a170);
+  a169=(a169/a145);
+  a169=casadi_sq(a169);
+  a163=9.0249999999999997e-01;
+  a174=casadi_sq(a008);
+  a164=casadi_sq(a161);
+  a174=(a174+a164);
+  a164=casadi_sq(a145);
+  a174=(a174/a164);
+  a164=(a163*a174);
+  a163=casadi_fmax(a163,a174);
+  a164=(a164/a163);
+  a173=(a026-a164);
+  a169=(a169/a173);
+  a173=sqrt(a173);
+  a026=(a026+a173);
+  a173=(a169/a026);
+  a167=(1./a026);
+  a167=casadi_sq(a167);
+  a164=(a164*a167);
+  a171=casadi_sq(a164);
+  a180=(a164+a171);
+  a171=(a171*a164);
+  a180=(a180+a171);
+  a171=(a171*a164);
+  a180=(a180+a171);
+  a171=(a171*a164);
+  a180=(a180+a171);
+  a171=(a171*a164);
+  a149=(a180+a171);
+  a171=(a171*a164);
+  a149=(a149+a171);
+  a171=(a171*a164);
+  a022=(a149+a171);
+  a171=(a171*a164);
+  a022=(a022+a171);
+  a022=(a170*a022);
+  a022=(a170+a022);
+  a173=(a173*a022);
+  a157=(a157*a173);
+  a173=9.4999999999999996e-01;
+  a163=sqrt(a163);
+  a173=(a173/a163);
+  a008=(a173*a008);
   a008=(a008/a145);
-  a165=(a164*a008);
-  a173=8.;
-  a160=(a160/a173);
-  a170=(a169/a026);
-  a170=(a162*a170);
-  a172=(a163*a172);
-  a173=(a173+a172);
-  a170=(a170*a173);
-  a170=(a160*a170);
-  a173=arg[3]? arg[3][13] : 0;
-  a173=(2.*a173);
-  a172=cos(a173);
-  a167=(a170*a172);
-  a174=(2.*a023);
-  a174=(a174*a025);
-  a174=(2.*a174);
-  a175=sin(a174);
-  a156=(a168*a156);
-  a156=(a156/a145);
-  a176=casadi_sq(a156);
-  a177=casadi_sq(a008);
-  a176=(a176-a177);
-  a177=(a176*a156);
-  a178=(a156*a008);
-  a178=(2.*a178);
-  a179=(a178*a008);
-  a177=(a177-a179);
-  a179=(a175*a177);
-  a174=cos(a174);
-  a176=(a176*a008);
-  a178=(a178*a156);
-  a176=(a176+a178);
-  a178=(a174*a176);
-  a179=(a179-a178);
-  a178=(a167*a179);
-  a165=(a165+a178);
-  a173=sin(a173);
-  a170=(a170*a173);
-  a178=(a174*a177);
-  a180=(a175*a176);
-  a178=(a178+a180);
-  a180=(a170*a178);
-  a165=(a165-a180);
-  a169=casadi_sq(a169);
-  a169=(a169/a026);
-  a162=(a162*a169);
-  a169=12.;
-  a163=(a163*a171);
-  a169=(a169+a163);
-  a162=(a162*a169);
-  a160=(a160*a162);
-  a172=(a160*a172);
-  a162=(a177*a156);
-  a169=(a176*a008);
-  a162=(a162-a169);
-  a169=(a162*a156);
+  a163=(a157*a008);
+  a022=8.;
+  a160=(a160/a022);
+  a171=(a167/a026);
+  a171=(a169*a171);
+  a149=(a170*a149);
+  a022=(a022+a149);
+  a171=(a171*a022);
+  a171=(a160*a171);
+  a022=arg[3]? arg[3][13] : 0;
+  a022=(2.*a022);
+  a149=cos(a022);
+  a164=(a171*a149);
+  a176=(2.*a023);
+  a176=(a176*a025);
+  a176=(2.*a176);
+  a179=sin(a176);
+  a161=(a173*a161);
+  a161=(a161/a145);
+  a177=casadi_sq(a161);
+  a175=casadi_sq(a008);
+  a177=(a177-a175);
+  a175=(a177*a161);
+  a172=(a161*a008);
+  a172=(2.*a172);
+  a178=(a172*a008);
+  a175=(a175-a178);
+  a178=(a179*a175);
+  a176=cos(a176);
   a177=(a177*a008);
-  a176=(a176*a156);
-  a177=(a177+a176);
-  a176=(a177*a008);
-  a169=(a169-a176);
-  a176=(a175*a169);
-  a162=(a162*a008);
-  a177=(a177*a156);
-  a162=(a162+a177);
-  a177=(a174*a162);
-  a176=(a176-a177);
-  a177=(a172*a176);
-  a165=(a165-a177);
-  a160=(a160*a173);
-  a174=(a174*a169);
-  a175=(a175*a162);
-  a174=(a174+a175);
-  a175=(a160*a174);
-  a165=(a165+a175);
-  a165=(a165/a168);
-  a100=(a100+a165);
+  a172=(a172*a161);
+  a177=(a177+a172);
+  a172=(a176*a177);
+  a178=(a178-a172);
+  a172=(a164*a178);
+  a163=(a163+a172);
+  a022=sin(a022);
+  a171=(a171*a022);
+  a172=(a176*a175);
+  a168=(a179*a177);
+  a172=(a172+a168);
+  a168=(a171*a172);
+  a163=(a163-a168);
+  a167=casadi_sq(a167);
+  a167=(a167/a026);
+  a169=(a169*a167);
+  a167=12.;
+  a170=(a170*a180);
+  a167=(a167+a170);
+  a169=(a169*a167);
+  a160=(a160*a169);
+  a149=(a160*a149);
+  a169=(a175*a161);
+  a167=(a177*a008);
+  a169=(a169-a167);
+  a167=(a169*a161);
+  a175=(a175*a008);
+  a177=(a177*a161);
+  a175=(a175+a177);
+  a177=(a175*a008);
+  a167=(a167-a177);
+  a177=(a179*a167);
+  a169=(a169*a008);
+  a175=(a175*a161);
+  a169=(a169+a175);
+  a175=(a176*a169);
+  a177=(a177-a175);
+  a175=(a149*a177);
+  a163=(a163-a175);
+  a160=(a160*a022);
+  a176=(a176*a167);
+  a179=(a179*a169);
+  a176=(a176+a179);
+  a179=(a160*a176);
+  a163=(a163+a179);
+  a163=(a163/a173);
+  a100=(a100+a163);
   a100=(a100/a078);
   if (res[0]!=0) res[0][0]=a100;
   a047=(a047*a045);
   a045=arg[1]? arg[1][5] : 0;
-  a100=(a153-a045);
-  a175=(a038*a053);
-  a100=(a100+a175);
-  a020=(a154*a020);
+  a100=(a154-a045);
+  a179=(a038*a053);
+  a100=(a100+a179);
+  a020=(a155*a020);
   a100=(a100+a020);
   a020=arg[1]? arg[1][6] : 0;
   a014=(a020*a014);
@@ -7063,13 +7576,13 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a024=(a032*a024);
   a047=(a047+a024);
   a108=(a108*a107);
-  a153=(a153-a045);
+  a154=(a154-a045);
   a107=(a013*a020);
-  a153=(a153+a107);
-  a153=(a153+a175);
-  a175=(a019*a154);
-  a153=(a153-a175);
-  a109=(a109*a153);
+  a154=(a154+a107);
+  a154=(a154+a179);
+  a179=(a019*a155);
+  a154=(a154-a179);
+  a109=(a109*a154);
   a108=(a108-a109);
   a054=(a054*a106);
   a108=(a108+a054);
@@ -7109,74 +7622,74 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a043=(a043*a035);
   a003=(a003+a043);
   a049=(a049*a144);
-  a155=(a155*a144);
-  a049=(a049+a155);
+  a156=(a156*a144);
+  a049=(a049+a156);
   a003=(a003-a049);
-  a118=(a118*a159);
+  a118=(a118*a166);
   a118=(a118*a005);
-  a118=(a118*a161);
+  a118=(a118*a165);
   a118=(a118/a143);
-  a149=(a149*a005);
-  a149=(a149/a143);
-  a118=(a118-a149);
+  a150=(a150*a005);
+  a150=(a150/a143);
+  a118=(a118-a150);
   a003=(a003+a118);
-  a156=(a164*a156);
-  a178=(a167*a178);
-  a156=(a156+a178);
-  a179=(a170*a179);
-  a156=(a156+a179);
-  a174=(a172*a174);
-  a156=(a156+a174);
-  a176=(a160*a176);
-  a156=(a156+a176);
-  a156=(a156/a168);
-  a003=(a003+a156);
-  a176=arg[3]? arg[3][64] : 0;
-  a174=(a176*a078);
-  a003=(a003-a174);
+  a161=(a157*a161);
+  a172=(a164*a172);
+  a161=(a161+a172);
+  a178=(a171*a178);
+  a161=(a161+a178);
+  a176=(a149*a176);
+  a161=(a161+a176);
+  a177=(a160*a177);
+  a161=(a161+a177);
+  a161=(a161/a173);
+  a003=(a003+a161);
+  a177=arg[3]? arg[3][64] : 0;
+  a176=(a177*a078);
+  a003=(a003-a176);
   a003=(a003/a078);
   if (res[0]!=0) res[0][1]=a003;
   a003=(a047*a012);
-  a174=(a012*a049);
-  a003=(a003-a174);
-  a174=(a049*a142);
-  a003=(a003-a174);
-  a174=(a047*a019);
-  a003=(a003-a174);
-  a174=(a108*a019);
-  a003=(a003-a174);
+  a176=(a012*a049);
+  a003=(a003-a176);
+  a176=(a049*a142);
+  a003=(a003-a176);
+  a176=(a047*a019);
+  a003=(a003-a176);
+  a176=(a108*a019);
+  a003=(a003-a176);
   a049=(a049*a019);
   a003=(a003+a049);
   a049=arg[3]? arg[3][1] : 0;
-  a174=(a049*a023);
-  a174=(a174*a055);
-  a003=(a003+a174);
-  a174=arg[3]? arg[3][2] : 0;
-  a003=(a003/a174);
+  a176=(a049*a023);
+  a176=(a176*a055);
+  a003=(a003+a176);
+  a176=arg[3]? arg[3][2] : 0;
+  a003=(a003/a176);
   if (res[0]!=0) res[0][2]=a003;
   a003=(a033*a019);
   a055=(a103*a019);
   a003=(a003+a055);
-  a055=(a157*a019);
+  a055=(a158*a019);
   a003=(a003+a055);
   a055=(a033*a012);
   a003=(a003-a055);
-  a055=(a012*a157);
+  a055=(a012*a158);
   a003=(a003-a055);
-  a157=(a157*a142);
-  a003=(a003-a157);
-  a049=(a049*a154);
+  a158=(a158*a142);
+  a003=(a003-a158);
+  a049=(a049*a155);
   a049=(a049*a023);
   a003=(a003-a049);
-  a003=(a003/a174);
+  a003=(a003/a176);
   if (res[0]!=0) res[0][3]=a003;
   a003=arg[3]? arg[3][29] : 0;
   a050=(a050*a003);
   a003=arg[3]? arg[3][24] : 0;
   a009=(a009*a003);
   a003=(a103+a033);
-  a003=(a003-a151);
-  a003=(a165+a003);
+  a003=(a003-a152);
+  a003=(a163+a003);
   a009=(a009+a003);
   a050=(a050+a009);
   a009=arg[3]? arg[3][17] : 0;
@@ -7187,10 +7700,10 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a045=(a045*a050);
   a050=arg[3]? arg[3][25] : 0;
   a036=(a036*a050);
-  a050=(a176*a009);
+  a050=(a177*a009);
   a003=(a108+a047);
   a003=(a118+a003);
-  a003=(a156+a003);
+  a003=(a161+a003);
   a050=(a050+a003);
   a036=(a036+a050);
   a045=(a045+a036);
@@ -7202,7 +7715,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a045=(a045+a009);
   a009=(a013*a118);
   a045=(a045+a009);
-  a009=(a013*a156);
+  a009=(a013*a161);
   a045=(a045+a009);
   a009=(a047*a012);
   a045=(a045-a009);
@@ -7214,7 +7727,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a045=(a045-a020);
   a020=(a019*a118);
   a045=(a045-a020);
-  a020=(a019*a156);
+  a020=(a019*a161);
   a045=(a045-a020);
   a020=arg[3]? arg[3][18] : 0;
   a045=(a045/a020);
@@ -7226,15 +7739,15 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a045=(a045+a041);
   a041=(a038*a118);
   a045=(a045+a041);
-  a038=(a038*a156);
+  a038=(a038*a161);
   a045=(a045+a038);
   a038=(a033*a015);
   a045=(a045-a038);
   a038=(a103*a015);
   a045=(a045-a038);
-  a038=(a015*a151);
+  a038=(a015*a152);
   a045=(a045+a038);
-  a015=(a015*a165);
+  a015=(a015*a163);
   a045=(a045-a015);
   a015=arg[3]? arg[3][27] : 0;
   a016=(a016*a015);
@@ -7246,17 +7759,17 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a045=(a045/a053);
   if (res[0]!=0) res[0][7]=a045;
   a012=(a033*a012);
-  a045=(a019*a151);
+  a045=(a019*a152);
   a012=(a012-a045);
-  a019=(a019*a165);
+  a019=(a019*a163);
   a012=(a012+a019);
   a019=(a033*a013);
   a012=(a012-a019);
   a019=(a103*a013);
   a012=(a012-a019);
-  a019=(a013*a151);
+  a019=(a013*a152);
   a012=(a012+a019);
-  a013=(a013*a165);
+  a013=(a013*a163);
   a012=(a012-a013);
   a013=arg[3]? arg[3][28] : 0;
   a011=(a011*a013);
@@ -7269,10 +7782,10 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]!=0) res[0][8]=a012;
   a020=(a136*a020);
   a020=(a020/a138);
-  a148=(a148?a152:0);
+  a148=(a148?a153:0);
   a148=(a148+a140);
-  a150=(-a150);
-  a141=(a141?a150:0);
+  a151=(-a151);
+  a141=(a141?a151:0);
   a148=(a148+a141);
   a148=(a148-a139);
   a136=(a136*a148);
@@ -7368,7 +7881,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a062=2.6927937030769655e+00;
   a051=(a062+a074);
   if (res[1]!=0) res[1][36]=a051;
-  a051=(a158+a074);
+  a051=(a159+a074);
   if (res[1]!=0) res[1][37]=a051;
   a051=3.5903916041026207e+00;
   a046=(a051+a074);
@@ -7467,8 +7980,8 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[1]!=0) res[1][79]=a075;
   a062=(a062+a006);
   if (res[1]!=0) res[1][80]=a062;
-  a158=(a158+a006);
-  if (res[1]!=0) res[1][81]=a158;
+  a159=(a159+a006);
+  if (res[1]!=0) res[1][81]=a159;
   a051=(a051+a006);
   if (res[1]!=0) res[1][82]=a051;
   a046=(a046+a006);
@@ -7482,7 +7995,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a120=(a120+a006);
   if (res[1]!=0) res[1][87]=a120;
   if (res[1]!=0) res[1][88]=a148;
-  if (res[1]!=0) res[1][89]=a022;
+  if (res[1]!=0) res[1][89]=a162;
   a135=(a135+a146);
   a135=(a135-a147);
   if (res[1]!=0) res[1][90]=a135;
@@ -7497,35 +8010,35 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[1]!=0) res[1][95]=a029;
   a145=(a145-a029);
   if (res[1]!=0) res[1][96]=a145;
-  a176=(a176*a078);
-  a176=(a176*a029);
-  a176=(a176*a133);
-  if (res[1]!=0) res[1][97]=a176;
-  if (res[1]!=0) res[1][98]=a165;
-  if (res[1]!=0) res[1][99]=a156;
-  a166=sqrt(a166);
-  a166=(a168*a166);
-  a164=(a164*a166);
-  a164=(a164/a168);
-  if (res[1]!=0) res[1][100]=a164;
-  a164=casadi_sq(a166);
-  a156=(a166*a164);
-  a167=(a167*a156);
-  a167=(a167/a168);
-  if (res[1]!=0) res[1][101]=a167;
-  a170=(a170*a156);
-  a170=(a170/a168);
-  if (res[1]!=0) res[1][102]=a170;
-  a164=casadi_sq(a164);
-  a166=(a166*a164);
-  a172=(a172*a166);
-  a172=(a172/a168);
-  if (res[1]!=0) res[1][103]=a172;
-  a160=(a160*a166);
-  a160=(a160/a168);
+  a177=(a177*a078);
+  a177=(a177*a029);
+  a177=(a177*a133);
+  if (res[1]!=0) res[1][97]=a177;
+  if (res[1]!=0) res[1][98]=a163;
+  if (res[1]!=0) res[1][99]=a161;
+  a174=sqrt(a174);
+  a174=(a173*a174);
+  a157=(a157*a174);
+  a157=(a157/a173);
+  if (res[1]!=0) res[1][100]=a157;
+  a157=casadi_sq(a174);
+  a161=(a174*a157);
+  a164=(a164*a161);
+  a164=(a164/a173);
+  if (res[1]!=0) res[1][101]=a164;
+  a171=(a171*a161);
+  a171=(a171/a173);
+  if (res[1]!=0) res[1][102]=a171;
+  a157=casadi_sq(a157);
+  a174=(a174*a157);
+  a149=(a149*a174);
+  a149=(a149/a173);
+  if (res[1]!=0) res[1][103]=a149;
+  a160=(a160*a174);
+  a160=(a160/a173);
   if (res[1]!=0) res[1][104]=a160;
-  a151=(-a151);
-  if (res[1]!=0) res[1][105]=a151;
+  a152=(-a152);
+  if (res[1]!=0) res[1][105]=a152;
   if (res[1]!=0) res[1][106]=a118;
   a017=(a017*a005);
   if (res[1]!=0) res[1][107]=a017;
@@ -7538,10 +8051,10 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_1:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_zhai_1:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w01=w+181, *w02=w+191, w03, *w04=w+201, w06, *w08=w+211, *w09=w+221, w10, *w11=w+335, *w12=w+345;
+  casadi_real **res1=res+2, *rr, *w01=w+182, *w02=w+192, w03, *w04=w+202, w06, *w08=w+212, *w09=w+222, w10, *w11=w+336, *w12=w+346;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -7632,15 +8145,15 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_1:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_zhai_1:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+464, *w01=w+495, *w02=w+505, w03, *w04=w+515, w06, *w08=w+525, *w09=w+535, w10, *w11=w+649;
-  casadi_real *w12=w+659, w13, *w14=w+669, *w15=w+700, *w16=w+835, *w17=w+970, *w18=w+1105, *w19=w+1240, *w20=w+1375, *w21=w+1510, *w22=w+1645, *w23=w+1780;
-  casadi_real *w24=w+1915, *w25=w+2050, *w26=w+2185, *w27=w+2320, *w28=w+2455, *w29=w+2590, *w30=w+2725, *w31=w+2860, *w32=w+2995, *w33=w+3130, *w34=w+3265, *w35=w+3400;
-  casadi_real *w36=w+3535, *w37=w+3670, *w38=w+3805, *w39=w+3940, *w40=w+4075, *w41=w+4210, *w42=w+4345, *w43=w+4480, *w44=w+4615, *w45=w+4750, *w46=w+4885, *w47=w+5020;
-  casadi_real *w48=w+5155, *w49=w+5290, *w50=w+5425, *w51=w+5560, *w52=w+5695, *w53=w+5830, *w54=w+5965, *w55=w+6100, *w56=w+6235, *w57=w+6370, *w58=w+6505, *w59=w+6640;
-  casadi_real *w60=w+6775, *w61=w+6910, *w62=w+7045, *w63=w+7180;
+  casadi_real **res1=res+2, *rr, *w00=w+466, *w01=w+497, *w02=w+507, w03, *w04=w+517, w06, *w08=w+527, *w09=w+537, w10, *w11=w+651;
+  casadi_real *w12=w+661, w13, *w14=w+671, *w15=w+702, *w16=w+837, *w17=w+972, *w18=w+1107, *w19=w+1242, *w20=w+1377, *w21=w+1512, *w22=w+1647, *w23=w+1782;
+  casadi_real *w24=w+1917, *w25=w+2052, *w26=w+2187, *w27=w+2322, *w28=w+2457, *w29=w+2592, *w30=w+2727, *w31=w+2862, *w32=w+2997, *w33=w+3132, *w34=w+3267, *w35=w+3402;
+  casadi_real *w36=w+3537, *w37=w+3672, *w38=w+3807, *w39=w+3942, *w40=w+4077, *w41=w+4212, *w42=w+4347, *w43=w+4482, *w44=w+4617, *w45=w+4752, *w46=w+4887, *w47=w+5022;
+  casadi_real *w48=w+5157, *w49=w+5292, *w50=w+5427, *w51=w+5562, *w52=w+5697, *w53=w+5832, *w54=w+5967, *w55=w+6102, *w56=w+6237, *w57=w+6372, *w58=w+6507, *w59=w+6642;
+  casadi_real *w60=w+6777, *w61=w+6912, *w62=w+7047, *w63=w+7182;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -8237,7 +8750,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_1_work(casadi_int *sz_arg, casadi_int* sz_re
   if (sz_arg) *sz_arg = 10;
   if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7315;
+  if (sz_w) *sz_w = 7317;
   return 0;
 }
 
@@ -8245,15 +8758,15 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_1_work_bytes(casadi_int *sz_arg, casadi_int*
   if (sz_arg) *sz_arg = 10*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7315*sizeof(casadi_real);
+  if (sz_w) *sz_w = 7317*sizeof(casadi_real);
   return 0;
 }
 
-/* sample_zhai_2:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+280, *w01=w+311, *w02=w+321, w03, *w04=w+331, w06, *w08=w+341, *w09=w+351, w10, *w11=w+465;
-  casadi_real *w12=w+475, w13, *w14=w+485;
+  casadi_real **res1=res+2, *rr, *w00=w+292, *w01=w+323, *w02=w+333, w03, *w04=w+343, w06, *w08=w+353, *w09=w+363, w10, *w11=w+477;
+  casadi_real *w12=w+487, w13, *w14=w+497;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -8350,15 +8863,15 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_2:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_zhai_2:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+595, *w01=w+626, *w02=w+636, w03, *w04=w+646, w06, *w08=w+656, *w09=w+666, w10, *w11=w+780;
-  casadi_real *w12=w+790, w13, *w14=w+800, *w15=w+831, *w16=w+966, *w17=w+1101, *w18=w+1236, *w19=w+1371, *w20=w+1506, *w21=w+1641, *w22=w+1776, *w23=w+1911;
-  casadi_real *w24=w+2046, *w25=w+2181, *w26=w+2316, *w27=w+2451, *w28=w+2586, *w29=w+2721, *w30=w+2856, *w31=w+2991, *w32=w+3126, *w33=w+3261, *w34=w+3396, *w35=w+3531;
-  casadi_real *w36=w+3666, *w37=w+3801, *w38=w+3936, *w39=w+4071, *w40=w+4206, *w41=w+4341, *w42=w+4476, *w43=w+4611, *w44=w+4746, *w45=w+4881, *w46=w+5016, *w47=w+5151;
-  casadi_real *w48=w+5286, *w49=w+5421, *w50=w+5556, *w51=w+5691, *w52=w+5826, *w53=w+5961, *w54=w+6096, *w55=w+6231, *w56=w+6366, *w57=w+6501, *w58=w+6636, *w59=w+6771;
-  casadi_real *w60=w+6906, *w61=w+7041, *w62=w+7176, *w63=w+7311;
+  casadi_real **res1=res+2, *rr, *w00=w+608, *w01=w+639, *w02=w+649, w03, *w04=w+659, w06, *w08=w+669, *w09=w+679, w10, *w11=w+793;
+  casadi_real *w12=w+803, w13, *w14=w+813, *w15=w+844, *w16=w+979, *w17=w+1114, *w18=w+1249, *w19=w+1384, *w20=w+1519, *w21=w+1654, *w22=w+1789, *w23=w+1924;
+  casadi_real *w24=w+2059, *w25=w+2194, *w26=w+2329, *w27=w+2464, *w28=w+2599, *w29=w+2734, *w30=w+2869, *w31=w+3004, *w32=w+3139, *w33=w+3274, *w34=w+3409, *w35=w+3544;
+  casadi_real *w36=w+3679, *w37=w+3814, *w38=w+3949, *w39=w+4084, *w40=w+4219, *w41=w+4354, *w42=w+4489, *w43=w+4624, *w44=w+4759, *w45=w+4894, *w46=w+5029, *w47=w+5164;
+  casadi_real *w48=w+5299, *w49=w+5434, *w50=w+5569, *w51=w+5704, *w52=w+5839, *w53=w+5974, *w54=w+6109, *w55=w+6244, *w56=w+6379, *w57=w+6514, *w58=w+6649, *w59=w+6784;
+  casadi_real *w60=w+6919, *w61=w+7054, *w62=w+7189, *w63=w+7324;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -8961,7 +9474,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_2_work(casadi_int *sz_arg, casadi_int* sz_re
   if (sz_arg) *sz_arg = 13;
   if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7446;
+  if (sz_w) *sz_w = 7459;
   return 0;
 }
 
@@ -8969,13 +9482,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_2_work_bytes(casadi_int *sz_arg, casadi_int*
   if (sz_arg) *sz_arg = 13*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7446*sizeof(casadi_real);
+  if (sz_w) *sz_w = 7459*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+280, w1, *w3=w+311;
+  casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9000,9 +9513,9 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+408, w1, *w3=w+439;
+  casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9033,11 +9546,11 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_5:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_zhai_5:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+536, *w01=w+567, *w02=w+577, w03, *w04=w+587, w06, *w08=w+597, *w09=w+607, w10, *w11=w+721;
-  casadi_real *w12=w+731, w13, *w14=w+741;
+  casadi_real **res1=res+2, *rr, *w00=w+550, *w01=w+581, *w02=w+591, w03, *w04=w+601, w06, *w08=w+611, *w09=w+621, w10, *w11=w+735;
+  casadi_real *w12=w+745, w13, *w14=w+755;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -9134,15 +9647,15 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_5:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_zhai_5:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+851, *w01=w+882, *w02=w+892, w03, *w04=w+902, w06, *w08=w+912, *w09=w+922, w10, *w11=w+1036;
-  casadi_real *w12=w+1046, w13, *w14=w+1056, *w15=w+1087, *w16=w+1222, *w17=w+1357, *w18=w+1492, *w19=w+1627, *w20=w+1762, *w21=w+1897, *w22=w+2032, *w23=w+2167;
-  casadi_real *w24=w+2302, *w25=w+2437, *w26=w+2572, *w27=w+2707, *w28=w+2842, *w29=w+2977, *w30=w+3112, *w31=w+3247, *w32=w+3382, *w33=w+3517, *w34=w+3652, *w35=w+3787;
-  casadi_real *w36=w+3922, *w37=w+4057, *w38=w+4192, *w39=w+4327, *w40=w+4462, *w41=w+4597, *w42=w+4732, *w43=w+4867, *w44=w+5002, *w45=w+5137, *w46=w+5272, *w47=w+5407;
-  casadi_real *w48=w+5542, *w49=w+5677, *w50=w+5812, *w51=w+5947, *w52=w+6082, *w53=w+6217, *w54=w+6352, *w55=w+6487, *w56=w+6622, *w57=w+6757, *w58=w+6892, *w59=w+7027;
-  casadi_real *w60=w+7162, *w61=w+7297, *w62=w+7432, *w63=w+7567;
+  casadi_real **res1=res+2, *rr, *w00=w+866, *w01=w+897, *w02=w+907, w03, *w04=w+917, w06, *w08=w+927, *w09=w+937, w10, *w11=w+1051;
+  casadi_real *w12=w+1061, w13, *w14=w+1071, *w15=w+1102, *w16=w+1237, *w17=w+1372, *w18=w+1507, *w19=w+1642, *w20=w+1777, *w21=w+1912, *w22=w+2047, *w23=w+2182;
+  casadi_real *w24=w+2317, *w25=w+2452, *w26=w+2587, *w27=w+2722, *w28=w+2857, *w29=w+2992, *w30=w+3127, *w31=w+3262, *w32=w+3397, *w33=w+3532, *w34=w+3667, *w35=w+3802;
+  casadi_real *w36=w+3937, *w37=w+4072, *w38=w+4207, *w39=w+4342, *w40=w+4477, *w41=w+4612, *w42=w+4747, *w43=w+4882, *w44=w+5017, *w45=w+5152, *w46=w+5287, *w47=w+5422;
+  casadi_real *w48=w+5557, *w49=w+5692, *w50=w+5827, *w51=w+5962, *w52=w+6097, *w53=w+6232, *w54=w+6367, *w55=w+6502, *w56=w+6637, *w57=w+6772, *w58=w+6907, *w59=w+7042;
+  casadi_real *w60=w+7177, *w61=w+7312, *w62=w+7447, *w63=w+7582;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -9745,7 +10258,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_5_work(casadi_int *sz_arg, casadi_int* sz_re
   if (sz_arg) *sz_arg = 19;
   if (sz_res) *sz_res = 8;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7702;
+  if (sz_w) *sz_w = 7717;
   return 0;
 }
 
@@ -9753,13 +10266,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_5_work_bytes(casadi_int *sz_arg, casadi_int*
   if (sz_arg) *sz_arg = 19*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 8*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7702*sizeof(casadi_real);
+  if (sz_w) *sz_w = 7717*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+280, w1, *w3=w+311;
+  casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9784,9 +10297,9 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+408, w1, *w3=w+439;
+  casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9817,9 +10330,9 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_9:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_9:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+536, w1, *w3=w+567;
+  casadi_real **res1=res+1, *w0=w+550, w1, *w3=w+581;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9862,11 +10375,11 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_10:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_zhai_10:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+664, *w01=w+695, *w02=w+705, w03, *w04=w+715, w06, *w08=w+725, *w09=w+735, w10, *w11=w+849;
-  casadi_real *w12=w+859, w13, *w14=w+869;
+  casadi_real **res1=res+2, *rr, *w00=w+679, *w01=w+710, *w02=w+720, w03, *w04=w+730, w06, *w08=w+740, *w09=w+750, w10, *w11=w+864;
+  casadi_real *w12=w+874, w13, *w14=w+884;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -9963,15 +10476,15 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_10:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_zhai_10:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+979, *w01=w+1010, *w02=w+1020, w03, *w04=w+1030, w06, *w08=w+1040, *w09=w+1050, w10, *w11=w+1164;
-  casadi_real *w12=w+1174, w13, *w14=w+1184, *w15=w+1215, *w16=w+1350, *w17=w+1485, *w18=w+1620, *w19=w+1755, *w20=w+1890, *w21=w+2025, *w22=w+2160, *w23=w+2295;
-  casadi_real *w24=w+2430, *w25=w+2565, *w26=w+2700, *w27=w+2835, *w28=w+2970, *w29=w+3105, *w30=w+3240, *w31=w+3375, *w32=w+3510, *w33=w+3645, *w34=w+3780, *w35=w+3915;
-  casadi_real *w36=w+4050, *w37=w+4185, *w38=w+4320, *w39=w+4455, *w40=w+4590, *w41=w+4725, *w42=w+4860, *w43=w+4995, *w44=w+5130, *w45=w+5265, *w46=w+5400, *w47=w+5535;
-  casadi_real *w48=w+5670, *w49=w+5805, *w50=w+5940, *w51=w+6075, *w52=w+6210, *w53=w+6345, *w54=w+6480, *w55=w+6615, *w56=w+6750, *w57=w+6885, *w58=w+7020, *w59=w+7155;
-  casadi_real *w60=w+7290, *w61=w+7425, *w62=w+7560, *w63=w+7695;
+  casadi_real **res1=res+2, *rr, *w00=w+995, *w01=w+1026, *w02=w+1036, w03, *w04=w+1046, w06, *w08=w+1056, *w09=w+1066, w10, *w11=w+1180;
+  casadi_real *w12=w+1190, w13, *w14=w+1200, *w15=w+1231, *w16=w+1366, *w17=w+1501, *w18=w+1636, *w19=w+1771, *w20=w+1906, *w21=w+2041, *w22=w+2176, *w23=w+2311;
+  casadi_real *w24=w+2446, *w25=w+2581, *w26=w+2716, *w27=w+2851, *w28=w+2986, *w29=w+3121, *w30=w+3256, *w31=w+3391, *w32=w+3526, *w33=w+3661, *w34=w+3796, *w35=w+3931;
+  casadi_real *w36=w+4066, *w37=w+4201, *w38=w+4336, *w39=w+4471, *w40=w+4606, *w41=w+4741, *w42=w+4876, *w43=w+5011, *w44=w+5146, *w45=w+5281, *w46=w+5416, *w47=w+5551;
+  casadi_real *w48=w+5686, *w49=w+5821, *w50=w+5956, *w51=w+6091, *w52=w+6226, *w53=w+6361, *w54=w+6496, *w55=w+6631, *w56=w+6766, *w57=w+6901, *w58=w+7036, *w59=w+7171;
+  casadi_real *w60=w+7306, *w61=w+7441, *w62=w+7576, *w63=w+7711;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -10574,7 +11087,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_10_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 22;
   if (sz_res) *sz_res = 9;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7830;
+  if (sz_w) *sz_w = 7846;
   return 0;
 }
 
@@ -10582,13 +11095,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_10_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 22*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 9*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7830*sizeof(casadi_real);
+  if (sz_w) *sz_w = 7846*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+280, w1, *w3=w+311;
+  casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -10613,9 +11126,9 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+408, w1, *w3=w+439;
+  casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -10646,9 +11159,9 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+536, w1, *w3=w+567;
+  casadi_real **res1=res+1, *w0=w+550, w1, *w3=w+581;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -10685,9 +11198,9 @@ static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_19:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_19:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+664, w1, *w3=w+695;
+  casadi_real **res1=res+1, *w0=w+679, w1, *w3=w+710;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -10742,11 +11255,11 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_20:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_zhai_20:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+792, *w01=w+823, *w02=w+833, w03, *w04=w+843, w06, *w08=w+853, *w09=w+863, w10, *w11=w+977;
-  casadi_real *w12=w+987, w13, *w14=w+997;
+  casadi_real **res1=res+2, *rr, *w00=w+808, *w01=w+839, *w02=w+849, w03, *w04=w+859, w06, *w08=w+869, *w09=w+879, w10, *w11=w+993;
+  casadi_real *w12=w+1003, w13, *w14=w+1013;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -10843,15 +11356,15 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_20:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_zhai_20:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1107, *w01=w+1138, *w02=w+1148, w03, *w04=w+1158, w06, *w08=w+1168, *w09=w+1178, w10, *w11=w+1292;
-  casadi_real *w12=w+1302, w13, *w14=w+1312, *w15=w+1343, *w16=w+1478, *w17=w+1613, *w18=w+1748, *w19=w+1883, *w20=w+2018, *w21=w+2153, *w22=w+2288, *w23=w+2423;
-  casadi_real *w24=w+2558, *w25=w+2693, *w26=w+2828, *w27=w+2963, *w28=w+3098, *w29=w+3233, *w30=w+3368, *w31=w+3503, *w32=w+3638, *w33=w+3773, *w34=w+3908, *w35=w+4043;
-  casadi_real *w36=w+4178, *w37=w+4313, *w38=w+4448, *w39=w+4583, *w40=w+4718, *w41=w+4853, *w42=w+4988, *w43=w+5123, *w44=w+5258, *w45=w+5393, *w46=w+5528, *w47=w+5663;
-  casadi_real *w48=w+5798, *w49=w+5933, *w50=w+6068, *w51=w+6203, *w52=w+6338, *w53=w+6473, *w54=w+6608, *w55=w+6743, *w56=w+6878, *w57=w+7013, *w58=w+7148, *w59=w+7283;
-  casadi_real *w60=w+7418, *w61=w+7553, *w62=w+7688, *w63=w+7823;
+  casadi_real **res1=res+2, *rr, *w00=w+1124, *w01=w+1155, *w02=w+1165, w03, *w04=w+1175, w06, *w08=w+1185, *w09=w+1195, w10, *w11=w+1309;
+  casadi_real *w12=w+1319, w13, *w14=w+1329, *w15=w+1360, *w16=w+1495, *w17=w+1630, *w18=w+1765, *w19=w+1900, *w20=w+2035, *w21=w+2170, *w22=w+2305, *w23=w+2440;
+  casadi_real *w24=w+2575, *w25=w+2710, *w26=w+2845, *w27=w+2980, *w28=w+3115, *w29=w+3250, *w30=w+3385, *w31=w+3520, *w32=w+3655, *w33=w+3790, *w34=w+3925, *w35=w+4060;
+  casadi_real *w36=w+4195, *w37=w+4330, *w38=w+4465, *w39=w+4600, *w40=w+4735, *w41=w+4870, *w42=w+5005, *w43=w+5140, *w44=w+5275, *w45=w+5410, *w46=w+5545, *w47=w+5680;
+  casadi_real *w48=w+5815, *w49=w+5950, *w50=w+6085, *w51=w+6220, *w52=w+6355, *w53=w+6490, *w54=w+6625, *w55=w+6760, *w56=w+6895, *w57=w+7030, *w58=w+7165, *w59=w+7300;
+  casadi_real *w60=w+7435, *w61=w+7570, *w62=w+7705, *w63=w+7840;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -11454,7 +11967,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_20_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 25;
   if (sz_res) *sz_res = 10;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7958;
+  if (sz_w) *sz_w = 7975;
   return 0;
 }
 
@@ -11462,13 +11975,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_20_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 25*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 10*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7958*sizeof(casadi_real);
+  if (sz_w) *sz_w = 7975*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+280, w1, *w3=w+311;
+  casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11493,9 +12006,9 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+408, w1, *w3=w+439;
+  casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11526,9 +12039,9 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+536, w1, *w3=w+567;
+  casadi_real **res1=res+1, *w0=w+550, w1, *w3=w+581;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11565,9 +12078,9 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_16:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+664, w1, *w3=w+695;
+  casadi_real **res1=res+1, *w0=w+679, w1, *w3=w+710;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11610,9 +12123,9 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_49:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_49:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+792, w1, *w3=w+823;
+  casadi_real **res1=res+1, *w0=w+808, w1, *w3=w+839;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11673,11 +12186,11 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_50:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_zhai_50:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+920, *w01=w+951, *w02=w+961, w03, *w04=w+971, w06, *w08=w+981, *w09=w+991, w10, *w11=w+1105;
-  casadi_real *w12=w+1115, w13, *w14=w+1125;
+  casadi_real **res1=res+2, *rr, *w00=w+937, *w01=w+968, *w02=w+978, w03, *w04=w+988, w06, *w08=w+998, *w09=w+1008, w10, *w11=w+1122;
+  casadi_real *w12=w+1132, w13, *w14=w+1142;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -11774,15 +12287,15 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_50:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_zhai_50:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1235, *w01=w+1266, *w02=w+1276, w03, *w04=w+1286, w06, *w08=w+1296, *w09=w+1306, w10, *w11=w+1420;
-  casadi_real *w12=w+1430, w13, *w14=w+1440, *w15=w+1471, *w16=w+1606, *w17=w+1741, *w18=w+1876, *w19=w+2011, *w20=w+2146, *w21=w+2281, *w22=w+2416, *w23=w+2551;
-  casadi_real *w24=w+2686, *w25=w+2821, *w26=w+2956, *w27=w+3091, *w28=w+3226, *w29=w+3361, *w30=w+3496, *w31=w+3631, *w32=w+3766, *w33=w+3901, *w34=w+4036, *w35=w+4171;
-  casadi_real *w36=w+4306, *w37=w+4441, *w38=w+4576, *w39=w+4711, *w40=w+4846, *w41=w+4981, *w42=w+5116, *w43=w+5251, *w44=w+5386, *w45=w+5521, *w46=w+5656, *w47=w+5791;
-  casadi_real *w48=w+5926, *w49=w+6061, *w50=w+6196, *w51=w+6331, *w52=w+6466, *w53=w+6601, *w54=w+6736, *w55=w+6871, *w56=w+7006, *w57=w+7141, *w58=w+7276, *w59=w+7411;
-  casadi_real *w60=w+7546, *w61=w+7681, *w62=w+7816, *w63=w+7951;
+  casadi_real **res1=res+2, *rr, *w00=w+1253, *w01=w+1284, *w02=w+1294, w03, *w04=w+1304, w06, *w08=w+1314, *w09=w+1324, w10, *w11=w+1438;
+  casadi_real *w12=w+1448, w13, *w14=w+1458, *w15=w+1489, *w16=w+1624, *w17=w+1759, *w18=w+1894, *w19=w+2029, *w20=w+2164, *w21=w+2299, *w22=w+2434, *w23=w+2569;
+  casadi_real *w24=w+2704, *w25=w+2839, *w26=w+2974, *w27=w+3109, *w28=w+3244, *w29=w+3379, *w30=w+3514, *w31=w+3649, *w32=w+3784, *w33=w+3919, *w34=w+4054, *w35=w+4189;
+  casadi_real *w36=w+4324, *w37=w+4459, *w38=w+4594, *w39=w+4729, *w40=w+4864, *w41=w+4999, *w42=w+5134, *w43=w+5269, *w44=w+5404, *w45=w+5539, *w46=w+5674, *w47=w+5809;
+  casadi_real *w48=w+5944, *w49=w+6079, *w50=w+6214, *w51=w+6349, *w52=w+6484, *w53=w+6619, *w54=w+6754, *w55=w+6889, *w56=w+7024, *w57=w+7159, *w58=w+7294, *w59=w+7429;
+  casadi_real *w60=w+7564, *w61=w+7699, *w62=w+7834, *w63=w+7969;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -12385,7 +12898,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_50_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 28;
   if (sz_res) *sz_res = 11;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 8086;
+  if (sz_w) *sz_w = 8104;
   return 0;
 }
 
@@ -12393,13 +12906,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_50_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 28*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 11*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 8086*sizeof(casadi_real);
+  if (sz_w) *sz_w = 8104*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+280, w1, *w3=w+311;
+  casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -12424,9 +12937,9 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+408, w1, *w3=w+439;
+  casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -12457,9 +12970,9 @@ static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+536, w1, *w3=w+567;
+  casadi_real **res1=res+1, *w0=w+550, w1, *w3=w+581;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -12496,9 +13009,9 @@ static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_16:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+664, w1, *w3=w+695;
+  casadi_real **res1=res+1, *w0=w+679, w1, *w3=w+710;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -12541,9 +13054,9 @@ static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_32:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_32:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+792, w1, *w3=w+823;
+  casadi_real **res1=res+1, *w0=w+808, w1, *w3=w+839;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -12592,9 +13105,9 @@ static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_99:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_99:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+920, w1, *w3=w+951;
+  casadi_real **res1=res+1, *w0=w+937, w1, *w3=w+968;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -12667,11 +13180,11 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_100:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_zhai_100:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1048, *w01=w+1079, *w02=w+1089, w03, *w04=w+1099, w06, *w08=w+1109, *w09=w+1119, w10, *w11=w+1233;
-  casadi_real *w12=w+1243, w13, *w14=w+1253;
+  casadi_real **res1=res+2, *rr, *w00=w+1066, *w01=w+1097, *w02=w+1107, w03, *w04=w+1117, w06, *w08=w+1127, *w09=w+1137, w10, *w11=w+1251;
+  casadi_real *w12=w+1261, w13, *w14=w+1271;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -12768,15 +13281,15 @@ static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_100:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_zhai_100:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1363, *w01=w+1394, *w02=w+1404, w03, *w04=w+1414, w06, *w08=w+1424, *w09=w+1434, w10, *w11=w+1548;
-  casadi_real *w12=w+1558, w13, *w14=w+1568, *w15=w+1599, *w16=w+1734, *w17=w+1869, *w18=w+2004, *w19=w+2139, *w20=w+2274, *w21=w+2409, *w22=w+2544, *w23=w+2679;
-  casadi_real *w24=w+2814, *w25=w+2949, *w26=w+3084, *w27=w+3219, *w28=w+3354, *w29=w+3489, *w30=w+3624, *w31=w+3759, *w32=w+3894, *w33=w+4029, *w34=w+4164, *w35=w+4299;
-  casadi_real *w36=w+4434, *w37=w+4569, *w38=w+4704, *w39=w+4839, *w40=w+4974, *w41=w+5109, *w42=w+5244, *w43=w+5379, *w44=w+5514, *w45=w+5649, *w46=w+5784, *w47=w+5919;
-  casadi_real *w48=w+6054, *w49=w+6189, *w50=w+6324, *w51=w+6459, *w52=w+6594, *w53=w+6729, *w54=w+6864, *w55=w+6999, *w56=w+7134, *w57=w+7269, *w58=w+7404, *w59=w+7539;
-  casadi_real *w60=w+7674, *w61=w+7809, *w62=w+7944, *w63=w+8079;
+  casadi_real **res1=res+2, *rr, *w00=w+1382, *w01=w+1413, *w02=w+1423, w03, *w04=w+1433, w06, *w08=w+1443, *w09=w+1453, w10, *w11=w+1567;
+  casadi_real *w12=w+1577, w13, *w14=w+1587, *w15=w+1618, *w16=w+1753, *w17=w+1888, *w18=w+2023, *w19=w+2158, *w20=w+2293, *w21=w+2428, *w22=w+2563, *w23=w+2698;
+  casadi_real *w24=w+2833, *w25=w+2968, *w26=w+3103, *w27=w+3238, *w28=w+3373, *w29=w+3508, *w30=w+3643, *w31=w+3778, *w32=w+3913, *w33=w+4048, *w34=w+4183, *w35=w+4318;
+  casadi_real *w36=w+4453, *w37=w+4588, *w38=w+4723, *w39=w+4858, *w40=w+4993, *w41=w+5128, *w42=w+5263, *w43=w+5398, *w44=w+5533, *w45=w+5668, *w46=w+5803, *w47=w+5938;
+  casadi_real *w48=w+6073, *w49=w+6208, *w50=w+6343, *w51=w+6478, *w52=w+6613, *w53=w+6748, *w54=w+6883, *w55=w+7018, *w56=w+7153, *w57=w+7288, *w58=w+7423, *w59=w+7558;
+  casadi_real *w60=w+7693, *w61=w+7828, *w62=w+7963, *w63=w+8098;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -13379,7 +13892,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_100_work(casadi_int *sz_arg, casadi_int* sz_
   if (sz_arg) *sz_arg = 31;
   if (sz_res) *sz_res = 12;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 8214;
+  if (sz_w) *sz_w = 8233;
   return 0;
 }
 
@@ -13387,13 +13900,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_100_work_bytes(casadi_int *sz_arg, casadi_in
   if (sz_arg) *sz_arg = 31*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 12*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 8214*sizeof(casadi_real);
+  if (sz_w) *sz_w = 8233*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+280, w1, *w3=w+311;
+  casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -13418,9 +13931,9 @@ static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+408, w1, *w3=w+439;
+  casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -13451,9 +13964,9 @@ static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+536, w1, *w3=w+567;
+  casadi_real **res1=res+1, *w0=w+550, w1, *w3=w+581;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -13490,9 +14003,9 @@ static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_16:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+664, w1, *w3=w+695;
+  casadi_real **res1=res+1, *w0=w+679, w1, *w3=w+710;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -13535,9 +14048,9 @@ static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_32:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_32:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+792, w1, *w3=w+823;
+  casadi_real **res1=res+1, *w0=w+808, w1, *w3=w+839;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -13586,9 +14099,9 @@ static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_64:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_64:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+920, w1, *w3=w+951;
+  casadi_real **res1=res+1, *w0=w+937, w1, *w3=w+968;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -13643,9 +14156,9 @@ static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_199:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_199:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1048, w1, *w3=w+1079;
+  casadi_real **res1=res+1, *w0=w+1066, w1, *w3=w+1097;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -13730,11 +14243,11 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_200:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_zhai_200:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1176, *w01=w+1207, *w02=w+1217, w03, *w04=w+1227, w06, *w08=w+1237, *w09=w+1247, w10, *w11=w+1361;
-  casadi_real *w12=w+1371, w13, *w14=w+1381;
+  casadi_real **res1=res+2, *rr, *w00=w+1195, *w01=w+1226, *w02=w+1236, w03, *w04=w+1246, w06, *w08=w+1256, *w09=w+1266, w10, *w11=w+1380;
+  casadi_real *w12=w+1390, w13, *w14=w+1400;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -13831,15 +14344,15 @@ static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_200:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_zhai_200:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1491, *w01=w+1522, *w02=w+1532, w03, *w04=w+1542, w06, *w08=w+1552, *w09=w+1562, w10, *w11=w+1676;
-  casadi_real *w12=w+1686, w13, *w14=w+1696, *w15=w+1727, *w16=w+1862, *w17=w+1997, *w18=w+2132, *w19=w+2267, *w20=w+2402, *w21=w+2537, *w22=w+2672, *w23=w+2807;
-  casadi_real *w24=w+2942, *w25=w+3077, *w26=w+3212, *w27=w+3347, *w28=w+3482, *w29=w+3617, *w30=w+3752, *w31=w+3887, *w32=w+4022, *w33=w+4157, *w34=w+4292, *w35=w+4427;
-  casadi_real *w36=w+4562, *w37=w+4697, *w38=w+4832, *w39=w+4967, *w40=w+5102, *w41=w+5237, *w42=w+5372, *w43=w+5507, *w44=w+5642, *w45=w+5777, *w46=w+5912, *w47=w+6047;
-  casadi_real *w48=w+6182, *w49=w+6317, *w50=w+6452, *w51=w+6587, *w52=w+6722, *w53=w+6857, *w54=w+6992, *w55=w+7127, *w56=w+7262, *w57=w+7397, *w58=w+7532, *w59=w+7667;
-  casadi_real *w60=w+7802, *w61=w+7937, *w62=w+8072, *w63=w+8207;
+  casadi_real **res1=res+2, *rr, *w00=w+1511, *w01=w+1542, *w02=w+1552, w03, *w04=w+1562, w06, *w08=w+1572, *w09=w+1582, w10, *w11=w+1696;
+  casadi_real *w12=w+1706, w13, *w14=w+1716, *w15=w+1747, *w16=w+1882, *w17=w+2017, *w18=w+2152, *w19=w+2287, *w20=w+2422, *w21=w+2557, *w22=w+2692, *w23=w+2827;
+  casadi_real *w24=w+2962, *w25=w+3097, *w26=w+3232, *w27=w+3367, *w28=w+3502, *w29=w+3637, *w30=w+3772, *w31=w+3907, *w32=w+4042, *w33=w+4177, *w34=w+4312, *w35=w+4447;
+  casadi_real *w36=w+4582, *w37=w+4717, *w38=w+4852, *w39=w+4987, *w40=w+5122, *w41=w+5257, *w42=w+5392, *w43=w+5527, *w44=w+5662, *w45=w+5797, *w46=w+5932, *w47=w+6067;
+  casadi_real *w48=w+6202, *w49=w+6337, *w50=w+6472, *w51=w+6607, *w52=w+6742, *w53=w+6877, *w54=w+7012, *w55=w+7147, *w56=w+7282, *w57=w+7417, *w58=w+7552, *w59=w+7687;
+  casadi_real *w60=w+7822, *w61=w+7957, *w62=w+8092, *w63=w+8227;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -14442,7 +14955,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_200_work(casadi_int *sz_arg, casadi_int* sz_
   if (sz_arg) *sz_arg = 34;
   if (sz_res) *sz_res = 13;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 8342;
+  if (sz_w) *sz_w = 8362;
   return 0;
 }
 
@@ -14450,13 +14963,13 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_200_work_bytes(casadi_int *sz_arg, casadi_in
   if (sz_arg) *sz_arg = 34*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 13*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 8342*sizeof(casadi_real);
+  if (sz_w) *sz_w = 8362*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+280, w1, *w3=w+311;
+  casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14481,9 +14994,9 @@ static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+408, w1, *w3=w+439;
+  casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14514,9 +15027,9 @@ static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+536, w1, *w3=w+567;
+  casadi_real **res1=res+1, *w0=w+550, w1, *w3=w+581;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14553,9 +15066,9 @@ static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_16:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+664, w1, *w3=w+695;
+  casadi_real **res1=res+1, *w0=w+679, w1, *w3=w+710;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14598,9 +15111,9 @@ static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_32:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_32:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+792, w1, *w3=w+823;
+  casadi_real **res1=res+1, *w0=w+808, w1, *w3=w+839;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14649,9 +15162,9 @@ static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_64:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_64:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+920, w1, *w3=w+951;
+  casadi_real **res1=res+1, *w0=w+937, w1, *w3=w+968;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14706,9 +15219,9 @@ static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_128:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_128:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1048, w1, *w3=w+1079;
+  casadi_real **res1=res+1, *w0=w+1066, w1, *w3=w+1097;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14769,9 +15282,9 @@ static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_499:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_zhai_499:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1176, w1, *w3=w+1207;
+  casadi_real **res1=res+1, *w0=w+1195, w1, *w3=w+1226;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14874,11 +15387,11 @@ static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_500:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_zhai_500:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1304, *w01=w+1335, *w02=w+1345, w03, *w04=w+1355, w06, *w08=w+1365, *w09=w+1375, w10, *w11=w+1489;
-  casadi_real *w12=w+1499, w13, *w14=w+1509;
+  casadi_real **res1=res+2, *rr, *w00=w+1324, *w01=w+1355, *w02=w+1365, w03, *w04=w+1375, w06, *w08=w+1385, *w09=w+1395, w10, *w11=w+1509;
+  casadi_real *w12=w+1519, w13, *w14=w+1529;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -14975,15 +15488,15 @@ static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_zhai_500:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_zhai_500:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1619, *w01=w+1650, *w02=w+1660, w03, *w04=w+1670, w06, *w08=w+1680, *w09=w+1690, w10, *w11=w+1804;
-  casadi_real *w12=w+1814, w13, *w14=w+1824, *w15=w+1855, *w16=w+1990, *w17=w+2125, *w18=w+2260, *w19=w+2395, *w20=w+2530, *w21=w+2665, *w22=w+2800, *w23=w+2935;
-  casadi_real *w24=w+3070, *w25=w+3205, *w26=w+3340, *w27=w+3475, *w28=w+3610, *w29=w+3745, *w30=w+3880, *w31=w+4015, *w32=w+4150, *w33=w+4285, *w34=w+4420, *w35=w+4555;
-  casadi_real *w36=w+4690, *w37=w+4825, *w38=w+4960, *w39=w+5095, *w40=w+5230, *w41=w+5365, *w42=w+5500, *w43=w+5635, *w44=w+5770, *w45=w+5905, *w46=w+6040, *w47=w+6175;
-  casadi_real *w48=w+6310, *w49=w+6445, *w50=w+6580, *w51=w+6715, *w52=w+6850, *w53=w+6985, *w54=w+7120, *w55=w+7255, *w56=w+7390, *w57=w+7525, *w58=w+7660, *w59=w+7795;
-  casadi_real *w60=w+7930, *w61=w+8065, *w62=w+8200, *w63=w+8335;
+  casadi_real **res1=res+2, *rr, *w00=w+1640, *w01=w+1671, *w02=w+1681, w03, *w04=w+1691, w06, *w08=w+1701, *w09=w+1711, w10, *w11=w+1825;
+  casadi_real *w12=w+1835, w13, *w14=w+1845, *w15=w+1876, *w16=w+2011, *w17=w+2146, *w18=w+2281, *w19=w+2416, *w20=w+2551, *w21=w+2686, *w22=w+2821, *w23=w+2956;
+  casadi_real *w24=w+3091, *w25=w+3226, *w26=w+3361, *w27=w+3496, *w28=w+3631, *w29=w+3766, *w30=w+3901, *w31=w+4036, *w32=w+4171, *w33=w+4306, *w34=w+4441, *w35=w+4576;
+  casadi_real *w36=w+4711, *w37=w+4846, *w38=w+4981, *w39=w+5116, *w40=w+5251, *w41=w+5386, *w42=w+5521, *w43=w+5656, *w44=w+5791, *w45=w+5926, *w46=w+6061, *w47=w+6196;
+  casadi_real *w48=w+6331, *w49=w+6466, *w50=w+6601, *w51=w+6736, *w52=w+6871, *w53=w+7006, *w54=w+7141, *w55=w+7276, *w56=w+7411, *w57=w+7546, *w58=w+7681, *w59=w+7816;
+  casadi_real *w60=w+7951, *w61=w+8086, *w62=w+8221, *w63=w+8356;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -15586,7 +16099,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_500_work(casadi_int *sz_arg, casadi_int* sz_
   if (sz_arg) *sz_arg = 37;
   if (sz_res) *sz_res = 14;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 8470;
+  if (sz_w) *sz_w = 8491;
   return 0;
 }
 
@@ -15594,15 +16107,15 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_500_work_bytes(casadi_int *sz_arg, casadi_in
   if (sz_arg) *sz_arg = 37*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 14*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 8470*sizeof(casadi_real);
+  if (sz_w) *sz_w = 8491*sizeof(casadi_real);
   return 0;
 }
 
-/* sample_rk4_1:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_rk4_1:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w01=w+181, w02, w03, *w04=w+191, w05, w08, *w10=w+201, *w11=w+211, *w12=w+325, *w13=w+335;
-  casadi_real w14, *w15=w+345, w16, w17, *w18=w+355, *w19=w+365;
+  casadi_real **res1=res+2, *rr, *w01=w+182, w02, w03, *w04=w+192, w05, w08, *w10=w+202, *w11=w+212, *w12=w+326, *w13=w+336;
+  casadi_real w14, *w15=w+346, w16, w17, *w18=w+356, *w19=w+366;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -15768,15 +16281,15 @@ static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_rk4_1:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_rk4_1:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+498, *w01=w+529, w02, w03, *w04=w+539, w05, w08, *w10=w+549, *w11=w+559, *w12=w+673;
-  casadi_real *w13=w+683, w14, *w15=w+693, w16, w17, *w18=w+703, *w19=w+713, *w20=w+723, *w21=w+754, *w22=w+889, *w23=w+1024, *w24=w+1159;
-  casadi_real *w25=w+1294, *w26=w+1429, *w27=w+1564, *w28=w+1699, *w29=w+1834, *w30=w+1969, *w31=w+2104, *w32=w+2239, *w33=w+2374, *w34=w+2509, *w35=w+2644, *w36=w+2779;
-  casadi_real *w37=w+2914, *w38=w+3049, *w39=w+3184, *w40=w+3319, *w41=w+3454, *w42=w+3589, *w43=w+3724, *w44=w+3859, *w45=w+3994, *w46=w+4129, *w47=w+4264, *w48=w+4399;
-  casadi_real *w49=w+4534, *w50=w+4669, *w51=w+4804, *w52=w+4939, *w53=w+5074, *w54=w+5209, *w55=w+5344, *w56=w+5479, *w57=w+5614, *w58=w+5749, *w59=w+5884, *w60=w+6019;
-  casadi_real *w61=w+6154, *w62=w+6289, *w63=w+6424, *w64=w+6559, *w65=w+6694, *w66=w+6829, *w67=w+6964, *w68=w+7099, *w69=w+7234;
+  casadi_real **res1=res+2, *rr, *w00=w+500, *w01=w+531, w02, w03, *w04=w+541, w05, w08, *w10=w+551, *w11=w+561, *w12=w+675;
+  casadi_real *w13=w+685, w14, *w15=w+695, w16, w17, *w18=w+705, *w19=w+715, *w20=w+725, *w21=w+756, *w22=w+891, *w23=w+1026, *w24=w+1161;
+  casadi_real *w25=w+1296, *w26=w+1431, *w27=w+1566, *w28=w+1701, *w29=w+1836, *w30=w+1971, *w31=w+2106, *w32=w+2241, *w33=w+2376, *w34=w+2511, *w35=w+2646, *w36=w+2781;
+  casadi_real *w37=w+2916, *w38=w+3051, *w39=w+3186, *w40=w+3321, *w41=w+3456, *w42=w+3591, *w43=w+3726, *w44=w+3861, *w45=w+3996, *w46=w+4131, *w47=w+4266, *w48=w+4401;
+  casadi_real *w49=w+4536, *w50=w+4671, *w51=w+4806, *w52=w+4941, *w53=w+5076, *w54=w+5211, *w55=w+5346, *w56=w+5481, *w57=w+5616, *w58=w+5751, *w59=w+5886, *w60=w+6021;
+  casadi_real *w61=w+6156, *w62=w+6291, *w63=w+6426, *w64=w+6561, *w65=w+6696, *w66=w+6831, *w67=w+6966, *w68=w+7101, *w69=w+7236;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -16448,7 +16961,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_1_work(casadi_int *sz_arg, casadi_int* sz_res
   if (sz_arg) *sz_arg = 10;
   if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7369;
+  if (sz_w) *sz_w = 7371;
   return 0;
 }
 
@@ -16456,15 +16969,15 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_1_work_bytes(casadi_int *sz_arg, casadi_int* 
   if (sz_arg) *sz_arg = 10*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7369*sizeof(casadi_real);
+  if (sz_w) *sz_w = 7371*sizeof(casadi_real);
   return 0;
 }
 
-/* sample_rk4_2:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+314, *w01=w+345, w02, w03, *w04=w+355, w05, w08, *w10=w+365, *w11=w+375, *w12=w+489;
-  casadi_real *w13=w+499, w14, *w15=w+509, w16, w17, *w18=w+519, *w19=w+529, *w20=w+539;
+  casadi_real **res1=res+2, *rr, *w00=w+326, *w01=w+357, w02, w03, *w04=w+367, w05, w08, *w10=w+377, *w11=w+387, *w12=w+501;
+  casadi_real *w13=w+511, w14, *w15=w+521, w16, w17, *w18=w+531, *w19=w+541, *w20=w+551;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -16636,15 +17149,15 @@ static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_rk4_2:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_rk4_2:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+662, *w01=w+693, w02, w03, *w04=w+703, w05, w08, *w10=w+713, *w11=w+723, *w12=w+837;
-  casadi_real *w13=w+847, w14, *w15=w+857, w16, w17, *w18=w+867, *w19=w+877, *w20=w+887, *w21=w+918, *w22=w+1053, *w23=w+1188, *w24=w+1323;
-  casadi_real *w25=w+1458, *w26=w+1593, *w27=w+1728, *w28=w+1863, *w29=w+1998, *w30=w+2133, *w31=w+2268, *w32=w+2403, *w33=w+2538, *w34=w+2673, *w35=w+2808, *w36=w+2943;
-  casadi_real *w37=w+3078, *w38=w+3213, *w39=w+3348, *w40=w+3483, *w41=w+3618, *w42=w+3753, *w43=w+3888, *w44=w+4023, *w45=w+4158, *w46=w+4293, *w47=w+4428, *w48=w+4563;
-  casadi_real *w49=w+4698, *w50=w+4833, *w51=w+4968, *w52=w+5103, *w53=w+5238, *w54=w+5373, *w55=w+5508, *w56=w+5643, *w57=w+5778, *w58=w+5913, *w59=w+6048, *w60=w+6183;
-  casadi_real *w61=w+6318, *w62=w+6453, *w63=w+6588, *w64=w+6723, *w65=w+6858, *w66=w+6993, *w67=w+7128, *w68=w+7263, *w69=w+7398;
+  casadi_real **res1=res+2, *rr, *w00=w+675, *w01=w+706, w02, w03, *w04=w+716, w05, w08, *w10=w+726, *w11=w+736, *w12=w+850;
+  casadi_real *w13=w+860, w14, *w15=w+870, w16, w17, *w18=w+880, *w19=w+890, *w20=w+900, *w21=w+931, *w22=w+1066, *w23=w+1201, *w24=w+1336;
+  casadi_real *w25=w+1471, *w26=w+1606, *w27=w+1741, *w28=w+1876, *w29=w+2011, *w30=w+2146, *w31=w+2281, *w32=w+2416, *w33=w+2551, *w34=w+2686, *w35=w+2821, *w36=w+2956;
+  casadi_real *w37=w+3091, *w38=w+3226, *w39=w+3361, *w40=w+3496, *w41=w+3631, *w42=w+3766, *w43=w+3901, *w44=w+4036, *w45=w+4171, *w46=w+4306, *w47=w+4441, *w48=w+4576;
+  casadi_real *w49=w+4711, *w50=w+4846, *w51=w+4981, *w52=w+5116, *w53=w+5251, *w54=w+5386, *w55=w+5521, *w56=w+5656, *w57=w+5791, *w58=w+5926, *w59=w+6061, *w60=w+6196;
+  casadi_real *w61=w+6331, *w62=w+6466, *w63=w+6601, *w64=w+6736, *w65=w+6871, *w66=w+7006, *w67=w+7141, *w68=w+7276, *w69=w+7411;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -17322,7 +17835,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_2_work(casadi_int *sz_arg, casadi_int* sz_res
   if (sz_arg) *sz_arg = 13;
   if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7533;
+  if (sz_w) *sz_w = 7546;
   return 0;
 }
 
@@ -17330,13 +17843,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_2_work_bytes(casadi_int *sz_arg, casadi_int* 
   if (sz_arg) *sz_arg = 13*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7533*sizeof(casadi_real);
+  if (sz_w) *sz_w = 7546*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+314, w1, *w3=w+345;
+  casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -17361,9 +17874,9 @@ static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+442, w1, *w3=w+473;
+  casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -17394,11 +17907,11 @@ static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_5:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_rk4_5:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+570, *w01=w+601, w02, w03, *w04=w+611, w05, w08, *w10=w+621, *w11=w+631, *w12=w+745;
-  casadi_real *w13=w+755, w14, *w15=w+765, w16, w17, *w18=w+775, *w19=w+785, *w20=w+795;
+  casadi_real **res1=res+2, *rr, *w00=w+584, *w01=w+615, w02, w03, *w04=w+625, w05, w08, *w10=w+635, *w11=w+645, *w12=w+759;
+  casadi_real *w13=w+769, w14, *w15=w+779, w16, w17, *w18=w+789, *w19=w+799, *w20=w+809;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -17570,15 +18083,15 @@ static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_rk4_5:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_rk4_5:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+918, *w01=w+949, w02, w03, *w04=w+959, w05, w08, *w10=w+969, *w11=w+979, *w12=w+1093;
-  casadi_real *w13=w+1103, w14, *w15=w+1113, w16, w17, *w18=w+1123, *w19=w+1133, *w20=w+1143, *w21=w+1174, *w22=w+1309, *w23=w+1444, *w24=w+1579;
-  casadi_real *w25=w+1714, *w26=w+1849, *w27=w+1984, *w28=w+2119, *w29=w+2254, *w30=w+2389, *w31=w+2524, *w32=w+2659, *w33=w+2794, *w34=w+2929, *w35=w+3064, *w36=w+3199;
-  casadi_real *w37=w+3334, *w38=w+3469, *w39=w+3604, *w40=w+3739, *w41=w+3874, *w42=w+4009, *w43=w+4144, *w44=w+4279, *w45=w+4414, *w46=w+4549, *w47=w+4684, *w48=w+4819;
-  casadi_real *w49=w+4954, *w50=w+5089, *w51=w+5224, *w52=w+5359, *w53=w+5494, *w54=w+5629, *w55=w+5764, *w56=w+5899, *w57=w+6034, *w58=w+6169, *w59=w+6304, *w60=w+6439;
-  casadi_real *w61=w+6574, *w62=w+6709, *w63=w+6844, *w64=w+6979, *w65=w+7114, *w66=w+7249, *w67=w+7384, *w68=w+7519, *w69=w+7654;
+  casadi_real **res1=res+2, *rr, *w00=w+933, *w01=w+964, w02, w03, *w04=w+974, w05, w08, *w10=w+984, *w11=w+994, *w12=w+1108;
+  casadi_real *w13=w+1118, w14, *w15=w+1128, w16, w17, *w18=w+1138, *w19=w+1148, *w20=w+1158, *w21=w+1189, *w22=w+1324, *w23=w+1459, *w24=w+1594;
+  casadi_real *w25=w+1729, *w26=w+1864, *w27=w+1999, *w28=w+2134, *w29=w+2269, *w30=w+2404, *w31=w+2539, *w32=w+2674, *w33=w+2809, *w34=w+2944, *w35=w+3079, *w36=w+3214;
+  casadi_real *w37=w+3349, *w38=w+3484, *w39=w+3619, *w40=w+3754, *w41=w+3889, *w42=w+4024, *w43=w+4159, *w44=w+4294, *w45=w+4429, *w46=w+4564, *w47=w+4699, *w48=w+4834;
+  casadi_real *w49=w+4969, *w50=w+5104, *w51=w+5239, *w52=w+5374, *w53=w+5509, *w54=w+5644, *w55=w+5779, *w56=w+5914, *w57=w+6049, *w58=w+6184, *w59=w+6319, *w60=w+6454;
+  casadi_real *w61=w+6589, *w62=w+6724, *w63=w+6859, *w64=w+6994, *w65=w+7129, *w66=w+7264, *w67=w+7399, *w68=w+7534, *w69=w+7669;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -18256,7 +18769,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_5_work(casadi_int *sz_arg, casadi_int* sz_res
   if (sz_arg) *sz_arg = 19;
   if (sz_res) *sz_res = 8;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7789;
+  if (sz_w) *sz_w = 7804;
   return 0;
 }
 
@@ -18264,13 +18777,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_5_work_bytes(casadi_int *sz_arg, casadi_int* 
   if (sz_arg) *sz_arg = 19*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 8*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7789*sizeof(casadi_real);
+  if (sz_w) *sz_w = 7804*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+314, w1, *w3=w+345;
+  casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -18295,9 +18808,9 @@ static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+442, w1, *w3=w+473;
+  casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -18328,9 +18841,9 @@ static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_9:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_9:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+570, w1, *w3=w+601;
+  casadi_real **res1=res+1, *w0=w+584, w1, *w3=w+615;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -18373,11 +18886,11 @@ static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_10:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_rk4_10:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+698, *w01=w+729, w02, w03, *w04=w+739, w05, w08, *w10=w+749, *w11=w+759, *w12=w+873;
-  casadi_real *w13=w+883, w14, *w15=w+893, w16, w17, *w18=w+903, *w19=w+913, *w20=w+923;
+  casadi_real **res1=res+2, *rr, *w00=w+713, *w01=w+744, w02, w03, *w04=w+754, w05, w08, *w10=w+764, *w11=w+774, *w12=w+888;
+  casadi_real *w13=w+898, w14, *w15=w+908, w16, w17, *w18=w+918, *w19=w+928, *w20=w+938;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -18549,15 +19062,15 @@ static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_rk4_10:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_rk4_10:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1046, *w01=w+1077, w02, w03, *w04=w+1087, w05, w08, *w10=w+1097, *w11=w+1107, *w12=w+1221;
-  casadi_real *w13=w+1231, w14, *w15=w+1241, w16, w17, *w18=w+1251, *w19=w+1261, *w20=w+1271, *w21=w+1302, *w22=w+1437, *w23=w+1572, *w24=w+1707;
-  casadi_real *w25=w+1842, *w26=w+1977, *w27=w+2112, *w28=w+2247, *w29=w+2382, *w30=w+2517, *w31=w+2652, *w32=w+2787, *w33=w+2922, *w34=w+3057, *w35=w+3192, *w36=w+3327;
-  casadi_real *w37=w+3462, *w38=w+3597, *w39=w+3732, *w40=w+3867, *w41=w+4002, *w42=w+4137, *w43=w+4272, *w44=w+4407, *w45=w+4542, *w46=w+4677, *w47=w+4812, *w48=w+4947;
-  casadi_real *w49=w+5082, *w50=w+5217, *w51=w+5352, *w52=w+5487, *w53=w+5622, *w54=w+5757, *w55=w+5892, *w56=w+6027, *w57=w+6162, *w58=w+6297, *w59=w+6432, *w60=w+6567;
-  casadi_real *w61=w+6702, *w62=w+6837, *w63=w+6972, *w64=w+7107, *w65=w+7242, *w66=w+7377, *w67=w+7512, *w68=w+7647, *w69=w+7782;
+  casadi_real **res1=res+2, *rr, *w00=w+1062, *w01=w+1093, w02, w03, *w04=w+1103, w05, w08, *w10=w+1113, *w11=w+1123, *w12=w+1237;
+  casadi_real *w13=w+1247, w14, *w15=w+1257, w16, w17, *w18=w+1267, *w19=w+1277, *w20=w+1287, *w21=w+1318, *w22=w+1453, *w23=w+1588, *w24=w+1723;
+  casadi_real *w25=w+1858, *w26=w+1993, *w27=w+2128, *w28=w+2263, *w29=w+2398, *w30=w+2533, *w31=w+2668, *w32=w+2803, *w33=w+2938, *w34=w+3073, *w35=w+3208, *w36=w+3343;
+  casadi_real *w37=w+3478, *w38=w+3613, *w39=w+3748, *w40=w+3883, *w41=w+4018, *w42=w+4153, *w43=w+4288, *w44=w+4423, *w45=w+4558, *w46=w+4693, *w47=w+4828, *w48=w+4963;
+  casadi_real *w49=w+5098, *w50=w+5233, *w51=w+5368, *w52=w+5503, *w53=w+5638, *w54=w+5773, *w55=w+5908, *w56=w+6043, *w57=w+6178, *w58=w+6313, *w59=w+6448, *w60=w+6583;
+  casadi_real *w61=w+6718, *w62=w+6853, *w63=w+6988, *w64=w+7123, *w65=w+7258, *w66=w+7393, *w67=w+7528, *w68=w+7663, *w69=w+7798;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -19235,7 +19748,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_10_work(casadi_int *sz_arg, casadi_int* sz_re
   if (sz_arg) *sz_arg = 22;
   if (sz_res) *sz_res = 9;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7917;
+  if (sz_w) *sz_w = 7933;
   return 0;
 }
 
@@ -19243,13 +19756,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_10_work_bytes(casadi_int *sz_arg, casadi_int*
   if (sz_arg) *sz_arg = 22*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 9*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7917*sizeof(casadi_real);
+  if (sz_w) *sz_w = 7933*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+314, w1, *w3=w+345;
+  casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19274,9 +19787,9 @@ static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+442, w1, *w3=w+473;
+  casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19307,9 +19820,9 @@ static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_8:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+570, w1, *w3=w+601;
+  casadi_real **res1=res+1, *w0=w+584, w1, *w3=w+615;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19346,9 +19859,9 @@ static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_19:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_19:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+698, w1, *w3=w+729;
+  casadi_real **res1=res+1, *w0=w+713, w1, *w3=w+744;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19403,11 +19916,11 @@ static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_20:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_rk4_20:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+826, *w01=w+857, w02, w03, *w04=w+867, w05, w08, *w10=w+877, *w11=w+887, *w12=w+1001;
-  casadi_real *w13=w+1011, w14, *w15=w+1021, w16, w17, *w18=w+1031, *w19=w+1041, *w20=w+1051;
+  casadi_real **res1=res+2, *rr, *w00=w+842, *w01=w+873, w02, w03, *w04=w+883, w05, w08, *w10=w+893, *w11=w+903, *w12=w+1017;
+  casadi_real *w13=w+1027, w14, *w15=w+1037, w16, w17, *w18=w+1047, *w19=w+1057, *w20=w+1067;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -19579,15 +20092,15 @@ static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_rk4_20:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_rk4_20:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1174, *w01=w+1205, w02, w03, *w04=w+1215, w05, w08, *w10=w+1225, *w11=w+1235, *w12=w+1349;
-  casadi_real *w13=w+1359, w14, *w15=w+1369, w16, w17, *w18=w+1379, *w19=w+1389, *w20=w+1399, *w21=w+1430, *w22=w+1565, *w23=w+1700, *w24=w+1835;
-  casadi_real *w25=w+1970, *w26=w+2105, *w27=w+2240, *w28=w+2375, *w29=w+2510, *w30=w+2645, *w31=w+2780, *w32=w+2915, *w33=w+3050, *w34=w+3185, *w35=w+3320, *w36=w+3455;
-  casadi_real *w37=w+3590, *w38=w+3725, *w39=w+3860, *w40=w+3995, *w41=w+4130, *w42=w+4265, *w43=w+4400, *w44=w+4535, *w45=w+4670, *w46=w+4805, *w47=w+4940, *w48=w+5075;
-  casadi_real *w49=w+5210, *w50=w+5345, *w51=w+5480, *w52=w+5615, *w53=w+5750, *w54=w+5885, *w55=w+6020, *w56=w+6155, *w57=w+6290, *w58=w+6425, *w59=w+6560, *w60=w+6695;
-  casadi_real *w61=w+6830, *w62=w+6965, *w63=w+7100, *w64=w+7235, *w65=w+7370, *w66=w+7505, *w67=w+7640, *w68=w+7775, *w69=w+7910;
+  casadi_real **res1=res+2, *rr, *w00=w+1191, *w01=w+1222, w02, w03, *w04=w+1232, w05, w08, *w10=w+1242, *w11=w+1252, *w12=w+1366;
+  casadi_real *w13=w+1376, w14, *w15=w+1386, w16, w17, *w18=w+1396, *w19=w+1406, *w20=w+1416, *w21=w+1447, *w22=w+1582, *w23=w+1717, *w24=w+1852;
+  casadi_real *w25=w+1987, *w26=w+2122, *w27=w+2257, *w28=w+2392, *w29=w+2527, *w30=w+2662, *w31=w+2797, *w32=w+2932, *w33=w+3067, *w34=w+3202, *w35=w+3337, *w36=w+3472;
+  casadi_real *w37=w+3607, *w38=w+3742, *w39=w+3877, *w40=w+4012, *w41=w+4147, *w42=w+4282, *w43=w+4417, *w44=w+4552, *w45=w+4687, *w46=w+4822, *w47=w+4957, *w48=w+5092;
+  casadi_real *w49=w+5227, *w50=w+5362, *w51=w+5497, *w52=w+5632, *w53=w+5767, *w54=w+5902, *w55=w+6037, *w56=w+6172, *w57=w+6307, *w58=w+6442, *w59=w+6577, *w60=w+6712;
+  casadi_real *w61=w+6847, *w62=w+6982, *w63=w+7117, *w64=w+7252, *w65=w+7387, *w66=w+7522, *w67=w+7657, *w68=w+7792, *w69=w+7927;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -20265,7 +20778,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_20_work(casadi_int *sz_arg, casadi_int* sz_re
   if (sz_arg) *sz_arg = 25;
   if (sz_res) *sz_res = 10;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 8045;
+  if (sz_w) *sz_w = 8062;
   return 0;
 }
 
@@ -20273,13 +20786,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_20_work_bytes(casadi_int *sz_arg, casadi_int*
   if (sz_arg) *sz_arg = 25*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 10*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 8045*sizeof(casadi_real);
+  if (sz_w) *sz_w = 8062*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+314, w1, *w3=w+345;
+  casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -20304,9 +20817,9 @@ static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+442, w1, *w3=w+473;
+  casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -20337,9 +20850,9 @@ static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_8:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+570, w1, *w3=w+601;
+  casadi_real **res1=res+1, *w0=w+584, w1, *w3=w+615;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -20376,9 +20889,9 @@ static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_16:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+698, w1, *w3=w+729;
+  casadi_real **res1=res+1, *w0=w+713, w1, *w3=w+744;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -20421,9 +20934,9 @@ static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_49:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_49:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+826, w1, *w3=w+857;
+  casadi_real **res1=res+1, *w0=w+842, w1, *w3=w+873;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -20484,11 +20997,11 @@ static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_50:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_rk4_50:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+954, *w01=w+985, w02, w03, *w04=w+995, w05, w08, *w10=w+1005, *w11=w+1015, *w12=w+1129;
-  casadi_real *w13=w+1139, w14, *w15=w+1149, w16, w17, *w18=w+1159, *w19=w+1169, *w20=w+1179;
+  casadi_real **res1=res+2, *rr, *w00=w+971, *w01=w+1002, w02, w03, *w04=w+1012, w05, w08, *w10=w+1022, *w11=w+1032, *w12=w+1146;
+  casadi_real *w13=w+1156, w14, *w15=w+1166, w16, w17, *w18=w+1176, *w19=w+1186, *w20=w+1196;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -20660,15 +21173,15 @@ static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_rk4_50:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_rk4_50:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1302, *w01=w+1333, w02, w03, *w04=w+1343, w05, w08, *w10=w+1353, *w11=w+1363, *w12=w+1477;
-  casadi_real *w13=w+1487, w14, *w15=w+1497, w16, w17, *w18=w+1507, *w19=w+1517, *w20=w+1527, *w21=w+1558, *w22=w+1693, *w23=w+1828, *w24=w+1963;
-  casadi_real *w25=w+2098, *w26=w+2233, *w27=w+2368, *w28=w+2503, *w29=w+2638, *w30=w+2773, *w31=w+2908, *w32=w+3043, *w33=w+3178, *w34=w+3313, *w35=w+3448, *w36=w+3583;
-  casadi_real *w37=w+3718, *w38=w+3853, *w39=w+3988, *w40=w+4123, *w41=w+4258, *w42=w+4393, *w43=w+4528, *w44=w+4663, *w45=w+4798, *w46=w+4933, *w47=w+5068, *w48=w+5203;
-  casadi_real *w49=w+5338, *w50=w+5473, *w51=w+5608, *w52=w+5743, *w53=w+5878, *w54=w+6013, *w55=w+6148, *w56=w+6283, *w57=w+6418, *w58=w+6553, *w59=w+6688, *w60=w+6823;
-  casadi_real *w61=w+6958, *w62=w+7093, *w63=w+7228, *w64=w+7363, *w65=w+7498, *w66=w+7633, *w67=w+7768, *w68=w+7903, *w69=w+8038;
+  casadi_real **res1=res+2, *rr, *w00=w+1320, *w01=w+1351, w02, w03, *w04=w+1361, w05, w08, *w10=w+1371, *w11=w+1381, *w12=w+1495;
+  casadi_real *w13=w+1505, w14, *w15=w+1515, w16, w17, *w18=w+1525, *w19=w+1535, *w20=w+1545, *w21=w+1576, *w22=w+1711, *w23=w+1846, *w24=w+1981;
+  casadi_real *w25=w+2116, *w26=w+2251, *w27=w+2386, *w28=w+2521, *w29=w+2656, *w30=w+2791, *w31=w+2926, *w32=w+3061, *w33=w+3196, *w34=w+3331, *w35=w+3466, *w36=w+3601;
+  casadi_real *w37=w+3736, *w38=w+3871, *w39=w+4006, *w40=w+4141, *w41=w+4276, *w42=w+4411, *w43=w+4546, *w44=w+4681, *w45=w+4816, *w46=w+4951, *w47=w+5086, *w48=w+5221;
+  casadi_real *w49=w+5356, *w50=w+5491, *w51=w+5626, *w52=w+5761, *w53=w+5896, *w54=w+6031, *w55=w+6166, *w56=w+6301, *w57=w+6436, *w58=w+6571, *w59=w+6706, *w60=w+6841;
+  casadi_real *w61=w+6976, *w62=w+7111, *w63=w+7246, *w64=w+7381, *w65=w+7516, *w66=w+7651, *w67=w+7786, *w68=w+7921, *w69=w+8056;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -21346,7 +21859,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_50_work(casadi_int *sz_arg, casadi_int* sz_re
   if (sz_arg) *sz_arg = 28;
   if (sz_res) *sz_res = 11;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 8173;
+  if (sz_w) *sz_w = 8191;
   return 0;
 }
 
@@ -21354,13 +21867,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_50_work_bytes(casadi_int *sz_arg, casadi_int*
   if (sz_arg) *sz_arg = 28*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 11*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 8173*sizeof(casadi_real);
+  if (sz_w) *sz_w = 8191*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+314, w1, *w3=w+345;
+  casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -21385,9 +21898,9 @@ static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+442, w1, *w3=w+473;
+  casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -21418,9 +21931,9 @@ static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_8:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+570, w1, *w3=w+601;
+  casadi_real **res1=res+1, *w0=w+584, w1, *w3=w+615;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -21457,9 +21970,9 @@ static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_16:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+698, w1, *w3=w+729;
+  casadi_real **res1=res+1, *w0=w+713, w1, *w3=w+744;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -21502,9 +22015,9 @@ static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_32:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_32:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+826, w1, *w3=w+857;
+  casadi_real **res1=res+1, *w0=w+842, w1, *w3=w+873;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -21553,9 +22066,9 @@ static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_99:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_99:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+954, w1, *w3=w+985;
+  casadi_real **res1=res+1, *w0=w+971, w1, *w3=w+1002;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -21628,11 +22141,11 @@ static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_100:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_rk4_100:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1082, *w01=w+1113, w02, w03, *w04=w+1123, w05, w08, *w10=w+1133, *w11=w+1143, *w12=w+1257;
-  casadi_real *w13=w+1267, w14, *w15=w+1277, w16, w17, *w18=w+1287, *w19=w+1297, *w20=w+1307;
+  casadi_real **res1=res+2, *rr, *w00=w+1100, *w01=w+1131, w02, w03, *w04=w+1141, w05, w08, *w10=w+1151, *w11=w+1161, *w12=w+1275;
+  casadi_real *w13=w+1285, w14, *w15=w+1295, w16, w17, *w18=w+1305, *w19=w+1315, *w20=w+1325;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -21804,15 +22317,15 @@ static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* chunk_rk4_100:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_rk4_100:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1430, *w01=w+1461, w02, w03, *w04=w+1471, w05, w08, *w10=w+1481, *w11=w+1491, *w12=w+1605;
-  casadi_real *w13=w+1615, w14, *w15=w+1625, w16, w17, *w18=w+1635, *w19=w+1645, *w20=w+1655, *w21=w+1686, *w22=w+1821, *w23=w+1956, *w24=w+2091;
-  casadi_real *w25=w+2226, *w26=w+2361, *w27=w+2496, *w28=w+2631, *w29=w+2766, *w30=w+2901, *w31=w+3036, *w32=w+3171, *w33=w+3306, *w34=w+3441, *w35=w+3576, *w36=w+3711;
-  casadi_real *w37=w+3846, *w38=w+3981, *w39=w+4116, *w40=w+4251, *w41=w+4386, *w42=w+4521, *w43=w+4656, *w44=w+4791, *w45=w+4926, *w46=w+5061, *w47=w+5196, *w48=w+5331;
-  casadi_real *w49=w+5466, *w50=w+5601, *w51=w+5736, *w52=w+5871, *w53=w+6006, *w54=w+6141, *w55=w+6276, *w56=w+6411, *w57=w+6546, *w58=w+6681, *w59=w+6816, *w60=w+6951;
-  casadi_real *w61=w+7086, *w62=w+7221, *w63=w+7356, *w64=w+7491, *w65=w+7626, *w66=w+7761, *w67=w+7896, *w68=w+8031, *w69=w+8166;
+  casadi_real **res1=res+2, *rr, *w00=w+1449, *w01=w+1480, w02, w03, *w04=w+1490, w05, w08, *w10=w+1500, *w11=w+1510, *w12=w+1624;
+  casadi_real *w13=w+1634, w14, *w15=w+1644, w16, w17, *w18=w+1654, *w19=w+1664, *w20=w+1674, *w21=w+1705, *w22=w+1840, *w23=w+1975, *w24=w+2110;
+  casadi_real *w25=w+2245, *w26=w+2380, *w27=w+2515, *w28=w+2650, *w29=w+2785, *w30=w+2920, *w31=w+3055, *w32=w+3190, *w33=w+3325, *w34=w+3460, *w35=w+3595, *w36=w+3730;
+  casadi_real *w37=w+3865, *w38=w+4000, *w39=w+4135, *w40=w+4270, *w41=w+4405, *w42=w+4540, *w43=w+4675, *w44=w+4810, *w45=w+4945, *w46=w+5080, *w47=w+5215, *w48=w+5350;
+  casadi_real *w49=w+5485, *w50=w+5620, *w51=w+5755, *w52=w+5890, *w53=w+6025, *w54=w+6160, *w55=w+6295, *w56=w+6430, *w57=w+6565, *w58=w+6700, *w59=w+6835, *w60=w+6970;
+  casadi_real *w61=w+7105, *w62=w+7240, *w63=w+7375, *w64=w+7510, *w65=w+7645, *w66=w+7780, *w67=w+7915, *w68=w+8050, *w69=w+8185;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -22490,7 +23003,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_100_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 31;
   if (sz_res) *sz_res = 12;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 8301;
+  if (sz_w) *sz_w = 8320;
   return 0;
 }
 
@@ -22498,13 +23011,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_100_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 31*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 12*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 8301*sizeof(casadi_real);
+  if (sz_w) *sz_w = 8320*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+314, w1, *w3=w+345;
+  casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -22529,9 +23042,9 @@ static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+442, w1, *w3=w+473;
+  casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -22562,9 +23075,9 @@ static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_8:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+570, w1, *w3=w+601;
+  casadi_real **res1=res+1, *w0=w+584, w1, *w3=w+615;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -22601,9 +23114,9 @@ static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_16:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+698, w1, *w3=w+729;
+  casadi_real **res1=res+1, *w0=w+713, w1, *w3=w+744;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -22646,9 +23159,9 @@ static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_32:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_32:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+826, w1, *w3=w+857;
+  casadi_real **res1=res+1, *w0=w+842, w1, *w3=w+873;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -22697,9 +23210,9 @@ static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_64:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_64:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+954, w1, *w3=w+985;
+  casadi_real **res1=res+1, *w0=w+971, w1, *w3=w+1002;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -22754,9 +23267,9 @@ static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_199:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_199:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1082, w1, *w3=w+1113;
+  casadi_real **res1=res+1, *w0=w+1100, w1, *w3=w+1131;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -22841,11 +23354,11 @@ static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* sample_rk4_200:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_rk4_200:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1210, *w01=w+1241, w02, w03, *w04=w+1251, w05, w08, *w10=w+1261, *w11=w+1271, *w12=w+1385;
-  casadi_real *w13=w+1395, w14, *w15=w+1405, w16, w17, *w18=w+1415, *w19=w+1425, *w20=w+1435;
+  casadi_real **res1=res+2, *rr, *w00=w+1229, *w01=w+1260, w02, w03, *w04=w+1270, w05, w08, *w10=w+1280, *w11=w+1290, *w12=w+1404;
+  casadi_real *w13=w+1414, w14, *w15=w+1424, w16, w17, *w18=w+1434, *w19=w+1444, *w20=w+1454;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -23017,15 +23530,15 @@ static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* chunk_rk4_200:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_rk4_200:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1558, *w01=w+1589, w02, w03, *w04=w+1599, w05, w08, *w10=w+1609, *w11=w+1619, *w12=w+1733;
-  casadi_real *w13=w+1743, w14, *w15=w+1753, w16, w17, *w18=w+1763, *w19=w+1773, *w20=w+1783, *w21=w+1814, *w22=w+1949, *w23=w+2084, *w24=w+2219;
-  casadi_real *w25=w+2354, *w26=w+2489, *w27=w+2624, *w28=w+2759, *w29=w+2894, *w30=w+3029, *w31=w+3164, *w32=w+3299, *w33=w+3434, *w34=w+3569, *w35=w+3704, *w36=w+3839;
-  casadi_real *w37=w+3974, *w38=w+4109, *w39=w+4244, *w40=w+4379, *w41=w+4514, *w42=w+4649, *w43=w+4784, *w44=w+4919, *w45=w+5054, *w46=w+5189, *w47=w+5324, *w48=w+5459;
-  casadi_real *w49=w+5594, *w50=w+5729, *w51=w+5864, *w52=w+5999, *w53=w+6134, *w54=w+6269, *w55=w+6404, *w56=w+6539, *w57=w+6674, *w58=w+6809, *w59=w+6944, *w60=w+7079;
-  casadi_real *w61=w+7214, *w62=w+7349, *w63=w+7484, *w64=w+7619, *w65=w+7754, *w66=w+7889, *w67=w+8024, *w68=w+8159, *w69=w+8294;
+  casadi_real **res1=res+2, *rr, *w00=w+1578, *w01=w+1609, w02, w03, *w04=w+1619, w05, w08, *w10=w+1629, *w11=w+1639, *w12=w+1753;
+  casadi_real *w13=w+1763, w14, *w15=w+1773, w16, w17, *w18=w+1783, *w19=w+1793, *w20=w+1803, *w21=w+1834, *w22=w+1969, *w23=w+2104, *w24=w+2239;
+  casadi_real *w25=w+2374, *w26=w+2509, *w27=w+2644, *w28=w+2779, *w29=w+2914, *w30=w+3049, *w31=w+3184, *w32=w+3319, *w33=w+3454, *w34=w+3589, *w35=w+3724, *w36=w+3859;
+  casadi_real *w37=w+3994, *w38=w+4129, *w39=w+4264, *w40=w+4399, *w41=w+4534, *w42=w+4669, *w43=w+4804, *w44=w+4939, *w45=w+5074, *w46=w+5209, *w47=w+5344, *w48=w+5479;
+  casadi_real *w49=w+5614, *w50=w+5749, *w51=w+5884, *w52=w+6019, *w53=w+6154, *w54=w+6289, *w55=w+6424, *w56=w+6559, *w57=w+6694, *w58=w+6829, *w59=w+6964, *w60=w+7099;
+  casadi_real *w61=w+7234, *w62=w+7369, *w63=w+7504, *w64=w+7639, *w65=w+7774, *w66=w+7909, *w67=w+8044, *w68=w+8179, *w69=w+8314;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -23703,7 +24216,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_200_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 34;
   if (sz_res) *sz_res = 13;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 8429;
+  if (sz_w) *sz_w = 8449;
   return 0;
 }
 
@@ -23711,13 +24224,13 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_200_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 34*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 13*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 8429*sizeof(casadi_real);
+  if (sz_w) *sz_w = 8449*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+314, w1, *w3=w+345;
+  casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -23742,9 +24255,9 @@ static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_4:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+442, w1, *w3=w+473;
+  casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -23775,9 +24288,9 @@ static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_8:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+570, w1, *w3=w+601;
+  casadi_real **res1=res+1, *w0=w+584, w1, *w3=w+615;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -23814,9 +24327,9 @@ static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_16:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+698, w1, *w3=w+729;
+  casadi_real **res1=res+1, *w0=w+713, w1, *w3=w+744;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -23859,9 +24372,9 @@ static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_32:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_32:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+826, w1, *w3=w+857;
+  casadi_real **res1=res+1, *w0=w+842, w1, *w3=w+873;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -23910,9 +24423,9 @@ static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_64:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_64:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+954, w1, *w3=w+985;
+  casadi_real **res1=res+1, *w0=w+971, w1, *w3=w+1002;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -23967,9 +24480,9 @@ static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_128:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_128:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1082, w1, *w3=w+1113;
+  casadi_real **res1=res+1, *w0=w+1100, w1, *w3=w+1131;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -24030,9 +24543,9 @@ static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_499:(carry[31],dt,parameters[65])->(carry_next[31]) */
+/* steps_rk4_499:(carry[31],dt,parameters[66])->(carry_next[31]) */
 static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+1210, w1, *w3=w+1241;
+  casadi_real **res1=res+1, *w0=w+1229, w1, *w3=w+1260;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -24135,11 +24648,11 @@ static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* sample_rk4_500:(carry[31],dt,parameters[65])->(carry_next[31],row[135]) */
+/* sample_rk4_500:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1338, *w01=w+1369, w02, w03, *w04=w+1379, w05, w08, *w10=w+1389, *w11=w+1399, *w12=w+1513;
-  casadi_real *w13=w+1523, w14, *w15=w+1533, w16, w17, *w18=w+1543, *w19=w+1553, *w20=w+1563;
+  casadi_real **res1=res+2, *rr, *w00=w+1358, *w01=w+1389, w02, w03, *w04=w+1399, w05, w08, *w10=w+1409, *w11=w+1419, *w12=w+1533;
+  casadi_real *w13=w+1543, w14, *w15=w+1553, w16, w17, *w18=w+1563, *w19=w+1573, *w20=w+1583;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -24311,15 +24824,15 @@ static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* chunk_rk4_500:(carry[31],dt,parameters[65])->(carry_end[31],samples[135x50]) */
+/* chunk_rk4_500:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
 static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+1686, *w01=w+1717, w02, w03, *w04=w+1727, w05, w08, *w10=w+1737, *w11=w+1747, *w12=w+1861;
-  casadi_real *w13=w+1871, w14, *w15=w+1881, w16, w17, *w18=w+1891, *w19=w+1901, *w20=w+1911, *w21=w+1942, *w22=w+2077, *w23=w+2212, *w24=w+2347;
-  casadi_real *w25=w+2482, *w26=w+2617, *w27=w+2752, *w28=w+2887, *w29=w+3022, *w30=w+3157, *w31=w+3292, *w32=w+3427, *w33=w+3562, *w34=w+3697, *w35=w+3832, *w36=w+3967;
-  casadi_real *w37=w+4102, *w38=w+4237, *w39=w+4372, *w40=w+4507, *w41=w+4642, *w42=w+4777, *w43=w+4912, *w44=w+5047, *w45=w+5182, *w46=w+5317, *w47=w+5452, *w48=w+5587;
-  casadi_real *w49=w+5722, *w50=w+5857, *w51=w+5992, *w52=w+6127, *w53=w+6262, *w54=w+6397, *w55=w+6532, *w56=w+6667, *w57=w+6802, *w58=w+6937, *w59=w+7072, *w60=w+7207;
-  casadi_real *w61=w+7342, *w62=w+7477, *w63=w+7612, *w64=w+7747, *w65=w+7882, *w66=w+8017, *w67=w+8152, *w68=w+8287, *w69=w+8422;
+  casadi_real **res1=res+2, *rr, *w00=w+1707, *w01=w+1738, w02, w03, *w04=w+1748, w05, w08, *w10=w+1758, *w11=w+1768, *w12=w+1882;
+  casadi_real *w13=w+1892, w14, *w15=w+1902, w16, w17, *w18=w+1912, *w19=w+1922, *w20=w+1932, *w21=w+1963, *w22=w+2098, *w23=w+2233, *w24=w+2368;
+  casadi_real *w25=w+2503, *w26=w+2638, *w27=w+2773, *w28=w+2908, *w29=w+3043, *w30=w+3178, *w31=w+3313, *w32=w+3448, *w33=w+3583, *w34=w+3718, *w35=w+3853, *w36=w+3988;
+  casadi_real *w37=w+4123, *w38=w+4258, *w39=w+4393, *w40=w+4528, *w41=w+4663, *w42=w+4798, *w43=w+4933, *w44=w+5068, *w45=w+5203, *w46=w+5338, *w47=w+5473, *w48=w+5608;
+  casadi_real *w49=w+5743, *w50=w+5878, *w51=w+6013, *w52=w+6148, *w53=w+6283, *w54=w+6418, *w55=w+6553, *w56=w+6688, *w57=w+6823, *w58=w+6958, *w59=w+7093, *w60=w+7228;
+  casadi_real *w61=w+7363, *w62=w+7498, *w63=w+7633, *w64=w+7768, *w65=w+7903, *w66=w+8038, *w67=w+8173, *w68=w+8308, *w69=w+8443;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -24997,7 +25510,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_500_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 37;
   if (sz_res) *sz_res = 14;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 8557;
+  if (sz_w) *sz_w = 8578;
   return 0;
 }
 
@@ -25005,7 +25518,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_500_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 37*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 14*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 8557*sizeof(casadi_real);
+  if (sz_w) *sz_w = 8578*sizeof(casadi_real);
   return 0;
 }
 
