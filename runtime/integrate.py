@@ -62,6 +62,11 @@ class BufferedChunk:
             self._buffer.set_res(i, memoryview(arr.reshape(-1, order="F")))
         self._arrays = inputs + outputs  # the buffer reads and writes these: keep them alive
 
+    @property
+    def carry(self) -> np.ndarray:
+        """The carry the next chunk starts from (a view)."""
+        return self._carried[0][0]
+
     def advance(self) -> np.ndarray:
         """Run one chunk from the current carry; the carry moves on; returns the samples (a view)."""
         self._trigger()
@@ -238,12 +243,15 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     bar = _progress(progress, t_end, model.name)
     try:
         while stored < n_samples:
-            samples = runner.advance()
             # row j is the state at step (raw_index + j) * decimation (a sample starts its steps);
             # raw index 0, t = 0, is the first row above
-            picks = [j for j in range(per_chunk) if (raw_index + j) % keep_every == 0 and raw_index + j > 0]
+            picks = [j for j in range(per_chunk)
+                     if (raw_index + j) % keep_every == 0 and raw_index + j > 0][: n_samples - stored]
             raw_index += per_chunk
-            kept = samples[:, picks][:, : n_samples - stored]
+            if picks == [0]:  # the last sample is the state the carry holds: no chunk for it
+                kept = _row_at_carry(model, runner.carry, dt, p)[:, None]
+            else:
+                kept = runner.advance()[:, picks]
             _check_divergence(model, kept, limits, n, rows, params, method, dt, profile)
             rows.append(kept)
             stored += kept.shape[1]
@@ -255,6 +263,17 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     data = np.concatenate(rows, axis=1)
     return Result.from_samples(model, params, data, method=method, dt=dt, t_end=t_end,
                                dt_bound=run.dt_bound, omega_max=run.omega_max, track=profile)
+
+
+def _row_at_carry(model, carry: np.ndarray, dt: float, p: np.ndarray) -> np.ndarray:
+    """The sample row [t; q; q_dot; y] of the state a carry holds, as a chunk's first row would give it
+    (t = k dt, the outputs from the same graph, warm from the carried solver memory)."""
+    n = model.n
+    q, v, t = carry[:n], carry[n:2 * n], carry[3 * n] * dt
+    memory = carry[3 * n + 1:]
+    y = (model.evaluate("outputs_warm", q, v, t, p, memory) if memory.size else
+         model.evaluate("outputs", q, v, t, p))[0]
+    return np.concatenate([[t], q, v, y])
 
 
 def _check_divergence(model, kept, limits, n, rows, params, method, dt, profile=None):

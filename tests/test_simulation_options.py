@@ -69,3 +69,24 @@ def test_unknown_function_and_variant_are_named(model):
         model.function("bearing_force")
     with pytest.raises(Exception, match="motor_rig_rigid"):
         Model.load("motor_rig_wobbly")
+
+
+@pytest.mark.parametrize("variant", ["motor_rig_rigid", "motor_rig_flexible"])
+def test_a_last_sample_taken_from_the_carry_equals_the_chunks_row(variant, params):
+    """simulate takes a last sample that is a chunk's first row from the carry (no chunk run for it).
+
+    The chunk gives 50 rows per call; t_end = 50 rows of 1e-4 s ends on the first row of the
+    second call. That row, from the carry and the outputs function (for the FM rig warm, from
+    the carried solver memory), must equal bit for bit the row the chunk gives in a longer run.
+    """
+    from runtime import Model
+    model = Model.load(variant)
+    per_chunk = model.manifest["integrators"]["samples_per_chunk"]
+    dt = 2e-5
+    short = model.simulate(params, per_chunk * 1e-4, dt=dt, output_interval=1e-4).dataset
+    long = model.simulate(params, (per_chunk + 3) * 1e-4, dt=dt, output_interval=1e-4).dataset
+    assert short.sizes["time"] == per_chunk + 1
+    names = [name for name, var in short.data_vars.items() if "time" in var.dims]
+    assert len(names) > 2 * model.n
+    for name in names:
+        np.testing.assert_array_equal(short[name].values, long[name].values[:per_chunk + 1], err_msg=name)
