@@ -110,21 +110,15 @@ class Model:
         For one-off calls with the long parameter vector of a model that reads an excitation
         table: no DM conversion of the inputs and outputs. Outputs are flat copies.
         """
+        call = self.prepared_call(name, *args)
+        return [x.copy() for x in call()]
+
+    def prepared_call(self, name: str, *args) -> "PreparedCall":
+        """A :class:`PreparedCall` of the named function: for repeated calls that change some inputs in place."""
         f = self.function(name)
         if len(args) != f.n_in():
             raise OptionError(f"{name} takes {f.n_in()} inputs {f.name_in()}, got {len(args)}")
-        inputs = [np.array(np.ravel(x), dtype=float) for x in args]
-        for i, x in enumerate(inputs):
-            if x.size != f.numel_in(i):
-                raise OptionError(f"{name}: input {f.name_in(i)!r} needs {f.numel_in(i)} values, got {x.size}")
-        outputs = [np.zeros(f.numel_out(i)) for i in range(f.n_out())]
-        buffer, trigger = f.buffer()
-        for i, x in enumerate(inputs):
-            buffer.set_arg(i, memoryview(x))
-        for i, x in enumerate(outputs):
-            buffer.set_res(i, memoryview(x))
-        trigger()
-        return outputs
+        return PreparedCall(f, args)
 
     def describe(self, name: str) -> str:
         """Signature and documentation of a generated function, with units."""
@@ -309,8 +303,7 @@ class Model:
         if key not in self._bounds:  # omega_max only; the method's limit is applied below
             if len(self._bounds) >= 64:
                 self._bounds.pop(next(iter(self._bounds)))
-            self._bounds[key] = float(np.sqrt(np.max(np.abs(np.linalg.eigvals(self._position_jacobian(
-                q, q_dot, time, p))))))
+            self._bounds[key] = float(np.sqrt(_spectral_radius(self._position_jacobian(q, q_dot, time, p))))
         omega_max = self._bounds[key]
         return STABILITY_LIMIT[method] / omega_max, omega_max
 
@@ -321,6 +314,13 @@ class Model:
         from .statics import AD_JACOBIAN_STATES, _buffered, _difference_jacobian
         if self.n <= AD_JACOBIAN_STATES:
             return np.asarray(self.function("acceleration_jacobian")(q, q_dot, time, p)[0])
+        if self.memory_size:  # warm solves from the memory at q: a quarter of the cold cost, converged as well
+            call = self.prepared_call("acceleration_warm", q, q_dot, time, p, self.solver_memory(q, q_dot, p, time))
+
+            def warm(x):
+                call.inputs[0][:] = x
+                return call()[0].copy()
+            return _difference_jacobian(warm, q)
         evaluate = _buffered(self.function("acceleration"), self.n, time, p)
         return _difference_jacobian(lambda x: evaluate(x, q_dot), q)
 
@@ -334,6 +334,47 @@ class Model:
         compiled loop); see :func:`runtime.sensitivity.simulate_sensitivity`."""
         from .sensitivity import simulate_sensitivity
         return simulate_sensitivity(self, params, t_end, wrt, dt=dt, **options)
+
+
+class PreparedCall:
+    """A CasADi function bound to numpy input and output arrays (Function.buffer), called without conversions.
+
+    ``inputs`` are the function's own copies: change them in place (``call.inputs[0][:] = q``)
+    and call again; the call returns the output arrays (overwritten by the next call).
+    """
+
+    def __init__(self, f: ca.Function, args):
+        self.inputs = [np.array(np.ravel(x), dtype=float) for x in args]
+        for i, x in enumerate(self.inputs):
+            if x.size != f.numel_in(i):
+                raise OptionError(f"{f.name()}: input {f.name_in(i)!r} needs {f.numel_in(i)} values, got {x.size}")
+        self.outputs = [np.zeros(f.numel_out(i)) for i in range(f.n_out())]
+        self._buffer, self._trigger = f.buffer()  # the buffer must outlive its trigger
+        for i, x in enumerate(self.inputs):
+            self._buffer.set_arg(i, memoryview(x))
+        for i, x in enumerate(self.outputs):
+            self._buffer.set_res(i, memoryview(x))
+
+    def __call__(self) -> list[np.ndarray]:
+        self._trigger()
+        return self.outputs
+
+
+DENSE_EIGENVALUE_STATES = 60  # above this, the largest eigenvalue by ARPACK (ms) instead of all of them
+
+
+def _spectral_radius(matrix: np.ndarray) -> float:
+    """max |eigenvalue|: all eigenvalues for small matrices; for large ones ARPACK's largest in magnitude
+    (Lehoucq, Sorensen & Yang 1998), from a fixed start vector (deterministic), dense on failure."""
+    n = matrix.shape[0]
+    if n > DENSE_EIGENVALUE_STATES:
+        from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, eigs
+        try:
+            top = eigs(matrix, k=1, which="LM", v0=np.ones(n), tol=1e-8, return_eigenvectors=False)
+            return float(np.abs(top[0]))
+        except (ArpackError, ArpackNoConvergence):
+            pass
+    return float(np.max(np.abs(np.linalg.eigvals(matrix))))
 
 
 def _jacobian_of(acceleration: ca.Function, name: str) -> ca.Function:
