@@ -58,7 +58,7 @@ from runtime.integrate import BufferedChunk  # noqa: E402
 RIGID, FLEXIBLE = "locomotive_rigid", "locomotive_flexible"
 PARAMETER_SET = "hx_locomotive"
 SAMPLE_INTERVAL = 1e-4
-STEPS_PER_SAMPLE = (1, 2, 4, 5, 10, 20, 25, 40, 50, 100)          # dt = SAMPLE_INTERVAL / k
+STEPS_PER_SAMPLE = (1, 2, 3, 4, 5, 8, 10, 20, 25, 40, 50, 100)    # dt = SAMPLE_INTERVAL / k
 RTOLS = tuple(10.0 ** (-e / 2) for e in range(4, 19))               # 1e-2 ... 1e-9, half decades
 IVP_METHODS = ("RK45", "DOP853", "LSODA")
 REFERENCE = {"method": "DOP853", "rtol": 1e-10, "atol": 1e-14}
@@ -99,12 +99,10 @@ class Compiled:
             raise SystemExit("no C compiler: the benchmark needs the compiled models")
         self.params, m = params, self.model
         self.n = m.n
-        self.pv = m.parameter_vector(params)
         t0 = time.perf_counter()
         self.q0, self.v0 = m.steady_state(params)
         self.steady_s = time.perf_counter() - t0
         self.y0 = np.concatenate([self.q0, self.v0])
-        self.a0 = np.asarray(m.function("acceleration")(self.q0, self.v0, 0.0, self.pv)).ravel()
         integ = m.manifest["integrators"]
         self.decimations, self.per_chunk = integ["decimations"], integ["samples_per_chunk"]
 
@@ -118,11 +116,14 @@ class Compiled:
         # a chunk's row j is the state at step (raw index) * d: sample m is raw row m * keep
         calls = math.ceil((n_samples * keep + 1) / self.per_chunk)
         chunk = self.model.function(f"chunk_{method}_{d}")
-        carry0 = self.model.initial_carry(self.q0, self.v0, self.pv, self.a0)
+        # the parameter vector as simulate passes it: the time step of Zhai's method (mesh stiffness
+        # averaged over each step), 0 for RK4
+        pv = self.model.parameter_vector(self.params, time_step=dt if method == "zhai" else 0.0)
+        carry0 = self.model.initial_carry(self.q0, self.v0, pv)
         rows = 1 + 2 * self.n
 
         def run():
-            runner = BufferedChunk(chunk, carry0, dt, self.pv)
+            runner = BufferedChunk(chunk, carry0, dt, pv)
             out = [runner.advance()[:rows].copy() for _ in range(calls)]
             data = np.concatenate(out, axis=1)[:, keep::keep][:, :n_samples]
             return np.concatenate([self.y0[:, None], data[1:]], axis=1)
@@ -277,8 +278,7 @@ def main(argv=None):
                     "no LSODA, no cold compile, no generation")
     ap.add_argument("--long", action="store_true", help="also 10 s of locomotive_flexible (peak memory)")
     ap.add_argument("--t-end", type=float, default=None, help="accuracy window [s] (default 0.01, quick 0.005)")
-    ap.add_argument("--target", type=float, default=1e-2, help="error target (fraction of the rotor range); "
-                    "the fixed-step methods converge only at first order across the mesh-stiffness jumps")
+    ap.add_argument("--target", type=float, default=1e-2, help="error target (fraction of the rotor range)")
     ap.add_argument("--repeats", type=int, default=None)
     ap.add_argument("--no-compile", action="store_true")
     ap.add_argument("--no-generate", action="store_true")

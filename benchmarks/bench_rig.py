@@ -91,6 +91,7 @@ class Problem:
         self.t_end = t_end
         self.n_samples = math.ceil(t_end / SAMPLE_INTERVAL - 1e-9)
         self.times = SAMPLE_INTERVAL * np.arange(self.n_samples + 1)
+        # time step entry 0: immaterial here, the constant mesh stiffness has nothing to average
         self.pv = m.parameter_vector(self.params)
         self.pv_dm = ca.DM(self.pv)
         self.q0 = m.static_equilibrium(self.params)

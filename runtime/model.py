@@ -25,6 +25,7 @@ from .parameters import Parameters
 LEAD_IN = 10.0  # m over which a track irregularity fades in ahead of the leading wheel
 STABILITY_LIMIT = {"zhai": 2.0, "rk4": 2.0 * np.sqrt(2.0)}  # omega_max * dt, undamped
 READING_RESOLUTION = 1e-12  # m: excitation samples in the cache keys of statics and step bounds
+TABLE_CACHE_SIZE = 8  # excitation tables kept per Model (256 kB each for the locomotive)
 
 
 class Model:
@@ -37,6 +38,7 @@ class Model:
         self._functions: dict[str, ca.Function] = {}
         self._statics: dict[bytes, np.ndarray] = {}
         self._bounds: dict[bytes, float] = {}  # omega_max per (parameter vector, time, q, q_dot)
+        self._tables: dict[tuple, tuple] = {}  # (table, profile) per (parameters, case, seed, t_end, lead_in)
 
     # --- discovery and loading ---------------------------------------------------------
     @staticmethod
@@ -184,8 +186,25 @@ class Model:
         'none', 'measured', 'aar6', 'aar5'), or (case, seed). The profile is faded in
         over ``lead_in`` [m] ahead of the leading wheel's start (a smoothstep from 0 to 1),
         so every wheel starts on level rail in the static state; the returned profile is
-        the faded one the run uses.
+        the faded one the run uses. Tables of a case and seed are cached per parameter set,
+        t_end and lead_in (returned read-only).
         """
+        from .irregularity import TrackIrregularity
+        key = None
+        if not isinstance(track, TrackIrregularity):
+            case, seed = (track, 0) if not isinstance(track, tuple) else track
+            key = (params.vector(self.parameter_names).tobytes(), str(case), int(seed), float(t_end), float(lead_in))
+            if key in self._tables:
+                return self._tables[key]
+        table = self._excitation_table(params, track, t_end, lead_in)
+        if key is not None:
+            table[0].setflags(write=False)
+            if len(self._tables) >= TABLE_CACHE_SIZE:
+                self._tables.pop(next(iter(self._tables)))
+            self._tables[key] = table
+        return table
+
+    def _excitation_table(self, params: Parameters, track, t_end: float, lead_in: float):
         from .irregularity import TrackIrregularity, irregularity_case
         spec = self.excitation
         spacing = params[spec["spacing_parameter"]]

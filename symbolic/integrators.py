@@ -34,7 +34,7 @@ import casadi as ca
 ZHAI_PSI = 0.5
 ZHAI_PHI = 0.5
 METHODS = ("zhai", "rk4")
-DECIMATIONS = (1, 2, 5, 10, 20, 50, 100, 200, 500)
+DECIMATIONS = (1, 2, 3, 4, 5, 10, 20, 50, 100, 200, 500)
 SAMPLES_PER_CHUNK = 50
 
 

@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_flexible
  * Traction motor on a test rig with elastic shaft and bearings (the paper's FM)
- * symbolic source digest 5ac008eb58e8436cccd99afab022e3e2e3aca070f75b47563c1594930b73795b, CasADi 3.8.2
+ * symbolic source digest d217bfeb06dad32ab7919daa9bb0a2e86c2d6aa5109b7de28448cd6481a9ee4a, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
@@ -278,7 +278,19 @@ extern "C" {
 #define casadi_f139 CASADI_PREFIX(f139)
 #define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f140 CASADI_PREFIX(f140)
+#define casadi_f141 CASADI_PREFIX(f141)
+#define casadi_f142 CASADI_PREFIX(f142)
+#define casadi_f143 CASADI_PREFIX(f143)
+#define casadi_f144 CASADI_PREFIX(f144)
+#define casadi_f145 CASADI_PREFIX(f145)
+#define casadi_f146 CASADI_PREFIX(f146)
+#define casadi_f147 CASADI_PREFIX(f147)
+#define casadi_f148 CASADI_PREFIX(f148)
+#define casadi_f149 CASADI_PREFIX(f149)
 #define casadi_f15 CASADI_PREFIX(f15)
+#define casadi_f150 CASADI_PREFIX(f150)
+#define casadi_f151 CASADI_PREFIX(f151)
+#define casadi_f152 CASADI_PREFIX(f152)
 #define casadi_f16 CASADI_PREFIX(f16)
 #define casadi_f17 CASADI_PREFIX(f17)
 #define casadi_f18 CASADI_PREFIX(f18)
@@ -105013,7 +105025,1535 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_2_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
+static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
+  const casadi_real **arg1=arg+3, *wr0, *wr2;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  w1 = arg[1] ? arg[1][0] : 0;
+  /* #2: @2 = input[2][0] */
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = step_zhai(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  /* #4: @0 = step_zhai(@3, @1, @2) */
+  arg1[0]=w3;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w0;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  /* #5: output[0][0] = @0 */
+  casadi_copy(w0, 163, res[0]);
+  return 0;
+}
+
+/* sample_zhai_3:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
 static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+1826, *w01=w+1989, *w02=w+1999, w03, *w04=w+2009, w06, *w09=w+2019, *w10=w+2029, *w11=w+2161, w12;
+  casadi_real *w13=w+2342, *w14=w+2352, w15, *w16=w+2362;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = @0[10:20] */
+  wr02 = wr00+10;
+  /* #3: @3 = input[1][0] */
+  w03 = arg[1] ? arg[1][0] : 0;
+  /* #4: @4 = (@2*@3) */
+  for (i=0, rr=w04, cr=wr02; i<10; ++i) (*rr++)  = ((*cr++)*w03);
+  /* #5: @1 = (@1+@4) */
+  for (i=0, rr=w01, cr=wr01, cs=w04; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #6: @4 = @0[:10] */
+  wr04 = wr00+0;
+  /* #7: @5 = @0[10:20] */
+  wr05 = wr00+10;
+  /* #8: @6 = @0[30] */
+  w06 = wr00[30];
+  /* #9: @6 = (@6*@3) */
+  w06 *= w03;
+  /* #10: @7 = input[2][0] */
+  wr07 = arg[2] ? arg[2] : casadi_zeros;
+  /* #11: @8 = @0[31:163] */
+  wr08 = wr00+31;
+  /* #12: {@9, @10, @11} = acceleration_outputs_warm(@4, @5, @6, @7, @8) */
+  arg1[0]=wr04;
+  arg1[1]=wr05;
+  arg1[2]=(&w06);
+  arg1[3]=wr07;
+  arg1[4]=wr08;
+  res1[0]=w09;
+  res1[1]=w10;
+  res1[2]=w11;
+  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+  /* #13: @12 = sq(@3) */
+  w12 = casadi_sq( w03 );
+  /* #14: @13 = (@9*@12) */
+  for (i=0, rr=w13, cr=w09; i<10; ++i) (*rr++)  = ((*cr++)*w12);
+  /* #15: @1 = (@1+@13) */
+  for (i=0, rr=w01, cs=w13; i<10; ++i) (*rr++) += (*cs++);
+  /* #16: @12 = 0.5 */
+  w12 = 5.0000000000000000e-01;
+  /* #17: @13 = @0[20:30] */
+  wr13 = wr00+20;
+  /* #18: @14 = (@12*@13) */
+  for (i=0, rr=w14, cs=wr13; i<10; ++i) (*rr++)  = (w12*(*cs++));
+  /* #19: @12 = sq(@3) */
+  w12 = casadi_sq( w03 );
+  /* #20: @14 = (@14*@12) */
+  for (i=0, rr=w14; i<10; ++i) (*rr++) *= w12;
+  /* #21: @1 = (@1-@14) */
+  for (i=0, rr=w01, cs=w14; i<10; ++i) (*rr++) -= (*cs++);
+  /* #22: @12 = 1.5 */
+  w12 = 1.5000000000000000e+00;
+  /* #23: @14 = (@12*@9) */
+  for (i=0, rr=w14, cs=w09; i<10; ++i) (*rr++)  = (w12*(*cs++));
+  /* #24: @14 = (@14*@3) */
+  for (i=0, rr=w14; i<10; ++i) (*rr++) *= w03;
+  /* #25: @2 = (@2+@14) */
+  for (i=0, rr=w02, cr=wr02, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #26: @12 = 0.5 */
+  w12 = 5.0000000000000000e-01;
+  /* #27: @13 = (@12*@13) */
+  for (i=0, rr=w13, cs=wr13; i<10; ++i) (*rr++)  = (w12*(*cs++));
+  /* #28: @13 = (@13*@3) */
+  for (i=0, rr=w13; i<10; ++i) (*rr++) *= w03;
+  /* #29: @2 = (@2-@13) */
+  for (i=0, rr=w02, cs=w13; i<10; ++i) (*rr++) -= (*cs++);
+  /* #30: @12 = 1 */
+  w12 = 1.;
+  /* #31: @15 = @0[30] */
+  w15 = wr00[30];
+  /* #32: @12 = (@12+@15) */
+  w12 += w15;
+  /* #33: @0 = vertcat(@1, @2, @9, @12, @10) */
+  rr=w00;
+  for (i=0, cs=w01; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w02; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w09; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w12;
+  for (i=0, cs=w10; i<132; ++i) *rr++ = *cs++;
+  /* #34: @16 = steps_zhai_2(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
+  /* #35: output[0][0] = @16 */
+  casadi_copy(w16, 163, res[0]);
+  /* #36: output[1][0] = @6 */
+  if (res[1]) res[1][0] = w06;
+  /* #37: output[1][1] = @4 */
+  if (res[1]) casadi_copy(wr04, 10, res[1]+1);
+  /* #38: output[1][2] = @5 */
+  if (res[1]) casadi_copy(wr05, 10, res[1]+11);
+  /* #39: output[1][3] = @11 */
+  if (res[1]) casadi_copy(w11, 181, res[1]+21);
+  return 0;
+}
+
+/* chunk_zhai_3:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
+static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+2761, *w01=w+2924, *w02=w+2934, w03, *w04=w+2944, w06, *w09=w+2954, *w10=w+2964, *w11=w+3096, w12;
+  casadi_real *w13=w+3277, *w14=w+3287, w15, *w16=w+3297, *w17=w+3460, *w18=w+3662, *w19=w+3864, *w20=w+4066, *w21=w+4268, *w22=w+4470, *w23=w+4672, *w24=w+4874;
+  casadi_real *w25=w+5076, *w26=w+5278, *w27=w+5480, *w28=w+5682, *w29=w+5884, *w30=w+6086, *w31=w+6288, *w32=w+6490, *w33=w+6692, *w34=w+6894, *w35=w+7096, *w36=w+7298;
+  casadi_real *w37=w+7500, *w38=w+7702, *w39=w+7904, *w40=w+8106, *w41=w+8308, *w42=w+8510, *w43=w+8712, *w44=w+8914, *w45=w+9116, *w46=w+9318, *w47=w+9520, *w48=w+9722;
+  casadi_real *w49=w+9924, *w50=w+10126, *w51=w+10328, *w52=w+10530, *w53=w+10732, *w54=w+10934, *w55=w+11136, *w56=w+11338, *w57=w+11540, *w58=w+11742, *w59=w+11944, *w60=w+12146;
+  casadi_real *w61=w+12348, *w62=w+12550, *w63=w+12752, *w64=w+12954, *w65=w+13156;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = @0[10:20] */
+  wr02 = wr00+10;
+  /* #3: @3 = input[1][0] */
+  w03 = arg[1] ? arg[1][0] : 0;
+  /* #4: @4 = (@2*@3) */
+  for (i=0, rr=w04, cr=wr02; i<10; ++i) (*rr++)  = ((*cr++)*w03);
+  /* #5: @1 = (@1+@4) */
+  for (i=0, rr=w01, cr=wr01, cs=w04; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #6: @4 = @0[:10] */
+  wr04 = wr00+0;
+  /* #7: @5 = @0[10:20] */
+  wr05 = wr00+10;
+  /* #8: @6 = @0[30] */
+  w06 = wr00[30];
+  /* #9: @6 = (@6*@3) */
+  w06 *= w03;
+  /* #10: @7 = input[2][0] */
+  wr07 = arg[2] ? arg[2] : casadi_zeros;
+  /* #11: @8 = @0[31:163] */
+  wr08 = wr00+31;
+  /* #12: {@9, @10, @11} = acceleration_outputs_warm(@4, @5, @6, @7, @8) */
+  arg1[0]=wr04;
+  arg1[1]=wr05;
+  arg1[2]=(&w06);
+  arg1[3]=wr07;
+  arg1[4]=wr08;
+  res1[0]=w09;
+  res1[1]=w10;
+  res1[2]=w11;
+  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+  /* #13: @12 = sq(@3) */
+  w12 = casadi_sq( w03 );
+  /* #14: @13 = (@9*@12) */
+  for (i=0, rr=w13, cr=w09; i<10; ++i) (*rr++)  = ((*cr++)*w12);
+  /* #15: @1 = (@1+@13) */
+  for (i=0, rr=w01, cs=w13; i<10; ++i) (*rr++) += (*cs++);
+  /* #16: @12 = 0.5 */
+  w12 = 5.0000000000000000e-01;
+  /* #17: @13 = @0[20:30] */
+  wr13 = wr00+20;
+  /* #18: @14 = (@12*@13) */
+  for (i=0, rr=w14, cs=wr13; i<10; ++i) (*rr++)  = (w12*(*cs++));
+  /* #19: @12 = sq(@3) */
+  w12 = casadi_sq( w03 );
+  /* #20: @14 = (@14*@12) */
+  for (i=0, rr=w14; i<10; ++i) (*rr++) *= w12;
+  /* #21: @1 = (@1-@14) */
+  for (i=0, rr=w01, cs=w14; i<10; ++i) (*rr++) -= (*cs++);
+  /* #22: @12 = 1.5 */
+  w12 = 1.5000000000000000e+00;
+  /* #23: @14 = (@12*@9) */
+  for (i=0, rr=w14, cs=w09; i<10; ++i) (*rr++)  = (w12*(*cs++));
+  /* #24: @14 = (@14*@3) */
+  for (i=0, rr=w14; i<10; ++i) (*rr++) *= w03;
+  /* #25: @2 = (@2+@14) */
+  for (i=0, rr=w02, cr=wr02, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #26: @12 = 0.5 */
+  w12 = 5.0000000000000000e-01;
+  /* #27: @13 = (@12*@13) */
+  for (i=0, rr=w13, cs=wr13; i<10; ++i) (*rr++)  = (w12*(*cs++));
+  /* #28: @13 = (@13*@3) */
+  for (i=0, rr=w13; i<10; ++i) (*rr++) *= w03;
+  /* #29: @2 = (@2-@13) */
+  for (i=0, rr=w02, cs=w13; i<10; ++i) (*rr++) -= (*cs++);
+  /* #30: @12 = 1 */
+  w12 = 1.;
+  /* #31: @15 = @0[30] */
+  w15 = wr00[30];
+  /* #32: @12 = (@12+@15) */
+  w12 += w15;
+  /* #33: @0 = vertcat(@1, @2, @9, @12, @10) */
+  rr=w00;
+  for (i=0, cs=w01; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w02; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w09; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w12;
+  for (i=0, cs=w10; i<132; ++i) *rr++ = *cs++;
+  /* #34: @16 = steps_zhai_2(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
+  /* #35: {@0, @17} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w17;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #36: {@16, @18} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w18;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #37: {@0, @19} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w19;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #38: {@16, @20} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w20;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #39: {@0, @21} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w21;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #40: {@16, @22} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w22;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #41: {@0, @23} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w23;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #42: {@16, @24} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w24;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #43: {@0, @25} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w25;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #44: {@16, @26} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w26;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #45: {@0, @27} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w27;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #46: {@16, @28} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w28;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #47: {@0, @29} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w29;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #48: {@16, @30} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w30;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #49: {@0, @31} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w31;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #50: {@16, @32} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w32;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #51: {@0, @33} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w33;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #52: {@16, @34} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w34;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #53: {@0, @35} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w35;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #54: {@16, @36} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w36;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #55: {@0, @37} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w37;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #56: {@16, @38} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w38;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #57: {@0, @39} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w39;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #58: {@16, @40} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w40;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #59: {@0, @41} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w41;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #60: {@16, @42} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w42;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #61: {@0, @43} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w43;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #62: {@16, @44} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w44;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #63: {@0, @45} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w45;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #64: {@16, @46} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w46;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #65: {@0, @47} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w47;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #66: {@16, @48} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w48;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #67: {@0, @49} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w49;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #68: {@16, @50} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w50;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #69: {@0, @51} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w51;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #70: {@16, @52} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w52;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #71: {@0, @53} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w53;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #72: {@16, @54} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w54;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #73: {@0, @55} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w55;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #74: {@16, @56} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w56;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #75: {@0, @57} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w57;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #76: {@16, @58} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w58;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #77: {@0, @59} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w59;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #78: {@16, @60} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w60;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #79: {@0, @61} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w61;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #80: {@16, @62} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w62;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #81: {@0, @63} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w63;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #82: {@16, @64} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w64;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #83: {@0, @65} = sample_zhai_3(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w65;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  /* #84: output[0][0] = @0 */
+  casadi_copy(w00, 163, res[0]);
+  /* #85: output[1][0] = @6 */
+  if (res[1]) res[1][0] = w06;
+  /* #86: output[1][1] = @4 */
+  if (res[1]) casadi_copy(wr04, 10, res[1]+1);
+  /* #87: output[1][2] = @5 */
+  if (res[1]) casadi_copy(wr05, 10, res[1]+11);
+  /* #88: output[1][3] = @11 */
+  if (res[1]) casadi_copy(w11, 181, res[1]+21);
+  /* #89: output[1][4] = @17 */
+  if (res[1]) casadi_copy(w17, 202, res[1]+202);
+  /* #90: output[1][5] = @18 */
+  if (res[1]) casadi_copy(w18, 202, res[1]+404);
+  /* #91: output[1][6] = @19 */
+  if (res[1]) casadi_copy(w19, 202, res[1]+606);
+  /* #92: output[1][7] = @20 */
+  if (res[1]) casadi_copy(w20, 202, res[1]+808);
+  /* #93: output[1][8] = @21 */
+  if (res[1]) casadi_copy(w21, 202, res[1]+1010);
+  /* #94: output[1][9] = @22 */
+  if (res[1]) casadi_copy(w22, 202, res[1]+1212);
+  /* #95: output[1][10] = @23 */
+  if (res[1]) casadi_copy(w23, 202, res[1]+1414);
+  /* #96: output[1][11] = @24 */
+  if (res[1]) casadi_copy(w24, 202, res[1]+1616);
+  /* #97: output[1][12] = @25 */
+  if (res[1]) casadi_copy(w25, 202, res[1]+1818);
+  /* #98: output[1][13] = @26 */
+  if (res[1]) casadi_copy(w26, 202, res[1]+2020);
+  /* #99: output[1][14] = @27 */
+  if (res[1]) casadi_copy(w27, 202, res[1]+2222);
+  /* #100: output[1][15] = @28 */
+  if (res[1]) casadi_copy(w28, 202, res[1]+2424);
+  /* #101: output[1][16] = @29 */
+  if (res[1]) casadi_copy(w29, 202, res[1]+2626);
+  /* #102: output[1][17] = @30 */
+  if (res[1]) casadi_copy(w30, 202, res[1]+2828);
+  /* #103: output[1][18] = @31 */
+  if (res[1]) casadi_copy(w31, 202, res[1]+3030);
+  /* #104: output[1][19] = @32 */
+  if (res[1]) casadi_copy(w32, 202, res[1]+3232);
+  /* #105: output[1][20] = @33 */
+  if (res[1]) casadi_copy(w33, 202, res[1]+3434);
+  /* #106: output[1][21] = @34 */
+  if (res[1]) casadi_copy(w34, 202, res[1]+3636);
+  /* #107: output[1][22] = @35 */
+  if (res[1]) casadi_copy(w35, 202, res[1]+3838);
+  /* #108: output[1][23] = @36 */
+  if (res[1]) casadi_copy(w36, 202, res[1]+4040);
+  /* #109: output[1][24] = @37 */
+  if (res[1]) casadi_copy(w37, 202, res[1]+4242);
+  /* #110: output[1][25] = @38 */
+  if (res[1]) casadi_copy(w38, 202, res[1]+4444);
+  /* #111: output[1][26] = @39 */
+  if (res[1]) casadi_copy(w39, 202, res[1]+4646);
+  /* #112: output[1][27] = @40 */
+  if (res[1]) casadi_copy(w40, 202, res[1]+4848);
+  /* #113: output[1][28] = @41 */
+  if (res[1]) casadi_copy(w41, 202, res[1]+5050);
+  /* #114: output[1][29] = @42 */
+  if (res[1]) casadi_copy(w42, 202, res[1]+5252);
+  /* #115: output[1][30] = @43 */
+  if (res[1]) casadi_copy(w43, 202, res[1]+5454);
+  /* #116: output[1][31] = @44 */
+  if (res[1]) casadi_copy(w44, 202, res[1]+5656);
+  /* #117: output[1][32] = @45 */
+  if (res[1]) casadi_copy(w45, 202, res[1]+5858);
+  /* #118: output[1][33] = @46 */
+  if (res[1]) casadi_copy(w46, 202, res[1]+6060);
+  /* #119: output[1][34] = @47 */
+  if (res[1]) casadi_copy(w47, 202, res[1]+6262);
+  /* #120: output[1][35] = @48 */
+  if (res[1]) casadi_copy(w48, 202, res[1]+6464);
+  /* #121: output[1][36] = @49 */
+  if (res[1]) casadi_copy(w49, 202, res[1]+6666);
+  /* #122: output[1][37] = @50 */
+  if (res[1]) casadi_copy(w50, 202, res[1]+6868);
+  /* #123: output[1][38] = @51 */
+  if (res[1]) casadi_copy(w51, 202, res[1]+7070);
+  /* #124: output[1][39] = @52 */
+  if (res[1]) casadi_copy(w52, 202, res[1]+7272);
+  /* #125: output[1][40] = @53 */
+  if (res[1]) casadi_copy(w53, 202, res[1]+7474);
+  /* #126: output[1][41] = @54 */
+  if (res[1]) casadi_copy(w54, 202, res[1]+7676);
+  /* #127: output[1][42] = @55 */
+  if (res[1]) casadi_copy(w55, 202, res[1]+7878);
+  /* #128: output[1][43] = @56 */
+  if (res[1]) casadi_copy(w56, 202, res[1]+8080);
+  /* #129: output[1][44] = @57 */
+  if (res[1]) casadi_copy(w57, 202, res[1]+8282);
+  /* #130: output[1][45] = @58 */
+  if (res[1]) casadi_copy(w58, 202, res[1]+8484);
+  /* #131: output[1][46] = @59 */
+  if (res[1]) casadi_copy(w59, 202, res[1]+8686);
+  /* #132: output[1][47] = @60 */
+  if (res[1]) casadi_copy(w60, 202, res[1]+8888);
+  /* #133: output[1][48] = @61 */
+  if (res[1]) casadi_copy(w61, 202, res[1]+9090);
+  /* #134: output[1][49] = @62 */
+  if (res[1]) casadi_copy(w62, 202, res[1]+9292);
+  /* #135: output[1][50] = @63 */
+  if (res[1]) casadi_copy(w63, 202, res[1]+9494);
+  /* #136: output[1][51] = @64 */
+  if (res[1]) casadi_copy(w64, 202, res[1]+9696);
+  /* #137: output[1][52] = @65 */
+  if (res[1]) casadi_copy(w65, 202, res[1]+9898);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f39(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_3_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void chunk_zhai_3_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_zhai_3_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_zhai_3_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_zhai_3_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_zhai_3_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real chunk_zhai_3_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_zhai_3_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "carry";
+    case 1: return "dt";
+    case 2: return "parameters";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_zhai_3_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "carry_end";
+    case 1: return "samples";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_3_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s0;
+    case 2: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_3_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_3_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 50;
+  if (sz_res) *sz_res = 21;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 13358;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_3_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 50*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 21*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 13358*sizeof(casadi_real);
+  return 0;
+}
+
+/* steps_zhai_3:(carry[163],dt,parameters[90])->(carry_next[163]) */
+static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
+  const casadi_real **arg1=arg+3, *wr0, *wr2;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  w1 = arg[1] ? arg[1][0] : 0;
+  /* #2: @2 = input[2][0] */
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = step_zhai(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  /* #4: @0 = step_zhai(@3, @1, @2) */
+  arg1[0]=w3;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w0;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  /* #5: @3 = step_zhai(@0, @1, @2) */
+  arg1[0]=w0;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  /* #6: output[0][0] = @3 */
+  casadi_copy(w3, 163, res[0]);
+  return 0;
+}
+
+/* sample_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
+static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+1826, *w01=w+1989, *w02=w+1999, w03, *w04=w+2009, w06, *w09=w+2019, *w10=w+2029, *w11=w+2161, w12;
+  casadi_real *w13=w+2342, *w14=w+2352, w15, *w16=w+2362;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = @0[10:20] */
+  wr02 = wr00+10;
+  /* #3: @3 = input[1][0] */
+  w03 = arg[1] ? arg[1][0] : 0;
+  /* #4: @4 = (@2*@3) */
+  for (i=0, rr=w04, cr=wr02; i<10; ++i) (*rr++)  = ((*cr++)*w03);
+  /* #5: @1 = (@1+@4) */
+  for (i=0, rr=w01, cr=wr01, cs=w04; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #6: @4 = @0[:10] */
+  wr04 = wr00+0;
+  /* #7: @5 = @0[10:20] */
+  wr05 = wr00+10;
+  /* #8: @6 = @0[30] */
+  w06 = wr00[30];
+  /* #9: @6 = (@6*@3) */
+  w06 *= w03;
+  /* #10: @7 = input[2][0] */
+  wr07 = arg[2] ? arg[2] : casadi_zeros;
+  /* #11: @8 = @0[31:163] */
+  wr08 = wr00+31;
+  /* #12: {@9, @10, @11} = acceleration_outputs_warm(@4, @5, @6, @7, @8) */
+  arg1[0]=wr04;
+  arg1[1]=wr05;
+  arg1[2]=(&w06);
+  arg1[3]=wr07;
+  arg1[4]=wr08;
+  res1[0]=w09;
+  res1[1]=w10;
+  res1[2]=w11;
+  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+  /* #13: @12 = sq(@3) */
+  w12 = casadi_sq( w03 );
+  /* #14: @13 = (@9*@12) */
+  for (i=0, rr=w13, cr=w09; i<10; ++i) (*rr++)  = ((*cr++)*w12);
+  /* #15: @1 = (@1+@13) */
+  for (i=0, rr=w01, cs=w13; i<10; ++i) (*rr++) += (*cs++);
+  /* #16: @12 = 0.5 */
+  w12 = 5.0000000000000000e-01;
+  /* #17: @13 = @0[20:30] */
+  wr13 = wr00+20;
+  /* #18: @14 = (@12*@13) */
+  for (i=0, rr=w14, cs=wr13; i<10; ++i) (*rr++)  = (w12*(*cs++));
+  /* #19: @12 = sq(@3) */
+  w12 = casadi_sq( w03 );
+  /* #20: @14 = (@14*@12) */
+  for (i=0, rr=w14; i<10; ++i) (*rr++) *= w12;
+  /* #21: @1 = (@1-@14) */
+  for (i=0, rr=w01, cs=w14; i<10; ++i) (*rr++) -= (*cs++);
+  /* #22: @12 = 1.5 */
+  w12 = 1.5000000000000000e+00;
+  /* #23: @14 = (@12*@9) */
+  for (i=0, rr=w14, cs=w09; i<10; ++i) (*rr++)  = (w12*(*cs++));
+  /* #24: @14 = (@14*@3) */
+  for (i=0, rr=w14; i<10; ++i) (*rr++) *= w03;
+  /* #25: @2 = (@2+@14) */
+  for (i=0, rr=w02, cr=wr02, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #26: @12 = 0.5 */
+  w12 = 5.0000000000000000e-01;
+  /* #27: @13 = (@12*@13) */
+  for (i=0, rr=w13, cs=wr13; i<10; ++i) (*rr++)  = (w12*(*cs++));
+  /* #28: @13 = (@13*@3) */
+  for (i=0, rr=w13; i<10; ++i) (*rr++) *= w03;
+  /* #29: @2 = (@2-@13) */
+  for (i=0, rr=w02, cs=w13; i<10; ++i) (*rr++) -= (*cs++);
+  /* #30: @12 = 1 */
+  w12 = 1.;
+  /* #31: @15 = @0[30] */
+  w15 = wr00[30];
+  /* #32: @12 = (@12+@15) */
+  w12 += w15;
+  /* #33: @0 = vertcat(@1, @2, @9, @12, @10) */
+  rr=w00;
+  for (i=0, cs=w01; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w02; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w09; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w12;
+  for (i=0, cs=w10; i<132; ++i) *rr++ = *cs++;
+  /* #34: @16 = steps_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
+  /* #35: output[0][0] = @16 */
+  casadi_copy(w16, 163, res[0]);
+  /* #36: output[1][0] = @6 */
+  if (res[1]) res[1][0] = w06;
+  /* #37: output[1][1] = @4 */
+  if (res[1]) casadi_copy(wr04, 10, res[1]+1);
+  /* #38: output[1][2] = @5 */
+  if (res[1]) casadi_copy(wr05, 10, res[1]+11);
+  /* #39: output[1][3] = @11 */
+  if (res[1]) casadi_copy(w11, 181, res[1]+21);
+  return 0;
+}
+
+/* chunk_zhai_4:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
+static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+2761, *w01=w+2924, *w02=w+2934, w03, *w04=w+2944, w06, *w09=w+2954, *w10=w+2964, *w11=w+3096, w12;
+  casadi_real *w13=w+3277, *w14=w+3287, w15, *w16=w+3297, *w17=w+3460, *w18=w+3662, *w19=w+3864, *w20=w+4066, *w21=w+4268, *w22=w+4470, *w23=w+4672, *w24=w+4874;
+  casadi_real *w25=w+5076, *w26=w+5278, *w27=w+5480, *w28=w+5682, *w29=w+5884, *w30=w+6086, *w31=w+6288, *w32=w+6490, *w33=w+6692, *w34=w+6894, *w35=w+7096, *w36=w+7298;
+  casadi_real *w37=w+7500, *w38=w+7702, *w39=w+7904, *w40=w+8106, *w41=w+8308, *w42=w+8510, *w43=w+8712, *w44=w+8914, *w45=w+9116, *w46=w+9318, *w47=w+9520, *w48=w+9722;
+  casadi_real *w49=w+9924, *w50=w+10126, *w51=w+10328, *w52=w+10530, *w53=w+10732, *w54=w+10934, *w55=w+11136, *w56=w+11338, *w57=w+11540, *w58=w+11742, *w59=w+11944, *w60=w+12146;
+  casadi_real *w61=w+12348, *w62=w+12550, *w63=w+12752, *w64=w+12954, *w65=w+13156;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr08, *wr13;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = @0[10:20] */
+  wr02 = wr00+10;
+  /* #3: @3 = input[1][0] */
+  w03 = arg[1] ? arg[1][0] : 0;
+  /* #4: @4 = (@2*@3) */
+  for (i=0, rr=w04, cr=wr02; i<10; ++i) (*rr++)  = ((*cr++)*w03);
+  /* #5: @1 = (@1+@4) */
+  for (i=0, rr=w01, cr=wr01, cs=w04; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #6: @4 = @0[:10] */
+  wr04 = wr00+0;
+  /* #7: @5 = @0[10:20] */
+  wr05 = wr00+10;
+  /* #8: @6 = @0[30] */
+  w06 = wr00[30];
+  /* #9: @6 = (@6*@3) */
+  w06 *= w03;
+  /* #10: @7 = input[2][0] */
+  wr07 = arg[2] ? arg[2] : casadi_zeros;
+  /* #11: @8 = @0[31:163] */
+  wr08 = wr00+31;
+  /* #12: {@9, @10, @11} = acceleration_outputs_warm(@4, @5, @6, @7, @8) */
+  arg1[0]=wr04;
+  arg1[1]=wr05;
+  arg1[2]=(&w06);
+  arg1[3]=wr07;
+  arg1[4]=wr08;
+  res1[0]=w09;
+  res1[1]=w10;
+  res1[2]=w11;
+  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+  /* #13: @12 = sq(@3) */
+  w12 = casadi_sq( w03 );
+  /* #14: @13 = (@9*@12) */
+  for (i=0, rr=w13, cr=w09; i<10; ++i) (*rr++)  = ((*cr++)*w12);
+  /* #15: @1 = (@1+@13) */
+  for (i=0, rr=w01, cs=w13; i<10; ++i) (*rr++) += (*cs++);
+  /* #16: @12 = 0.5 */
+  w12 = 5.0000000000000000e-01;
+  /* #17: @13 = @0[20:30] */
+  wr13 = wr00+20;
+  /* #18: @14 = (@12*@13) */
+  for (i=0, rr=w14, cs=wr13; i<10; ++i) (*rr++)  = (w12*(*cs++));
+  /* #19: @12 = sq(@3) */
+  w12 = casadi_sq( w03 );
+  /* #20: @14 = (@14*@12) */
+  for (i=0, rr=w14; i<10; ++i) (*rr++) *= w12;
+  /* #21: @1 = (@1-@14) */
+  for (i=0, rr=w01, cs=w14; i<10; ++i) (*rr++) -= (*cs++);
+  /* #22: @12 = 1.5 */
+  w12 = 1.5000000000000000e+00;
+  /* #23: @14 = (@12*@9) */
+  for (i=0, rr=w14, cs=w09; i<10; ++i) (*rr++)  = (w12*(*cs++));
+  /* #24: @14 = (@14*@3) */
+  for (i=0, rr=w14; i<10; ++i) (*rr++) *= w03;
+  /* #25: @2 = (@2+@14) */
+  for (i=0, rr=w02, cr=wr02, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #26: @12 = 0.5 */
+  w12 = 5.0000000000000000e-01;
+  /* #27: @13 = (@12*@13) */
+  for (i=0, rr=w13, cs=wr13; i<10; ++i) (*rr++)  = (w12*(*cs++));
+  /* #28: @13 = (@13*@3) */
+  for (i=0, rr=w13; i<10; ++i) (*rr++) *= w03;
+  /* #29: @2 = (@2-@13) */
+  for (i=0, rr=w02, cs=w13; i<10; ++i) (*rr++) -= (*cs++);
+  /* #30: @12 = 1 */
+  w12 = 1.;
+  /* #31: @15 = @0[30] */
+  w15 = wr00[30];
+  /* #32: @12 = (@12+@15) */
+  w12 += w15;
+  /* #33: @0 = vertcat(@1, @2, @9, @12, @10) */
+  rr=w00;
+  for (i=0, cs=w01; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w02; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w09; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w12;
+  for (i=0, cs=w10; i<132; ++i) *rr++ = *cs++;
+  /* #34: @16 = steps_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
+  /* #35: {@0, @17} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w17;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #36: {@16, @18} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w18;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #37: {@0, @19} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w19;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #38: {@16, @20} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w20;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #39: {@0, @21} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w21;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #40: {@16, @22} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w22;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #41: {@0, @23} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w23;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #42: {@16, @24} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w24;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #43: {@0, @25} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w25;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #44: {@16, @26} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w26;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #45: {@0, @27} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w27;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #46: {@16, @28} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w28;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #47: {@0, @29} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w29;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #48: {@16, @30} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w30;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #49: {@0, @31} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w31;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #50: {@16, @32} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w32;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #51: {@0, @33} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w33;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #52: {@16, @34} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w34;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #53: {@0, @35} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w35;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #54: {@16, @36} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w36;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #55: {@0, @37} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w37;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #56: {@16, @38} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w38;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #57: {@0, @39} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w39;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #58: {@16, @40} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w40;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #59: {@0, @41} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w41;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #60: {@16, @42} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w42;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #61: {@0, @43} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w43;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #62: {@16, @44} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w44;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #63: {@0, @45} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w45;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #64: {@16, @46} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w46;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #65: {@0, @47} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w47;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #66: {@16, @48} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w48;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #67: {@0, @49} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w49;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #68: {@16, @50} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w50;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #69: {@0, @51} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w51;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #70: {@16, @52} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w52;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #71: {@0, @53} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w53;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #72: {@16, @54} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w54;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #73: {@0, @55} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w55;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #74: {@16, @56} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w56;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #75: {@0, @57} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w57;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #76: {@16, @58} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w58;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #77: {@0, @59} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w59;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #78: {@16, @60} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w60;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #79: {@0, @61} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w61;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #80: {@16, @62} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w62;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #81: {@0, @63} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w63;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #82: {@16, @64} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w16;
+  res1[1]=w64;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #83: {@0, @65} = sample_zhai_4(@16, @3, @7) */
+  arg1[0]=w16;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w65;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  /* #84: output[0][0] = @0 */
+  casadi_copy(w00, 163, res[0]);
+  /* #85: output[1][0] = @6 */
+  if (res[1]) res[1][0] = w06;
+  /* #86: output[1][1] = @4 */
+  if (res[1]) casadi_copy(wr04, 10, res[1]+1);
+  /* #87: output[1][2] = @5 */
+  if (res[1]) casadi_copy(wr05, 10, res[1]+11);
+  /* #88: output[1][3] = @11 */
+  if (res[1]) casadi_copy(w11, 181, res[1]+21);
+  /* #89: output[1][4] = @17 */
+  if (res[1]) casadi_copy(w17, 202, res[1]+202);
+  /* #90: output[1][5] = @18 */
+  if (res[1]) casadi_copy(w18, 202, res[1]+404);
+  /* #91: output[1][6] = @19 */
+  if (res[1]) casadi_copy(w19, 202, res[1]+606);
+  /* #92: output[1][7] = @20 */
+  if (res[1]) casadi_copy(w20, 202, res[1]+808);
+  /* #93: output[1][8] = @21 */
+  if (res[1]) casadi_copy(w21, 202, res[1]+1010);
+  /* #94: output[1][9] = @22 */
+  if (res[1]) casadi_copy(w22, 202, res[1]+1212);
+  /* #95: output[1][10] = @23 */
+  if (res[1]) casadi_copy(w23, 202, res[1]+1414);
+  /* #96: output[1][11] = @24 */
+  if (res[1]) casadi_copy(w24, 202, res[1]+1616);
+  /* #97: output[1][12] = @25 */
+  if (res[1]) casadi_copy(w25, 202, res[1]+1818);
+  /* #98: output[1][13] = @26 */
+  if (res[1]) casadi_copy(w26, 202, res[1]+2020);
+  /* #99: output[1][14] = @27 */
+  if (res[1]) casadi_copy(w27, 202, res[1]+2222);
+  /* #100: output[1][15] = @28 */
+  if (res[1]) casadi_copy(w28, 202, res[1]+2424);
+  /* #101: output[1][16] = @29 */
+  if (res[1]) casadi_copy(w29, 202, res[1]+2626);
+  /* #102: output[1][17] = @30 */
+  if (res[1]) casadi_copy(w30, 202, res[1]+2828);
+  /* #103: output[1][18] = @31 */
+  if (res[1]) casadi_copy(w31, 202, res[1]+3030);
+  /* #104: output[1][19] = @32 */
+  if (res[1]) casadi_copy(w32, 202, res[1]+3232);
+  /* #105: output[1][20] = @33 */
+  if (res[1]) casadi_copy(w33, 202, res[1]+3434);
+  /* #106: output[1][21] = @34 */
+  if (res[1]) casadi_copy(w34, 202, res[1]+3636);
+  /* #107: output[1][22] = @35 */
+  if (res[1]) casadi_copy(w35, 202, res[1]+3838);
+  /* #108: output[1][23] = @36 */
+  if (res[1]) casadi_copy(w36, 202, res[1]+4040);
+  /* #109: output[1][24] = @37 */
+  if (res[1]) casadi_copy(w37, 202, res[1]+4242);
+  /* #110: output[1][25] = @38 */
+  if (res[1]) casadi_copy(w38, 202, res[1]+4444);
+  /* #111: output[1][26] = @39 */
+  if (res[1]) casadi_copy(w39, 202, res[1]+4646);
+  /* #112: output[1][27] = @40 */
+  if (res[1]) casadi_copy(w40, 202, res[1]+4848);
+  /* #113: output[1][28] = @41 */
+  if (res[1]) casadi_copy(w41, 202, res[1]+5050);
+  /* #114: output[1][29] = @42 */
+  if (res[1]) casadi_copy(w42, 202, res[1]+5252);
+  /* #115: output[1][30] = @43 */
+  if (res[1]) casadi_copy(w43, 202, res[1]+5454);
+  /* #116: output[1][31] = @44 */
+  if (res[1]) casadi_copy(w44, 202, res[1]+5656);
+  /* #117: output[1][32] = @45 */
+  if (res[1]) casadi_copy(w45, 202, res[1]+5858);
+  /* #118: output[1][33] = @46 */
+  if (res[1]) casadi_copy(w46, 202, res[1]+6060);
+  /* #119: output[1][34] = @47 */
+  if (res[1]) casadi_copy(w47, 202, res[1]+6262);
+  /* #120: output[1][35] = @48 */
+  if (res[1]) casadi_copy(w48, 202, res[1]+6464);
+  /* #121: output[1][36] = @49 */
+  if (res[1]) casadi_copy(w49, 202, res[1]+6666);
+  /* #122: output[1][37] = @50 */
+  if (res[1]) casadi_copy(w50, 202, res[1]+6868);
+  /* #123: output[1][38] = @51 */
+  if (res[1]) casadi_copy(w51, 202, res[1]+7070);
+  /* #124: output[1][39] = @52 */
+  if (res[1]) casadi_copy(w52, 202, res[1]+7272);
+  /* #125: output[1][40] = @53 */
+  if (res[1]) casadi_copy(w53, 202, res[1]+7474);
+  /* #126: output[1][41] = @54 */
+  if (res[1]) casadi_copy(w54, 202, res[1]+7676);
+  /* #127: output[1][42] = @55 */
+  if (res[1]) casadi_copy(w55, 202, res[1]+7878);
+  /* #128: output[1][43] = @56 */
+  if (res[1]) casadi_copy(w56, 202, res[1]+8080);
+  /* #129: output[1][44] = @57 */
+  if (res[1]) casadi_copy(w57, 202, res[1]+8282);
+  /* #130: output[1][45] = @58 */
+  if (res[1]) casadi_copy(w58, 202, res[1]+8484);
+  /* #131: output[1][46] = @59 */
+  if (res[1]) casadi_copy(w59, 202, res[1]+8686);
+  /* #132: output[1][47] = @60 */
+  if (res[1]) casadi_copy(w60, 202, res[1]+8888);
+  /* #133: output[1][48] = @61 */
+  if (res[1]) casadi_copy(w61, 202, res[1]+9090);
+  /* #134: output[1][49] = @62 */
+  if (res[1]) casadi_copy(w62, 202, res[1]+9292);
+  /* #135: output[1][50] = @63 */
+  if (res[1]) casadi_copy(w63, 202, res[1]+9494);
+  /* #136: output[1][51] = @64 */
+  if (res[1]) casadi_copy(w64, 202, res[1]+9696);
+  /* #137: output[1][52] = @65 */
+  if (res[1]) casadi_copy(w65, 202, res[1]+9898);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f42(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_4_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void chunk_zhai_4_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_zhai_4_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_zhai_4_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_zhai_4_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_zhai_4_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real chunk_zhai_4_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_zhai_4_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "carry";
+    case 1: return "dt";
+    case 2: return "parameters";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_zhai_4_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "carry_end";
+    case 1: return "samples";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_4_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s0;
+    case 2: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_4_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_4_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 50;
+  if (sz_res) *sz_res = 21;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 13358;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_4_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 50*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 21*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 13358*sizeof(casadi_real);
+  return 0;
+}
+
+/* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
+static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -105040,7 +106580,7 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -105066,14 +106606,14 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* sample_zhai_5:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+2243, *w01=w+2406, *w02=w+2416, w03, *w04=w+2426, w06, *w09=w+2436, *w10=w+2446, *w11=w+2578, w12;
   casadi_real *w13=w+2759, *w14=w+2769, w15, *w16=w+2779;
@@ -105164,7 +106704,7 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f46(arg1, res1, iw, w, 0)) return 1;
   /* #35: output[0][0] = @16 */
   casadi_copy(w16, 163, res[0]);
   /* #36: output[1][0] = @6 */
@@ -105179,7 +106719,7 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_5:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+3178, *w01=w+3341, *w02=w+3351, w03, *w04=w+3361, w06, *w09=w+3371, *w10=w+3381, *w11=w+3513, w12;
   casadi_real *w13=w+3694, *w14=w+3704, w15, *w16=w+3714, *w17=w+3877, *w18=w+4079, *w19=w+4281, *w20=w+4483, *w21=w+4685, *w22=w+4887, *w23=w+5089, *w24=w+5291;
@@ -105274,350 +106814,350 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f46(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@0, @17} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@16, @18} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w18;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@0, @19} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@16, @20} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w20;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@0, @21} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@16, @22} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w22;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@0, @23} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@16, @24} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w24;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@0, @25} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@16, @26} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w26;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@0, @27} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@16, @28} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w28;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@0, @29} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@16, @30} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w30;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@0, @31} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@16, @32} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w32;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@0, @33} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@16, @34} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w34;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@0, @35} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@16, @36} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w36;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@0, @37} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@16, @38} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w38;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@0, @39} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@16, @40} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w40;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@0, @41} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@16, @42} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w42;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@0, @43} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@16, @44} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w44;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@0, @45} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@16, @46} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w46;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @47} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@16, @48} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w48;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @49} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@16, @50} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w50;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @51} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@16, @52} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w52;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @53} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@16, @54} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w54;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @55} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@16, @56} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w56;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @57} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@16, @58} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w58;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @59} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@16, @60} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w60;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @61} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@16, @62} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w62;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @63} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@16, @64} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w64;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @65} = sample_zhai_5(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #85: output[1][0] = @6 */
@@ -105730,7 +107270,7 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f39(arg, res, iw, w, mem);
+  return casadi_f45(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_5_checkout(void) {
@@ -105807,7 +107347,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_5_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -105834,7 +107374,7 @@ static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -105860,14 +107400,14 @@ static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_9:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2243, w1, *w3=w+2406;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -105893,13 +107433,13 @@ static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f46(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = step_zhai(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
@@ -105912,7 +107452,7 @@ static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_zhai_10:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+2660, *w01=w+2823, *w02=w+2833, w03, *w04=w+2843, w06, *w09=w+2853, *w10=w+2863, *w11=w+2995, w12;
   casadi_real *w13=w+3176, *w14=w+3186, w15, *w16=w+3196;
@@ -106003,7 +107543,7 @@ static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
   /* #35: output[0][0] = @16 */
   casadi_copy(w16, 163, res[0]);
   /* #36: output[1][0] = @6 */
@@ -106018,7 +107558,7 @@ static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_10:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+3595, *w01=w+3758, *w02=w+3768, w03, *w04=w+3778, w06, *w09=w+3788, *w10=w+3798, *w11=w+3930, w12;
   casadi_real *w13=w+4111, *w14=w+4121, w15, *w16=w+4131, *w17=w+4294, *w18=w+4496, *w19=w+4698, *w20=w+4900, *w21=w+5102, *w22=w+5304, *w23=w+5506, *w24=w+5708;
@@ -106113,350 +107653,350 @@ static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@0, @17} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@16, @18} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w18;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@0, @19} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@16, @20} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w20;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@0, @21} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@16, @22} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w22;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@0, @23} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@16, @24} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w24;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@0, @25} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@16, @26} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w26;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@0, @27} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@16, @28} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w28;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@0, @29} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@16, @30} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w30;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@0, @31} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@16, @32} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w32;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@0, @33} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@16, @34} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w34;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@0, @35} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@16, @36} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w36;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@0, @37} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@16, @38} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w38;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@0, @39} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@16, @40} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w40;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@0, @41} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@16, @42} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w42;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@0, @43} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@16, @44} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w44;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@0, @45} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@16, @46} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w46;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @47} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@16, @48} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w48;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @49} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@16, @50} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w50;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @51} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@16, @52} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w52;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @53} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@16, @54} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w54;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @55} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@16, @56} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w56;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @57} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@16, @58} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w58;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @59} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@16, @60} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w60;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @61} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@16, @62} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w62;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @63} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@16, @64} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w64;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @65} = sample_zhai_10(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #85: output[1][0] = @6 */
@@ -106569,7 +108109,7 @@ static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f43(arg, res, iw, w, mem);
+  return casadi_f49(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_10_checkout(void) {
@@ -106646,7 +108186,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_10_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -106673,7 +108213,7 @@ static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -106699,14 +108239,14 @@ static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2243, w1, *w3=w+2406;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -106732,20 +108272,20 @@ static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f57(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_19:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2660, w1, *w3=w+2823;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -106771,25 +108311,25 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f57(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f58(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_2(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = step_zhai(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
@@ -106802,7 +108342,7 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_zhai_20:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+3077, *w01=w+3240, *w02=w+3250, w03, *w04=w+3260, w06, *w09=w+3270, *w10=w+3280, *w11=w+3412, w12;
   casadi_real *w13=w+3593, *w14=w+3603, w15, *w16=w+3613;
@@ -106893,7 +108433,7 @@ static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f49(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
   /* #35: output[0][0] = @16 */
   casadi_copy(w16, 163, res[0]);
   /* #36: output[1][0] = @6 */
@@ -106908,7 +108448,7 @@ static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_20:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+4012, *w01=w+4175, *w02=w+4185, w03, *w04=w+4195, w06, *w09=w+4205, *w10=w+4215, *w11=w+4347, w12;
   casadi_real *w13=w+4528, *w14=w+4538, w15, *w16=w+4548, *w17=w+4711, *w18=w+4913, *w19=w+5115, *w20=w+5317, *w21=w+5519, *w22=w+5721, *w23=w+5923, *w24=w+6125;
@@ -107003,350 +108543,350 @@ static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f49(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@0, @17} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@16, @18} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w18;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@0, @19} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@16, @20} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w20;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@0, @21} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@16, @22} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w22;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@0, @23} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@16, @24} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w24;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@0, @25} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@16, @26} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w26;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@0, @27} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@16, @28} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w28;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@0, @29} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@16, @30} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w30;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@0, @31} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@16, @32} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w32;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@0, @33} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@16, @34} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w34;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@0, @35} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@16, @36} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w36;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@0, @37} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@16, @38} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w38;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@0, @39} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@16, @40} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w40;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@0, @41} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@16, @42} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w42;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@0, @43} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@16, @44} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w44;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@0, @45} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@16, @46} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w46;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @47} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@16, @48} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w48;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @49} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@16, @50} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w50;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @51} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@16, @52} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w52;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @53} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@16, @54} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w54;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @55} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@16, @56} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w56;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @57} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@16, @58} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w58;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @59} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@16, @60} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w60;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @61} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@16, @62} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w62;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @63} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@16, @64} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w64;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @65} = sample_zhai_20(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #85: output[1][0] = @6 */
@@ -107459,7 +108999,7 @@ static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f48(arg, res, iw, w, mem);
+  return casadi_f54(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_20_checkout(void) {
@@ -107536,7 +109076,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_20_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -107563,7 +109103,7 @@ static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -107589,14 +109129,14 @@ static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2243, w1, *w3=w+2406;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -107622,20 +109162,20 @@ static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f57(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2660, w1, *w3=w+2823;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -107661,26 +109201,26 @@ static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f57(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f58(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_49:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3077, w1, *w3=w+3240;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -107706,31 +109246,31 @@ static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f57(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f58(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_16(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = step_zhai(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
@@ -107743,7 +109283,7 @@ static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_zhai_50:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+3494, *w01=w+3657, *w02=w+3667, w03, *w04=w+3677, w06, *w09=w+3687, *w10=w+3697, *w11=w+3829, w12;
   casadi_real *w13=w+4010, *w14=w+4020, w15, *w16=w+4030;
@@ -107834,7 +109374,7 @@ static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f61(arg1, res1, iw, w, 0)) return 1;
   /* #35: output[0][0] = @16 */
   casadi_copy(w16, 163, res[0]);
   /* #36: output[1][0] = @6 */
@@ -107849,7 +109389,7 @@ static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_50:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+4429, *w01=w+4592, *w02=w+4602, w03, *w04=w+4612, w06, *w09=w+4622, *w10=w+4632, *w11=w+4764, w12;
   casadi_real *w13=w+4945, *w14=w+4955, w15, *w16=w+4965, *w17=w+5128, *w18=w+5330, *w19=w+5532, *w20=w+5734, *w21=w+5936, *w22=w+6138, *w23=w+6340, *w24=w+6542;
@@ -107944,350 +109484,350 @@ static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f61(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@0, @17} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@16, @18} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w18;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@0, @19} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@16, @20} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w20;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@0, @21} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@16, @22} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w22;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@0, @23} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@16, @24} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w24;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@0, @25} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@16, @26} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w26;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@0, @27} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@16, @28} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w28;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@0, @29} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@16, @30} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w30;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@0, @31} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@16, @32} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w32;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@0, @33} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@16, @34} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w34;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@0, @35} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@16, @36} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w36;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@0, @37} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@16, @38} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w38;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@0, @39} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@16, @40} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w40;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@0, @41} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@16, @42} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w42;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@0, @43} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@16, @44} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w44;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@0, @45} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@16, @46} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w46;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @47} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@16, @48} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w48;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @49} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@16, @50} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w50;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @51} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@16, @52} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w52;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @53} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@16, @54} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w54;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @55} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@16, @56} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w56;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @57} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@16, @58} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w58;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @59} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@16, @60} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w60;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @61} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@16, @62} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w62;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @63} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@16, @64} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w64;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @65} = sample_zhai_50(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #85: output[1][0] = @6 */
@@ -108400,7 +109940,7 @@ static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f54(arg, res, iw, w, mem);
+  return casadi_f60(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_50_checkout(void) {
@@ -108477,7 +110017,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_50_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -108504,7 +110044,7 @@ static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -108530,14 +110070,14 @@ static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f69(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2243, w1, *w3=w+2406;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -108563,20 +110103,20 @@ static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f69(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2660, w1, *w3=w+2823;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -108602,26 +110142,26 @@ static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f69(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_32:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3077, w1, *w3=w+3240;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -108647,32 +110187,32 @@ static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f69(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_99:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3494, w1, *w3=w+3657;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -108698,43 +110238,43 @@ static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f69(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f73(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_zhai_32(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f73(arg1, res1, iw, w, 0)) return 1;
   /* #11: @3 = steps_zhai_2(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f69(arg1, res1, iw, w, 0)) return 1;
   /* #12: @0 = step_zhai(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
@@ -108747,7 +110287,7 @@ static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_zhai_100:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+3911, *w01=w+4074, *w02=w+4084, w03, *w04=w+4094, w06, *w09=w+4104, *w10=w+4114, *w11=w+4246, w12;
   casadi_real *w13=w+4427, *w14=w+4437, w15, *w16=w+4447;
@@ -108838,7 +110378,7 @@ static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
   /* #35: output[0][0] = @16 */
   casadi_copy(w16, 163, res[0]);
   /* #36: output[1][0] = @6 */
@@ -108853,7 +110393,7 @@ static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_100:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+4846, *w01=w+5009, *w02=w+5019, w03, *w04=w+5029, w06, *w09=w+5039, *w10=w+5049, *w11=w+5181, w12;
   casadi_real *w13=w+5362, *w14=w+5372, w15, *w16=w+5382, *w17=w+5545, *w18=w+5747, *w19=w+5949, *w20=w+6151, *w21=w+6353, *w22=w+6555, *w23=w+6757, *w24=w+6959;
@@ -108948,350 +110488,350 @@ static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@0, @17} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@16, @18} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w18;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@0, @19} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@16, @20} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w20;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@0, @21} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@16, @22} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w22;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@0, @23} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@16, @24} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w24;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@0, @25} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@16, @26} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w26;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@0, @27} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@16, @28} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w28;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@0, @29} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@16, @30} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w30;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@0, @31} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@16, @32} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w32;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@0, @33} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@16, @34} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w34;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@0, @35} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@16, @36} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w36;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@0, @37} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@16, @38} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w38;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@0, @39} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@16, @40} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w40;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@0, @41} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@16, @42} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w42;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@0, @43} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@16, @44} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w44;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@0, @45} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@16, @46} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w46;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @47} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@16, @48} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w48;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @49} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@16, @50} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w50;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @51} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@16, @52} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w52;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @53} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@16, @54} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w54;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @55} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@16, @56} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w56;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @57} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@16, @58} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w58;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @59} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@16, @60} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w60;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @61} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@16, @62} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w62;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @63} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@16, @64} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w64;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @65} = sample_zhai_100(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #85: output[1][0] = @6 */
@@ -109404,7 +110944,7 @@ static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f61(arg, res, iw, w, mem);
+  return casadi_f67(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_100_checkout(void) {
@@ -109481,7 +111021,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_100_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -109508,7 +111048,7 @@ static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -109534,14 +111074,14 @@ static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2243, w1, *w3=w+2406;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -109567,20 +111107,20 @@ static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f78(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2660, w1, *w3=w+2823;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -109606,26 +111146,26 @@ static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f78(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f73(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_32:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3077, w1, *w3=w+3240;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -109651,32 +111191,32 @@ static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f78(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f73(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_64:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3494, w1, *w3=w+3657;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -109702,38 +111242,38 @@ static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f78(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f73(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f75(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f81(arg1, res1, iw, w, 0)) return 1;
   /* #10: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_199:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3911, w1, *w3=w+4074;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -109759,55 +111299,55 @@ static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f78(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f73(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f75(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f81(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_zhai_64(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
   /* #11: @3 = steps_zhai_64(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
   /* #12: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f78(arg1, res1, iw, w, 0)) return 1;
   /* #13: @3 = steps_zhai_2(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
   /* #14: @0 = step_zhai(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
@@ -109820,7 +111360,7 @@ static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_zhai_200:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+4328, *w01=w+4491, *w02=w+4501, w03, *w04=w+4511, w06, *w09=w+4521, *w10=w+4531, *w11=w+4663, w12;
   casadi_real *w13=w+4844, *w14=w+4854, w15, *w16=w+4864;
@@ -109911,7 +111451,7 @@ static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #35: output[0][0] = @16 */
   casadi_copy(w16, 163, res[0]);
   /* #36: output[1][0] = @6 */
@@ -109926,7 +111466,7 @@ static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_200:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+5263, *w01=w+5426, *w02=w+5436, w03, *w04=w+5446, w06, *w09=w+5456, *w10=w+5466, *w11=w+5598, w12;
   casadi_real *w13=w+5779, *w14=w+5789, w15, *w16=w+5799, *w17=w+5962, *w18=w+6164, *w19=w+6366, *w20=w+6568, *w21=w+6770, *w22=w+6972, *w23=w+7174, *w24=w+7376;
@@ -110021,350 +111561,350 @@ static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@0, @17} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@16, @18} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w18;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@0, @19} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@16, @20} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w20;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@0, @21} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@16, @22} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w22;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@0, @23} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@16, @24} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w24;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@0, @25} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@16, @26} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w26;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@0, @27} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@16, @28} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w28;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@0, @29} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@16, @30} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w30;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@0, @31} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@16, @32} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w32;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@0, @33} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@16, @34} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w34;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@0, @35} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@16, @36} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w36;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@0, @37} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@16, @38} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w38;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@0, @39} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@16, @40} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w40;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@0, @41} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@16, @42} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w42;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@0, @43} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@16, @44} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w44;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@0, @45} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@16, @46} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w46;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @47} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@16, @48} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w48;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @49} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@16, @50} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w50;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @51} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@16, @52} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w52;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @53} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@16, @54} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w54;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @55} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@16, @56} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w56;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @57} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@16, @58} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w58;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @59} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@16, @60} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w60;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @61} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@16, @62} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w62;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @63} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@16, @64} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w64;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @65} = sample_zhai_200(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #85: output[1][0] = @6 */
@@ -110477,7 +112017,7 @@ static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_200(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f69(arg, res, iw, w, mem);
+  return casadi_f75(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_200_checkout(void) {
@@ -110554,7 +112094,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_200_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* steps_zhai_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1409, w1, *w3=w+1572;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -110581,7 +112121,7 @@ static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1826, w1, *w3=w+1989;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -110607,14 +112147,14 @@ static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2243, w1, *w3=w+2406;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -110640,20 +112180,20 @@ static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f81(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2660, w1, *w3=w+2823;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -110679,26 +112219,26 @@ static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f81(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_32:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3077, w1, *w3=w+3240;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -110724,32 +112264,32 @@ static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f81(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_64:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3494, w1, *w3=w+3657;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -110775,38 +112315,38 @@ static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f81(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f84(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f90(arg1, res1, iw, w, 0)) return 1;
   /* #10: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_128:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3911, w1, *w3=w+4074;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -110832,44 +112372,44 @@ static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f81(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f84(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f90(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_zhai_64(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #11: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_zhai_499:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+4328, w1, *w3=w+4491;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -110895,73 +112435,73 @@ static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f81(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f84(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f90(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_zhai_64(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #11: @3 = steps_zhai_128(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
   /* #12: @0 = steps_zhai_128(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
   /* #13: @3 = steps_zhai_64(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #14: @0 = steps_zhai_32(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f84(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f90(arg1, res1, iw, w, 0)) return 1;
   /* #15: @3 = steps_zhai_16(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
   /* #16: @0 = steps_zhai_2(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #17: @3 = step_zhai(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
@@ -110974,7 +112514,7 @@ static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_zhai_500:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+4745, *w01=w+4908, *w02=w+4918, w03, *w04=w+4928, w06, *w09=w+4938, *w10=w+4948, *w11=w+5080, w12;
   casadi_real *w13=w+5261, *w14=w+5271, w15, *w16=w+5281;
@@ -111065,7 +112605,7 @@ static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
   /* #35: output[0][0] = @16 */
   casadi_copy(w16, 163, res[0]);
   /* #36: output[1][0] = @6 */
@@ -111080,7 +112620,7 @@ static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_500:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+5680, *w01=w+5843, *w02=w+5853, w03, *w04=w+5863, w06, *w09=w+5873, *w10=w+5883, *w11=w+6015, w12;
   casadi_real *w13=w+6196, *w14=w+6206, w15, *w16=w+6216, *w17=w+6379, *w18=w+6581, *w19=w+6783, *w20=w+6985, *w21=w+7187, *w22=w+7389, *w23=w+7591, *w24=w+7793;
@@ -111175,350 +112715,350 @@ static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@0, @17} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@16, @18} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w18;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@0, @19} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@16, @20} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w20;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@0, @21} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@16, @22} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w22;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@0, @23} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@16, @24} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w24;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@0, @25} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@16, @26} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w26;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@0, @27} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@16, @28} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w28;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@0, @29} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@16, @30} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w30;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@0, @31} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@16, @32} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w32;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@0, @33} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@16, @34} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w34;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@0, @35} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@16, @36} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w36;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@0, @37} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@16, @38} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w38;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@0, @39} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@16, @40} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w40;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@0, @41} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@16, @42} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w42;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@0, @43} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@16, @44} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w44;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@0, @45} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@16, @46} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w46;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @47} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@16, @48} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w48;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @49} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@16, @50} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w50;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @51} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@16, @52} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w52;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @53} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@16, @54} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w54;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @55} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@16, @56} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w56;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @57} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@16, @58} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w58;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @59} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@16, @60} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w60;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @61} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@16, @62} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w62;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @63} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@16, @64} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w16;
   res1[1]=w64;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @65} = sample_zhai_500(@16, @3, @7) */
   arg1[0]=w16;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #84: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #85: output[1][0] = @6 */
@@ -111631,7 +113171,7 @@ static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_500(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f78(arg, res, iw, w, mem);
+  return casadi_f84(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_500_checkout(void) {
@@ -111708,7 +113248,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_500_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* sample_rk4_1:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w01=w+995, w02, w03, *w04=w+1005, w05, w08, *w10=w+1015, *w11=w+1147, *w12=w+1157, *w13=w+1289;
   casadi_real *w14=w+1470, *w15=w+1480, w16, *w17=w+1490, w18, w19, *w20=w+1500, *w21=w+1510;
@@ -111890,7 +113430,7 @@ static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_rk4_1:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1800, *w01=w+1963, w02, w03, *w04=w+1973, w05, w08, *w10=w+1983, *w11=w+2115, *w12=w+2125;
   casadi_real *w13=w+2257, *w14=w+2438, *w15=w+2448, w16, *w17=w+2458, w18, w19, *w20=w+2468, *w21=w+2478, *w22=w+2488, *w23=w+2651, *w24=w+2853;
@@ -112067,343 +113607,343 @@ static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w23;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @24} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w24;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@22, @25} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w25;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @26} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w26;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@22, @27} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w27;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @28} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w28;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@22, @29} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w29;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @30} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w30;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@22, @31} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w31;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @32} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w32;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@22, @33} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w33;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @34} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w34;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@22, @35} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w35;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @36} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w36;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@22, @37} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w37;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @38} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w38;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@22, @39} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w39;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @40} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w40;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@22, @41} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w41;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @42} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w42;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@22, @43} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w43;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@0, @44} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w44;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@22, @45} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w45;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@0, @46} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w46;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@22, @47} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w47;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@0, @48} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w48;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@22, @49} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w49;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@0, @50} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w50;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@22, @51} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w51;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@0, @52} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w52;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@22, @53} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w53;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@0, @54} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w54;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@22, @55} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w55;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@0, @56} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w56;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@22, @57} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w57;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@0, @58} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w58;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@22, @59} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w59;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@0, @60} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w60;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@22, @61} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w61;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@0, @62} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w62;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@22, @63} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w63;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@0, @64} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w64;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@22, @65} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w65;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@0, @66} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w66;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@22, @67} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w67;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@0, @68} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w68;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@22, @69} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w69;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@0, @70} = sample_rk4_1(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w70;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@22, @71} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w71;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #113: output[0][0] = @22 */
   casadi_copy(w22, 163, res[0]);
   /* #114: output[1][0] = @8 */
@@ -112516,7 +114056,7 @@ static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f88(arg, res, iw, w, mem);
+  return casadi_f94(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_1_checkout(void) {
@@ -112593,7 +114133,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_1_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* sample_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1443, *w01=w+1606, w02, w03, *w04=w+1616, w05, w08, *w10=w+1626, *w11=w+1758, *w12=w+1768;
   casadi_real *w13=w+1900, *w14=w+2081, *w15=w+2091, w16, *w17=w+2101, w18, w19, *w20=w+2111, *w21=w+2121, *w22=w+2131;
@@ -112780,7 +114320,7 @@ static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_rk4_2:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+2411, *w01=w+2574, w02, w03, *w04=w+2584, w05, w08, *w10=w+2594, *w11=w+2726, *w12=w+2736;
   casadi_real *w13=w+2868, *w14=w+3049, *w15=w+3059, w16, *w17=w+3069, w18, w19, *w20=w+3079, *w21=w+3089, *w22=w+3099, *w23=w+3262, *w24=w+3464;
@@ -112963,343 +114503,343 @@ static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@22, @24} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w24;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @25} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@22, @26} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w26;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @27} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@22, @28} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w28;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @29} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@22, @30} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w30;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @31} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@22, @32} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w32;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @33} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@22, @34} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w34;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @35} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@22, @36} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w36;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @37} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@22, @38} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w38;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @39} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@22, @40} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w40;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @41} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@22, @42} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w42;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@0, @43} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@22, @44} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w44;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@0, @45} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@22, @46} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w46;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@0, @47} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@22, @48} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w48;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@0, @49} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@22, @50} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w50;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@0, @51} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@22, @52} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w52;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@0, @53} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@22, @54} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w54;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@0, @55} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@22, @56} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w56;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@0, @57} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@22, @58} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w58;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@0, @59} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@22, @60} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w60;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@0, @61} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@22, @62} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w62;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@0, @63} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@22, @64} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w64;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@0, @65} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@22, @66} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w66;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@0, @67} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@22, @68} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w68;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@0, @69} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@22, @70} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w70;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #113: {@0, @71} = sample_rk4_2(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w71;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #115: output[1][0] = @8 */
@@ -113412,7 +114952,7 @@ static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f90(arg, res, iw, w, mem);
+  return casadi_f96(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_2_checkout(void) {
@@ -113489,7 +115029,1859 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_2_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
+  const casadi_real **arg1=arg+3, *wr0, *wr2;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  w1 = arg[1] ? arg[1][0] : 0;
+  /* #2: @2 = input[2][0] */
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = step_rk4(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f33(arg1, res1, iw, w, 0)) return 1;
+  /* #4: @0 = step_rk4(@3, @1, @2) */
+  arg1[0]=w3;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w0;
+  if (casadi_f33(arg1, res1, iw, w, 0)) return 1;
+  /* #5: output[0][0] = @0 */
+  casadi_copy(w0, 163, res[0]);
+  return 0;
+}
+
+/* sample_rk4_3:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
+static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+1860, *w01=w+2023, w02, w03, *w04=w+2033, w05, w08, *w10=w+2043, *w11=w+2175, *w12=w+2185;
+  casadi_real *w13=w+2317, *w14=w+2498, *w15=w+2508, w16, *w17=w+2518, w18, w19, *w20=w+2528, *w21=w+2538, *w22=w+2548;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = input[1][0] */
+  w02 = arg[1] ? arg[1][0] : 0;
+  /* #3: @3 = 6 */
+  w03 = 6.;
+  /* #4: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #5: @4 = @0[10:20] */
+  wr04 = wr00+10;
+  /* #6: @5 = 2 */
+  w05 = 2.;
+  /* #7: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #8: @6 = @0[:10] */
+  wr06 = wr00+0;
+  /* #9: @7 = @0[10:20] */
+  wr07 = wr00+10;
+  /* #10: @8 = @0[30] */
+  w08 = wr00[30];
+  /* #11: @8 = (@8*@2) */
+  w08 *= w02;
+  /* #12: @9 = input[2][0] */
+  wr09 = arg[2] ? arg[2] : casadi_zeros;
+  /* #13: @10 = @0[31:163] */
+  wr10 = wr00+31;
+  /* #14: {@11, @12, @13} = acceleration_outputs_warm(@6, @7, @8, @9, @10) */
+  arg1[0]=wr06;
+  arg1[1]=wr07;
+  arg1[2]=(&w08);
+  arg1[3]=wr09;
+  arg1[4]=wr10;
+  res1[0]=w11;
+  res1[1]=w12;
+  res1[2]=w13;
+  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+  /* #15: @14 = (@5*@11) */
+  for (i=0, rr=w14, cs=w11; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #16: @14 = (@4+@14) */
+  for (i=0, rr=w14, cr=wr04, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #17: @15 = (2.*@14) */
+  for (i=0, rr=w15, cs=w14; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #18: @15 = (@4+@15) */
+  for (i=0, rr=w15, cr=wr04, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #19: @5 = 2 */
+  w05 = 2.;
+  /* #20: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #21: @16 = 2 */
+  w16 = 2.;
+  /* #22: @16 = (@2/@16) */
+  w16  = (w02/w16);
+  /* #23: @17 = (@16*@4) */
+  for (i=0, rr=w17, cs=wr04; i<10; ++i) (*rr++)  = (w16*(*cs++));
+  /* #24: @17 = (@1+@17) */
+  for (i=0, rr=w17, cr=wr01, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #25: @16 = @0[30] */
+  w16 = wr00[30];
+  /* #26: @18 = (@16*@2) */
+  w18  = (w16*w02);
+  /* #27: @19 = 2 */
+  w19 = 2.;
+  /* #28: @19 = (@2/@19) */
+  w19  = (w02/w19);
+  /* #29: @19 = (@18+@19) */
+  w19  = (w18+w19);
+  /* #30: {@20, @10} = acceleration_warm(@17, @14, @19, @9, @12) */
+  arg1[0]=w17;
+  arg1[1]=w14;
+  arg1[2]=(&w19);
+  arg1[3]=wr09;
+  arg1[4]=w12;
+  res1[0]=w20;
+  res1[1]=w10;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #31: @17 = (@5*@20) */
+  for (i=0, rr=w17, cs=w20; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #32: @17 = (@4+@17) */
+  for (i=0, rr=w17, cr=wr04, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #33: @21 = (2.*@17) */
+  for (i=0, rr=w21, cs=w17; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #34: @15 = (@15+@21) */
+  for (i=0, rr=w15, cs=w21; i<10; ++i) (*rr++) += (*cs++);
+  /* #35: @5 = 2 */
+  w05 = 2.;
+  /* #36: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #37: @14 = (@5*@14) */
+  for (i=0, rr=w14, cs=w14; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #38: @14 = (@1+@14) */
+  for (i=0, rr=w14, cr=wr01, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #39: @5 = 2 */
+  w05 = 2.;
+  /* #40: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #41: @5 = (@18+@5) */
+  w05  = (w18+w05);
+  /* #42: {@21, @12} = acceleration_warm(@14, @17, @5, @9, @10) */
+  arg1[0]=w14;
+  arg1[1]=w17;
+  arg1[2]=(&w05);
+  arg1[3]=wr09;
+  arg1[4]=w10;
+  res1[0]=w21;
+  res1[1]=w12;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #43: @14 = (@2*@21) */
+  for (i=0, rr=w14, cs=w21; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #44: @14 = (@4+@14) */
+  for (i=0, rr=w14, cr=wr04, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #45: @15 = (@15+@14) */
+  for (i=0, rr=w15, cs=w14; i<10; ++i) (*rr++) += (*cs++);
+  /* #46: @15 = (@3*@15) */
+  for (i=0, rr=w15, cs=w15; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #47: @15 = (@1+@15) */
+  for (i=0, rr=w15, cr=wr01, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #48: @3 = 6 */
+  w03 = 6.;
+  /* #49: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #50: @20 = (2.*@20) */
+  for (i=0, rr=w20, cs=w20; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #51: @20 = (@11+@20) */
+  for (i=0, rr=w20, cr=w11, cs=w20; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #52: @21 = (2.*@21) */
+  for (i=0, rr=w21, cs=w21; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #53: @20 = (@20+@21) */
+  for (i=0, rr=w20, cs=w21; i<10; ++i) (*rr++) += (*cs++);
+  /* #54: @17 = (@2*@17) */
+  for (i=0, rr=w17, cs=w17; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #55: @1 = (@1+@17) */
+  for (i=0, rr=w01, cr=wr01, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #56: @18 = (@18+@2) */
+  w18 += w02;
+  /* #57: {@17, @10} = acceleration_warm(@1, @14, @18, @9, @12) */
+  arg1[0]=w01;
+  arg1[1]=w14;
+  arg1[2]=(&w18);
+  arg1[3]=wr09;
+  arg1[4]=w12;
+  res1[0]=w17;
+  res1[1]=w10;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #58: @20 = (@20+@17) */
+  for (i=0, rr=w20, cs=w17; i<10; ++i) (*rr++) += (*cs++);
+  /* #59: @20 = (@3*@20) */
+  for (i=0, rr=w20, cs=w20; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #60: @4 = (@4+@20) */
+  for (i=0, rr=w04, cr=wr04, cs=w20; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #61: @3 = 1 */
+  w03 = 1.;
+  /* #62: @3 = (@3+@16) */
+  w03 += w16;
+  /* #63: @0 = vertcat(@15, @4, @11, @3, @10) */
+  rr=w00;
+  for (i=0, cs=w15; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w04; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w11; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w03;
+  for (i=0, cs=w10; i<132; ++i) *rr++ = *cs++;
+  /* #64: @22 = steps_rk4_2(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  if (casadi_f99(arg1, res1, iw, w, 0)) return 1;
+  /* #65: output[0][0] = @22 */
+  casadi_copy(w22, 163, res[0]);
+  /* #66: output[1][0] = @8 */
+  if (res[1]) res[1][0] = w08;
+  /* #67: output[1][1] = @6 */
+  if (res[1]) casadi_copy(wr06, 10, res[1]+1);
+  /* #68: output[1][2] = @7 */
+  if (res[1]) casadi_copy(wr07, 10, res[1]+11);
+  /* #69: output[1][3] = @13 */
+  if (res[1]) casadi_copy(w13, 181, res[1]+21);
+  return 0;
+}
+
+/* chunk_rk4_3:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
+static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+2828, *w01=w+2991, w02, w03, *w04=w+3001, w05, w08, *w10=w+3011, *w11=w+3143, *w12=w+3153;
+  casadi_real *w13=w+3285, *w14=w+3466, *w15=w+3476, w16, *w17=w+3486, w18, w19, *w20=w+3496, *w21=w+3506, *w22=w+3516, *w23=w+3679, *w24=w+3881;
+  casadi_real *w25=w+4083, *w26=w+4285, *w27=w+4487, *w28=w+4689, *w29=w+4891, *w30=w+5093, *w31=w+5295, *w32=w+5497, *w33=w+5699, *w34=w+5901, *w35=w+6103, *w36=w+6305;
+  casadi_real *w37=w+6507, *w38=w+6709, *w39=w+6911, *w40=w+7113, *w41=w+7315, *w42=w+7517, *w43=w+7719, *w44=w+7921, *w45=w+8123, *w46=w+8325, *w47=w+8527, *w48=w+8729;
+  casadi_real *w49=w+8931, *w50=w+9133, *w51=w+9335, *w52=w+9537, *w53=w+9739, *w54=w+9941, *w55=w+10143, *w56=w+10345, *w57=w+10547, *w58=w+10749, *w59=w+10951, *w60=w+11153;
+  casadi_real *w61=w+11355, *w62=w+11557, *w63=w+11759, *w64=w+11961, *w65=w+12163, *w66=w+12365, *w67=w+12567, *w68=w+12769, *w69=w+12971, *w70=w+13173, *w71=w+13375;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = input[1][0] */
+  w02 = arg[1] ? arg[1][0] : 0;
+  /* #3: @3 = 6 */
+  w03 = 6.;
+  /* #4: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #5: @4 = @0[10:20] */
+  wr04 = wr00+10;
+  /* #6: @5 = 2 */
+  w05 = 2.;
+  /* #7: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #8: @6 = @0[:10] */
+  wr06 = wr00+0;
+  /* #9: @7 = @0[10:20] */
+  wr07 = wr00+10;
+  /* #10: @8 = @0[30] */
+  w08 = wr00[30];
+  /* #11: @8 = (@8*@2) */
+  w08 *= w02;
+  /* #12: @9 = input[2][0] */
+  wr09 = arg[2] ? arg[2] : casadi_zeros;
+  /* #13: @10 = @0[31:163] */
+  wr10 = wr00+31;
+  /* #14: {@11, @12, @13} = acceleration_outputs_warm(@6, @7, @8, @9, @10) */
+  arg1[0]=wr06;
+  arg1[1]=wr07;
+  arg1[2]=(&w08);
+  arg1[3]=wr09;
+  arg1[4]=wr10;
+  res1[0]=w11;
+  res1[1]=w12;
+  res1[2]=w13;
+  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+  /* #15: @14 = (@5*@11) */
+  for (i=0, rr=w14, cs=w11; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #16: @14 = (@4+@14) */
+  for (i=0, rr=w14, cr=wr04, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #17: @15 = (2.*@14) */
+  for (i=0, rr=w15, cs=w14; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #18: @15 = (@4+@15) */
+  for (i=0, rr=w15, cr=wr04, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #19: @5 = 2 */
+  w05 = 2.;
+  /* #20: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #21: @16 = 2 */
+  w16 = 2.;
+  /* #22: @16 = (@2/@16) */
+  w16  = (w02/w16);
+  /* #23: @17 = (@16*@4) */
+  for (i=0, rr=w17, cs=wr04; i<10; ++i) (*rr++)  = (w16*(*cs++));
+  /* #24: @17 = (@1+@17) */
+  for (i=0, rr=w17, cr=wr01, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #25: @16 = @0[30] */
+  w16 = wr00[30];
+  /* #26: @18 = (@16*@2) */
+  w18  = (w16*w02);
+  /* #27: @19 = 2 */
+  w19 = 2.;
+  /* #28: @19 = (@2/@19) */
+  w19  = (w02/w19);
+  /* #29: @19 = (@18+@19) */
+  w19  = (w18+w19);
+  /* #30: {@20, @10} = acceleration_warm(@17, @14, @19, @9, @12) */
+  arg1[0]=w17;
+  arg1[1]=w14;
+  arg1[2]=(&w19);
+  arg1[3]=wr09;
+  arg1[4]=w12;
+  res1[0]=w20;
+  res1[1]=w10;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #31: @17 = (@5*@20) */
+  for (i=0, rr=w17, cs=w20; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #32: @17 = (@4+@17) */
+  for (i=0, rr=w17, cr=wr04, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #33: @21 = (2.*@17) */
+  for (i=0, rr=w21, cs=w17; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #34: @15 = (@15+@21) */
+  for (i=0, rr=w15, cs=w21; i<10; ++i) (*rr++) += (*cs++);
+  /* #35: @5 = 2 */
+  w05 = 2.;
+  /* #36: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #37: @14 = (@5*@14) */
+  for (i=0, rr=w14, cs=w14; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #38: @14 = (@1+@14) */
+  for (i=0, rr=w14, cr=wr01, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #39: @5 = 2 */
+  w05 = 2.;
+  /* #40: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #41: @5 = (@18+@5) */
+  w05  = (w18+w05);
+  /* #42: {@21, @12} = acceleration_warm(@14, @17, @5, @9, @10) */
+  arg1[0]=w14;
+  arg1[1]=w17;
+  arg1[2]=(&w05);
+  arg1[3]=wr09;
+  arg1[4]=w10;
+  res1[0]=w21;
+  res1[1]=w12;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #43: @14 = (@2*@21) */
+  for (i=0, rr=w14, cs=w21; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #44: @14 = (@4+@14) */
+  for (i=0, rr=w14, cr=wr04, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #45: @15 = (@15+@14) */
+  for (i=0, rr=w15, cs=w14; i<10; ++i) (*rr++) += (*cs++);
+  /* #46: @15 = (@3*@15) */
+  for (i=0, rr=w15, cs=w15; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #47: @15 = (@1+@15) */
+  for (i=0, rr=w15, cr=wr01, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #48: @3 = 6 */
+  w03 = 6.;
+  /* #49: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #50: @20 = (2.*@20) */
+  for (i=0, rr=w20, cs=w20; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #51: @20 = (@11+@20) */
+  for (i=0, rr=w20, cr=w11, cs=w20; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #52: @21 = (2.*@21) */
+  for (i=0, rr=w21, cs=w21; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #53: @20 = (@20+@21) */
+  for (i=0, rr=w20, cs=w21; i<10; ++i) (*rr++) += (*cs++);
+  /* #54: @17 = (@2*@17) */
+  for (i=0, rr=w17, cs=w17; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #55: @1 = (@1+@17) */
+  for (i=0, rr=w01, cr=wr01, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #56: @18 = (@18+@2) */
+  w18 += w02;
+  /* #57: {@17, @10} = acceleration_warm(@1, @14, @18, @9, @12) */
+  arg1[0]=w01;
+  arg1[1]=w14;
+  arg1[2]=(&w18);
+  arg1[3]=wr09;
+  arg1[4]=w12;
+  res1[0]=w17;
+  res1[1]=w10;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #58: @20 = (@20+@17) */
+  for (i=0, rr=w20, cs=w17; i<10; ++i) (*rr++) += (*cs++);
+  /* #59: @20 = (@3*@20) */
+  for (i=0, rr=w20, cs=w20; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #60: @4 = (@4+@20) */
+  for (i=0, rr=w04, cr=wr04, cs=w20; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #61: @3 = 1 */
+  w03 = 1.;
+  /* #62: @3 = (@3+@16) */
+  w03 += w16;
+  /* #63: @0 = vertcat(@15, @4, @11, @3, @10) */
+  rr=w00;
+  for (i=0, cs=w15; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w04; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w11; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w03;
+  for (i=0, cs=w10; i<132; ++i) *rr++ = *cs++;
+  /* #64: @22 = steps_rk4_2(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  if (casadi_f99(arg1, res1, iw, w, 0)) return 1;
+  /* #65: {@0, @23} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w23;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #66: {@22, @24} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w24;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #67: {@0, @25} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w25;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #68: {@22, @26} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w26;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #69: {@0, @27} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w27;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #70: {@22, @28} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w28;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #71: {@0, @29} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w29;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #72: {@22, @30} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w30;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #73: {@0, @31} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w31;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #74: {@22, @32} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w32;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #75: {@0, @33} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w33;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #76: {@22, @34} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w34;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #77: {@0, @35} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w35;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #78: {@22, @36} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w36;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #79: {@0, @37} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w37;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #80: {@22, @38} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w38;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #81: {@0, @39} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w39;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #82: {@22, @40} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w40;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #83: {@0, @41} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w41;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #84: {@22, @42} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w42;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #85: {@0, @43} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w43;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #86: {@22, @44} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w44;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #87: {@0, @45} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w45;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #88: {@22, @46} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w46;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #89: {@0, @47} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w47;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #90: {@22, @48} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w48;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #91: {@0, @49} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w49;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #92: {@22, @50} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w50;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #93: {@0, @51} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w51;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #94: {@22, @52} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w52;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #95: {@0, @53} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w53;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #96: {@22, @54} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w54;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #97: {@0, @55} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w55;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #98: {@22, @56} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w56;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #99: {@0, @57} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w57;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #100: {@22, @58} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w58;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #101: {@0, @59} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w59;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #102: {@22, @60} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w60;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #103: {@0, @61} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w61;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #104: {@22, @62} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w62;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #105: {@0, @63} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w63;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #106: {@22, @64} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w64;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #107: {@0, @65} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w65;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #108: {@22, @66} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w66;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #109: {@0, @67} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w67;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #110: {@22, @68} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w68;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #111: {@0, @69} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w69;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #112: {@22, @70} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w70;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #113: {@0, @71} = sample_rk4_3(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w71;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  /* #114: output[0][0] = @0 */
+  casadi_copy(w00, 163, res[0]);
+  /* #115: output[1][0] = @8 */
+  if (res[1]) res[1][0] = w08;
+  /* #116: output[1][1] = @6 */
+  if (res[1]) casadi_copy(wr06, 10, res[1]+1);
+  /* #117: output[1][2] = @7 */
+  if (res[1]) casadi_copy(wr07, 10, res[1]+11);
+  /* #118: output[1][3] = @13 */
+  if (res[1]) casadi_copy(w13, 181, res[1]+21);
+  /* #119: output[1][4] = @23 */
+  if (res[1]) casadi_copy(w23, 202, res[1]+202);
+  /* #120: output[1][5] = @24 */
+  if (res[1]) casadi_copy(w24, 202, res[1]+404);
+  /* #121: output[1][6] = @25 */
+  if (res[1]) casadi_copy(w25, 202, res[1]+606);
+  /* #122: output[1][7] = @26 */
+  if (res[1]) casadi_copy(w26, 202, res[1]+808);
+  /* #123: output[1][8] = @27 */
+  if (res[1]) casadi_copy(w27, 202, res[1]+1010);
+  /* #124: output[1][9] = @28 */
+  if (res[1]) casadi_copy(w28, 202, res[1]+1212);
+  /* #125: output[1][10] = @29 */
+  if (res[1]) casadi_copy(w29, 202, res[1]+1414);
+  /* #126: output[1][11] = @30 */
+  if (res[1]) casadi_copy(w30, 202, res[1]+1616);
+  /* #127: output[1][12] = @31 */
+  if (res[1]) casadi_copy(w31, 202, res[1]+1818);
+  /* #128: output[1][13] = @32 */
+  if (res[1]) casadi_copy(w32, 202, res[1]+2020);
+  /* #129: output[1][14] = @33 */
+  if (res[1]) casadi_copy(w33, 202, res[1]+2222);
+  /* #130: output[1][15] = @34 */
+  if (res[1]) casadi_copy(w34, 202, res[1]+2424);
+  /* #131: output[1][16] = @35 */
+  if (res[1]) casadi_copy(w35, 202, res[1]+2626);
+  /* #132: output[1][17] = @36 */
+  if (res[1]) casadi_copy(w36, 202, res[1]+2828);
+  /* #133: output[1][18] = @37 */
+  if (res[1]) casadi_copy(w37, 202, res[1]+3030);
+  /* #134: output[1][19] = @38 */
+  if (res[1]) casadi_copy(w38, 202, res[1]+3232);
+  /* #135: output[1][20] = @39 */
+  if (res[1]) casadi_copy(w39, 202, res[1]+3434);
+  /* #136: output[1][21] = @40 */
+  if (res[1]) casadi_copy(w40, 202, res[1]+3636);
+  /* #137: output[1][22] = @41 */
+  if (res[1]) casadi_copy(w41, 202, res[1]+3838);
+  /* #138: output[1][23] = @42 */
+  if (res[1]) casadi_copy(w42, 202, res[1]+4040);
+  /* #139: output[1][24] = @43 */
+  if (res[1]) casadi_copy(w43, 202, res[1]+4242);
+  /* #140: output[1][25] = @44 */
+  if (res[1]) casadi_copy(w44, 202, res[1]+4444);
+  /* #141: output[1][26] = @45 */
+  if (res[1]) casadi_copy(w45, 202, res[1]+4646);
+  /* #142: output[1][27] = @46 */
+  if (res[1]) casadi_copy(w46, 202, res[1]+4848);
+  /* #143: output[1][28] = @47 */
+  if (res[1]) casadi_copy(w47, 202, res[1]+5050);
+  /* #144: output[1][29] = @48 */
+  if (res[1]) casadi_copy(w48, 202, res[1]+5252);
+  /* #145: output[1][30] = @49 */
+  if (res[1]) casadi_copy(w49, 202, res[1]+5454);
+  /* #146: output[1][31] = @50 */
+  if (res[1]) casadi_copy(w50, 202, res[1]+5656);
+  /* #147: output[1][32] = @51 */
+  if (res[1]) casadi_copy(w51, 202, res[1]+5858);
+  /* #148: output[1][33] = @52 */
+  if (res[1]) casadi_copy(w52, 202, res[1]+6060);
+  /* #149: output[1][34] = @53 */
+  if (res[1]) casadi_copy(w53, 202, res[1]+6262);
+  /* #150: output[1][35] = @54 */
+  if (res[1]) casadi_copy(w54, 202, res[1]+6464);
+  /* #151: output[1][36] = @55 */
+  if (res[1]) casadi_copy(w55, 202, res[1]+6666);
+  /* #152: output[1][37] = @56 */
+  if (res[1]) casadi_copy(w56, 202, res[1]+6868);
+  /* #153: output[1][38] = @57 */
+  if (res[1]) casadi_copy(w57, 202, res[1]+7070);
+  /* #154: output[1][39] = @58 */
+  if (res[1]) casadi_copy(w58, 202, res[1]+7272);
+  /* #155: output[1][40] = @59 */
+  if (res[1]) casadi_copy(w59, 202, res[1]+7474);
+  /* #156: output[1][41] = @60 */
+  if (res[1]) casadi_copy(w60, 202, res[1]+7676);
+  /* #157: output[1][42] = @61 */
+  if (res[1]) casadi_copy(w61, 202, res[1]+7878);
+  /* #158: output[1][43] = @62 */
+  if (res[1]) casadi_copy(w62, 202, res[1]+8080);
+  /* #159: output[1][44] = @63 */
+  if (res[1]) casadi_copy(w63, 202, res[1]+8282);
+  /* #160: output[1][45] = @64 */
+  if (res[1]) casadi_copy(w64, 202, res[1]+8484);
+  /* #161: output[1][46] = @65 */
+  if (res[1]) casadi_copy(w65, 202, res[1]+8686);
+  /* #162: output[1][47] = @66 */
+  if (res[1]) casadi_copy(w66, 202, res[1]+8888);
+  /* #163: output[1][48] = @67 */
+  if (res[1]) casadi_copy(w67, 202, res[1]+9090);
+  /* #164: output[1][49] = @68 */
+  if (res[1]) casadi_copy(w68, 202, res[1]+9292);
+  /* #165: output[1][50] = @69 */
+  if (res[1]) casadi_copy(w69, 202, res[1]+9494);
+  /* #166: output[1][51] = @70 */
+  if (res[1]) casadi_copy(w70, 202, res[1]+9696);
+  /* #167: output[1][52] = @71 */
+  if (res[1]) casadi_copy(w71, 202, res[1]+9898);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f98(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_3_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void chunk_rk4_3_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_rk4_3_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_rk4_3_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_rk4_3_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_rk4_3_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real chunk_rk4_3_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_rk4_3_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "carry";
+    case 1: return "dt";
+    case 2: return "parameters";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_rk4_3_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "carry_end";
+    case 1: return "samples";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_3_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s0;
+    case 2: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_3_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_3_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 50;
+  if (sz_res) *sz_res = 21;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 13577;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_3_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 50*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 21*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 13577*sizeof(casadi_real);
+  return 0;
+}
+
+/* steps_rk4_3:(carry[163],dt,parameters[90])->(carry_next[163]) */
+static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
+  const casadi_real **arg1=arg+3, *wr0, *wr2;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  w1 = arg[1] ? arg[1][0] : 0;
+  /* #2: @2 = input[2][0] */
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = step_rk4(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f33(arg1, res1, iw, w, 0)) return 1;
+  /* #4: @0 = step_rk4(@3, @1, @2) */
+  arg1[0]=w3;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w0;
+  if (casadi_f33(arg1, res1, iw, w, 0)) return 1;
+  /* #5: @3 = step_rk4(@0, @1, @2) */
+  arg1[0]=w0;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f33(arg1, res1, iw, w, 0)) return 1;
+  /* #6: output[0][0] = @3 */
+  casadi_copy(w3, 163, res[0]);
+  return 0;
+}
+
+/* sample_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
+static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+1860, *w01=w+2023, w02, w03, *w04=w+2033, w05, w08, *w10=w+2043, *w11=w+2175, *w12=w+2185;
+  casadi_real *w13=w+2317, *w14=w+2498, *w15=w+2508, w16, *w17=w+2518, w18, w19, *w20=w+2528, *w21=w+2538, *w22=w+2548;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = input[1][0] */
+  w02 = arg[1] ? arg[1][0] : 0;
+  /* #3: @3 = 6 */
+  w03 = 6.;
+  /* #4: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #5: @4 = @0[10:20] */
+  wr04 = wr00+10;
+  /* #6: @5 = 2 */
+  w05 = 2.;
+  /* #7: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #8: @6 = @0[:10] */
+  wr06 = wr00+0;
+  /* #9: @7 = @0[10:20] */
+  wr07 = wr00+10;
+  /* #10: @8 = @0[30] */
+  w08 = wr00[30];
+  /* #11: @8 = (@8*@2) */
+  w08 *= w02;
+  /* #12: @9 = input[2][0] */
+  wr09 = arg[2] ? arg[2] : casadi_zeros;
+  /* #13: @10 = @0[31:163] */
+  wr10 = wr00+31;
+  /* #14: {@11, @12, @13} = acceleration_outputs_warm(@6, @7, @8, @9, @10) */
+  arg1[0]=wr06;
+  arg1[1]=wr07;
+  arg1[2]=(&w08);
+  arg1[3]=wr09;
+  arg1[4]=wr10;
+  res1[0]=w11;
+  res1[1]=w12;
+  res1[2]=w13;
+  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+  /* #15: @14 = (@5*@11) */
+  for (i=0, rr=w14, cs=w11; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #16: @14 = (@4+@14) */
+  for (i=0, rr=w14, cr=wr04, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #17: @15 = (2.*@14) */
+  for (i=0, rr=w15, cs=w14; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #18: @15 = (@4+@15) */
+  for (i=0, rr=w15, cr=wr04, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #19: @5 = 2 */
+  w05 = 2.;
+  /* #20: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #21: @16 = 2 */
+  w16 = 2.;
+  /* #22: @16 = (@2/@16) */
+  w16  = (w02/w16);
+  /* #23: @17 = (@16*@4) */
+  for (i=0, rr=w17, cs=wr04; i<10; ++i) (*rr++)  = (w16*(*cs++));
+  /* #24: @17 = (@1+@17) */
+  for (i=0, rr=w17, cr=wr01, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #25: @16 = @0[30] */
+  w16 = wr00[30];
+  /* #26: @18 = (@16*@2) */
+  w18  = (w16*w02);
+  /* #27: @19 = 2 */
+  w19 = 2.;
+  /* #28: @19 = (@2/@19) */
+  w19  = (w02/w19);
+  /* #29: @19 = (@18+@19) */
+  w19  = (w18+w19);
+  /* #30: {@20, @10} = acceleration_warm(@17, @14, @19, @9, @12) */
+  arg1[0]=w17;
+  arg1[1]=w14;
+  arg1[2]=(&w19);
+  arg1[3]=wr09;
+  arg1[4]=w12;
+  res1[0]=w20;
+  res1[1]=w10;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #31: @17 = (@5*@20) */
+  for (i=0, rr=w17, cs=w20; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #32: @17 = (@4+@17) */
+  for (i=0, rr=w17, cr=wr04, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #33: @21 = (2.*@17) */
+  for (i=0, rr=w21, cs=w17; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #34: @15 = (@15+@21) */
+  for (i=0, rr=w15, cs=w21; i<10; ++i) (*rr++) += (*cs++);
+  /* #35: @5 = 2 */
+  w05 = 2.;
+  /* #36: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #37: @14 = (@5*@14) */
+  for (i=0, rr=w14, cs=w14; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #38: @14 = (@1+@14) */
+  for (i=0, rr=w14, cr=wr01, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #39: @5 = 2 */
+  w05 = 2.;
+  /* #40: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #41: @5 = (@18+@5) */
+  w05  = (w18+w05);
+  /* #42: {@21, @12} = acceleration_warm(@14, @17, @5, @9, @10) */
+  arg1[0]=w14;
+  arg1[1]=w17;
+  arg1[2]=(&w05);
+  arg1[3]=wr09;
+  arg1[4]=w10;
+  res1[0]=w21;
+  res1[1]=w12;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #43: @14 = (@2*@21) */
+  for (i=0, rr=w14, cs=w21; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #44: @14 = (@4+@14) */
+  for (i=0, rr=w14, cr=wr04, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #45: @15 = (@15+@14) */
+  for (i=0, rr=w15, cs=w14; i<10; ++i) (*rr++) += (*cs++);
+  /* #46: @15 = (@3*@15) */
+  for (i=0, rr=w15, cs=w15; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #47: @15 = (@1+@15) */
+  for (i=0, rr=w15, cr=wr01, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #48: @3 = 6 */
+  w03 = 6.;
+  /* #49: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #50: @20 = (2.*@20) */
+  for (i=0, rr=w20, cs=w20; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #51: @20 = (@11+@20) */
+  for (i=0, rr=w20, cr=w11, cs=w20; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #52: @21 = (2.*@21) */
+  for (i=0, rr=w21, cs=w21; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #53: @20 = (@20+@21) */
+  for (i=0, rr=w20, cs=w21; i<10; ++i) (*rr++) += (*cs++);
+  /* #54: @17 = (@2*@17) */
+  for (i=0, rr=w17, cs=w17; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #55: @1 = (@1+@17) */
+  for (i=0, rr=w01, cr=wr01, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #56: @18 = (@18+@2) */
+  w18 += w02;
+  /* #57: {@17, @10} = acceleration_warm(@1, @14, @18, @9, @12) */
+  arg1[0]=w01;
+  arg1[1]=w14;
+  arg1[2]=(&w18);
+  arg1[3]=wr09;
+  arg1[4]=w12;
+  res1[0]=w17;
+  res1[1]=w10;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #58: @20 = (@20+@17) */
+  for (i=0, rr=w20, cs=w17; i<10; ++i) (*rr++) += (*cs++);
+  /* #59: @20 = (@3*@20) */
+  for (i=0, rr=w20, cs=w20; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #60: @4 = (@4+@20) */
+  for (i=0, rr=w04, cr=wr04, cs=w20; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #61: @3 = 1 */
+  w03 = 1.;
+  /* #62: @3 = (@3+@16) */
+  w03 += w16;
+  /* #63: @0 = vertcat(@15, @4, @11, @3, @10) */
+  rr=w00;
+  for (i=0, cs=w15; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w04; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w11; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w03;
+  for (i=0, cs=w10; i<132; ++i) *rr++ = *cs++;
+  /* #64: @22 = steps_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  if (casadi_f102(arg1, res1, iw, w, 0)) return 1;
+  /* #65: output[0][0] = @22 */
+  casadi_copy(w22, 163, res[0]);
+  /* #66: output[1][0] = @8 */
+  if (res[1]) res[1][0] = w08;
+  /* #67: output[1][1] = @6 */
+  if (res[1]) casadi_copy(wr06, 10, res[1]+1);
+  /* #68: output[1][2] = @7 */
+  if (res[1]) casadi_copy(wr07, 10, res[1]+11);
+  /* #69: output[1][3] = @13 */
+  if (res[1]) casadi_copy(w13, 181, res[1]+21);
+  return 0;
+}
+
+/* chunk_rk4_4:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
+static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+2828, *w01=w+2991, w02, w03, *w04=w+3001, w05, w08, *w10=w+3011, *w11=w+3143, *w12=w+3153;
+  casadi_real *w13=w+3285, *w14=w+3466, *w15=w+3476, w16, *w17=w+3486, w18, w19, *w20=w+3496, *w21=w+3506, *w22=w+3516, *w23=w+3679, *w24=w+3881;
+  casadi_real *w25=w+4083, *w26=w+4285, *w27=w+4487, *w28=w+4689, *w29=w+4891, *w30=w+5093, *w31=w+5295, *w32=w+5497, *w33=w+5699, *w34=w+5901, *w35=w+6103, *w36=w+6305;
+  casadi_real *w37=w+6507, *w38=w+6709, *w39=w+6911, *w40=w+7113, *w41=w+7315, *w42=w+7517, *w43=w+7719, *w44=w+7921, *w45=w+8123, *w46=w+8325, *w47=w+8527, *w48=w+8729;
+  casadi_real *w49=w+8931, *w50=w+9133, *w51=w+9335, *w52=w+9537, *w53=w+9739, *w54=w+9941, *w55=w+10143, *w56=w+10345, *w57=w+10547, *w58=w+10749, *w59=w+10951, *w60=w+11153;
+  casadi_real *w61=w+11355, *w62=w+11557, *w63=w+11759, *w64=w+11961, *w65=w+12163, *w66=w+12365, *w67=w+12567, *w68=w+12769, *w69=w+12971, *w70=w+13173, *w71=w+13375;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09, *wr10;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = input[1][0] */
+  w02 = arg[1] ? arg[1][0] : 0;
+  /* #3: @3 = 6 */
+  w03 = 6.;
+  /* #4: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #5: @4 = @0[10:20] */
+  wr04 = wr00+10;
+  /* #6: @5 = 2 */
+  w05 = 2.;
+  /* #7: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #8: @6 = @0[:10] */
+  wr06 = wr00+0;
+  /* #9: @7 = @0[10:20] */
+  wr07 = wr00+10;
+  /* #10: @8 = @0[30] */
+  w08 = wr00[30];
+  /* #11: @8 = (@8*@2) */
+  w08 *= w02;
+  /* #12: @9 = input[2][0] */
+  wr09 = arg[2] ? arg[2] : casadi_zeros;
+  /* #13: @10 = @0[31:163] */
+  wr10 = wr00+31;
+  /* #14: {@11, @12, @13} = acceleration_outputs_warm(@6, @7, @8, @9, @10) */
+  arg1[0]=wr06;
+  arg1[1]=wr07;
+  arg1[2]=(&w08);
+  arg1[3]=wr09;
+  arg1[4]=wr10;
+  res1[0]=w11;
+  res1[1]=w12;
+  res1[2]=w13;
+  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+  /* #15: @14 = (@5*@11) */
+  for (i=0, rr=w14, cs=w11; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #16: @14 = (@4+@14) */
+  for (i=0, rr=w14, cr=wr04, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #17: @15 = (2.*@14) */
+  for (i=0, rr=w15, cs=w14; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #18: @15 = (@4+@15) */
+  for (i=0, rr=w15, cr=wr04, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #19: @5 = 2 */
+  w05 = 2.;
+  /* #20: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #21: @16 = 2 */
+  w16 = 2.;
+  /* #22: @16 = (@2/@16) */
+  w16  = (w02/w16);
+  /* #23: @17 = (@16*@4) */
+  for (i=0, rr=w17, cs=wr04; i<10; ++i) (*rr++)  = (w16*(*cs++));
+  /* #24: @17 = (@1+@17) */
+  for (i=0, rr=w17, cr=wr01, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #25: @16 = @0[30] */
+  w16 = wr00[30];
+  /* #26: @18 = (@16*@2) */
+  w18  = (w16*w02);
+  /* #27: @19 = 2 */
+  w19 = 2.;
+  /* #28: @19 = (@2/@19) */
+  w19  = (w02/w19);
+  /* #29: @19 = (@18+@19) */
+  w19  = (w18+w19);
+  /* #30: {@20, @10} = acceleration_warm(@17, @14, @19, @9, @12) */
+  arg1[0]=w17;
+  arg1[1]=w14;
+  arg1[2]=(&w19);
+  arg1[3]=wr09;
+  arg1[4]=w12;
+  res1[0]=w20;
+  res1[1]=w10;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #31: @17 = (@5*@20) */
+  for (i=0, rr=w17, cs=w20; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #32: @17 = (@4+@17) */
+  for (i=0, rr=w17, cr=wr04, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #33: @21 = (2.*@17) */
+  for (i=0, rr=w21, cs=w17; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #34: @15 = (@15+@21) */
+  for (i=0, rr=w15, cs=w21; i<10; ++i) (*rr++) += (*cs++);
+  /* #35: @5 = 2 */
+  w05 = 2.;
+  /* #36: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #37: @14 = (@5*@14) */
+  for (i=0, rr=w14, cs=w14; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #38: @14 = (@1+@14) */
+  for (i=0, rr=w14, cr=wr01, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #39: @5 = 2 */
+  w05 = 2.;
+  /* #40: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #41: @5 = (@18+@5) */
+  w05  = (w18+w05);
+  /* #42: {@21, @12} = acceleration_warm(@14, @17, @5, @9, @10) */
+  arg1[0]=w14;
+  arg1[1]=w17;
+  arg1[2]=(&w05);
+  arg1[3]=wr09;
+  arg1[4]=w10;
+  res1[0]=w21;
+  res1[1]=w12;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #43: @14 = (@2*@21) */
+  for (i=0, rr=w14, cs=w21; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #44: @14 = (@4+@14) */
+  for (i=0, rr=w14, cr=wr04, cs=w14; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #45: @15 = (@15+@14) */
+  for (i=0, rr=w15, cs=w14; i<10; ++i) (*rr++) += (*cs++);
+  /* #46: @15 = (@3*@15) */
+  for (i=0, rr=w15, cs=w15; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #47: @15 = (@1+@15) */
+  for (i=0, rr=w15, cr=wr01, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #48: @3 = 6 */
+  w03 = 6.;
+  /* #49: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #50: @20 = (2.*@20) */
+  for (i=0, rr=w20, cs=w20; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #51: @20 = (@11+@20) */
+  for (i=0, rr=w20, cr=w11, cs=w20; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #52: @21 = (2.*@21) */
+  for (i=0, rr=w21, cs=w21; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #53: @20 = (@20+@21) */
+  for (i=0, rr=w20, cs=w21; i<10; ++i) (*rr++) += (*cs++);
+  /* #54: @17 = (@2*@17) */
+  for (i=0, rr=w17, cs=w17; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #55: @1 = (@1+@17) */
+  for (i=0, rr=w01, cr=wr01, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #56: @18 = (@18+@2) */
+  w18 += w02;
+  /* #57: {@17, @10} = acceleration_warm(@1, @14, @18, @9, @12) */
+  arg1[0]=w01;
+  arg1[1]=w14;
+  arg1[2]=(&w18);
+  arg1[3]=wr09;
+  arg1[4]=w12;
+  res1[0]=w17;
+  res1[1]=w10;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #58: @20 = (@20+@17) */
+  for (i=0, rr=w20, cs=w17; i<10; ++i) (*rr++) += (*cs++);
+  /* #59: @20 = (@3*@20) */
+  for (i=0, rr=w20, cs=w20; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #60: @4 = (@4+@20) */
+  for (i=0, rr=w04, cr=wr04, cs=w20; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #61: @3 = 1 */
+  w03 = 1.;
+  /* #62: @3 = (@3+@16) */
+  w03 += w16;
+  /* #63: @0 = vertcat(@15, @4, @11, @3, @10) */
+  rr=w00;
+  for (i=0, cs=w15; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w04; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w11; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w03;
+  for (i=0, cs=w10; i<132; ++i) *rr++ = *cs++;
+  /* #64: @22 = steps_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  if (casadi_f102(arg1, res1, iw, w, 0)) return 1;
+  /* #65: {@0, @23} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w23;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #66: {@22, @24} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w24;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #67: {@0, @25} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w25;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #68: {@22, @26} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w26;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #69: {@0, @27} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w27;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #70: {@22, @28} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w28;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #71: {@0, @29} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w29;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #72: {@22, @30} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w30;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #73: {@0, @31} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w31;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #74: {@22, @32} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w32;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #75: {@0, @33} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w33;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #76: {@22, @34} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w34;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #77: {@0, @35} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w35;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #78: {@22, @36} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w36;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #79: {@0, @37} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w37;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #80: {@22, @38} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w38;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #81: {@0, @39} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w39;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #82: {@22, @40} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w40;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #83: {@0, @41} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w41;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #84: {@22, @42} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w42;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #85: {@0, @43} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w43;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #86: {@22, @44} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w44;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #87: {@0, @45} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w45;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #88: {@22, @46} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w46;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #89: {@0, @47} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w47;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #90: {@22, @48} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w48;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #91: {@0, @49} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w49;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #92: {@22, @50} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w50;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #93: {@0, @51} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w51;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #94: {@22, @52} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w52;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #95: {@0, @53} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w53;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #96: {@22, @54} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w54;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #97: {@0, @55} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w55;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #98: {@22, @56} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w56;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #99: {@0, @57} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w57;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #100: {@22, @58} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w58;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #101: {@0, @59} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w59;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #102: {@22, @60} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w60;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #103: {@0, @61} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w61;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #104: {@22, @62} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w62;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #105: {@0, @63} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w63;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #106: {@22, @64} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w64;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #107: {@0, @65} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w65;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #108: {@22, @66} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w66;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #109: {@0, @67} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w67;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #110: {@22, @68} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w68;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #111: {@0, @69} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w69;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #112: {@22, @70} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w22;
+  res1[1]=w70;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #113: {@0, @71} = sample_rk4_4(@22, @2, @9) */
+  arg1[0]=w22;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w71;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  /* #114: output[0][0] = @0 */
+  casadi_copy(w00, 163, res[0]);
+  /* #115: output[1][0] = @8 */
+  if (res[1]) res[1][0] = w08;
+  /* #116: output[1][1] = @6 */
+  if (res[1]) casadi_copy(wr06, 10, res[1]+1);
+  /* #117: output[1][2] = @7 */
+  if (res[1]) casadi_copy(wr07, 10, res[1]+11);
+  /* #118: output[1][3] = @13 */
+  if (res[1]) casadi_copy(w13, 181, res[1]+21);
+  /* #119: output[1][4] = @23 */
+  if (res[1]) casadi_copy(w23, 202, res[1]+202);
+  /* #120: output[1][5] = @24 */
+  if (res[1]) casadi_copy(w24, 202, res[1]+404);
+  /* #121: output[1][6] = @25 */
+  if (res[1]) casadi_copy(w25, 202, res[1]+606);
+  /* #122: output[1][7] = @26 */
+  if (res[1]) casadi_copy(w26, 202, res[1]+808);
+  /* #123: output[1][8] = @27 */
+  if (res[1]) casadi_copy(w27, 202, res[1]+1010);
+  /* #124: output[1][9] = @28 */
+  if (res[1]) casadi_copy(w28, 202, res[1]+1212);
+  /* #125: output[1][10] = @29 */
+  if (res[1]) casadi_copy(w29, 202, res[1]+1414);
+  /* #126: output[1][11] = @30 */
+  if (res[1]) casadi_copy(w30, 202, res[1]+1616);
+  /* #127: output[1][12] = @31 */
+  if (res[1]) casadi_copy(w31, 202, res[1]+1818);
+  /* #128: output[1][13] = @32 */
+  if (res[1]) casadi_copy(w32, 202, res[1]+2020);
+  /* #129: output[1][14] = @33 */
+  if (res[1]) casadi_copy(w33, 202, res[1]+2222);
+  /* #130: output[1][15] = @34 */
+  if (res[1]) casadi_copy(w34, 202, res[1]+2424);
+  /* #131: output[1][16] = @35 */
+  if (res[1]) casadi_copy(w35, 202, res[1]+2626);
+  /* #132: output[1][17] = @36 */
+  if (res[1]) casadi_copy(w36, 202, res[1]+2828);
+  /* #133: output[1][18] = @37 */
+  if (res[1]) casadi_copy(w37, 202, res[1]+3030);
+  /* #134: output[1][19] = @38 */
+  if (res[1]) casadi_copy(w38, 202, res[1]+3232);
+  /* #135: output[1][20] = @39 */
+  if (res[1]) casadi_copy(w39, 202, res[1]+3434);
+  /* #136: output[1][21] = @40 */
+  if (res[1]) casadi_copy(w40, 202, res[1]+3636);
+  /* #137: output[1][22] = @41 */
+  if (res[1]) casadi_copy(w41, 202, res[1]+3838);
+  /* #138: output[1][23] = @42 */
+  if (res[1]) casadi_copy(w42, 202, res[1]+4040);
+  /* #139: output[1][24] = @43 */
+  if (res[1]) casadi_copy(w43, 202, res[1]+4242);
+  /* #140: output[1][25] = @44 */
+  if (res[1]) casadi_copy(w44, 202, res[1]+4444);
+  /* #141: output[1][26] = @45 */
+  if (res[1]) casadi_copy(w45, 202, res[1]+4646);
+  /* #142: output[1][27] = @46 */
+  if (res[1]) casadi_copy(w46, 202, res[1]+4848);
+  /* #143: output[1][28] = @47 */
+  if (res[1]) casadi_copy(w47, 202, res[1]+5050);
+  /* #144: output[1][29] = @48 */
+  if (res[1]) casadi_copy(w48, 202, res[1]+5252);
+  /* #145: output[1][30] = @49 */
+  if (res[1]) casadi_copy(w49, 202, res[1]+5454);
+  /* #146: output[1][31] = @50 */
+  if (res[1]) casadi_copy(w50, 202, res[1]+5656);
+  /* #147: output[1][32] = @51 */
+  if (res[1]) casadi_copy(w51, 202, res[1]+5858);
+  /* #148: output[1][33] = @52 */
+  if (res[1]) casadi_copy(w52, 202, res[1]+6060);
+  /* #149: output[1][34] = @53 */
+  if (res[1]) casadi_copy(w53, 202, res[1]+6262);
+  /* #150: output[1][35] = @54 */
+  if (res[1]) casadi_copy(w54, 202, res[1]+6464);
+  /* #151: output[1][36] = @55 */
+  if (res[1]) casadi_copy(w55, 202, res[1]+6666);
+  /* #152: output[1][37] = @56 */
+  if (res[1]) casadi_copy(w56, 202, res[1]+6868);
+  /* #153: output[1][38] = @57 */
+  if (res[1]) casadi_copy(w57, 202, res[1]+7070);
+  /* #154: output[1][39] = @58 */
+  if (res[1]) casadi_copy(w58, 202, res[1]+7272);
+  /* #155: output[1][40] = @59 */
+  if (res[1]) casadi_copy(w59, 202, res[1]+7474);
+  /* #156: output[1][41] = @60 */
+  if (res[1]) casadi_copy(w60, 202, res[1]+7676);
+  /* #157: output[1][42] = @61 */
+  if (res[1]) casadi_copy(w61, 202, res[1]+7878);
+  /* #158: output[1][43] = @62 */
+  if (res[1]) casadi_copy(w62, 202, res[1]+8080);
+  /* #159: output[1][44] = @63 */
+  if (res[1]) casadi_copy(w63, 202, res[1]+8282);
+  /* #160: output[1][45] = @64 */
+  if (res[1]) casadi_copy(w64, 202, res[1]+8484);
+  /* #161: output[1][46] = @65 */
+  if (res[1]) casadi_copy(w65, 202, res[1]+8686);
+  /* #162: output[1][47] = @66 */
+  if (res[1]) casadi_copy(w66, 202, res[1]+8888);
+  /* #163: output[1][48] = @67 */
+  if (res[1]) casadi_copy(w67, 202, res[1]+9090);
+  /* #164: output[1][49] = @68 */
+  if (res[1]) casadi_copy(w68, 202, res[1]+9292);
+  /* #165: output[1][50] = @69 */
+  if (res[1]) casadi_copy(w69, 202, res[1]+9494);
+  /* #166: output[1][51] = @70 */
+  if (res[1]) casadi_copy(w70, 202, res[1]+9696);
+  /* #167: output[1][52] = @71 */
+  if (res[1]) casadi_copy(w71, 202, res[1]+9898);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f101(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_4_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void chunk_rk4_4_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_rk4_4_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_rk4_4_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_rk4_4_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_rk4_4_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real chunk_rk4_4_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_rk4_4_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "carry";
+    case 1: return "dt";
+    case 2: return "parameters";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_rk4_4_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "carry_end";
+    case 1: return "samples";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_4_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s0;
+    case 2: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_4_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_4_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 50;
+  if (sz_res) *sz_res = 21;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 13577;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_4_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 50*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 21*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 13577*sizeof(casadi_real);
+  return 0;
+}
+
+/* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
+static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -113516,7 +116908,7 @@ static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -113542,14 +116934,14 @@ static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f94(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* sample_rk4_5:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+2277, *w01=w+2440, w02, w03, *w04=w+2450, w05, w08, *w10=w+2460, *w11=w+2592, *w12=w+2602;
   casadi_real *w13=w+2734, *w14=w+2915, *w15=w+2925, w16, *w17=w+2935, w18, w19, *w20=w+2945, *w21=w+2955, *w22=w+2965;
@@ -113721,7 +117113,7 @@ static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f105(arg1, res1, iw, w, 0)) return 1;
   /* #65: output[0][0] = @22 */
   casadi_copy(w22, 163, res[0]);
   /* #66: output[1][0] = @8 */
@@ -113736,7 +117128,7 @@ static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_rk4_5:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+3245, *w01=w+3408, w02, w03, *w04=w+3418, w05, w08, *w10=w+3428, *w11=w+3560, *w12=w+3570;
   casadi_real *w13=w+3702, *w14=w+3883, *w15=w+3893, w16, *w17=w+3903, w18, w19, *w20=w+3913, *w21=w+3923, *w22=w+3933, *w23=w+4096, *w24=w+4298;
@@ -113912,350 +117304,350 @@ static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f105(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @23} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@22, @24} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w24;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @25} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@22, @26} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w26;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @27} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@22, @28} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w28;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @29} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@22, @30} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w30;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @31} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@22, @32} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w32;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @33} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@22, @34} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w34;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @35} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@22, @36} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w36;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @37} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@22, @38} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w38;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @39} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@22, @40} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w40;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @41} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@22, @42} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w42;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@0, @43} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@22, @44} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w44;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@0, @45} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@22, @46} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w46;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@0, @47} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@22, @48} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w48;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@0, @49} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@22, @50} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w50;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@0, @51} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@22, @52} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w52;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@0, @53} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@22, @54} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w54;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@0, @55} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@22, @56} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w56;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@0, @57} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@22, @58} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w58;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@0, @59} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@22, @60} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w60;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@0, @61} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@22, @62} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w62;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@0, @63} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@22, @64} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w64;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@0, @65} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@22, @66} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w66;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@0, @67} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@22, @68} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w68;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@0, @69} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@22, @70} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w70;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #113: {@0, @71} = sample_rk4_5(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w71;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #115: output[1][0] = @8 */
@@ -114368,7 +117760,7 @@ static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f92(arg, res, iw, w, mem);
+  return casadi_f104(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_5_checkout(void) {
@@ -114445,7 +117837,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_5_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -114472,7 +117864,7 @@ static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -114498,14 +117890,14 @@ static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f98(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f110(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_9:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2277, w1, *w3=w+2440;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -114531,13 +117923,13 @@ static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f98(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f110(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f99(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f111(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = step_rk4(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
@@ -114550,7 +117942,7 @@ static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_rk4_10:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+2694, *w01=w+2857, w02, w03, *w04=w+2867, w05, w08, *w10=w+2877, *w11=w+3009, *w12=w+3019;
   casadi_real *w13=w+3151, *w14=w+3332, *w15=w+3342, w16, *w17=w+3352, w18, w19, *w20=w+3362, *w21=w+3372, *w22=w+3382;
@@ -114722,7 +118114,7 @@ static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
   /* #65: output[0][0] = @22 */
   casadi_copy(w22, 163, res[0]);
   /* #66: output[1][0] = @8 */
@@ -114737,7 +118129,7 @@ static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* chunk_rk4_10:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+3662, *w01=w+3825, w02, w03, *w04=w+3835, w05, w08, *w10=w+3845, *w11=w+3977, *w12=w+3987;
   casadi_real *w13=w+4119, *w14=w+4300, *w15=w+4310, w16, *w17=w+4320, w18, w19, *w20=w+4330, *w21=w+4340, *w22=w+4350, *w23=w+4513, *w24=w+4715;
@@ -114913,350 +118305,350 @@ static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @23} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@22, @24} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w24;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @25} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@22, @26} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w26;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @27} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@22, @28} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w28;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @29} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@22, @30} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w30;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @31} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@22, @32} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w32;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @33} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@22, @34} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w34;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @35} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@22, @36} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w36;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @37} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@22, @38} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w38;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @39} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@22, @40} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w40;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @41} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@22, @42} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w42;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@0, @43} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@22, @44} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w44;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@0, @45} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@22, @46} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w46;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@0, @47} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@22, @48} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w48;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@0, @49} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@22, @50} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w50;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@0, @51} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@22, @52} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w52;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@0, @53} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@22, @54} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w54;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@0, @55} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@22, @56} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w56;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@0, @57} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@22, @58} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w58;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@0, @59} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@22, @60} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w60;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@0, @61} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@22, @62} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w62;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@0, @63} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@22, @64} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w64;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@0, @65} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@22, @66} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w66;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@0, @67} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@22, @68} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w68;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@0, @69} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@22, @70} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w70;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #113: {@0, @71} = sample_rk4_10(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w71;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #115: output[1][0] = @8 */
@@ -115369,7 +118761,7 @@ static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f96(arg, res, iw, w, mem);
+  return casadi_f108(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_10_checkout(void) {
@@ -115446,7 +118838,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_10_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -115473,7 +118865,7 @@ static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -115499,14 +118891,14 @@ static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2277, w1, *w3=w+2440;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -115532,20 +118924,20 @@ static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_19:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2694, w1, *w3=w+2857;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -115571,25 +118963,25 @@ static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f105(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f117(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_2(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = step_rk4(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
@@ -115602,7 +118994,7 @@ static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* sample_rk4_20:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+3111, *w01=w+3274, w02, w03, *w04=w+3284, w05, w08, *w10=w+3294, *w11=w+3426, *w12=w+3436;
   casadi_real *w13=w+3568, *w14=w+3749, *w15=w+3759, w16, *w17=w+3769, w18, w19, *w20=w+3779, *w21=w+3789, *w22=w+3799;
@@ -115774,7 +119166,7 @@ static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f102(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f114(arg1, res1, iw, w, 0)) return 1;
   /* #65: output[0][0] = @22 */
   casadi_copy(w22, 163, res[0]);
   /* #66: output[1][0] = @8 */
@@ -115789,7 +119181,7 @@ static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* chunk_rk4_20:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+4079, *w01=w+4242, w02, w03, *w04=w+4252, w05, w08, *w10=w+4262, *w11=w+4394, *w12=w+4404;
   casadi_real *w13=w+4536, *w14=w+4717, *w15=w+4727, w16, *w17=w+4737, w18, w19, *w20=w+4747, *w21=w+4757, *w22=w+4767, *w23=w+4930, *w24=w+5132;
@@ -115965,350 +119357,350 @@ static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f102(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f114(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @23} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@22, @24} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w24;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @25} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@22, @26} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w26;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @27} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@22, @28} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w28;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @29} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@22, @30} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w30;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @31} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@22, @32} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w32;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @33} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@22, @34} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w34;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @35} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@22, @36} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w36;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @37} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@22, @38} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w38;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @39} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@22, @40} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w40;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @41} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@22, @42} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w42;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@0, @43} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@22, @44} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w44;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@0, @45} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@22, @46} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w46;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@0, @47} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@22, @48} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w48;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@0, @49} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@22, @50} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w50;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@0, @51} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@22, @52} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w52;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@0, @53} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@22, @54} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w54;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@0, @55} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@22, @56} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w56;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@0, @57} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@22, @58} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w58;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@0, @59} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@22, @60} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w60;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@0, @61} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@22, @62} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w62;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@0, @63} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@22, @64} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w64;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@0, @65} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@22, @66} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w66;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@0, @67} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@22, @68} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w68;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@0, @69} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@22, @70} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w70;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #113: {@0, @71} = sample_rk4_20(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w71;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #115: output[1][0] = @8 */
@@ -116421,7 +119813,7 @@ static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f101(arg, res, iw, w, mem);
+  return casadi_f113(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_20_checkout(void) {
@@ -116498,7 +119890,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_20_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -116525,7 +119917,7 @@ static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f122(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -116551,14 +119943,14 @@ static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f123(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2277, w1, *w3=w+2440;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -116584,20 +119976,20 @@ static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f110(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f122(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f124(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2694, w1, *w3=w+2857;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -116623,26 +120015,26 @@ static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f110(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f122(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f111(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f123(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_49:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f120(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3111, w1, *w3=w+3274;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -116668,31 +120060,31 @@ static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f110(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f122(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f111(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f123(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_16(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = step_rk4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
@@ -116705,7 +120097,7 @@ static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* sample_rk4_50:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f125(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+3528, *w01=w+3691, w02, w03, *w04=w+3701, w05, w08, *w10=w+3711, *w11=w+3843, *w12=w+3853;
   casadi_real *w13=w+3985, *w14=w+4166, *w15=w+4176, w16, *w17=w+4186, w18, w19, *w20=w+4196, *w21=w+4206, *w22=w+4216;
@@ -116877,7 +120269,7 @@ static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f108(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f120(arg1, res1, iw, w, 0)) return 1;
   /* #65: output[0][0] = @22 */
   casadi_copy(w22, 163, res[0]);
   /* #66: output[1][0] = @8 */
@@ -116892,7 +120284,7 @@ static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* chunk_rk4_50:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+4496, *w01=w+4659, w02, w03, *w04=w+4669, w05, w08, *w10=w+4679, *w11=w+4811, *w12=w+4821;
   casadi_real *w13=w+4953, *w14=w+5134, *w15=w+5144, w16, *w17=w+5154, w18, w19, *w20=w+5164, *w21=w+5174, *w22=w+5184, *w23=w+5347, *w24=w+5549;
@@ -117068,350 +120460,350 @@ static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f108(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f120(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @23} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@22, @24} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w24;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @25} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@22, @26} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w26;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @27} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@22, @28} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w28;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @29} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@22, @30} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w30;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @31} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@22, @32} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w32;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @33} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@22, @34} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w34;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @35} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@22, @36} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w36;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @37} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@22, @38} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w38;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @39} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@22, @40} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w40;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @41} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@22, @42} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w42;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@0, @43} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@22, @44} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w44;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@0, @45} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@22, @46} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w46;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@0, @47} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@22, @48} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w48;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@0, @49} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@22, @50} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w50;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@0, @51} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@22, @52} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w52;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@0, @53} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@22, @54} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w54;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@0, @55} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@22, @56} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w56;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@0, @57} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@22, @58} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w58;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@0, @59} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@22, @60} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w60;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@0, @61} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@22, @62} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w62;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@0, @63} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@22, @64} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w64;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@0, @65} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@22, @66} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w66;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@0, @67} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@22, @68} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w68;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@0, @69} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@22, @70} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w70;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #113: {@0, @71} = sample_rk4_50(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w71;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #115: output[1][0] = @8 */
@@ -117524,7 +120916,7 @@ static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f107(arg, res, iw, w, mem);
+  return casadi_f119(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_50_checkout(void) {
@@ -117601,7 +120993,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_50_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -117628,7 +121020,7 @@ static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f129(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -117654,14 +121046,14 @@ static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f130(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2277, w1, *w3=w+2440;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -117687,20 +121079,20 @@ static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f117(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f129(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f131(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2694, w1, *w3=w+2857;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -117726,26 +121118,26 @@ static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f117(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f129(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_32:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f120(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f132(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3111, w1, *w3=w+3274;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -117771,32 +121163,32 @@ static int casadi_f120(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f117(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f129(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_99:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f127(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3528, w1, *w3=w+3691;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -117822,43 +121214,43 @@ static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f117(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f129(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f120(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f132(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_rk4_32(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f120(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f132(arg1, res1, iw, w, 0)) return 1;
   /* #11: @3 = steps_rk4_2(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
   /* #12: @0 = step_rk4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
@@ -117871,7 +121263,7 @@ static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* sample_rk4_100:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f133(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+3945, *w01=w+4108, w02, w03, *w04=w+4118, w05, w08, *w10=w+4128, *w11=w+4260, *w12=w+4270;
   casadi_real *w13=w+4402, *w14=w+4583, *w15=w+4593, w16, *w17=w+4603, w18, w19, *w20=w+4613, *w21=w+4623, *w22=w+4633;
@@ -118043,7 +121435,7 @@ static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f127(arg1, res1, iw, w, 0)) return 1;
   /* #65: output[0][0] = @22 */
   casadi_copy(w22, 163, res[0]);
   /* #66: output[1][0] = @8 */
@@ -118058,7 +121450,7 @@ static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* chunk_rk4_100:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f126(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+4913, *w01=w+5076, w02, w03, *w04=w+5086, w05, w08, *w10=w+5096, *w11=w+5228, *w12=w+5238;
   casadi_real *w13=w+5370, *w14=w+5551, *w15=w+5561, w16, *w17=w+5571, w18, w19, *w20=w+5581, *w21=w+5591, *w22=w+5601, *w23=w+5764, *w24=w+5966;
@@ -118234,350 +121626,350 @@ static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f127(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @23} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@22, @24} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w24;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @25} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@22, @26} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w26;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @27} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@22, @28} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w28;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @29} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@22, @30} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w30;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @31} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@22, @32} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w32;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @33} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@22, @34} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w34;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @35} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@22, @36} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w36;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @37} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@22, @38} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w38;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @39} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@22, @40} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w40;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @41} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@22, @42} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w42;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@0, @43} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@22, @44} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w44;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@0, @45} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@22, @46} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w46;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@0, @47} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@22, @48} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w48;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@0, @49} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@22, @50} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w50;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@0, @51} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@22, @52} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w52;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@0, @53} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@22, @54} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w54;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@0, @55} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@22, @56} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w56;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@0, @57} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@22, @58} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w58;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@0, @59} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@22, @60} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w60;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@0, @61} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@22, @62} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w62;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@0, @63} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@22, @64} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w64;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@0, @65} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@22, @66} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w66;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@0, @67} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@22, @68} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w68;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@0, @69} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@22, @70} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w70;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #113: {@0, @71} = sample_rk4_100(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w71;
-  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #115: output[1][0] = @8 */
@@ -118690,7 +122082,7 @@ static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f114(arg, res, iw, w, mem);
+  return casadi_f126(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_100_checkout(void) {
@@ -118767,7 +122159,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_100_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f124(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -118794,7 +122186,7 @@ static int casadi_f124(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f125(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -118820,14 +122212,14 @@ static int casadi_f125(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f136(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f126(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f138(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2277, w1, *w3=w+2440;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -118853,20 +122245,20 @@ static int casadi_f126(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f136(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f137(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f127(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f139(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2694, w1, *w3=w+2857;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -118892,26 +122284,26 @@ static int casadi_f127(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f136(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f137(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f126(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_32:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3111, w1, *w3=w+3274;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -118937,32 +122329,32 @@ static int casadi_f128(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f136(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f137(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f126(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f127(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f139(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_64:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f129(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f141(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3528, w1, *w3=w+3691;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -118988,38 +122380,38 @@ static int casadi_f129(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f136(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f137(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f126(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f127(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f139(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
   /* #10: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_199:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f123(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f135(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3945, w1, *w3=w+4108;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -119045,55 +122437,55 @@ static int casadi_f123(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f136(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f137(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f126(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f127(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f139(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_rk4_64(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f129(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f141(arg1, res1, iw, w, 0)) return 1;
   /* #11: @3 = steps_rk4_64(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f129(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f141(arg1, res1, iw, w, 0)) return 1;
   /* #12: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f137(arg1, res1, iw, w, 0)) return 1;
   /* #13: @3 = steps_rk4_2(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f136(arg1, res1, iw, w, 0)) return 1;
   /* #14: @0 = step_rk4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
@@ -119106,7 +122498,7 @@ static int casadi_f123(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* sample_rk4_200:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f130(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f142(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+4362, *w01=w+4525, w02, w03, *w04=w+4535, w05, w08, *w10=w+4545, *w11=w+4677, *w12=w+4687;
   casadi_real *w13=w+4819, *w14=w+5000, *w15=w+5010, w16, *w17=w+5020, w18, w19, *w20=w+5030, *w21=w+5040, *w22=w+5050;
@@ -119278,7 +122670,7 @@ static int casadi_f130(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f123(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f135(arg1, res1, iw, w, 0)) return 1;
   /* #65: output[0][0] = @22 */
   casadi_copy(w22, 163, res[0]);
   /* #66: output[1][0] = @8 */
@@ -119293,7 +122685,7 @@ static int casadi_f130(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* chunk_rk4_200:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f122(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f134(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+5330, *w01=w+5493, w02, w03, *w04=w+5503, w05, w08, *w10=w+5513, *w11=w+5645, *w12=w+5655;
   casadi_real *w13=w+5787, *w14=w+5968, *w15=w+5978, w16, *w17=w+5988, w18, w19, *w20=w+5998, *w21=w+6008, *w22=w+6018, *w23=w+6181, *w24=w+6383;
@@ -119469,350 +122861,350 @@ static int casadi_f122(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f123(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f135(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @23} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@22, @24} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w24;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @25} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@22, @26} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w26;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @27} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@22, @28} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w28;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @29} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@22, @30} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w30;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @31} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@22, @32} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w32;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @33} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@22, @34} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w34;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @35} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@22, @36} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w36;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @37} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@22, @38} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w38;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @39} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@22, @40} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w40;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @41} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@22, @42} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w42;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@0, @43} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@22, @44} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w44;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@0, @45} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@22, @46} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w46;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@0, @47} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@22, @48} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w48;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@0, @49} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@22, @50} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w50;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@0, @51} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@22, @52} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w52;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@0, @53} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@22, @54} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w54;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@0, @55} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@22, @56} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w56;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@0, @57} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@22, @58} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w58;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@0, @59} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@22, @60} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w60;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@0, @61} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@22, @62} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w62;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@0, @63} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@22, @64} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w64;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@0, @65} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@22, @66} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w66;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@0, @67} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@22, @68} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w68;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@0, @69} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@22, @70} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w70;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #113: {@0, @71} = sample_rk4_200(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w71;
-  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f142(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #115: output[1][0] = @8 */
@@ -119925,7 +123317,7 @@ static int casadi_f122(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_200(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f122(arg, res, iw, w, mem);
+  return casadi_f134(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_200_checkout(void) {
@@ -120002,7 +123394,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_200_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* steps_rk4_2:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f133(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f145(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1443, w1, *w3=w+1606;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -120029,7 +123421,7 @@ static int casadi_f133(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* steps_rk4_4:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f134(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f146(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1860, w1, *w3=w+2023;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -120055,14 +123447,14 @@ static int casadi_f134(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f145(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_8:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f135(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f147(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2277, w1, *w3=w+2440;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -120088,20 +123480,20 @@ static int casadi_f135(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f145(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f134(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f146(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_16:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f148(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+2694, w1, *w3=w+2857;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -120127,26 +123519,26 @@ static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f145(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f134(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f146(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f135(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f147(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_32:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f149(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3111, w1, *w3=w+3274;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -120172,32 +123564,32 @@ static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f145(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f134(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f146(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f135(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f147(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f136(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f148(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_64:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f138(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f150(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3528, w1, *w3=w+3691;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -120223,38 +123615,38 @@ static int casadi_f138(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f145(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f134(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f146(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f135(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f147(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f136(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f148(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f137(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f149(arg1, res1, iw, w, 0)) return 1;
   /* #10: output[0][0] = @3 */
   casadi_copy(w3, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_128:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f139(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f151(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+3945, w1, *w3=w+4108;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -120280,44 +123672,44 @@ static int casadi_f139(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f145(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f134(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f146(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f135(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f147(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f136(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f148(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f137(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f149(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_rk4_64(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f150(arg1, res1, iw, w, 0)) return 1;
   /* #11: output[0][0] = @0 */
   casadi_copy(w0, 163, res[0]);
   return 0;
 }
 
 /* steps_rk4_499:(carry[163],dt,parameters[90])->(carry_next[163]) */
-static int casadi_f132(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f144(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+4362, w1, *w3=w+4525;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -120343,73 +123735,73 @@ static int casadi_f132(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f145(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f134(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f146(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f135(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f147(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f136(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f148(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f137(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f149(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_rk4_64(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f150(arg1, res1, iw, w, 0)) return 1;
   /* #11: @3 = steps_rk4_128(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f139(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f151(arg1, res1, iw, w, 0)) return 1;
   /* #12: @0 = steps_rk4_128(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f139(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f151(arg1, res1, iw, w, 0)) return 1;
   /* #13: @3 = steps_rk4_64(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f150(arg1, res1, iw, w, 0)) return 1;
   /* #14: @0 = steps_rk4_32(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f137(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f149(arg1, res1, iw, w, 0)) return 1;
   /* #15: @3 = steps_rk4_16(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f136(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f148(arg1, res1, iw, w, 0)) return 1;
   /* #16: @0 = steps_rk4_2(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f133(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f145(arg1, res1, iw, w, 0)) return 1;
   /* #17: @3 = step_rk4(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
@@ -120422,7 +123814,7 @@ static int casadi_f132(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* sample_rk4_500:(carry[163],dt,parameters[90])->(carry_next[163],row[202]) */
-static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f152(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+4779, *w01=w+4942, w02, w03, *w04=w+4952, w05, w08, *w10=w+4962, *w11=w+5094, *w12=w+5104;
   casadi_real *w13=w+5236, *w14=w+5417, *w15=w+5427, w16, *w17=w+5437, w18, w19, *w20=w+5447, *w21=w+5457, *w22=w+5467;
@@ -120594,7 +123986,7 @@ static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f132(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f144(arg1, res1, iw, w, 0)) return 1;
   /* #65: output[0][0] = @22 */
   casadi_copy(w22, 163, res[0]);
   /* #66: output[1][0] = @8 */
@@ -120609,7 +124001,7 @@ static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* chunk_rk4_500:(carry[163],dt,parameters[90])->(carry_end[163],samples[202x50]) */
-static int casadi_f131(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f143(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+5747, *w01=w+5910, w02, w03, *w04=w+5920, w05, w08, *w10=w+5930, *w11=w+6062, *w12=w+6072;
   casadi_real *w13=w+6204, *w14=w+6385, *w15=w+6395, w16, *w17=w+6405, w18, w19, *w20=w+6415, *w21=w+6425, *w22=w+6435, *w23=w+6598, *w24=w+6800;
@@ -120785,350 +124177,350 @@ static int casadi_f131(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
-  if (casadi_f132(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f144(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@0, @23} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@22, @24} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w24;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@0, @25} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@22, @26} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w26;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@0, @27} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@22, @28} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w28;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@0, @29} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@22, @30} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w30;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@0, @31} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@22, @32} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w32;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@0, @33} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@22, @34} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w34;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@0, @35} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@22, @36} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w36;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@0, @37} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@22, @38} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w38;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@0, @39} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@22, @40} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w40;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@0, @41} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@22, @42} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w42;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@0, @43} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@22, @44} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w44;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@0, @45} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@22, @46} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w46;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@0, @47} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@22, @48} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w48;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@0, @49} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@22, @50} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w50;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@0, @51} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@22, @52} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w52;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@0, @53} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@22, @54} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w54;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@0, @55} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@22, @56} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w56;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@0, @57} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@22, @58} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w58;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@0, @59} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@22, @60} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w60;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@0, @61} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@22, @62} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w62;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@0, @63} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@22, @64} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w64;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@0, @65} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@22, @66} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w66;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@0, @67} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@22, @68} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w68;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@0, @69} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@22, @70} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w22;
   res1[1]=w70;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #113: {@0, @71} = sample_rk4_500(@22, @2, @9) */
   arg1[0]=w22;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w71;
-  if (casadi_f140(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f152(arg1, res1, iw, w, 0)) return 1;
   /* #114: output[0][0] = @0 */
   casadi_copy(w00, 163, res[0]);
   /* #115: output[1][0] = @8 */
@@ -121241,7 +124633,7 @@ static int casadi_f131(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_500(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f131(arg, res, iw, w, mem);
+  return casadi_f143(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_500_checkout(void) {

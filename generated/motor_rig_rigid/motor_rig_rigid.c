@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest 5ac008eb58e8436cccd99afab022e3e2e3aca070f75b47563c1594930b73795b, CasADi 3.8.2
+ * symbolic source digest d217bfeb06dad32ab7919daa9bb0a2e86c2d6aa5109b7de28448cd6481a9ee4a, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
@@ -208,7 +208,19 @@ extern "C" {
 #define casadi_f118 CASADI_PREFIX(f118)
 #define casadi_f119 CASADI_PREFIX(f119)
 #define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f120 CASADI_PREFIX(f120)
+#define casadi_f121 CASADI_PREFIX(f121)
+#define casadi_f122 CASADI_PREFIX(f122)
+#define casadi_f123 CASADI_PREFIX(f123)
+#define casadi_f124 CASADI_PREFIX(f124)
+#define casadi_f125 CASADI_PREFIX(f125)
+#define casadi_f126 CASADI_PREFIX(f126)
+#define casadi_f127 CASADI_PREFIX(f127)
+#define casadi_f128 CASADI_PREFIX(f128)
+#define casadi_f129 CASADI_PREFIX(f129)
 #define casadi_f13 CASADI_PREFIX(f13)
+#define casadi_f130 CASADI_PREFIX(f130)
+#define casadi_f131 CASADI_PREFIX(f131)
 #define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f15 CASADI_PREFIX(f15)
 #define casadi_f16 CASADI_PREFIX(f16)
@@ -9487,7 +9499,1515 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_2_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
+  const casadi_real **arg1=arg+3, *wr0, *wr2;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  w1 = arg[1] ? arg[1][0] : 0;
+  /* #2: @2 = input[2][0] */
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = step_zhai(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  /* #4: @0 = step_zhai(@3, @1, @2) */
+  arg1[0]=w3;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w0;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  /* #5: output[0][0] = @0 */
+  casadi_copy(w0, 31, res[0]);
+  return 0;
+}
+
+/* sample_zhai_3:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
 static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+421, *w01=w+452, *w02=w+462, w03, *w04=w+472, w06, *w08=w+482, *w09=w+492, w10, *w11=w+606;
+  casadi_real *w12=w+616, w13, *w14=w+626;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = @0[10:20] */
+  wr02 = wr00+10;
+  /* #3: @3 = input[1][0] */
+  w03 = arg[1] ? arg[1][0] : 0;
+  /* #4: @4 = (@2*@3) */
+  for (i=0, rr=w04, cr=wr02; i<10; ++i) (*rr++)  = ((*cr++)*w03);
+  /* #5: @1 = (@1+@4) */
+  for (i=0, rr=w01, cr=wr01, cs=w04; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #6: @4 = @0[:10] */
+  wr04 = wr00+0;
+  /* #7: @5 = @0[10:20] */
+  wr05 = wr00+10;
+  /* #8: @6 = @0[30] */
+  w06 = wr00[30];
+  /* #9: @6 = (@6*@3) */
+  w06 *= w03;
+  /* #10: @7 = input[2][0] */
+  wr07 = arg[2] ? arg[2] : casadi_zeros;
+  /* #11: {@8, @9} = acceleration_outputs(@4, @5, @6, @7) */
+  arg1[0]=wr04;
+  arg1[1]=wr05;
+  arg1[2]=(&w06);
+  arg1[3]=wr07;
+  res1[0]=w08;
+  res1[1]=w09;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
+  /* #12: @10 = sq(@3) */
+  w10 = casadi_sq( w03 );
+  /* #13: @11 = (@8*@10) */
+  for (i=0, rr=w11, cr=w08; i<10; ++i) (*rr++)  = ((*cr++)*w10);
+  /* #14: @1 = (@1+@11) */
+  for (i=0, rr=w01, cs=w11; i<10; ++i) (*rr++) += (*cs++);
+  /* #15: @10 = 0.5 */
+  w10 = 5.0000000000000000e-01;
+  /* #16: @11 = @0[20:30] */
+  wr11 = wr00+20;
+  /* #17: @12 = (@10*@11) */
+  for (i=0, rr=w12, cs=wr11; i<10; ++i) (*rr++)  = (w10*(*cs++));
+  /* #18: @10 = sq(@3) */
+  w10 = casadi_sq( w03 );
+  /* #19: @12 = (@12*@10) */
+  for (i=0, rr=w12; i<10; ++i) (*rr++) *= w10;
+  /* #20: @1 = (@1-@12) */
+  for (i=0, rr=w01, cs=w12; i<10; ++i) (*rr++) -= (*cs++);
+  /* #21: @10 = 1.5 */
+  w10 = 1.5000000000000000e+00;
+  /* #22: @12 = (@10*@8) */
+  for (i=0, rr=w12, cs=w08; i<10; ++i) (*rr++)  = (w10*(*cs++));
+  /* #23: @12 = (@12*@3) */
+  for (i=0, rr=w12; i<10; ++i) (*rr++) *= w03;
+  /* #24: @2 = (@2+@12) */
+  for (i=0, rr=w02, cr=wr02, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #25: @10 = 0.5 */
+  w10 = 5.0000000000000000e-01;
+  /* #26: @11 = (@10*@11) */
+  for (i=0, rr=w11, cs=wr11; i<10; ++i) (*rr++)  = (w10*(*cs++));
+  /* #27: @11 = (@11*@3) */
+  for (i=0, rr=w11; i<10; ++i) (*rr++) *= w03;
+  /* #28: @2 = (@2-@11) */
+  for (i=0, rr=w02, cs=w11; i<10; ++i) (*rr++) -= (*cs++);
+  /* #29: @10 = 1 */
+  w10 = 1.;
+  /* #30: @13 = @0[30] */
+  w13 = wr00[30];
+  /* #31: @10 = (@10+@13) */
+  w10 += w13;
+  /* #32: @0 = vertcat(@1, @2, @8, @10) */
+  rr=w00;
+  for (i=0, cs=w01; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w02; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w08; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w10;
+  /* #33: @14 = steps_zhai_2(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
+  /* #34: output[0][0] = @14 */
+  casadi_copy(w14, 31, res[0]);
+  /* #35: output[1][0] = @6 */
+  if (res[1]) res[1][0] = w06;
+  /* #36: output[1][1] = @4 */
+  if (res[1]) casadi_copy(wr04, 10, res[1]+1);
+  /* #37: output[1][2] = @5 */
+  if (res[1]) casadi_copy(wr05, 10, res[1]+11);
+  /* #38: output[1][3] = @9 */
+  if (res[1]) casadi_copy(w09, 114, res[1]+21);
+  return 0;
+}
+
+/* chunk_zhai_3:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+737, *w01=w+768, *w02=w+778, w03, *w04=w+788, w06, *w08=w+798, *w09=w+808, w10, *w11=w+922;
+  casadi_real *w12=w+932, w13, *w14=w+942, *w15=w+973, *w16=w+1108, *w17=w+1243, *w18=w+1378, *w19=w+1513, *w20=w+1648, *w21=w+1783, *w22=w+1918, *w23=w+2053;
+  casadi_real *w24=w+2188, *w25=w+2323, *w26=w+2458, *w27=w+2593, *w28=w+2728, *w29=w+2863, *w30=w+2998, *w31=w+3133, *w32=w+3268, *w33=w+3403, *w34=w+3538, *w35=w+3673;
+  casadi_real *w36=w+3808, *w37=w+3943, *w38=w+4078, *w39=w+4213, *w40=w+4348, *w41=w+4483, *w42=w+4618, *w43=w+4753, *w44=w+4888, *w45=w+5023, *w46=w+5158, *w47=w+5293;
+  casadi_real *w48=w+5428, *w49=w+5563, *w50=w+5698, *w51=w+5833, *w52=w+5968, *w53=w+6103, *w54=w+6238, *w55=w+6373, *w56=w+6508, *w57=w+6643, *w58=w+6778, *w59=w+6913;
+  casadi_real *w60=w+7048, *w61=w+7183, *w62=w+7318, *w63=w+7453;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = @0[10:20] */
+  wr02 = wr00+10;
+  /* #3: @3 = input[1][0] */
+  w03 = arg[1] ? arg[1][0] : 0;
+  /* #4: @4 = (@2*@3) */
+  for (i=0, rr=w04, cr=wr02; i<10; ++i) (*rr++)  = ((*cr++)*w03);
+  /* #5: @1 = (@1+@4) */
+  for (i=0, rr=w01, cr=wr01, cs=w04; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #6: @4 = @0[:10] */
+  wr04 = wr00+0;
+  /* #7: @5 = @0[10:20] */
+  wr05 = wr00+10;
+  /* #8: @6 = @0[30] */
+  w06 = wr00[30];
+  /* #9: @6 = (@6*@3) */
+  w06 *= w03;
+  /* #10: @7 = input[2][0] */
+  wr07 = arg[2] ? arg[2] : casadi_zeros;
+  /* #11: {@8, @9} = acceleration_outputs(@4, @5, @6, @7) */
+  arg1[0]=wr04;
+  arg1[1]=wr05;
+  arg1[2]=(&w06);
+  arg1[3]=wr07;
+  res1[0]=w08;
+  res1[1]=w09;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
+  /* #12: @10 = sq(@3) */
+  w10 = casadi_sq( w03 );
+  /* #13: @11 = (@8*@10) */
+  for (i=0, rr=w11, cr=w08; i<10; ++i) (*rr++)  = ((*cr++)*w10);
+  /* #14: @1 = (@1+@11) */
+  for (i=0, rr=w01, cs=w11; i<10; ++i) (*rr++) += (*cs++);
+  /* #15: @10 = 0.5 */
+  w10 = 5.0000000000000000e-01;
+  /* #16: @11 = @0[20:30] */
+  wr11 = wr00+20;
+  /* #17: @12 = (@10*@11) */
+  for (i=0, rr=w12, cs=wr11; i<10; ++i) (*rr++)  = (w10*(*cs++));
+  /* #18: @10 = sq(@3) */
+  w10 = casadi_sq( w03 );
+  /* #19: @12 = (@12*@10) */
+  for (i=0, rr=w12; i<10; ++i) (*rr++) *= w10;
+  /* #20: @1 = (@1-@12) */
+  for (i=0, rr=w01, cs=w12; i<10; ++i) (*rr++) -= (*cs++);
+  /* #21: @10 = 1.5 */
+  w10 = 1.5000000000000000e+00;
+  /* #22: @12 = (@10*@8) */
+  for (i=0, rr=w12, cs=w08; i<10; ++i) (*rr++)  = (w10*(*cs++));
+  /* #23: @12 = (@12*@3) */
+  for (i=0, rr=w12; i<10; ++i) (*rr++) *= w03;
+  /* #24: @2 = (@2+@12) */
+  for (i=0, rr=w02, cr=wr02, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #25: @10 = 0.5 */
+  w10 = 5.0000000000000000e-01;
+  /* #26: @11 = (@10*@11) */
+  for (i=0, rr=w11, cs=wr11; i<10; ++i) (*rr++)  = (w10*(*cs++));
+  /* #27: @11 = (@11*@3) */
+  for (i=0, rr=w11; i<10; ++i) (*rr++) *= w03;
+  /* #28: @2 = (@2-@11) */
+  for (i=0, rr=w02, cs=w11; i<10; ++i) (*rr++) -= (*cs++);
+  /* #29: @10 = 1 */
+  w10 = 1.;
+  /* #30: @13 = @0[30] */
+  w13 = wr00[30];
+  /* #31: @10 = (@10+@13) */
+  w10 += w13;
+  /* #32: @0 = vertcat(@1, @2, @8, @10) */
+  rr=w00;
+  for (i=0, cs=w01; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w02; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w08; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w10;
+  /* #33: @14 = steps_zhai_2(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
+  /* #34: {@0, @15} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w15;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #35: {@14, @16} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w16;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #36: {@0, @17} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w17;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #37: {@14, @18} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w18;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #38: {@0, @19} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w19;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #39: {@14, @20} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w20;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #40: {@0, @21} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w21;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #41: {@14, @22} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w22;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #42: {@0, @23} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w23;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #43: {@14, @24} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w24;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #44: {@0, @25} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w25;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #45: {@14, @26} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w26;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #46: {@0, @27} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w27;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #47: {@14, @28} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w28;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #48: {@0, @29} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w29;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #49: {@14, @30} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w30;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #50: {@0, @31} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w31;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #51: {@14, @32} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w32;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #52: {@0, @33} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w33;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #53: {@14, @34} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w34;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #54: {@0, @35} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w35;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #55: {@14, @36} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w36;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #56: {@0, @37} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w37;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #57: {@14, @38} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w38;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #58: {@0, @39} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w39;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #59: {@14, @40} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w40;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #60: {@0, @41} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w41;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #61: {@14, @42} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w42;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #62: {@0, @43} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w43;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #63: {@14, @44} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w44;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #64: {@0, @45} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w45;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #65: {@14, @46} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w46;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #66: {@0, @47} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w47;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #67: {@14, @48} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w48;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #68: {@0, @49} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w49;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #69: {@14, @50} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w50;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #70: {@0, @51} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w51;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #71: {@14, @52} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w52;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #72: {@0, @53} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w53;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #73: {@14, @54} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w54;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #74: {@0, @55} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w55;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #75: {@14, @56} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w56;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #76: {@0, @57} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w57;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #77: {@14, @58} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w58;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #78: {@0, @59} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w59;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #79: {@14, @60} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w60;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #80: {@0, @61} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w61;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #81: {@14, @62} = sample_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w62;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #82: {@0, @63} = sample_zhai_3(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w63;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #83: output[0][0] = @0 */
+  casadi_copy(w00, 31, res[0]);
+  /* #84: output[1][0] = @6 */
+  if (res[1]) res[1][0] = w06;
+  /* #85: output[1][1] = @4 */
+  if (res[1]) casadi_copy(wr04, 10, res[1]+1);
+  /* #86: output[1][2] = @5 */
+  if (res[1]) casadi_copy(wr05, 10, res[1]+11);
+  /* #87: output[1][3] = @9 */
+  if (res[1]) casadi_copy(w09, 114, res[1]+21);
+  /* #88: output[1][4] = @15 */
+  if (res[1]) casadi_copy(w15, 135, res[1]+135);
+  /* #89: output[1][5] = @16 */
+  if (res[1]) casadi_copy(w16, 135, res[1]+270);
+  /* #90: output[1][6] = @17 */
+  if (res[1]) casadi_copy(w17, 135, res[1]+405);
+  /* #91: output[1][7] = @18 */
+  if (res[1]) casadi_copy(w18, 135, res[1]+540);
+  /* #92: output[1][8] = @19 */
+  if (res[1]) casadi_copy(w19, 135, res[1]+675);
+  /* #93: output[1][9] = @20 */
+  if (res[1]) casadi_copy(w20, 135, res[1]+810);
+  /* #94: output[1][10] = @21 */
+  if (res[1]) casadi_copy(w21, 135, res[1]+945);
+  /* #95: output[1][11] = @22 */
+  if (res[1]) casadi_copy(w22, 135, res[1]+1080);
+  /* #96: output[1][12] = @23 */
+  if (res[1]) casadi_copy(w23, 135, res[1]+1215);
+  /* #97: output[1][13] = @24 */
+  if (res[1]) casadi_copy(w24, 135, res[1]+1350);
+  /* #98: output[1][14] = @25 */
+  if (res[1]) casadi_copy(w25, 135, res[1]+1485);
+  /* #99: output[1][15] = @26 */
+  if (res[1]) casadi_copy(w26, 135, res[1]+1620);
+  /* #100: output[1][16] = @27 */
+  if (res[1]) casadi_copy(w27, 135, res[1]+1755);
+  /* #101: output[1][17] = @28 */
+  if (res[1]) casadi_copy(w28, 135, res[1]+1890);
+  /* #102: output[1][18] = @29 */
+  if (res[1]) casadi_copy(w29, 135, res[1]+2025);
+  /* #103: output[1][19] = @30 */
+  if (res[1]) casadi_copy(w30, 135, res[1]+2160);
+  /* #104: output[1][20] = @31 */
+  if (res[1]) casadi_copy(w31, 135, res[1]+2295);
+  /* #105: output[1][21] = @32 */
+  if (res[1]) casadi_copy(w32, 135, res[1]+2430);
+  /* #106: output[1][22] = @33 */
+  if (res[1]) casadi_copy(w33, 135, res[1]+2565);
+  /* #107: output[1][23] = @34 */
+  if (res[1]) casadi_copy(w34, 135, res[1]+2700);
+  /* #108: output[1][24] = @35 */
+  if (res[1]) casadi_copy(w35, 135, res[1]+2835);
+  /* #109: output[1][25] = @36 */
+  if (res[1]) casadi_copy(w36, 135, res[1]+2970);
+  /* #110: output[1][26] = @37 */
+  if (res[1]) casadi_copy(w37, 135, res[1]+3105);
+  /* #111: output[1][27] = @38 */
+  if (res[1]) casadi_copy(w38, 135, res[1]+3240);
+  /* #112: output[1][28] = @39 */
+  if (res[1]) casadi_copy(w39, 135, res[1]+3375);
+  /* #113: output[1][29] = @40 */
+  if (res[1]) casadi_copy(w40, 135, res[1]+3510);
+  /* #114: output[1][30] = @41 */
+  if (res[1]) casadi_copy(w41, 135, res[1]+3645);
+  /* #115: output[1][31] = @42 */
+  if (res[1]) casadi_copy(w42, 135, res[1]+3780);
+  /* #116: output[1][32] = @43 */
+  if (res[1]) casadi_copy(w43, 135, res[1]+3915);
+  /* #117: output[1][33] = @44 */
+  if (res[1]) casadi_copy(w44, 135, res[1]+4050);
+  /* #118: output[1][34] = @45 */
+  if (res[1]) casadi_copy(w45, 135, res[1]+4185);
+  /* #119: output[1][35] = @46 */
+  if (res[1]) casadi_copy(w46, 135, res[1]+4320);
+  /* #120: output[1][36] = @47 */
+  if (res[1]) casadi_copy(w47, 135, res[1]+4455);
+  /* #121: output[1][37] = @48 */
+  if (res[1]) casadi_copy(w48, 135, res[1]+4590);
+  /* #122: output[1][38] = @49 */
+  if (res[1]) casadi_copy(w49, 135, res[1]+4725);
+  /* #123: output[1][39] = @50 */
+  if (res[1]) casadi_copy(w50, 135, res[1]+4860);
+  /* #124: output[1][40] = @51 */
+  if (res[1]) casadi_copy(w51, 135, res[1]+4995);
+  /* #125: output[1][41] = @52 */
+  if (res[1]) casadi_copy(w52, 135, res[1]+5130);
+  /* #126: output[1][42] = @53 */
+  if (res[1]) casadi_copy(w53, 135, res[1]+5265);
+  /* #127: output[1][43] = @54 */
+  if (res[1]) casadi_copy(w54, 135, res[1]+5400);
+  /* #128: output[1][44] = @55 */
+  if (res[1]) casadi_copy(w55, 135, res[1]+5535);
+  /* #129: output[1][45] = @56 */
+  if (res[1]) casadi_copy(w56, 135, res[1]+5670);
+  /* #130: output[1][46] = @57 */
+  if (res[1]) casadi_copy(w57, 135, res[1]+5805);
+  /* #131: output[1][47] = @58 */
+  if (res[1]) casadi_copy(w58, 135, res[1]+5940);
+  /* #132: output[1][48] = @59 */
+  if (res[1]) casadi_copy(w59, 135, res[1]+6075);
+  /* #133: output[1][49] = @60 */
+  if (res[1]) casadi_copy(w60, 135, res[1]+6210);
+  /* #134: output[1][50] = @61 */
+  if (res[1]) casadi_copy(w61, 135, res[1]+6345);
+  /* #135: output[1][51] = @62 */
+  if (res[1]) casadi_copy(w62, 135, res[1]+6480);
+  /* #136: output[1][52] = @63 */
+  if (res[1]) casadi_copy(w63, 135, res[1]+6615);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f18(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_3_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void chunk_zhai_3_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_zhai_3_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_zhai_3_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_zhai_3_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_zhai_3_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real chunk_zhai_3_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_zhai_3_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "carry";
+    case 1: return "dt";
+    case 2: return "parameters";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_zhai_3_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "carry_end";
+    case 1: return "samples";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_3_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
+    case 2: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_3_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s6;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_3_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16;
+  if (sz_res) *sz_res = 7;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 7588;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_3_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 7*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 7588*sizeof(casadi_real);
+  return 0;
+}
+
+/* steps_zhai_3:(carry[31],dt,parameters[66])->(carry_next[31]) */
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
+  const casadi_real **arg1=arg+3, *wr0, *wr2;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  w1 = arg[1] ? arg[1][0] : 0;
+  /* #2: @2 = input[2][0] */
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = step_zhai(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  /* #4: @0 = step_zhai(@3, @1, @2) */
+  arg1[0]=w3;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w0;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  /* #5: @3 = step_zhai(@0, @1, @2) */
+  arg1[0]=w0;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  /* #6: output[0][0] = @3 */
+  casadi_copy(w3, 31, res[0]);
+  return 0;
+}
+
+/* sample_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+421, *w01=w+452, *w02=w+462, w03, *w04=w+472, w06, *w08=w+482, *w09=w+492, w10, *w11=w+606;
+  casadi_real *w12=w+616, w13, *w14=w+626;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = @0[10:20] */
+  wr02 = wr00+10;
+  /* #3: @3 = input[1][0] */
+  w03 = arg[1] ? arg[1][0] : 0;
+  /* #4: @4 = (@2*@3) */
+  for (i=0, rr=w04, cr=wr02; i<10; ++i) (*rr++)  = ((*cr++)*w03);
+  /* #5: @1 = (@1+@4) */
+  for (i=0, rr=w01, cr=wr01, cs=w04; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #6: @4 = @0[:10] */
+  wr04 = wr00+0;
+  /* #7: @5 = @0[10:20] */
+  wr05 = wr00+10;
+  /* #8: @6 = @0[30] */
+  w06 = wr00[30];
+  /* #9: @6 = (@6*@3) */
+  w06 *= w03;
+  /* #10: @7 = input[2][0] */
+  wr07 = arg[2] ? arg[2] : casadi_zeros;
+  /* #11: {@8, @9} = acceleration_outputs(@4, @5, @6, @7) */
+  arg1[0]=wr04;
+  arg1[1]=wr05;
+  arg1[2]=(&w06);
+  arg1[3]=wr07;
+  res1[0]=w08;
+  res1[1]=w09;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
+  /* #12: @10 = sq(@3) */
+  w10 = casadi_sq( w03 );
+  /* #13: @11 = (@8*@10) */
+  for (i=0, rr=w11, cr=w08; i<10; ++i) (*rr++)  = ((*cr++)*w10);
+  /* #14: @1 = (@1+@11) */
+  for (i=0, rr=w01, cs=w11; i<10; ++i) (*rr++) += (*cs++);
+  /* #15: @10 = 0.5 */
+  w10 = 5.0000000000000000e-01;
+  /* #16: @11 = @0[20:30] */
+  wr11 = wr00+20;
+  /* #17: @12 = (@10*@11) */
+  for (i=0, rr=w12, cs=wr11; i<10; ++i) (*rr++)  = (w10*(*cs++));
+  /* #18: @10 = sq(@3) */
+  w10 = casadi_sq( w03 );
+  /* #19: @12 = (@12*@10) */
+  for (i=0, rr=w12; i<10; ++i) (*rr++) *= w10;
+  /* #20: @1 = (@1-@12) */
+  for (i=0, rr=w01, cs=w12; i<10; ++i) (*rr++) -= (*cs++);
+  /* #21: @10 = 1.5 */
+  w10 = 1.5000000000000000e+00;
+  /* #22: @12 = (@10*@8) */
+  for (i=0, rr=w12, cs=w08; i<10; ++i) (*rr++)  = (w10*(*cs++));
+  /* #23: @12 = (@12*@3) */
+  for (i=0, rr=w12; i<10; ++i) (*rr++) *= w03;
+  /* #24: @2 = (@2+@12) */
+  for (i=0, rr=w02, cr=wr02, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #25: @10 = 0.5 */
+  w10 = 5.0000000000000000e-01;
+  /* #26: @11 = (@10*@11) */
+  for (i=0, rr=w11, cs=wr11; i<10; ++i) (*rr++)  = (w10*(*cs++));
+  /* #27: @11 = (@11*@3) */
+  for (i=0, rr=w11; i<10; ++i) (*rr++) *= w03;
+  /* #28: @2 = (@2-@11) */
+  for (i=0, rr=w02, cs=w11; i<10; ++i) (*rr++) -= (*cs++);
+  /* #29: @10 = 1 */
+  w10 = 1.;
+  /* #30: @13 = @0[30] */
+  w13 = wr00[30];
+  /* #31: @10 = (@10+@13) */
+  w10 += w13;
+  /* #32: @0 = vertcat(@1, @2, @8, @10) */
+  rr=w00;
+  for (i=0, cs=w01; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w02; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w08; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w10;
+  /* #33: @14 = steps_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
+  /* #34: output[0][0] = @14 */
+  casadi_copy(w14, 31, res[0]);
+  /* #35: output[1][0] = @6 */
+  if (res[1]) res[1][0] = w06;
+  /* #36: output[1][1] = @4 */
+  if (res[1]) casadi_copy(wr04, 10, res[1]+1);
+  /* #37: output[1][2] = @5 */
+  if (res[1]) casadi_copy(wr05, 10, res[1]+11);
+  /* #38: output[1][3] = @9 */
+  if (res[1]) casadi_copy(w09, 114, res[1]+21);
+  return 0;
+}
+
+/* chunk_zhai_4:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
+static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+737, *w01=w+768, *w02=w+778, w03, *w04=w+788, w06, *w08=w+798, *w09=w+808, w10, *w11=w+922;
+  casadi_real *w12=w+932, w13, *w14=w+942, *w15=w+973, *w16=w+1108, *w17=w+1243, *w18=w+1378, *w19=w+1513, *w20=w+1648, *w21=w+1783, *w22=w+1918, *w23=w+2053;
+  casadi_real *w24=w+2188, *w25=w+2323, *w26=w+2458, *w27=w+2593, *w28=w+2728, *w29=w+2863, *w30=w+2998, *w31=w+3133, *w32=w+3268, *w33=w+3403, *w34=w+3538, *w35=w+3673;
+  casadi_real *w36=w+3808, *w37=w+3943, *w38=w+4078, *w39=w+4213, *w40=w+4348, *w41=w+4483, *w42=w+4618, *w43=w+4753, *w44=w+4888, *w45=w+5023, *w46=w+5158, *w47=w+5293;
+  casadi_real *w48=w+5428, *w49=w+5563, *w50=w+5698, *w51=w+5833, *w52=w+5968, *w53=w+6103, *w54=w+6238, *w55=w+6373, *w56=w+6508, *w57=w+6643, *w58=w+6778, *w59=w+6913;
+  casadi_real *w60=w+7048, *w61=w+7183, *w62=w+7318, *w63=w+7453;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = @0[10:20] */
+  wr02 = wr00+10;
+  /* #3: @3 = input[1][0] */
+  w03 = arg[1] ? arg[1][0] : 0;
+  /* #4: @4 = (@2*@3) */
+  for (i=0, rr=w04, cr=wr02; i<10; ++i) (*rr++)  = ((*cr++)*w03);
+  /* #5: @1 = (@1+@4) */
+  for (i=0, rr=w01, cr=wr01, cs=w04; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #6: @4 = @0[:10] */
+  wr04 = wr00+0;
+  /* #7: @5 = @0[10:20] */
+  wr05 = wr00+10;
+  /* #8: @6 = @0[30] */
+  w06 = wr00[30];
+  /* #9: @6 = (@6*@3) */
+  w06 *= w03;
+  /* #10: @7 = input[2][0] */
+  wr07 = arg[2] ? arg[2] : casadi_zeros;
+  /* #11: {@8, @9} = acceleration_outputs(@4, @5, @6, @7) */
+  arg1[0]=wr04;
+  arg1[1]=wr05;
+  arg1[2]=(&w06);
+  arg1[3]=wr07;
+  res1[0]=w08;
+  res1[1]=w09;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
+  /* #12: @10 = sq(@3) */
+  w10 = casadi_sq( w03 );
+  /* #13: @11 = (@8*@10) */
+  for (i=0, rr=w11, cr=w08; i<10; ++i) (*rr++)  = ((*cr++)*w10);
+  /* #14: @1 = (@1+@11) */
+  for (i=0, rr=w01, cs=w11; i<10; ++i) (*rr++) += (*cs++);
+  /* #15: @10 = 0.5 */
+  w10 = 5.0000000000000000e-01;
+  /* #16: @11 = @0[20:30] */
+  wr11 = wr00+20;
+  /* #17: @12 = (@10*@11) */
+  for (i=0, rr=w12, cs=wr11; i<10; ++i) (*rr++)  = (w10*(*cs++));
+  /* #18: @10 = sq(@3) */
+  w10 = casadi_sq( w03 );
+  /* #19: @12 = (@12*@10) */
+  for (i=0, rr=w12; i<10; ++i) (*rr++) *= w10;
+  /* #20: @1 = (@1-@12) */
+  for (i=0, rr=w01, cs=w12; i<10; ++i) (*rr++) -= (*cs++);
+  /* #21: @10 = 1.5 */
+  w10 = 1.5000000000000000e+00;
+  /* #22: @12 = (@10*@8) */
+  for (i=0, rr=w12, cs=w08; i<10; ++i) (*rr++)  = (w10*(*cs++));
+  /* #23: @12 = (@12*@3) */
+  for (i=0, rr=w12; i<10; ++i) (*rr++) *= w03;
+  /* #24: @2 = (@2+@12) */
+  for (i=0, rr=w02, cr=wr02, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #25: @10 = 0.5 */
+  w10 = 5.0000000000000000e-01;
+  /* #26: @11 = (@10*@11) */
+  for (i=0, rr=w11, cs=wr11; i<10; ++i) (*rr++)  = (w10*(*cs++));
+  /* #27: @11 = (@11*@3) */
+  for (i=0, rr=w11; i<10; ++i) (*rr++) *= w03;
+  /* #28: @2 = (@2-@11) */
+  for (i=0, rr=w02, cs=w11; i<10; ++i) (*rr++) -= (*cs++);
+  /* #29: @10 = 1 */
+  w10 = 1.;
+  /* #30: @13 = @0[30] */
+  w13 = wr00[30];
+  /* #31: @10 = (@10+@13) */
+  w10 += w13;
+  /* #32: @0 = vertcat(@1, @2, @8, @10) */
+  rr=w00;
+  for (i=0, cs=w01; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w02; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w08; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w10;
+  /* #33: @14 = steps_zhai_3(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
+  /* #34: {@0, @15} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w15;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #35: {@14, @16} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w16;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #36: {@0, @17} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w17;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #37: {@14, @18} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w18;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #38: {@0, @19} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w19;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #39: {@14, @20} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w20;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #40: {@0, @21} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w21;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #41: {@14, @22} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w22;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #42: {@0, @23} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w23;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #43: {@14, @24} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w24;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #44: {@0, @25} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w25;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #45: {@14, @26} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w26;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #46: {@0, @27} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w27;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #47: {@14, @28} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w28;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #48: {@0, @29} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w29;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #49: {@14, @30} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w30;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #50: {@0, @31} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w31;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #51: {@14, @32} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w32;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #52: {@0, @33} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w33;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #53: {@14, @34} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w34;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #54: {@0, @35} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w35;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #55: {@14, @36} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w36;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #56: {@0, @37} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w37;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #57: {@14, @38} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w38;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #58: {@0, @39} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w39;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #59: {@14, @40} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w40;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #60: {@0, @41} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w41;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #61: {@14, @42} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w42;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #62: {@0, @43} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w43;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #63: {@14, @44} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w44;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #64: {@0, @45} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w45;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #65: {@14, @46} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w46;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #66: {@0, @47} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w47;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #67: {@14, @48} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w48;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #68: {@0, @49} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w49;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #69: {@14, @50} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w50;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #70: {@0, @51} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w51;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #71: {@14, @52} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w52;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #72: {@0, @53} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w53;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #73: {@14, @54} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w54;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #74: {@0, @55} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w55;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #75: {@14, @56} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w56;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #76: {@0, @57} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w57;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #77: {@14, @58} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w58;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #78: {@0, @59} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w59;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #79: {@14, @60} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w60;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #80: {@0, @61} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w61;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #81: {@14, @62} = sample_zhai_4(@0, @3, @7) */
+  arg1[0]=w00;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w14;
+  res1[1]=w62;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #82: {@0, @63} = sample_zhai_4(@14, @3, @7) */
+  arg1[0]=w14;
+  arg1[1]=(&w03);
+  arg1[2]=wr07;
+  res1[0]=w00;
+  res1[1]=w63;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #83: output[0][0] = @0 */
+  casadi_copy(w00, 31, res[0]);
+  /* #84: output[1][0] = @6 */
+  if (res[1]) res[1][0] = w06;
+  /* #85: output[1][1] = @4 */
+  if (res[1]) casadi_copy(wr04, 10, res[1]+1);
+  /* #86: output[1][2] = @5 */
+  if (res[1]) casadi_copy(wr05, 10, res[1]+11);
+  /* #87: output[1][3] = @9 */
+  if (res[1]) casadi_copy(w09, 114, res[1]+21);
+  /* #88: output[1][4] = @15 */
+  if (res[1]) casadi_copy(w15, 135, res[1]+135);
+  /* #89: output[1][5] = @16 */
+  if (res[1]) casadi_copy(w16, 135, res[1]+270);
+  /* #90: output[1][6] = @17 */
+  if (res[1]) casadi_copy(w17, 135, res[1]+405);
+  /* #91: output[1][7] = @18 */
+  if (res[1]) casadi_copy(w18, 135, res[1]+540);
+  /* #92: output[1][8] = @19 */
+  if (res[1]) casadi_copy(w19, 135, res[1]+675);
+  /* #93: output[1][9] = @20 */
+  if (res[1]) casadi_copy(w20, 135, res[1]+810);
+  /* #94: output[1][10] = @21 */
+  if (res[1]) casadi_copy(w21, 135, res[1]+945);
+  /* #95: output[1][11] = @22 */
+  if (res[1]) casadi_copy(w22, 135, res[1]+1080);
+  /* #96: output[1][12] = @23 */
+  if (res[1]) casadi_copy(w23, 135, res[1]+1215);
+  /* #97: output[1][13] = @24 */
+  if (res[1]) casadi_copy(w24, 135, res[1]+1350);
+  /* #98: output[1][14] = @25 */
+  if (res[1]) casadi_copy(w25, 135, res[1]+1485);
+  /* #99: output[1][15] = @26 */
+  if (res[1]) casadi_copy(w26, 135, res[1]+1620);
+  /* #100: output[1][16] = @27 */
+  if (res[1]) casadi_copy(w27, 135, res[1]+1755);
+  /* #101: output[1][17] = @28 */
+  if (res[1]) casadi_copy(w28, 135, res[1]+1890);
+  /* #102: output[1][18] = @29 */
+  if (res[1]) casadi_copy(w29, 135, res[1]+2025);
+  /* #103: output[1][19] = @30 */
+  if (res[1]) casadi_copy(w30, 135, res[1]+2160);
+  /* #104: output[1][20] = @31 */
+  if (res[1]) casadi_copy(w31, 135, res[1]+2295);
+  /* #105: output[1][21] = @32 */
+  if (res[1]) casadi_copy(w32, 135, res[1]+2430);
+  /* #106: output[1][22] = @33 */
+  if (res[1]) casadi_copy(w33, 135, res[1]+2565);
+  /* #107: output[1][23] = @34 */
+  if (res[1]) casadi_copy(w34, 135, res[1]+2700);
+  /* #108: output[1][24] = @35 */
+  if (res[1]) casadi_copy(w35, 135, res[1]+2835);
+  /* #109: output[1][25] = @36 */
+  if (res[1]) casadi_copy(w36, 135, res[1]+2970);
+  /* #110: output[1][26] = @37 */
+  if (res[1]) casadi_copy(w37, 135, res[1]+3105);
+  /* #111: output[1][27] = @38 */
+  if (res[1]) casadi_copy(w38, 135, res[1]+3240);
+  /* #112: output[1][28] = @39 */
+  if (res[1]) casadi_copy(w39, 135, res[1]+3375);
+  /* #113: output[1][29] = @40 */
+  if (res[1]) casadi_copy(w40, 135, res[1]+3510);
+  /* #114: output[1][30] = @41 */
+  if (res[1]) casadi_copy(w41, 135, res[1]+3645);
+  /* #115: output[1][31] = @42 */
+  if (res[1]) casadi_copy(w42, 135, res[1]+3780);
+  /* #116: output[1][32] = @43 */
+  if (res[1]) casadi_copy(w43, 135, res[1]+3915);
+  /* #117: output[1][33] = @44 */
+  if (res[1]) casadi_copy(w44, 135, res[1]+4050);
+  /* #118: output[1][34] = @45 */
+  if (res[1]) casadi_copy(w45, 135, res[1]+4185);
+  /* #119: output[1][35] = @46 */
+  if (res[1]) casadi_copy(w46, 135, res[1]+4320);
+  /* #120: output[1][36] = @47 */
+  if (res[1]) casadi_copy(w47, 135, res[1]+4455);
+  /* #121: output[1][37] = @48 */
+  if (res[1]) casadi_copy(w48, 135, res[1]+4590);
+  /* #122: output[1][38] = @49 */
+  if (res[1]) casadi_copy(w49, 135, res[1]+4725);
+  /* #123: output[1][39] = @50 */
+  if (res[1]) casadi_copy(w50, 135, res[1]+4860);
+  /* #124: output[1][40] = @51 */
+  if (res[1]) casadi_copy(w51, 135, res[1]+4995);
+  /* #125: output[1][41] = @52 */
+  if (res[1]) casadi_copy(w52, 135, res[1]+5130);
+  /* #126: output[1][42] = @53 */
+  if (res[1]) casadi_copy(w53, 135, res[1]+5265);
+  /* #127: output[1][43] = @54 */
+  if (res[1]) casadi_copy(w54, 135, res[1]+5400);
+  /* #128: output[1][44] = @55 */
+  if (res[1]) casadi_copy(w55, 135, res[1]+5535);
+  /* #129: output[1][45] = @56 */
+  if (res[1]) casadi_copy(w56, 135, res[1]+5670);
+  /* #130: output[1][46] = @57 */
+  if (res[1]) casadi_copy(w57, 135, res[1]+5805);
+  /* #131: output[1][47] = @58 */
+  if (res[1]) casadi_copy(w58, 135, res[1]+5940);
+  /* #132: output[1][48] = @59 */
+  if (res[1]) casadi_copy(w59, 135, res[1]+6075);
+  /* #133: output[1][49] = @60 */
+  if (res[1]) casadi_copy(w60, 135, res[1]+6210);
+  /* #134: output[1][50] = @61 */
+  if (res[1]) casadi_copy(w61, 135, res[1]+6345);
+  /* #135: output[1][51] = @62 */
+  if (res[1]) casadi_copy(w62, 135, res[1]+6480);
+  /* #136: output[1][52] = @63 */
+  if (res[1]) casadi_copy(w63, 135, res[1]+6615);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f21(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_4_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void chunk_zhai_4_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_zhai_4_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_zhai_4_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_zhai_4_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_zhai_4_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real chunk_zhai_4_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_zhai_4_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "carry";
+    case 1: return "dt";
+    case 2: return "parameters";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_zhai_4_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "carry_end";
+    case 1: return "samples";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_4_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
+    case 2: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_4_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s6;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_4_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16;
+  if (sz_res) *sz_res = 7;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 7588;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_zhai_4_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 7*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 7588*sizeof(casadi_real);
+  return 0;
+}
+
+/* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -9514,7 +11034,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -9540,14 +11060,14 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* sample_zhai_5:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+550, *w01=w+581, *w02=w+591, w03, *w04=w+601, w06, *w08=w+611, *w09=w+621, w10, *w11=w+735;
   casadi_real *w12=w+745, w13, *w14=w+755;
@@ -9633,7 +11153,7 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][0] = @14 */
   casadi_copy(w14, 31, res[0]);
   /* #35: output[1][0] = @6 */
@@ -9648,7 +11168,7 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_5:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+866, *w01=w+897, *w02=w+907, w03, *w04=w+917, w06, *w08=w+927, *w09=w+937, w10, *w11=w+1051;
   casadi_real *w12=w+1061, w13, *w14=w+1071, *w15=w+1102, *w16=w+1237, *w17=w+1372, *w18=w+1507, *w19=w+1642, *w20=w+1777, *w21=w+1912, *w22=w+2047, *w23=w+2182;
@@ -9738,350 +11258,350 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #34: {@0, @15} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w15;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@14, @16} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w16;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@0, @17} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@14, @18} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w18;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@0, @19} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@14, @20} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w20;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@0, @21} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@14, @22} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w22;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@0, @23} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@14, @24} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w24;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@0, @25} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@14, @26} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w26;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@0, @27} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@14, @28} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w28;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@0, @29} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@14, @30} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w30;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@0, @31} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@14, @32} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w32;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@0, @33} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@14, @34} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w34;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@0, @35} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@14, @36} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w36;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@0, @37} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@14, @38} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w38;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@0, @39} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@14, @40} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w40;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@0, @41} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@14, @42} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w42;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@0, @43} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@14, @44} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w44;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @45} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@14, @46} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w46;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @47} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@14, @48} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w48;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @49} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@14, @50} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w50;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @51} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@14, @52} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w52;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @53} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@14, @54} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w54;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @55} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@14, @56} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w56;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @57} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@14, @58} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w58;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @59} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@14, @60} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w60;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @61} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@14, @62} = sample_zhai_5(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w62;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @63} = sample_zhai_5(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
   /* #83: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #84: output[1][0] = @6 */
@@ -10194,7 +11714,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
+  return casadi_f24(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_5_checkout(void) {
@@ -10271,7 +11791,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_5_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -10298,7 +11818,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -10324,14 +11844,14 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f30(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_9:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+550, w1, *w3=w+581;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -10357,13 +11877,13 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f30(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = step_zhai(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
@@ -10376,7 +11896,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_zhai_10:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+679, *w01=w+710, *w02=w+720, w03, *w04=w+730, w06, *w08=w+740, *w09=w+750, w10, *w11=w+864;
   casadi_real *w12=w+874, w13, *w14=w+884;
@@ -10462,7 +11982,7 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][0] = @14 */
   casadi_copy(w14, 31, res[0]);
   /* #35: output[1][0] = @6 */
@@ -10477,7 +11997,7 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_10:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+995, *w01=w+1026, *w02=w+1036, w03, *w04=w+1046, w06, *w08=w+1056, *w09=w+1066, w10, *w11=w+1180;
   casadi_real *w12=w+1190, w13, *w14=w+1200, *w15=w+1231, *w16=w+1366, *w17=w+1501, *w18=w+1636, *w19=w+1771, *w20=w+1906, *w21=w+2041, *w22=w+2176, *w23=w+2311;
@@ -10567,350 +12087,350 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
   /* #34: {@0, @15} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w15;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@14, @16} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w16;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@0, @17} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@14, @18} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w18;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@0, @19} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@14, @20} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w20;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@0, @21} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@14, @22} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w22;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@0, @23} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@14, @24} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w24;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@0, @25} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@14, @26} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w26;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@0, @27} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@14, @28} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w28;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@0, @29} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@14, @30} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w30;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@0, @31} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@14, @32} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w32;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@0, @33} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@14, @34} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w34;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@0, @35} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@14, @36} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w36;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@0, @37} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@14, @38} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w38;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@0, @39} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@14, @40} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w40;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@0, @41} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@14, @42} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w42;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@0, @43} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@14, @44} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w44;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @45} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@14, @46} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w46;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @47} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@14, @48} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w48;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @49} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@14, @50} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w50;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @51} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@14, @52} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w52;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @53} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@14, @54} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w54;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @55} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@14, @56} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w56;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @57} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@14, @58} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w58;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @59} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@14, @60} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w60;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @61} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@14, @62} = sample_zhai_10(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w62;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @63} = sample_zhai_10(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #83: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #84: output[1][0] = @6 */
@@ -11023,7 +12543,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f22(arg, res, iw, w, mem);
+  return casadi_f28(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_10_checkout(void) {
@@ -11100,7 +12620,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_10_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -11127,7 +12647,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -11153,14 +12673,14 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+550, w1, *w3=w+581;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -11186,20 +12706,20 @@ static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f30(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_19:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+679, w1, *w3=w+710;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -11225,25 +12745,25 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f30(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f37(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_2(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = step_zhai(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
@@ -11256,7 +12776,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_zhai_20:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+808, *w01=w+839, *w02=w+849, w03, *w04=w+859, w06, *w08=w+869, *w09=w+879, w10, *w11=w+993;
   casadi_real *w12=w+1003, w13, *w14=w+1013;
@@ -11342,7 +12862,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f34(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][0] = @14 */
   casadi_copy(w14, 31, res[0]);
   /* #35: output[1][0] = @6 */
@@ -11357,7 +12877,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_20:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1124, *w01=w+1155, *w02=w+1165, w03, *w04=w+1175, w06, *w08=w+1185, *w09=w+1195, w10, *w11=w+1309;
   casadi_real *w12=w+1319, w13, *w14=w+1329, *w15=w+1360, *w16=w+1495, *w17=w+1630, *w18=w+1765, *w19=w+1900, *w20=w+2035, *w21=w+2170, *w22=w+2305, *w23=w+2440;
@@ -11447,350 +12967,350 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f34(arg1, res1, iw, w, 0)) return 1;
   /* #34: {@0, @15} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w15;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@14, @16} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w16;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@0, @17} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@14, @18} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w18;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@0, @19} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@14, @20} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w20;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@0, @21} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@14, @22} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w22;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@0, @23} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@14, @24} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w24;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@0, @25} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@14, @26} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w26;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@0, @27} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@14, @28} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w28;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@0, @29} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@14, @30} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w30;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@0, @31} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@14, @32} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w32;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@0, @33} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@14, @34} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w34;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@0, @35} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@14, @36} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w36;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@0, @37} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@14, @38} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w38;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@0, @39} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@14, @40} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w40;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@0, @41} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@14, @42} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w42;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@0, @43} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@14, @44} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w44;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @45} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@14, @46} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w46;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @47} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@14, @48} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w48;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @49} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@14, @50} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w50;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @51} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@14, @52} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w52;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @53} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@14, @54} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w54;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @55} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@14, @56} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w56;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @57} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@14, @58} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w58;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @59} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@14, @60} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w60;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @61} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@14, @62} = sample_zhai_20(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w62;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @63} = sample_zhai_20(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
   /* #83: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #84: output[1][0] = @6 */
@@ -11903,7 +13423,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
+  return casadi_f33(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_20_checkout(void) {
@@ -11980,7 +13500,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_20_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -12007,7 +13527,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -12033,14 +13553,14 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+550, w1, *w3=w+581;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -12066,20 +13586,20 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+679, w1, *w3=w+710;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -12105,26 +13625,26 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f37(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_49:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+808, w1, *w3=w+839;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -12150,31 +13670,31 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f37(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_16(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = step_zhai(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
@@ -12187,7 +13707,7 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_zhai_50:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+937, *w01=w+968, *w02=w+978, w03, *w04=w+988, w06, *w08=w+998, *w09=w+1008, w10, *w11=w+1122;
   casadi_real *w12=w+1132, w13, *w14=w+1142;
@@ -12273,7 +13793,7 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f34(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][0] = @14 */
   casadi_copy(w14, 31, res[0]);
   /* #35: output[1][0] = @6 */
@@ -12288,7 +13808,7 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_50:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1253, *w01=w+1284, *w02=w+1294, w03, *w04=w+1304, w06, *w08=w+1314, *w09=w+1324, w10, *w11=w+1438;
   casadi_real *w12=w+1448, w13, *w14=w+1458, *w15=w+1489, *w16=w+1624, *w17=w+1759, *w18=w+1894, *w19=w+2029, *w20=w+2164, *w21=w+2299, *w22=w+2434, *w23=w+2569;
@@ -12378,350 +13898,350 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f34(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
   /* #34: {@0, @15} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w15;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@14, @16} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w16;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@0, @17} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@14, @18} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w18;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@0, @19} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@14, @20} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w20;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@0, @21} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@14, @22} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w22;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@0, @23} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@14, @24} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w24;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@0, @25} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@14, @26} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w26;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@0, @27} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@14, @28} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w28;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@0, @29} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@14, @30} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w30;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@0, @31} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@14, @32} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w32;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@0, @33} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@14, @34} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w34;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@0, @35} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@14, @36} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w36;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@0, @37} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@14, @38} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w38;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@0, @39} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@14, @40} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w40;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@0, @41} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@14, @42} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w42;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@0, @43} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@14, @44} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w44;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @45} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@14, @46} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w46;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @47} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@14, @48} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w48;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @49} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@14, @50} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w50;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @51} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@14, @52} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w52;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @53} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@14, @54} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w54;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @55} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@14, @56} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w56;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @57} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@14, @58} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w58;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @59} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@14, @60} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w60;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @61} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@14, @62} = sample_zhai_50(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w62;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @63} = sample_zhai_50(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
   /* #83: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #84: output[1][0] = @6 */
@@ -12834,7 +14354,7 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f33(arg, res, iw, w, mem);
+  return casadi_f39(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_50_checkout(void) {
@@ -12911,7 +14431,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_50_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -12938,7 +14458,7 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -12964,14 +14484,14 @@ static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+550, w1, *w3=w+581;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -12997,20 +14517,20 @@ static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f49(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+679, w1, *w3=w+710;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -13036,26 +14556,26 @@ static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f49(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_32:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+808, w1, *w3=w+839;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -13081,32 +14601,32 @@ static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f49(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_99:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+937, w1, *w3=w+968;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -13132,43 +14652,43 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f49(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f45(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f46(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_zhai_32(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f46(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
   /* #11: @3 = steps_zhai_2(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
   /* #12: @0 = step_zhai(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
@@ -13181,7 +14701,7 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_zhai_100:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1066, *w01=w+1097, *w02=w+1107, w03, *w04=w+1117, w06, *w08=w+1127, *w09=w+1137, w10, *w11=w+1251;
   casadi_real *w12=w+1261, w13, *w14=w+1271;
@@ -13267,7 +14787,7 @@ static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][0] = @14 */
   casadi_copy(w14, 31, res[0]);
   /* #35: output[1][0] = @6 */
@@ -13282,7 +14802,7 @@ static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_100:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1382, *w01=w+1413, *w02=w+1423, w03, *w04=w+1433, w06, *w08=w+1443, *w09=w+1453, w10, *w11=w+1567;
   casadi_real *w12=w+1577, w13, *w14=w+1587, *w15=w+1618, *w16=w+1753, *w17=w+1888, *w18=w+2023, *w19=w+2158, *w20=w+2293, *w21=w+2428, *w22=w+2563, *w23=w+2698;
@@ -13372,350 +14892,350 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
   /* #34: {@0, @15} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w15;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@14, @16} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w16;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@0, @17} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@14, @18} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w18;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@0, @19} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@14, @20} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w20;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@0, @21} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@14, @22} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w22;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@0, @23} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@14, @24} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w24;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@0, @25} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@14, @26} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w26;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@0, @27} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@14, @28} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w28;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@0, @29} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@14, @30} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w30;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@0, @31} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@14, @32} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w32;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@0, @33} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@14, @34} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w34;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@0, @35} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@14, @36} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w36;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@0, @37} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@14, @38} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w38;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@0, @39} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@14, @40} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w40;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@0, @41} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@14, @42} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w42;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@0, @43} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@14, @44} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w44;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @45} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@14, @46} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w46;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @47} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@14, @48} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w48;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @49} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@14, @50} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w50;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @51} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@14, @52} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w52;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @53} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@14, @54} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w54;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @55} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@14, @56} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w56;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @57} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@14, @58} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w58;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @59} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@14, @60} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w60;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @61} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@14, @62} = sample_zhai_100(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w62;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @63} = sample_zhai_100(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
   /* #83: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #84: output[1][0] = @6 */
@@ -13828,7 +15348,7 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f40(arg, res, iw, w, mem);
+  return casadi_f46(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_100_checkout(void) {
@@ -13905,7 +15425,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_100_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -13932,7 +15452,7 @@ static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -13958,14 +15478,14 @@ static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+550, w1, *w3=w+581;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -13991,20 +15511,20 @@ static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f57(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+679, w1, *w3=w+710;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -14030,26 +15550,26 @@ static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f57(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f58(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_32:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+808, w1, *w3=w+839;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -14075,32 +15595,32 @@ static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f57(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f58(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_64:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+937, w1, *w3=w+968;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -14126,38 +15646,38 @@ static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f57(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f58(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f54(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
   /* #10: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_199:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1066, w1, *w3=w+1097;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -14183,55 +15703,55 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f57(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f58(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f53(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f54(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_zhai_64(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f61(arg1, res1, iw, w, 0)) return 1;
   /* #11: @3 = steps_zhai_64(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f61(arg1, res1, iw, w, 0)) return 1;
   /* #12: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f57(arg1, res1, iw, w, 0)) return 1;
   /* #13: @3 = steps_zhai_2(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f50(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
   /* #14: @0 = step_zhai(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
@@ -14244,7 +15764,7 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_zhai_200:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1195, *w01=w+1226, *w02=w+1236, w03, *w04=w+1246, w06, *w08=w+1256, *w09=w+1266, w10, *w11=w+1380;
   casadi_real *w12=w+1390, w13, *w14=w+1400;
@@ -14330,7 +15850,7 @@ static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f49(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][0] = @14 */
   casadi_copy(w14, 31, res[0]);
   /* #35: output[1][0] = @6 */
@@ -14345,7 +15865,7 @@ static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_200:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1511, *w01=w+1542, *w02=w+1552, w03, *w04=w+1562, w06, *w08=w+1572, *w09=w+1582, w10, *w11=w+1696;
   casadi_real *w12=w+1706, w13, *w14=w+1716, *w15=w+1747, *w16=w+1882, *w17=w+2017, *w18=w+2152, *w19=w+2287, *w20=w+2422, *w21=w+2557, *w22=w+2692, *w23=w+2827;
@@ -14435,350 +15955,350 @@ static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f49(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
   /* #34: {@0, @15} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w15;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@14, @16} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w16;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@0, @17} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@14, @18} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w18;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@0, @19} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@14, @20} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w20;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@0, @21} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@14, @22} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w22;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@0, @23} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@14, @24} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w24;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@0, @25} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@14, @26} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w26;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@0, @27} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@14, @28} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w28;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@0, @29} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@14, @30} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w30;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@0, @31} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@14, @32} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w32;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@0, @33} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@14, @34} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w34;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@0, @35} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@14, @36} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w36;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@0, @37} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@14, @38} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w38;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@0, @39} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@14, @40} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w40;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@0, @41} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@14, @42} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w42;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@0, @43} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@14, @44} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w44;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @45} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@14, @46} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w46;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @47} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@14, @48} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w48;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @49} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@14, @50} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w50;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @51} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@14, @52} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w52;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @53} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@14, @54} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w54;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @55} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@14, @56} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w56;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @57} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@14, @58} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w58;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @59} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@14, @60} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w60;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @61} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@14, @62} = sample_zhai_200(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w62;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @63} = sample_zhai_200(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
   /* #83: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #84: output[1][0] = @6 */
@@ -14891,7 +16411,7 @@ static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_200(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f48(arg, res, iw, w, mem);
+  return casadi_f54(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_200_checkout(void) {
@@ -14968,7 +16488,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_200_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* steps_zhai_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+292, w1, *w3=w+323;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -14995,7 +16515,7 @@ static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_zhai_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+421, w1, *w3=w+452;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -15021,14 +16541,14 @@ static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+550, w1, *w3=w+581;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -15054,20 +16574,20 @@ static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+679, w1, *w3=w+710;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -15093,26 +16613,26 @@ static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f61(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_32:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+808, w1, *w3=w+839;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -15138,32 +16658,32 @@ static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f61(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_64:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+937, w1, *w3=w+968;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -15189,38 +16709,38 @@ static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f61(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f69(arg1, res1, iw, w, 0)) return 1;
   /* #10: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_128:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1066, w1, *w3=w+1097;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -15246,44 +16766,44 @@ static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f61(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f69(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_zhai_64(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
   /* #11: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_zhai_499:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1195, w1, *w3=w+1226;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -15309,73 +16829,73 @@ static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_zhai_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_zhai_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f61(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_zhai_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_zhai_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f69(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_zhai_64(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
   /* #11: @3 = steps_zhai_128(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
   /* #12: @0 = steps_zhai_128(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
   /* #13: @3 = steps_zhai_64(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
   /* #14: @0 = steps_zhai_32(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f69(arg1, res1, iw, w, 0)) return 1;
   /* #15: @3 = steps_zhai_16(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f62(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
   /* #16: @0 = steps_zhai_2(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f65(arg1, res1, iw, w, 0)) return 1;
   /* #17: @3 = step_zhai(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
@@ -15388,7 +16908,7 @@ static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_zhai_500:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1324, *w01=w+1355, *w02=w+1365, w03, *w04=w+1375, w06, *w08=w+1385, *w09=w+1395, w10, *w11=w+1509;
   casadi_real *w12=w+1519, w13, *w14=w+1529;
@@ -15474,7 +16994,7 @@ static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f58(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
   /* #34: output[0][0] = @14 */
   casadi_copy(w14, 31, res[0]);
   /* #35: output[1][0] = @6 */
@@ -15489,7 +17009,7 @@ static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_zhai_500:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1640, *w01=w+1671, *w02=w+1681, w03, *w04=w+1691, w06, *w08=w+1701, *w09=w+1711, w10, *w11=w+1825;
   casadi_real *w12=w+1835, w13, *w14=w+1845, *w15=w+1876, *w16=w+2011, *w17=w+2146, *w18=w+2281, *w19=w+2416, *w20=w+2551, *w21=w+2686, *w22=w+2821, *w23=w+2956;
@@ -15579,350 +17099,350 @@ static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
-  if (casadi_f58(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
   /* #34: {@0, @15} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w15;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #35: {@14, @16} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w16;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #36: {@0, @17} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w17;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #37: {@14, @18} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w18;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #38: {@0, @19} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w19;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #39: {@14, @20} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w20;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #40: {@0, @21} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #41: {@14, @22} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w22;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #42: {@0, @23} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #43: {@14, @24} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w24;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #44: {@0, @25} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #45: {@14, @26} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w26;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #46: {@0, @27} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #47: {@14, @28} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w28;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #48: {@0, @29} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #49: {@14, @30} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w30;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #50: {@0, @31} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #51: {@14, @32} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w32;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #52: {@0, @33} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #53: {@14, @34} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w34;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #54: {@0, @35} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #55: {@14, @36} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w36;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #56: {@0, @37} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #57: {@14, @38} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w38;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #58: {@0, @39} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #59: {@14, @40} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w40;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #60: {@0, @41} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #61: {@14, @42} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w42;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #62: {@0, @43} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #63: {@14, @44} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w44;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @45} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@14, @46} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w46;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @47} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@14, @48} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w48;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @49} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@14, @50} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w50;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @51} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@14, @52} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w52;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @53} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@14, @54} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w54;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @55} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@14, @56} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w56;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @57} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@14, @58} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w58;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @59} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@14, @60} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w60;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @61} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@14, @62} = sample_zhai_500(@0, @3, @7) */
   arg1[0]=w00;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w14;
   res1[1]=w62;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @63} = sample_zhai_500(@14, @3, @7) */
   arg1[0]=w14;
   arg1[1]=(&w03);
   arg1[2]=wr07;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f66(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
   /* #83: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #84: output[1][0] = @6 */
@@ -16035,7 +17555,7 @@ static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_500(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f57(arg, res, iw, w, mem);
+  return casadi_f63(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_500_checkout(void) {
@@ -16112,7 +17632,7 @@ CASADI_SYMBOL_EXPORT int chunk_zhai_500_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* sample_rk4_1:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w01=w+182, w02, w03, *w04=w+192, w05, w08, *w10=w+202, *w11=w+212, *w12=w+326, *w13=w+336;
   casadi_real w14, *w15=w+346, w16, w17, *w18=w+356, *w19=w+366;
@@ -16282,7 +17802,7 @@ static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_rk4_1:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+500, *w01=w+531, w02, w03, *w04=w+541, w05, w08, *w10=w+551, *w11=w+561, *w12=w+675;
   casadi_real *w13=w+685, w14, *w15=w+695, w16, w17, *w18=w+705, *w19=w+715, *w20=w+725, *w21=w+756, *w22=w+891, *w23=w+1026, *w24=w+1161;
@@ -16448,343 +17968,343 @@ static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w21;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @22} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w22;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@20, @23} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w23;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @24} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w24;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@20, @25} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w25;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @26} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w26;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@20, @27} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w27;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @28} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w28;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@20, @29} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w29;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @30} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w30;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@20, @31} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w31;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @32} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w32;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@20, @33} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w33;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @34} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w34;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@20, @35} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w35;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @36} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w36;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@20, @37} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w37;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @38} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w38;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@20, @39} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w39;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @40} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w40;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@20, @41} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w41;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@0, @42} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w42;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@20, @43} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w43;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@0, @44} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w44;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@20, @45} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w45;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@0, @46} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w46;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@20, @47} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w47;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@0, @48} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w48;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@20, @49} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w49;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@0, @50} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w50;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@20, @51} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w51;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@0, @52} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w52;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@20, @53} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w53;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@0, @54} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w54;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@20, @55} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w55;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@0, @56} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w56;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@20, @57} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w57;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@0, @58} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w58;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@20, @59} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w59;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@0, @60} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w60;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@20, @61} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w61;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@0, @62} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w62;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@20, @63} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w63;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@0, @64} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w64;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@20, @65} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w65;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@0, @66} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w66;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@20, @67} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w67;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@0, @68} = sample_rk4_1(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w68;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@20, @69} = sample_rk4_1(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w69;
-  if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
   /* #112: output[0][0] = @20 */
   casadi_copy(w20, 31, res[0]);
   /* #113: output[1][0] = @8 */
@@ -16897,7 +18417,7 @@ static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f67(arg, res, iw, w, mem);
+  return casadi_f73(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_1_checkout(void) {
@@ -16974,7 +18494,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_1_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* sample_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+326, *w01=w+357, w02, w03, *w04=w+367, w05, w08, *w10=w+377, *w11=w+387, *w12=w+501;
   casadi_real *w13=w+511, w14, *w15=w+521, w16, w17, *w18=w+531, *w19=w+541, *w20=w+551;
@@ -17150,7 +18670,7 @@ static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_rk4_2:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+675, *w01=w+706, w02, w03, *w04=w+716, w05, w08, *w10=w+726, *w11=w+736, *w12=w+850;
   casadi_real *w13=w+860, w14, *w15=w+870, w16, w17, *w18=w+880, *w19=w+890, *w20=w+900, *w21=w+931, *w22=w+1066, *w23=w+1201, *w24=w+1336;
@@ -17322,343 +18842,343 @@ static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@20, @22} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w22;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @23} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@20, @24} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w24;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @25} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@20, @26} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w26;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @27} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@20, @28} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w28;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @29} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@20, @30} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w30;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @31} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@20, @32} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w32;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @33} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@20, @34} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w34;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @35} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@20, @36} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w36;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @37} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@20, @38} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w38;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @39} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@20, @40} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w40;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@0, @41} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@20, @42} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w42;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@0, @43} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@20, @44} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w44;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@0, @45} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@20, @46} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w46;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@0, @47} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@20, @48} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w48;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@0, @49} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@20, @50} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w50;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@0, @51} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@20, @52} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w52;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@0, @53} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@20, @54} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w54;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@0, @55} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@20, @56} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w56;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@0, @57} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@20, @58} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w58;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@0, @59} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@20, @60} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w60;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@0, @61} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@20, @62} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w62;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@0, @63} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@20, @64} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w64;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@0, @65} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@20, @66} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w66;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@0, @67} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@20, @68} = sample_rk4_2(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w68;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@0, @69} = sample_rk4_2(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f70(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
   /* #113: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #114: output[1][0] = @8 */
@@ -17771,7 +19291,7 @@ static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f69(arg, res, iw, w, mem);
+  return casadi_f75(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_2_checkout(void) {
@@ -17848,7 +19368,1815 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_2_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
+  const casadi_real **arg1=arg+3, *wr0, *wr2;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  w1 = arg[1] ? arg[1][0] : 0;
+  /* #2: @2 = input[2][0] */
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = step_rk4(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #4: @0 = step_rk4(@3, @1, @2) */
+  arg1[0]=w3;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w0;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #5: output[0][0] = @0 */
+  casadi_copy(w0, 31, res[0]);
+  return 0;
+}
+
+/* sample_rk4_3:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
+static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+455, *w01=w+486, w02, w03, *w04=w+496, w05, w08, *w10=w+506, *w11=w+516, *w12=w+630;
+  casadi_real *w13=w+640, w14, *w15=w+650, w16, w17, *w18=w+660, *w19=w+670, *w20=w+680;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = input[1][0] */
+  w02 = arg[1] ? arg[1][0] : 0;
+  /* #3: @3 = 6 */
+  w03 = 6.;
+  /* #4: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #5: @4 = @0[10:20] */
+  wr04 = wr00+10;
+  /* #6: @5 = 2 */
+  w05 = 2.;
+  /* #7: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #8: @6 = @0[:10] */
+  wr06 = wr00+0;
+  /* #9: @7 = @0[10:20] */
+  wr07 = wr00+10;
+  /* #10: @8 = @0[30] */
+  w08 = wr00[30];
+  /* #11: @8 = (@8*@2) */
+  w08 *= w02;
+  /* #12: @9 = input[2][0] */
+  wr09 = arg[2] ? arg[2] : casadi_zeros;
+  /* #13: {@10, @11} = acceleration_outputs(@6, @7, @8, @9) */
+  arg1[0]=wr06;
+  arg1[1]=wr07;
+  arg1[2]=(&w08);
+  arg1[3]=wr09;
+  res1[0]=w10;
+  res1[1]=w11;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
+  /* #14: @12 = (@5*@10) */
+  for (i=0, rr=w12, cs=w10; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #15: @12 = (@4+@12) */
+  for (i=0, rr=w12, cr=wr04, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #16: @13 = (2.*@12) */
+  for (i=0, rr=w13, cs=w12; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #17: @13 = (@4+@13) */
+  for (i=0, rr=w13, cr=wr04, cs=w13; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #18: @5 = 2 */
+  w05 = 2.;
+  /* #19: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #20: @14 = 2 */
+  w14 = 2.;
+  /* #21: @14 = (@2/@14) */
+  w14  = (w02/w14);
+  /* #22: @15 = (@14*@4) */
+  for (i=0, rr=w15, cs=wr04; i<10; ++i) (*rr++)  = (w14*(*cs++));
+  /* #23: @15 = (@1+@15) */
+  for (i=0, rr=w15, cr=wr01, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #24: @14 = @0[30] */
+  w14 = wr00[30];
+  /* #25: @16 = (@14*@2) */
+  w16  = (w14*w02);
+  /* #26: @17 = 2 */
+  w17 = 2.;
+  /* #27: @17 = (@2/@17) */
+  w17  = (w02/w17);
+  /* #28: @17 = (@16+@17) */
+  w17  = (w16+w17);
+  /* #29: @18 = acceleration(@15, @12, @17, @9) */
+  arg1[0]=w15;
+  arg1[1]=w12;
+  arg1[2]=(&w17);
+  arg1[3]=wr09;
+  res1[0]=w18;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  /* #30: @15 = (@5*@18) */
+  for (i=0, rr=w15, cs=w18; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #31: @15 = (@4+@15) */
+  for (i=0, rr=w15, cr=wr04, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #32: @19 = (2.*@15) */
+  for (i=0, rr=w19, cs=w15; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #33: @13 = (@13+@19) */
+  for (i=0, rr=w13, cs=w19; i<10; ++i) (*rr++) += (*cs++);
+  /* #34: @5 = 2 */
+  w05 = 2.;
+  /* #35: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #36: @12 = (@5*@12) */
+  for (i=0, rr=w12, cs=w12; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #37: @12 = (@1+@12) */
+  for (i=0, rr=w12, cr=wr01, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #38: @5 = 2 */
+  w05 = 2.;
+  /* #39: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #40: @5 = (@16+@5) */
+  w05  = (w16+w05);
+  /* #41: @19 = acceleration(@12, @15, @5, @9) */
+  arg1[0]=w12;
+  arg1[1]=w15;
+  arg1[2]=(&w05);
+  arg1[3]=wr09;
+  res1[0]=w19;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  /* #42: @12 = (@2*@19) */
+  for (i=0, rr=w12, cs=w19; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #43: @12 = (@4+@12) */
+  for (i=0, rr=w12, cr=wr04, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #44: @13 = (@13+@12) */
+  for (i=0, rr=w13, cs=w12; i<10; ++i) (*rr++) += (*cs++);
+  /* #45: @13 = (@3*@13) */
+  for (i=0, rr=w13, cs=w13; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #46: @13 = (@1+@13) */
+  for (i=0, rr=w13, cr=wr01, cs=w13; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #47: @3 = 6 */
+  w03 = 6.;
+  /* #48: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #49: @18 = (2.*@18) */
+  for (i=0, rr=w18, cs=w18; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #50: @18 = (@10+@18) */
+  for (i=0, rr=w18, cr=w10, cs=w18; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #51: @19 = (2.*@19) */
+  for (i=0, rr=w19, cs=w19; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #52: @18 = (@18+@19) */
+  for (i=0, rr=w18, cs=w19; i<10; ++i) (*rr++) += (*cs++);
+  /* #53: @15 = (@2*@15) */
+  for (i=0, rr=w15, cs=w15; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #54: @1 = (@1+@15) */
+  for (i=0, rr=w01, cr=wr01, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #55: @16 = (@16+@2) */
+  w16 += w02;
+  /* #56: @15 = acceleration(@1, @12, @16, @9) */
+  arg1[0]=w01;
+  arg1[1]=w12;
+  arg1[2]=(&w16);
+  arg1[3]=wr09;
+  res1[0]=w15;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  /* #57: @18 = (@18+@15) */
+  for (i=0, rr=w18, cs=w15; i<10; ++i) (*rr++) += (*cs++);
+  /* #58: @18 = (@3*@18) */
+  for (i=0, rr=w18, cs=w18; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #59: @4 = (@4+@18) */
+  for (i=0, rr=w04, cr=wr04, cs=w18; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #60: @3 = 1 */
+  w03 = 1.;
+  /* #61: @3 = (@3+@14) */
+  w03 += w14;
+  /* #62: @0 = vertcat(@13, @4, @10, @3) */
+  rr=w00;
+  for (i=0, cs=w13; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w04; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w10; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w03;
+  /* #63: @20 = steps_rk4_2(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  if (casadi_f78(arg1, res1, iw, w, 0)) return 1;
+  /* #64: output[0][0] = @20 */
+  casadi_copy(w20, 31, res[0]);
+  /* #65: output[1][0] = @8 */
+  if (res[1]) res[1][0] = w08;
+  /* #66: output[1][1] = @6 */
+  if (res[1]) casadi_copy(wr06, 10, res[1]+1);
+  /* #67: output[1][2] = @7 */
+  if (res[1]) casadi_copy(wr07, 10, res[1]+11);
+  /* #68: output[1][3] = @11 */
+  if (res[1]) casadi_copy(w11, 114, res[1]+21);
+  return 0;
+}
+
+/* chunk_rk4_3:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
+static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+804, *w01=w+835, w02, w03, *w04=w+845, w05, w08, *w10=w+855, *w11=w+865, *w12=w+979;
+  casadi_real *w13=w+989, w14, *w15=w+999, w16, w17, *w18=w+1009, *w19=w+1019, *w20=w+1029, *w21=w+1060, *w22=w+1195, *w23=w+1330, *w24=w+1465;
+  casadi_real *w25=w+1600, *w26=w+1735, *w27=w+1870, *w28=w+2005, *w29=w+2140, *w30=w+2275, *w31=w+2410, *w32=w+2545, *w33=w+2680, *w34=w+2815, *w35=w+2950, *w36=w+3085;
+  casadi_real *w37=w+3220, *w38=w+3355, *w39=w+3490, *w40=w+3625, *w41=w+3760, *w42=w+3895, *w43=w+4030, *w44=w+4165, *w45=w+4300, *w46=w+4435, *w47=w+4570, *w48=w+4705;
+  casadi_real *w49=w+4840, *w50=w+4975, *w51=w+5110, *w52=w+5245, *w53=w+5380, *w54=w+5515, *w55=w+5650, *w56=w+5785, *w57=w+5920, *w58=w+6055, *w59=w+6190, *w60=w+6325;
+  casadi_real *w61=w+6460, *w62=w+6595, *w63=w+6730, *w64=w+6865, *w65=w+7000, *w66=w+7135, *w67=w+7270, *w68=w+7405, *w69=w+7540;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = input[1][0] */
+  w02 = arg[1] ? arg[1][0] : 0;
+  /* #3: @3 = 6 */
+  w03 = 6.;
+  /* #4: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #5: @4 = @0[10:20] */
+  wr04 = wr00+10;
+  /* #6: @5 = 2 */
+  w05 = 2.;
+  /* #7: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #8: @6 = @0[:10] */
+  wr06 = wr00+0;
+  /* #9: @7 = @0[10:20] */
+  wr07 = wr00+10;
+  /* #10: @8 = @0[30] */
+  w08 = wr00[30];
+  /* #11: @8 = (@8*@2) */
+  w08 *= w02;
+  /* #12: @9 = input[2][0] */
+  wr09 = arg[2] ? arg[2] : casadi_zeros;
+  /* #13: {@10, @11} = acceleration_outputs(@6, @7, @8, @9) */
+  arg1[0]=wr06;
+  arg1[1]=wr07;
+  arg1[2]=(&w08);
+  arg1[3]=wr09;
+  res1[0]=w10;
+  res1[1]=w11;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
+  /* #14: @12 = (@5*@10) */
+  for (i=0, rr=w12, cs=w10; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #15: @12 = (@4+@12) */
+  for (i=0, rr=w12, cr=wr04, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #16: @13 = (2.*@12) */
+  for (i=0, rr=w13, cs=w12; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #17: @13 = (@4+@13) */
+  for (i=0, rr=w13, cr=wr04, cs=w13; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #18: @5 = 2 */
+  w05 = 2.;
+  /* #19: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #20: @14 = 2 */
+  w14 = 2.;
+  /* #21: @14 = (@2/@14) */
+  w14  = (w02/w14);
+  /* #22: @15 = (@14*@4) */
+  for (i=0, rr=w15, cs=wr04; i<10; ++i) (*rr++)  = (w14*(*cs++));
+  /* #23: @15 = (@1+@15) */
+  for (i=0, rr=w15, cr=wr01, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #24: @14 = @0[30] */
+  w14 = wr00[30];
+  /* #25: @16 = (@14*@2) */
+  w16  = (w14*w02);
+  /* #26: @17 = 2 */
+  w17 = 2.;
+  /* #27: @17 = (@2/@17) */
+  w17  = (w02/w17);
+  /* #28: @17 = (@16+@17) */
+  w17  = (w16+w17);
+  /* #29: @18 = acceleration(@15, @12, @17, @9) */
+  arg1[0]=w15;
+  arg1[1]=w12;
+  arg1[2]=(&w17);
+  arg1[3]=wr09;
+  res1[0]=w18;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  /* #30: @15 = (@5*@18) */
+  for (i=0, rr=w15, cs=w18; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #31: @15 = (@4+@15) */
+  for (i=0, rr=w15, cr=wr04, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #32: @19 = (2.*@15) */
+  for (i=0, rr=w19, cs=w15; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #33: @13 = (@13+@19) */
+  for (i=0, rr=w13, cs=w19; i<10; ++i) (*rr++) += (*cs++);
+  /* #34: @5 = 2 */
+  w05 = 2.;
+  /* #35: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #36: @12 = (@5*@12) */
+  for (i=0, rr=w12, cs=w12; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #37: @12 = (@1+@12) */
+  for (i=0, rr=w12, cr=wr01, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #38: @5 = 2 */
+  w05 = 2.;
+  /* #39: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #40: @5 = (@16+@5) */
+  w05  = (w16+w05);
+  /* #41: @19 = acceleration(@12, @15, @5, @9) */
+  arg1[0]=w12;
+  arg1[1]=w15;
+  arg1[2]=(&w05);
+  arg1[3]=wr09;
+  res1[0]=w19;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  /* #42: @12 = (@2*@19) */
+  for (i=0, rr=w12, cs=w19; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #43: @12 = (@4+@12) */
+  for (i=0, rr=w12, cr=wr04, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #44: @13 = (@13+@12) */
+  for (i=0, rr=w13, cs=w12; i<10; ++i) (*rr++) += (*cs++);
+  /* #45: @13 = (@3*@13) */
+  for (i=0, rr=w13, cs=w13; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #46: @13 = (@1+@13) */
+  for (i=0, rr=w13, cr=wr01, cs=w13; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #47: @3 = 6 */
+  w03 = 6.;
+  /* #48: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #49: @18 = (2.*@18) */
+  for (i=0, rr=w18, cs=w18; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #50: @18 = (@10+@18) */
+  for (i=0, rr=w18, cr=w10, cs=w18; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #51: @19 = (2.*@19) */
+  for (i=0, rr=w19, cs=w19; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #52: @18 = (@18+@19) */
+  for (i=0, rr=w18, cs=w19; i<10; ++i) (*rr++) += (*cs++);
+  /* #53: @15 = (@2*@15) */
+  for (i=0, rr=w15, cs=w15; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #54: @1 = (@1+@15) */
+  for (i=0, rr=w01, cr=wr01, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #55: @16 = (@16+@2) */
+  w16 += w02;
+  /* #56: @15 = acceleration(@1, @12, @16, @9) */
+  arg1[0]=w01;
+  arg1[1]=w12;
+  arg1[2]=(&w16);
+  arg1[3]=wr09;
+  res1[0]=w15;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  /* #57: @18 = (@18+@15) */
+  for (i=0, rr=w18, cs=w15; i<10; ++i) (*rr++) += (*cs++);
+  /* #58: @18 = (@3*@18) */
+  for (i=0, rr=w18, cs=w18; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #59: @4 = (@4+@18) */
+  for (i=0, rr=w04, cr=wr04, cs=w18; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #60: @3 = 1 */
+  w03 = 1.;
+  /* #61: @3 = (@3+@14) */
+  w03 += w14;
+  /* #62: @0 = vertcat(@13, @4, @10, @3) */
+  rr=w00;
+  for (i=0, cs=w13; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w04; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w10; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w03;
+  /* #63: @20 = steps_rk4_2(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  if (casadi_f78(arg1, res1, iw, w, 0)) return 1;
+  /* #64: {@0, @21} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w21;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #65: {@20, @22} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w22;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #66: {@0, @23} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w23;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #67: {@20, @24} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w24;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #68: {@0, @25} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w25;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #69: {@20, @26} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w26;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #70: {@0, @27} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w27;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #71: {@20, @28} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w28;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #72: {@0, @29} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w29;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #73: {@20, @30} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w30;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #74: {@0, @31} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w31;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #75: {@20, @32} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w32;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #76: {@0, @33} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w33;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #77: {@20, @34} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w34;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #78: {@0, @35} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w35;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #79: {@20, @36} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w36;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #80: {@0, @37} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w37;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #81: {@20, @38} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w38;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #82: {@0, @39} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w39;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #83: {@20, @40} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w40;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #84: {@0, @41} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w41;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #85: {@20, @42} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w42;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #86: {@0, @43} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w43;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #87: {@20, @44} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w44;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #88: {@0, @45} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w45;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #89: {@20, @46} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w46;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #90: {@0, @47} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w47;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #91: {@20, @48} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w48;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #92: {@0, @49} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w49;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #93: {@20, @50} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w50;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #94: {@0, @51} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w51;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #95: {@20, @52} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w52;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #96: {@0, @53} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w53;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #97: {@20, @54} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w54;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #98: {@0, @55} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w55;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #99: {@20, @56} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w56;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #100: {@0, @57} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w57;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #101: {@20, @58} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w58;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #102: {@0, @59} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w59;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #103: {@20, @60} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w60;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #104: {@0, @61} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w61;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #105: {@20, @62} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w62;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #106: {@0, @63} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w63;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #107: {@20, @64} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w64;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #108: {@0, @65} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w65;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #109: {@20, @66} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w66;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #110: {@0, @67} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w67;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #111: {@20, @68} = sample_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w68;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #112: {@0, @69} = sample_rk4_3(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w69;
+  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  /* #113: output[0][0] = @0 */
+  casadi_copy(w00, 31, res[0]);
+  /* #114: output[1][0] = @8 */
+  if (res[1]) res[1][0] = w08;
+  /* #115: output[1][1] = @6 */
+  if (res[1]) casadi_copy(wr06, 10, res[1]+1);
+  /* #116: output[1][2] = @7 */
+  if (res[1]) casadi_copy(wr07, 10, res[1]+11);
+  /* #117: output[1][3] = @11 */
+  if (res[1]) casadi_copy(w11, 114, res[1]+21);
+  /* #118: output[1][4] = @21 */
+  if (res[1]) casadi_copy(w21, 135, res[1]+135);
+  /* #119: output[1][5] = @22 */
+  if (res[1]) casadi_copy(w22, 135, res[1]+270);
+  /* #120: output[1][6] = @23 */
+  if (res[1]) casadi_copy(w23, 135, res[1]+405);
+  /* #121: output[1][7] = @24 */
+  if (res[1]) casadi_copy(w24, 135, res[1]+540);
+  /* #122: output[1][8] = @25 */
+  if (res[1]) casadi_copy(w25, 135, res[1]+675);
+  /* #123: output[1][9] = @26 */
+  if (res[1]) casadi_copy(w26, 135, res[1]+810);
+  /* #124: output[1][10] = @27 */
+  if (res[1]) casadi_copy(w27, 135, res[1]+945);
+  /* #125: output[1][11] = @28 */
+  if (res[1]) casadi_copy(w28, 135, res[1]+1080);
+  /* #126: output[1][12] = @29 */
+  if (res[1]) casadi_copy(w29, 135, res[1]+1215);
+  /* #127: output[1][13] = @30 */
+  if (res[1]) casadi_copy(w30, 135, res[1]+1350);
+  /* #128: output[1][14] = @31 */
+  if (res[1]) casadi_copy(w31, 135, res[1]+1485);
+  /* #129: output[1][15] = @32 */
+  if (res[1]) casadi_copy(w32, 135, res[1]+1620);
+  /* #130: output[1][16] = @33 */
+  if (res[1]) casadi_copy(w33, 135, res[1]+1755);
+  /* #131: output[1][17] = @34 */
+  if (res[1]) casadi_copy(w34, 135, res[1]+1890);
+  /* #132: output[1][18] = @35 */
+  if (res[1]) casadi_copy(w35, 135, res[1]+2025);
+  /* #133: output[1][19] = @36 */
+  if (res[1]) casadi_copy(w36, 135, res[1]+2160);
+  /* #134: output[1][20] = @37 */
+  if (res[1]) casadi_copy(w37, 135, res[1]+2295);
+  /* #135: output[1][21] = @38 */
+  if (res[1]) casadi_copy(w38, 135, res[1]+2430);
+  /* #136: output[1][22] = @39 */
+  if (res[1]) casadi_copy(w39, 135, res[1]+2565);
+  /* #137: output[1][23] = @40 */
+  if (res[1]) casadi_copy(w40, 135, res[1]+2700);
+  /* #138: output[1][24] = @41 */
+  if (res[1]) casadi_copy(w41, 135, res[1]+2835);
+  /* #139: output[1][25] = @42 */
+  if (res[1]) casadi_copy(w42, 135, res[1]+2970);
+  /* #140: output[1][26] = @43 */
+  if (res[1]) casadi_copy(w43, 135, res[1]+3105);
+  /* #141: output[1][27] = @44 */
+  if (res[1]) casadi_copy(w44, 135, res[1]+3240);
+  /* #142: output[1][28] = @45 */
+  if (res[1]) casadi_copy(w45, 135, res[1]+3375);
+  /* #143: output[1][29] = @46 */
+  if (res[1]) casadi_copy(w46, 135, res[1]+3510);
+  /* #144: output[1][30] = @47 */
+  if (res[1]) casadi_copy(w47, 135, res[1]+3645);
+  /* #145: output[1][31] = @48 */
+  if (res[1]) casadi_copy(w48, 135, res[1]+3780);
+  /* #146: output[1][32] = @49 */
+  if (res[1]) casadi_copy(w49, 135, res[1]+3915);
+  /* #147: output[1][33] = @50 */
+  if (res[1]) casadi_copy(w50, 135, res[1]+4050);
+  /* #148: output[1][34] = @51 */
+  if (res[1]) casadi_copy(w51, 135, res[1]+4185);
+  /* #149: output[1][35] = @52 */
+  if (res[1]) casadi_copy(w52, 135, res[1]+4320);
+  /* #150: output[1][36] = @53 */
+  if (res[1]) casadi_copy(w53, 135, res[1]+4455);
+  /* #151: output[1][37] = @54 */
+  if (res[1]) casadi_copy(w54, 135, res[1]+4590);
+  /* #152: output[1][38] = @55 */
+  if (res[1]) casadi_copy(w55, 135, res[1]+4725);
+  /* #153: output[1][39] = @56 */
+  if (res[1]) casadi_copy(w56, 135, res[1]+4860);
+  /* #154: output[1][40] = @57 */
+  if (res[1]) casadi_copy(w57, 135, res[1]+4995);
+  /* #155: output[1][41] = @58 */
+  if (res[1]) casadi_copy(w58, 135, res[1]+5130);
+  /* #156: output[1][42] = @59 */
+  if (res[1]) casadi_copy(w59, 135, res[1]+5265);
+  /* #157: output[1][43] = @60 */
+  if (res[1]) casadi_copy(w60, 135, res[1]+5400);
+  /* #158: output[1][44] = @61 */
+  if (res[1]) casadi_copy(w61, 135, res[1]+5535);
+  /* #159: output[1][45] = @62 */
+  if (res[1]) casadi_copy(w62, 135, res[1]+5670);
+  /* #160: output[1][46] = @63 */
+  if (res[1]) casadi_copy(w63, 135, res[1]+5805);
+  /* #161: output[1][47] = @64 */
+  if (res[1]) casadi_copy(w64, 135, res[1]+5940);
+  /* #162: output[1][48] = @65 */
+  if (res[1]) casadi_copy(w65, 135, res[1]+6075);
+  /* #163: output[1][49] = @66 */
+  if (res[1]) casadi_copy(w66, 135, res[1]+6210);
+  /* #164: output[1][50] = @67 */
+  if (res[1]) casadi_copy(w67, 135, res[1]+6345);
+  /* #165: output[1][51] = @68 */
+  if (res[1]) casadi_copy(w68, 135, res[1]+6480);
+  /* #166: output[1][52] = @69 */
+  if (res[1]) casadi_copy(w69, 135, res[1]+6615);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f77(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_3_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void chunk_rk4_3_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_rk4_3_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_rk4_3_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_rk4_3_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_rk4_3_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real chunk_rk4_3_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_rk4_3_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "carry";
+    case 1: return "dt";
+    case 2: return "parameters";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_rk4_3_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "carry_end";
+    case 1: return "samples";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_3_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
+    case 2: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_3_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s6;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_3_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16;
+  if (sz_res) *sz_res = 7;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 7675;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_3_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 7*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 7675*sizeof(casadi_real);
+  return 0;
+}
+
+/* steps_rk4_3:(carry[31],dt,parameters[66])->(carry_next[31]) */
+static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
+  const casadi_real **arg1=arg+3, *wr0, *wr2;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  w1 = arg[1] ? arg[1][0] : 0;
+  /* #2: @2 = input[2][0] */
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = step_rk4(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #4: @0 = step_rk4(@3, @1, @2) */
+  arg1[0]=w3;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w0;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #5: @3 = step_rk4(@0, @1, @2) */
+  arg1[0]=w0;
+  arg1[1]=(&w1);
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+  /* #6: output[0][0] = @3 */
+  casadi_copy(w3, 31, res[0]);
+  return 0;
+}
+
+/* sample_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
+static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+455, *w01=w+486, w02, w03, *w04=w+496, w05, w08, *w10=w+506, *w11=w+516, *w12=w+630;
+  casadi_real *w13=w+640, w14, *w15=w+650, w16, w17, *w18=w+660, *w19=w+670, *w20=w+680;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = input[1][0] */
+  w02 = arg[1] ? arg[1][0] : 0;
+  /* #3: @3 = 6 */
+  w03 = 6.;
+  /* #4: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #5: @4 = @0[10:20] */
+  wr04 = wr00+10;
+  /* #6: @5 = 2 */
+  w05 = 2.;
+  /* #7: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #8: @6 = @0[:10] */
+  wr06 = wr00+0;
+  /* #9: @7 = @0[10:20] */
+  wr07 = wr00+10;
+  /* #10: @8 = @0[30] */
+  w08 = wr00[30];
+  /* #11: @8 = (@8*@2) */
+  w08 *= w02;
+  /* #12: @9 = input[2][0] */
+  wr09 = arg[2] ? arg[2] : casadi_zeros;
+  /* #13: {@10, @11} = acceleration_outputs(@6, @7, @8, @9) */
+  arg1[0]=wr06;
+  arg1[1]=wr07;
+  arg1[2]=(&w08);
+  arg1[3]=wr09;
+  res1[0]=w10;
+  res1[1]=w11;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
+  /* #14: @12 = (@5*@10) */
+  for (i=0, rr=w12, cs=w10; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #15: @12 = (@4+@12) */
+  for (i=0, rr=w12, cr=wr04, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #16: @13 = (2.*@12) */
+  for (i=0, rr=w13, cs=w12; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #17: @13 = (@4+@13) */
+  for (i=0, rr=w13, cr=wr04, cs=w13; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #18: @5 = 2 */
+  w05 = 2.;
+  /* #19: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #20: @14 = 2 */
+  w14 = 2.;
+  /* #21: @14 = (@2/@14) */
+  w14  = (w02/w14);
+  /* #22: @15 = (@14*@4) */
+  for (i=0, rr=w15, cs=wr04; i<10; ++i) (*rr++)  = (w14*(*cs++));
+  /* #23: @15 = (@1+@15) */
+  for (i=0, rr=w15, cr=wr01, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #24: @14 = @0[30] */
+  w14 = wr00[30];
+  /* #25: @16 = (@14*@2) */
+  w16  = (w14*w02);
+  /* #26: @17 = 2 */
+  w17 = 2.;
+  /* #27: @17 = (@2/@17) */
+  w17  = (w02/w17);
+  /* #28: @17 = (@16+@17) */
+  w17  = (w16+w17);
+  /* #29: @18 = acceleration(@15, @12, @17, @9) */
+  arg1[0]=w15;
+  arg1[1]=w12;
+  arg1[2]=(&w17);
+  arg1[3]=wr09;
+  res1[0]=w18;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  /* #30: @15 = (@5*@18) */
+  for (i=0, rr=w15, cs=w18; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #31: @15 = (@4+@15) */
+  for (i=0, rr=w15, cr=wr04, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #32: @19 = (2.*@15) */
+  for (i=0, rr=w19, cs=w15; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #33: @13 = (@13+@19) */
+  for (i=0, rr=w13, cs=w19; i<10; ++i) (*rr++) += (*cs++);
+  /* #34: @5 = 2 */
+  w05 = 2.;
+  /* #35: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #36: @12 = (@5*@12) */
+  for (i=0, rr=w12, cs=w12; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #37: @12 = (@1+@12) */
+  for (i=0, rr=w12, cr=wr01, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #38: @5 = 2 */
+  w05 = 2.;
+  /* #39: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #40: @5 = (@16+@5) */
+  w05  = (w16+w05);
+  /* #41: @19 = acceleration(@12, @15, @5, @9) */
+  arg1[0]=w12;
+  arg1[1]=w15;
+  arg1[2]=(&w05);
+  arg1[3]=wr09;
+  res1[0]=w19;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  /* #42: @12 = (@2*@19) */
+  for (i=0, rr=w12, cs=w19; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #43: @12 = (@4+@12) */
+  for (i=0, rr=w12, cr=wr04, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #44: @13 = (@13+@12) */
+  for (i=0, rr=w13, cs=w12; i<10; ++i) (*rr++) += (*cs++);
+  /* #45: @13 = (@3*@13) */
+  for (i=0, rr=w13, cs=w13; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #46: @13 = (@1+@13) */
+  for (i=0, rr=w13, cr=wr01, cs=w13; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #47: @3 = 6 */
+  w03 = 6.;
+  /* #48: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #49: @18 = (2.*@18) */
+  for (i=0, rr=w18, cs=w18; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #50: @18 = (@10+@18) */
+  for (i=0, rr=w18, cr=w10, cs=w18; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #51: @19 = (2.*@19) */
+  for (i=0, rr=w19, cs=w19; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #52: @18 = (@18+@19) */
+  for (i=0, rr=w18, cs=w19; i<10; ++i) (*rr++) += (*cs++);
+  /* #53: @15 = (@2*@15) */
+  for (i=0, rr=w15, cs=w15; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #54: @1 = (@1+@15) */
+  for (i=0, rr=w01, cr=wr01, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #55: @16 = (@16+@2) */
+  w16 += w02;
+  /* #56: @15 = acceleration(@1, @12, @16, @9) */
+  arg1[0]=w01;
+  arg1[1]=w12;
+  arg1[2]=(&w16);
+  arg1[3]=wr09;
+  res1[0]=w15;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  /* #57: @18 = (@18+@15) */
+  for (i=0, rr=w18, cs=w15; i<10; ++i) (*rr++) += (*cs++);
+  /* #58: @18 = (@3*@18) */
+  for (i=0, rr=w18, cs=w18; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #59: @4 = (@4+@18) */
+  for (i=0, rr=w04, cr=wr04, cs=w18; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #60: @3 = 1 */
+  w03 = 1.;
+  /* #61: @3 = (@3+@14) */
+  w03 += w14;
+  /* #62: @0 = vertcat(@13, @4, @10, @3) */
+  rr=w00;
+  for (i=0, cs=w13; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w04; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w10; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w03;
+  /* #63: @20 = steps_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  if (casadi_f81(arg1, res1, iw, w, 0)) return 1;
+  /* #64: output[0][0] = @20 */
+  casadi_copy(w20, 31, res[0]);
+  /* #65: output[1][0] = @8 */
+  if (res[1]) res[1][0] = w08;
+  /* #66: output[1][1] = @6 */
+  if (res[1]) casadi_copy(wr06, 10, res[1]+1);
+  /* #67: output[1][2] = @7 */
+  if (res[1]) casadi_copy(wr07, 10, res[1]+11);
+  /* #68: output[1][3] = @11 */
+  if (res[1]) casadi_copy(w11, 114, res[1]+21);
+  return 0;
+}
+
+/* chunk_rk4_4:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
+static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+804, *w01=w+835, w02, w03, *w04=w+845, w05, w08, *w10=w+855, *w11=w+865, *w12=w+979;
+  casadi_real *w13=w+989, w14, *w15=w+999, w16, w17, *w18=w+1009, *w19=w+1019, *w20=w+1029, *w21=w+1060, *w22=w+1195, *w23=w+1330, *w24=w+1465;
+  casadi_real *w25=w+1600, *w26=w+1735, *w27=w+1870, *w28=w+2005, *w29=w+2140, *w30=w+2275, *w31=w+2410, *w32=w+2545, *w33=w+2680, *w34=w+2815, *w35=w+2950, *w36=w+3085;
+  casadi_real *w37=w+3220, *w38=w+3355, *w39=w+3490, *w40=w+3625, *w41=w+3760, *w42=w+3895, *w43=w+4030, *w44=w+4165, *w45=w+4300, *w46=w+4435, *w47=w+4570, *w48=w+4705;
+  casadi_real *w49=w+4840, *w50=w+4975, *w51=w+5110, *w52=w+5245, *w53=w+5380, *w54=w+5515, *w55=w+5650, *w56=w+5785, *w57=w+5920, *w58=w+6055, *w59=w+6190, *w60=w+6325;
+  casadi_real *w61=w+6460, *w62=w+6595, *w63=w+6730, *w64=w+6865, *w65=w+7000, *w66=w+7135, *w67=w+7270, *w68=w+7405, *w69=w+7540;
+  const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = @0[:10] */
+  wr01 = wr00+0;
+  /* #2: @2 = input[1][0] */
+  w02 = arg[1] ? arg[1][0] : 0;
+  /* #3: @3 = 6 */
+  w03 = 6.;
+  /* #4: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #5: @4 = @0[10:20] */
+  wr04 = wr00+10;
+  /* #6: @5 = 2 */
+  w05 = 2.;
+  /* #7: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #8: @6 = @0[:10] */
+  wr06 = wr00+0;
+  /* #9: @7 = @0[10:20] */
+  wr07 = wr00+10;
+  /* #10: @8 = @0[30] */
+  w08 = wr00[30];
+  /* #11: @8 = (@8*@2) */
+  w08 *= w02;
+  /* #12: @9 = input[2][0] */
+  wr09 = arg[2] ? arg[2] : casadi_zeros;
+  /* #13: {@10, @11} = acceleration_outputs(@6, @7, @8, @9) */
+  arg1[0]=wr06;
+  arg1[1]=wr07;
+  arg1[2]=(&w08);
+  arg1[3]=wr09;
+  res1[0]=w10;
+  res1[1]=w11;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
+  /* #14: @12 = (@5*@10) */
+  for (i=0, rr=w12, cs=w10; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #15: @12 = (@4+@12) */
+  for (i=0, rr=w12, cr=wr04, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #16: @13 = (2.*@12) */
+  for (i=0, rr=w13, cs=w12; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #17: @13 = (@4+@13) */
+  for (i=0, rr=w13, cr=wr04, cs=w13; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #18: @5 = 2 */
+  w05 = 2.;
+  /* #19: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #20: @14 = 2 */
+  w14 = 2.;
+  /* #21: @14 = (@2/@14) */
+  w14  = (w02/w14);
+  /* #22: @15 = (@14*@4) */
+  for (i=0, rr=w15, cs=wr04; i<10; ++i) (*rr++)  = (w14*(*cs++));
+  /* #23: @15 = (@1+@15) */
+  for (i=0, rr=w15, cr=wr01, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #24: @14 = @0[30] */
+  w14 = wr00[30];
+  /* #25: @16 = (@14*@2) */
+  w16  = (w14*w02);
+  /* #26: @17 = 2 */
+  w17 = 2.;
+  /* #27: @17 = (@2/@17) */
+  w17  = (w02/w17);
+  /* #28: @17 = (@16+@17) */
+  w17  = (w16+w17);
+  /* #29: @18 = acceleration(@15, @12, @17, @9) */
+  arg1[0]=w15;
+  arg1[1]=w12;
+  arg1[2]=(&w17);
+  arg1[3]=wr09;
+  res1[0]=w18;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  /* #30: @15 = (@5*@18) */
+  for (i=0, rr=w15, cs=w18; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #31: @15 = (@4+@15) */
+  for (i=0, rr=w15, cr=wr04, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #32: @19 = (2.*@15) */
+  for (i=0, rr=w19, cs=w15; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #33: @13 = (@13+@19) */
+  for (i=0, rr=w13, cs=w19; i<10; ++i) (*rr++) += (*cs++);
+  /* #34: @5 = 2 */
+  w05 = 2.;
+  /* #35: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #36: @12 = (@5*@12) */
+  for (i=0, rr=w12, cs=w12; i<10; ++i) (*rr++)  = (w05*(*cs++));
+  /* #37: @12 = (@1+@12) */
+  for (i=0, rr=w12, cr=wr01, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #38: @5 = 2 */
+  w05 = 2.;
+  /* #39: @5 = (@2/@5) */
+  w05  = (w02/w05);
+  /* #40: @5 = (@16+@5) */
+  w05  = (w16+w05);
+  /* #41: @19 = acceleration(@12, @15, @5, @9) */
+  arg1[0]=w12;
+  arg1[1]=w15;
+  arg1[2]=(&w05);
+  arg1[3]=wr09;
+  res1[0]=w19;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  /* #42: @12 = (@2*@19) */
+  for (i=0, rr=w12, cs=w19; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #43: @12 = (@4+@12) */
+  for (i=0, rr=w12, cr=wr04, cs=w12; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #44: @13 = (@13+@12) */
+  for (i=0, rr=w13, cs=w12; i<10; ++i) (*rr++) += (*cs++);
+  /* #45: @13 = (@3*@13) */
+  for (i=0, rr=w13, cs=w13; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #46: @13 = (@1+@13) */
+  for (i=0, rr=w13, cr=wr01, cs=w13; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #47: @3 = 6 */
+  w03 = 6.;
+  /* #48: @3 = (@2/@3) */
+  w03  = (w02/w03);
+  /* #49: @18 = (2.*@18) */
+  for (i=0, rr=w18, cs=w18; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #50: @18 = (@10+@18) */
+  for (i=0, rr=w18, cr=w10, cs=w18; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #51: @19 = (2.*@19) */
+  for (i=0, rr=w19, cs=w19; i<10; ++i) *rr++ = (2.* *cs++ );
+  /* #52: @18 = (@18+@19) */
+  for (i=0, rr=w18, cs=w19; i<10; ++i) (*rr++) += (*cs++);
+  /* #53: @15 = (@2*@15) */
+  for (i=0, rr=w15, cs=w15; i<10; ++i) (*rr++)  = (w02*(*cs++));
+  /* #54: @1 = (@1+@15) */
+  for (i=0, rr=w01, cr=wr01, cs=w15; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #55: @16 = (@16+@2) */
+  w16 += w02;
+  /* #56: @15 = acceleration(@1, @12, @16, @9) */
+  arg1[0]=w01;
+  arg1[1]=w12;
+  arg1[2]=(&w16);
+  arg1[3]=wr09;
+  res1[0]=w15;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  /* #57: @18 = (@18+@15) */
+  for (i=0, rr=w18, cs=w15; i<10; ++i) (*rr++) += (*cs++);
+  /* #58: @18 = (@3*@18) */
+  for (i=0, rr=w18, cs=w18; i<10; ++i) (*rr++)  = (w03*(*cs++));
+  /* #59: @4 = (@4+@18) */
+  for (i=0, rr=w04, cr=wr04, cs=w18; i<10; ++i) (*rr++)  = ((*cr++)+(*cs++));
+  /* #60: @3 = 1 */
+  w03 = 1.;
+  /* #61: @3 = (@3+@14) */
+  w03 += w14;
+  /* #62: @0 = vertcat(@13, @4, @10, @3) */
+  rr=w00;
+  for (i=0, cs=w13; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w04; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w10; i<10; ++i) *rr++ = *cs++;
+  *rr++ = w03;
+  /* #63: @20 = steps_rk4_3(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  if (casadi_f81(arg1, res1, iw, w, 0)) return 1;
+  /* #64: {@0, @21} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w21;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #65: {@20, @22} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w22;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #66: {@0, @23} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w23;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #67: {@20, @24} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w24;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #68: {@0, @25} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w25;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #69: {@20, @26} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w26;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #70: {@0, @27} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w27;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #71: {@20, @28} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w28;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #72: {@0, @29} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w29;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #73: {@20, @30} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w30;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #74: {@0, @31} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w31;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #75: {@20, @32} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w32;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #76: {@0, @33} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w33;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #77: {@20, @34} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w34;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #78: {@0, @35} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w35;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #79: {@20, @36} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w36;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #80: {@0, @37} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w37;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #81: {@20, @38} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w38;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #82: {@0, @39} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w39;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #83: {@20, @40} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w40;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #84: {@0, @41} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w41;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #85: {@20, @42} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w42;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #86: {@0, @43} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w43;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #87: {@20, @44} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w44;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #88: {@0, @45} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w45;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #89: {@20, @46} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w46;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #90: {@0, @47} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w47;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #91: {@20, @48} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w48;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #92: {@0, @49} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w49;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #93: {@20, @50} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w50;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #94: {@0, @51} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w51;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #95: {@20, @52} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w52;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #96: {@0, @53} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w53;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #97: {@20, @54} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w54;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #98: {@0, @55} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w55;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #99: {@20, @56} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w56;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #100: {@0, @57} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w57;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #101: {@20, @58} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w58;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #102: {@0, @59} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w59;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #103: {@20, @60} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w60;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #104: {@0, @61} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w61;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #105: {@20, @62} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w62;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #106: {@0, @63} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w63;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #107: {@20, @64} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w64;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #108: {@0, @65} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w65;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #109: {@20, @66} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w66;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #110: {@0, @67} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w67;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #111: {@20, @68} = sample_rk4_4(@0, @2, @9) */
+  arg1[0]=w00;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w20;
+  res1[1]=w68;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #112: {@0, @69} = sample_rk4_4(@20, @2, @9) */
+  arg1[0]=w20;
+  arg1[1]=(&w02);
+  arg1[2]=wr09;
+  res1[0]=w00;
+  res1[1]=w69;
+  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  /* #113: output[0][0] = @0 */
+  casadi_copy(w00, 31, res[0]);
+  /* #114: output[1][0] = @8 */
+  if (res[1]) res[1][0] = w08;
+  /* #115: output[1][1] = @6 */
+  if (res[1]) casadi_copy(wr06, 10, res[1]+1);
+  /* #116: output[1][2] = @7 */
+  if (res[1]) casadi_copy(wr07, 10, res[1]+11);
+  /* #117: output[1][3] = @11 */
+  if (res[1]) casadi_copy(w11, 114, res[1]+21);
+  /* #118: output[1][4] = @21 */
+  if (res[1]) casadi_copy(w21, 135, res[1]+135);
+  /* #119: output[1][5] = @22 */
+  if (res[1]) casadi_copy(w22, 135, res[1]+270);
+  /* #120: output[1][6] = @23 */
+  if (res[1]) casadi_copy(w23, 135, res[1]+405);
+  /* #121: output[1][7] = @24 */
+  if (res[1]) casadi_copy(w24, 135, res[1]+540);
+  /* #122: output[1][8] = @25 */
+  if (res[1]) casadi_copy(w25, 135, res[1]+675);
+  /* #123: output[1][9] = @26 */
+  if (res[1]) casadi_copy(w26, 135, res[1]+810);
+  /* #124: output[1][10] = @27 */
+  if (res[1]) casadi_copy(w27, 135, res[1]+945);
+  /* #125: output[1][11] = @28 */
+  if (res[1]) casadi_copy(w28, 135, res[1]+1080);
+  /* #126: output[1][12] = @29 */
+  if (res[1]) casadi_copy(w29, 135, res[1]+1215);
+  /* #127: output[1][13] = @30 */
+  if (res[1]) casadi_copy(w30, 135, res[1]+1350);
+  /* #128: output[1][14] = @31 */
+  if (res[1]) casadi_copy(w31, 135, res[1]+1485);
+  /* #129: output[1][15] = @32 */
+  if (res[1]) casadi_copy(w32, 135, res[1]+1620);
+  /* #130: output[1][16] = @33 */
+  if (res[1]) casadi_copy(w33, 135, res[1]+1755);
+  /* #131: output[1][17] = @34 */
+  if (res[1]) casadi_copy(w34, 135, res[1]+1890);
+  /* #132: output[1][18] = @35 */
+  if (res[1]) casadi_copy(w35, 135, res[1]+2025);
+  /* #133: output[1][19] = @36 */
+  if (res[1]) casadi_copy(w36, 135, res[1]+2160);
+  /* #134: output[1][20] = @37 */
+  if (res[1]) casadi_copy(w37, 135, res[1]+2295);
+  /* #135: output[1][21] = @38 */
+  if (res[1]) casadi_copy(w38, 135, res[1]+2430);
+  /* #136: output[1][22] = @39 */
+  if (res[1]) casadi_copy(w39, 135, res[1]+2565);
+  /* #137: output[1][23] = @40 */
+  if (res[1]) casadi_copy(w40, 135, res[1]+2700);
+  /* #138: output[1][24] = @41 */
+  if (res[1]) casadi_copy(w41, 135, res[1]+2835);
+  /* #139: output[1][25] = @42 */
+  if (res[1]) casadi_copy(w42, 135, res[1]+2970);
+  /* #140: output[1][26] = @43 */
+  if (res[1]) casadi_copy(w43, 135, res[1]+3105);
+  /* #141: output[1][27] = @44 */
+  if (res[1]) casadi_copy(w44, 135, res[1]+3240);
+  /* #142: output[1][28] = @45 */
+  if (res[1]) casadi_copy(w45, 135, res[1]+3375);
+  /* #143: output[1][29] = @46 */
+  if (res[1]) casadi_copy(w46, 135, res[1]+3510);
+  /* #144: output[1][30] = @47 */
+  if (res[1]) casadi_copy(w47, 135, res[1]+3645);
+  /* #145: output[1][31] = @48 */
+  if (res[1]) casadi_copy(w48, 135, res[1]+3780);
+  /* #146: output[1][32] = @49 */
+  if (res[1]) casadi_copy(w49, 135, res[1]+3915);
+  /* #147: output[1][33] = @50 */
+  if (res[1]) casadi_copy(w50, 135, res[1]+4050);
+  /* #148: output[1][34] = @51 */
+  if (res[1]) casadi_copy(w51, 135, res[1]+4185);
+  /* #149: output[1][35] = @52 */
+  if (res[1]) casadi_copy(w52, 135, res[1]+4320);
+  /* #150: output[1][36] = @53 */
+  if (res[1]) casadi_copy(w53, 135, res[1]+4455);
+  /* #151: output[1][37] = @54 */
+  if (res[1]) casadi_copy(w54, 135, res[1]+4590);
+  /* #152: output[1][38] = @55 */
+  if (res[1]) casadi_copy(w55, 135, res[1]+4725);
+  /* #153: output[1][39] = @56 */
+  if (res[1]) casadi_copy(w56, 135, res[1]+4860);
+  /* #154: output[1][40] = @57 */
+  if (res[1]) casadi_copy(w57, 135, res[1]+4995);
+  /* #155: output[1][41] = @58 */
+  if (res[1]) casadi_copy(w58, 135, res[1]+5130);
+  /* #156: output[1][42] = @59 */
+  if (res[1]) casadi_copy(w59, 135, res[1]+5265);
+  /* #157: output[1][43] = @60 */
+  if (res[1]) casadi_copy(w60, 135, res[1]+5400);
+  /* #158: output[1][44] = @61 */
+  if (res[1]) casadi_copy(w61, 135, res[1]+5535);
+  /* #159: output[1][45] = @62 */
+  if (res[1]) casadi_copy(w62, 135, res[1]+5670);
+  /* #160: output[1][46] = @63 */
+  if (res[1]) casadi_copy(w63, 135, res[1]+5805);
+  /* #161: output[1][47] = @64 */
+  if (res[1]) casadi_copy(w64, 135, res[1]+5940);
+  /* #162: output[1][48] = @65 */
+  if (res[1]) casadi_copy(w65, 135, res[1]+6075);
+  /* #163: output[1][49] = @66 */
+  if (res[1]) casadi_copy(w66, 135, res[1]+6210);
+  /* #164: output[1][50] = @67 */
+  if (res[1]) casadi_copy(w67, 135, res[1]+6345);
+  /* #165: output[1][51] = @68 */
+  if (res[1]) casadi_copy(w68, 135, res[1]+6480);
+  /* #166: output[1][52] = @69 */
+  if (res[1]) casadi_copy(w69, 135, res[1]+6615);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f80(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_4_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void chunk_rk4_4_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_rk4_4_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void chunk_rk4_4_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_rk4_4_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int chunk_rk4_4_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real chunk_rk4_4_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_rk4_4_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "carry";
+    case 1: return "dt";
+    case 2: return "parameters";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* chunk_rk4_4_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "carry_end";
+    case 1: return "samples";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_4_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
+    case 2: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_4_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s6;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_4_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16;
+  if (sz_res) *sz_res = 7;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 7675;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int chunk_rk4_4_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 7*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 7675*sizeof(casadi_real);
+  return 0;
+}
+
+/* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
+static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -17875,7 +21203,7 @@ static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -17901,14 +21229,14 @@ static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f73(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* sample_rk4_5:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+584, *w01=w+615, w02, w03, *w04=w+625, w05, w08, *w10=w+635, *w11=w+645, *w12=w+759;
   casadi_real *w13=w+769, w14, *w15=w+779, w16, w17, *w18=w+789, *w19=w+799, *w20=w+809;
@@ -18069,7 +21397,7 @@ static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f84(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][0] = @20 */
   casadi_copy(w20, 31, res[0]);
   /* #65: output[1][0] = @8 */
@@ -18084,7 +21412,7 @@ static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_rk4_5:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+933, *w01=w+964, w02, w03, *w04=w+974, w05, w08, *w10=w+984, *w11=w+994, *w12=w+1108;
   casadi_real *w13=w+1118, w14, *w15=w+1128, w16, w17, *w18=w+1138, *w19=w+1148, *w20=w+1158, *w21=w+1189, *w22=w+1324, *w23=w+1459, *w24=w+1594;
@@ -18249,350 +21577,350 @@ static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f84(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @21} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@20, @22} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w22;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @23} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@20, @24} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w24;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @25} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@20, @26} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w26;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @27} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@20, @28} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w28;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @29} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@20, @30} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w30;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @31} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@20, @32} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w32;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @33} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@20, @34} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w34;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @35} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@20, @36} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w36;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @37} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@20, @38} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w38;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @39} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@20, @40} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w40;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@0, @41} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@20, @42} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w42;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@0, @43} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@20, @44} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w44;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@0, @45} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@20, @46} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w46;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@0, @47} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@20, @48} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w48;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@0, @49} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@20, @50} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w50;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@0, @51} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@20, @52} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w52;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@0, @53} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@20, @54} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w54;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@0, @55} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@20, @56} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w56;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@0, @57} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@20, @58} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w58;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@0, @59} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@20, @60} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w60;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@0, @61} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@20, @62} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w62;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@0, @63} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@20, @64} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w64;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@0, @65} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@20, @66} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w66;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@0, @67} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@20, @68} = sample_rk4_5(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w68;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@0, @69} = sample_rk4_5(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f74(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f86(arg1, res1, iw, w, 0)) return 1;
   /* #113: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #114: output[1][0] = @8 */
@@ -18705,7 +22033,7 @@ static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f71(arg, res, iw, w, mem);
+  return casadi_f83(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_5_checkout(void) {
@@ -18782,7 +22110,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_5_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -18809,7 +22137,7 @@ static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -18835,14 +22163,14 @@ static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_9:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+584, w1, *w3=w+615;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -18868,13 +22196,13 @@ static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f77(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f78(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f90(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = step_rk4(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
@@ -18887,7 +22215,7 @@ static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_rk4_10:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+713, *w01=w+744, w02, w03, *w04=w+754, w05, w08, *w10=w+764, *w11=w+774, *w12=w+888;
   casadi_real *w13=w+898, w14, *w15=w+908, w16, w17, *w18=w+918, *w19=w+928, *w20=w+938;
@@ -19048,7 +22376,7 @@ static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][0] = @20 */
   casadi_copy(w20, 31, res[0]);
   /* #65: output[1][0] = @8 */
@@ -19063,7 +22391,7 @@ static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_rk4_10:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1062, *w01=w+1093, w02, w03, *w04=w+1103, w05, w08, *w10=w+1113, *w11=w+1123, *w12=w+1237;
   casadi_real *w13=w+1247, w14, *w15=w+1257, w16, w17, *w18=w+1267, *w19=w+1277, *w20=w+1287, *w21=w+1318, *w22=w+1453, *w23=w+1588, *w24=w+1723;
@@ -19228,350 +22556,350 @@ static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @21} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@20, @22} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w22;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @23} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@20, @24} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w24;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @25} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@20, @26} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w26;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @27} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@20, @28} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w28;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @29} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@20, @30} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w30;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @31} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@20, @32} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w32;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @33} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@20, @34} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w34;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @35} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@20, @36} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w36;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @37} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@20, @38} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w38;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @39} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@20, @40} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w40;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@0, @41} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@20, @42} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w42;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@0, @43} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@20, @44} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w44;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@0, @45} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@20, @46} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w46;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@0, @47} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@20, @48} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w48;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@0, @49} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@20, @50} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w50;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@0, @51} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@20, @52} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w52;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@0, @53} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@20, @54} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w54;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@0, @55} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@20, @56} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w56;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@0, @57} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@20, @58} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w58;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@0, @59} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@20, @60} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w60;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@0, @61} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@20, @62} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w62;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@0, @63} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@20, @64} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w64;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@0, @65} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@20, @66} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w66;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@0, @67} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@20, @68} = sample_rk4_10(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w68;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@0, @69} = sample_rk4_10(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
   /* #113: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #114: output[1][0] = @8 */
@@ -19684,7 +23012,7 @@ static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f75(arg, res, iw, w, mem);
+  return casadi_f87(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_10_checkout(void) {
@@ -19761,7 +23089,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_10_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -19788,7 +23116,7 @@ static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -19814,14 +23142,14 @@ static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f94(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+584, w1, *w3=w+615;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -19847,20 +23175,20 @@ static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f94(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_19:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+713, w1, *w3=w+744;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -19886,25 +23214,25 @@ static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f94(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f84(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f96(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_2(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f82(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f94(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = step_rk4(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
@@ -19917,7 +23245,7 @@ static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_rk4_20:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+842, *w01=w+873, w02, w03, *w04=w+883, w05, w08, *w10=w+893, *w11=w+903, *w12=w+1017;
   casadi_real *w13=w+1027, w14, *w15=w+1037, w16, w17, *w18=w+1047, *w19=w+1057, *w20=w+1067;
@@ -20078,7 +23406,7 @@ static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f81(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][0] = @20 */
   casadi_copy(w20, 31, res[0]);
   /* #65: output[1][0] = @8 */
@@ -20093,7 +23421,7 @@ static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_rk4_20:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1191, *w01=w+1222, w02, w03, *w04=w+1232, w05, w08, *w10=w+1242, *w11=w+1252, *w12=w+1366;
   casadi_real *w13=w+1376, w14, *w15=w+1386, w16, w17, *w18=w+1396, *w19=w+1406, *w20=w+1416, *w21=w+1447, *w22=w+1582, *w23=w+1717, *w24=w+1852;
@@ -20258,350 +23586,350 @@ static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f81(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f93(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @21} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@20, @22} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w22;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @23} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@20, @24} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w24;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @25} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@20, @26} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w26;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @27} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@20, @28} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w28;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @29} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@20, @30} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w30;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @31} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@20, @32} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w32;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @33} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@20, @34} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w34;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @35} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@20, @36} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w36;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @37} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@20, @38} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w38;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @39} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@20, @40} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w40;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@0, @41} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@20, @42} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w42;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@0, @43} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@20, @44} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w44;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@0, @45} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@20, @46} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w46;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@0, @47} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@20, @48} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w48;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@0, @49} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@20, @50} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w50;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@0, @51} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@20, @52} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w52;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@0, @53} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@20, @54} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w54;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@0, @55} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@20, @56} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w56;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@0, @57} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@20, @58} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w58;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@0, @59} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@20, @60} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w60;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@0, @61} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@20, @62} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w62;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@0, @63} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@20, @64} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w64;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@0, @65} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@20, @66} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w66;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@0, @67} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@20, @68} = sample_rk4_20(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w68;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@0, @69} = sample_rk4_20(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f85(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
   /* #113: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #114: output[1][0] = @8 */
@@ -20714,7 +24042,7 @@ static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f80(arg, res, iw, w, mem);
+  return casadi_f92(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_20_checkout(void) {
@@ -20791,7 +24119,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_20_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -20818,7 +24146,7 @@ static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -20844,14 +24172,14 @@ static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+584, w1, *w3=w+615;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -20877,20 +24205,20 @@ static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f101(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+713, w1, *w3=w+744;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -20916,26 +24244,26 @@ static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f101(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f90(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f102(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_49:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+842, w1, *w3=w+873;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -20961,31 +24289,31 @@ static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f89(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f101(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f90(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f102(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_16(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = step_rk4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
@@ -20998,7 +24326,7 @@ static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_rk4_50:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+971, *w01=w+1002, w02, w03, *w04=w+1012, w05, w08, *w10=w+1022, *w11=w+1032, *w12=w+1146;
   casadi_real *w13=w+1156, w14, *w15=w+1166, w16, w17, *w18=w+1176, *w19=w+1186, *w20=w+1196;
@@ -21159,7 +24487,7 @@ static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f99(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][0] = @20 */
   casadi_copy(w20, 31, res[0]);
   /* #65: output[1][0] = @8 */
@@ -21174,7 +24502,7 @@ static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* chunk_rk4_50:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1320, *w01=w+1351, w02, w03, *w04=w+1361, w05, w08, *w10=w+1371, *w11=w+1381, *w12=w+1495;
   casadi_real *w13=w+1505, w14, *w15=w+1515, w16, w17, *w18=w+1525, *w19=w+1535, *w20=w+1545, *w21=w+1576, *w22=w+1711, *w23=w+1846, *w24=w+1981;
@@ -21339,350 +24667,350 @@ static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f99(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @21} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@20, @22} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w22;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @23} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@20, @24} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w24;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @25} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@20, @26} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w26;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @27} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@20, @28} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w28;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @29} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@20, @30} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w30;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @31} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@20, @32} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w32;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @33} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@20, @34} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w34;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @35} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@20, @36} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w36;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @37} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@20, @38} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w38;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @39} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@20, @40} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w40;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@0, @41} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@20, @42} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w42;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@0, @43} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@20, @44} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w44;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@0, @45} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@20, @46} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w46;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@0, @47} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@20, @48} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w48;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@0, @49} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@20, @50} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w50;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@0, @51} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@20, @52} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w52;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@0, @53} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@20, @54} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w54;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@0, @55} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@20, @56} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w56;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@0, @57} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@20, @58} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w58;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@0, @59} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@20, @60} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w60;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@0, @61} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@20, @62} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w62;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@0, @63} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@20, @64} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w64;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@0, @65} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@20, @66} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w66;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@0, @67} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@20, @68} = sample_rk4_50(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w68;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@0, @69} = sample_rk4_50(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
   /* #113: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #114: output[1][0] = @8 */
@@ -21795,7 +25123,7 @@ static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f86(arg, res, iw, w, mem);
+  return casadi_f98(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_50_checkout(void) {
@@ -21872,7 +25200,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_50_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -21899,7 +25227,7 @@ static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -21925,14 +25253,14 @@ static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+584, w1, *w3=w+615;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -21958,20 +25286,20 @@ static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f96(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f108(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+713, w1, *w3=w+744;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -21997,26 +25325,26 @@ static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f96(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f108(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_32:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+842, w1, *w3=w+873;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -22042,32 +25370,32 @@ static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f96(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f108(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f98(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f110(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_99:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+971, w1, *w3=w+1002;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -22093,43 +25421,43 @@ static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f96(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f108(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f97(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f98(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f110(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f99(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f111(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_rk4_32(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f99(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f111(arg1, res1, iw, w, 0)) return 1;
   /* #11: @3 = steps_rk4_2(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
   /* #12: @0 = step_rk4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
@@ -22142,7 +25470,7 @@ static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* sample_rk4_100:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1100, *w01=w+1131, w02, w03, *w04=w+1141, w05, w08, *w10=w+1151, *w11=w+1161, *w12=w+1275;
   casadi_real *w13=w+1285, w14, *w15=w+1295, w16, w17, *w18=w+1305, *w19=w+1315, *w20=w+1325;
@@ -22303,7 +25631,7 @@ static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f94(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][0] = @20 */
   casadi_copy(w20, 31, res[0]);
   /* #65: output[1][0] = @8 */
@@ -22318,7 +25646,7 @@ static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* chunk_rk4_100:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1449, *w01=w+1480, w02, w03, *w04=w+1490, w05, w08, *w10=w+1500, *w11=w+1510, *w12=w+1624;
   casadi_real *w13=w+1634, w14, *w15=w+1644, w16, w17, *w18=w+1654, *w19=w+1664, *w20=w+1674, *w21=w+1705, *w22=w+1840, *w23=w+1975, *w24=w+2110;
@@ -22483,350 +25811,350 @@ static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f94(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @21} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@20, @22} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w22;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @23} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@20, @24} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w24;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @25} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@20, @26} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w26;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @27} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@20, @28} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w28;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @29} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@20, @30} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w30;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @31} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@20, @32} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w32;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @33} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@20, @34} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w34;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @35} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@20, @36} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w36;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @37} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@20, @38} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w38;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @39} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@20, @40} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w40;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@0, @41} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@20, @42} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w42;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@0, @43} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@20, @44} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w44;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@0, @45} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@20, @46} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w46;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@0, @47} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@20, @48} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w48;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@0, @49} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@20, @50} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w50;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@0, @51} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@20, @52} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w52;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@0, @53} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@20, @54} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w54;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@0, @55} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@20, @56} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w56;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@0, @57} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@20, @58} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w58;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@0, @59} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@20, @60} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w60;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@0, @61} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@20, @62} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w62;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@0, @63} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@20, @64} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w64;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@0, @65} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@20, @66} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w66;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@0, @67} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@20, @68} = sample_rk4_100(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w68;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@0, @69} = sample_rk4_100(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
   /* #113: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #114: output[1][0] = @8 */
@@ -22939,7 +26267,7 @@ static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f93(arg, res, iw, w, mem);
+  return casadi_f105(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_100_checkout(void) {
@@ -23016,7 +26344,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_100_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -23043,7 +26371,7 @@ static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -23069,14 +26397,14 @@ static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+584, w1, *w3=w+615;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -23102,20 +26430,20 @@ static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+713, w1, *w3=w+744;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -23141,26 +26469,26 @@ static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f105(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f117(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_32:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+842, w1, *w3=w+873;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -23186,32 +26514,32 @@ static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f105(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f117(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_64:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f120(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+971, w1, *w3=w+1002;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -23237,38 +26565,38 @@ static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f105(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f117(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
   /* #10: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_199:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1100, w1, *w3=w+1131;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -23294,55 +26622,55 @@ static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f105(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f117(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f106(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_rk4_64(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f108(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f120(arg1, res1, iw, w, 0)) return 1;
   /* #11: @3 = steps_rk4_64(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f108(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f120(arg1, res1, iw, w, 0)) return 1;
   /* #12: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
   /* #13: @3 = steps_rk4_2(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
   /* #14: @0 = step_rk4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
@@ -23355,7 +26683,7 @@ static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* sample_rk4_200:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1229, *w01=w+1260, w02, w03, *w04=w+1270, w05, w08, *w10=w+1280, *w11=w+1290, *w12=w+1404;
   casadi_real *w13=w+1414, w14, *w15=w+1424, w16, w17, *w18=w+1434, *w19=w+1444, *w20=w+1454;
@@ -23516,7 +26844,7 @@ static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f102(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f114(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][0] = @20 */
   casadi_copy(w20, 31, res[0]);
   /* #65: output[1][0] = @8 */
@@ -23531,7 +26859,7 @@ static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* chunk_rk4_200:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1578, *w01=w+1609, w02, w03, *w04=w+1619, w05, w08, *w10=w+1629, *w11=w+1639, *w12=w+1753;
   casadi_real *w13=w+1763, w14, *w15=w+1773, w16, w17, *w18=w+1783, *w19=w+1793, *w20=w+1803, *w21=w+1834, *w22=w+1969, *w23=w+2104, *w24=w+2239;
@@ -23696,350 +27024,350 @@ static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f102(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f114(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @21} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@20, @22} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w22;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @23} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@20, @24} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w24;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @25} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@20, @26} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w26;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @27} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@20, @28} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w28;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @29} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@20, @30} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w30;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @31} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@20, @32} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w32;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @33} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@20, @34} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w34;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @35} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@20, @36} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w36;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @37} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@20, @38} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w38;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @39} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@20, @40} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w40;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@0, @41} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@20, @42} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w42;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@0, @43} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@20, @44} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w44;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@0, @45} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@20, @46} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w46;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@0, @47} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@20, @48} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w48;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@0, @49} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@20, @50} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w50;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@0, @51} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@20, @52} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w52;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@0, @53} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@20, @54} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w54;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@0, @55} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@20, @56} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w56;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@0, @57} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@20, @58} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w58;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@0, @59} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@20, @60} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w60;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@0, @61} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@20, @62} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w62;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@0, @63} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@20, @64} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w64;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@0, @65} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@20, @66} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w66;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@0, @67} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@20, @68} = sample_rk4_200(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w68;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@0, @69} = sample_rk4_200(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f109(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f121(arg1, res1, iw, w, 0)) return 1;
   /* #113: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #114: output[1][0] = @8 */
@@ -24152,7 +27480,7 @@ static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_200(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f101(arg, res, iw, w, mem);
+  return casadi_f113(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_200_checkout(void) {
@@ -24229,7 +27557,7 @@ CASADI_SYMBOL_EXPORT int chunk_rk4_200_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* steps_rk4_2:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f124(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+326, w1, *w3=w+357;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -24256,7 +27584,7 @@ static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* steps_rk4_4:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f125(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+455, w1, *w3=w+486;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -24282,14 +27610,14 @@ static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_8:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f126(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+584, w1, *w3=w+615;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -24315,20 +27643,20 @@ static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #7: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_16:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f127(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+713, w1, *w3=w+744;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -24354,26 +27682,26 @@ static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f114(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f126(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_32:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+842, w1, *w3=w+873;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -24399,32 +27727,32 @@ static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f114(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f126(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f127(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_64:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f129(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+971, w1, *w3=w+1002;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -24450,38 +27778,38 @@ static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f114(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f126(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f127(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
   /* #10: output[0][0] = @3 */
   casadi_copy(w3, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_128:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f130(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1100, w1, *w3=w+1131;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -24507,44 +27835,44 @@ static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f114(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f126(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f127(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_rk4_64(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f117(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f129(arg1, res1, iw, w, 0)) return 1;
   /* #11: output[0][0] = @0 */
   casadi_copy(w0, 31, res[0]);
   return 0;
 }
 
 /* steps_rk4_499:(carry[31],dt,parameters[66])->(carry_next[31]) */
-static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f123(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+1229, w1, *w3=w+1260;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
@@ -24570,73 +27898,73 @@ static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
   /* #6: @0 = steps_rk4_4(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f113(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f125(arg1, res1, iw, w, 0)) return 1;
   /* #7: @3 = steps_rk4_8(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f114(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f126(arg1, res1, iw, w, 0)) return 1;
   /* #8: @0 = steps_rk4_16(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f127(arg1, res1, iw, w, 0)) return 1;
   /* #9: @3 = steps_rk4_32(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
   /* #10: @0 = steps_rk4_64(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f117(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f129(arg1, res1, iw, w, 0)) return 1;
   /* #11: @3 = steps_rk4_128(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
   /* #12: @0 = steps_rk4_128(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f118(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f130(arg1, res1, iw, w, 0)) return 1;
   /* #13: @3 = steps_rk4_64(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f117(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f129(arg1, res1, iw, w, 0)) return 1;
   /* #14: @0 = steps_rk4_32(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
   /* #15: @3 = steps_rk4_16(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f127(arg1, res1, iw, w, 0)) return 1;
   /* #16: @0 = steps_rk4_2(@3, @1, @2) */
   arg1[0]=w3;
   arg1[1]=(&w1);
   arg1[2]=wr2;
   res1[0]=w0;
-  if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
   /* #17: @3 = step_rk4(@0, @1, @2) */
   arg1[0]=w0;
   arg1[1]=(&w1);
@@ -24649,7 +27977,7 @@ static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* sample_rk4_500:(carry[31],dt,parameters[66])->(carry_next[31],row[135]) */
-static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f131(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1358, *w01=w+1389, w02, w03, *w04=w+1399, w05, w08, *w10=w+1409, *w11=w+1419, *w12=w+1533;
   casadi_real *w13=w+1543, w14, *w15=w+1553, w16, w17, *w18=w+1563, *w19=w+1573, *w20=w+1583;
@@ -24810,7 +28138,7 @@ static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f111(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f123(arg1, res1, iw, w, 0)) return 1;
   /* #64: output[0][0] = @20 */
   casadi_copy(w20, 31, res[0]);
   /* #65: output[1][0] = @8 */
@@ -24825,7 +28153,7 @@ static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 /* chunk_rk4_500:(carry[31],dt,parameters[66])->(carry_end[31],samples[135x50]) */
-static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f122(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w00=w+1707, *w01=w+1738, w02, w03, *w04=w+1748, w05, w08, *w10=w+1758, *w11=w+1768, *w12=w+1882;
   casadi_real *w13=w+1892, w14, *w15=w+1902, w16, w17, *w18=w+1912, *w19=w+1922, *w20=w+1932, *w21=w+1963, *w22=w+2098, *w23=w+2233, *w24=w+2368;
@@ -24990,350 +28318,350 @@ static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* i
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
-  if (casadi_f111(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f123(arg1, res1, iw, w, 0)) return 1;
   /* #64: {@0, @21} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w21;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #65: {@20, @22} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w22;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #66: {@0, @23} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w23;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #67: {@20, @24} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w24;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #68: {@0, @25} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w25;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #69: {@20, @26} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w26;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #70: {@0, @27} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w27;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #71: {@20, @28} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w28;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #72: {@0, @29} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w29;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #73: {@20, @30} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w30;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #74: {@0, @31} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w31;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #75: {@20, @32} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w32;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #76: {@0, @33} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w33;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #77: {@20, @34} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w34;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #78: {@0, @35} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w35;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #79: {@20, @36} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w36;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #80: {@0, @37} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w37;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #81: {@20, @38} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w38;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #82: {@0, @39} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w39;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #83: {@20, @40} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w40;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #84: {@0, @41} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w41;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #85: {@20, @42} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w42;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #86: {@0, @43} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w43;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #87: {@20, @44} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w44;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #88: {@0, @45} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w45;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #89: {@20, @46} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w46;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #90: {@0, @47} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w47;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #91: {@20, @48} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w48;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #92: {@0, @49} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w49;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #93: {@20, @50} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w50;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #94: {@0, @51} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w51;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #95: {@20, @52} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w52;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #96: {@0, @53} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w53;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #97: {@20, @54} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w54;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #98: {@0, @55} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w55;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #99: {@20, @56} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w56;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #100: {@0, @57} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w57;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #101: {@20, @58} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w58;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #102: {@0, @59} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w59;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #103: {@20, @60} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w60;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #104: {@0, @61} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w61;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #105: {@20, @62} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w62;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #106: {@0, @63} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w63;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #107: {@20, @64} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w64;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #108: {@0, @65} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w65;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #109: {@20, @66} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w66;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #110: {@0, @67} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w67;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #111: {@20, @68} = sample_rk4_500(@0, @2, @9) */
   arg1[0]=w00;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w20;
   res1[1]=w68;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #112: {@0, @69} = sample_rk4_500(@20, @2, @9) */
   arg1[0]=w20;
   arg1[1]=(&w02);
   arg1[2]=wr09;
   res1[0]=w00;
   res1[1]=w69;
-  if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f131(arg1, res1, iw, w, 0)) return 1;
   /* #113: output[0][0] = @0 */
   casadi_copy(w00, 31, res[0]);
   /* #114: output[1][0] = @8 */
@@ -25446,7 +28774,7 @@ static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_500(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f110(arg, res, iw, w, mem);
+  return casadi_f122(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_500_checkout(void) {

@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest 5ac008eb58e8436cccd99afab022e3e2e3aca070f75b47563c1594930b73795b, CasADi 3.8.2
+ * symbolic source digest d217bfeb06dad32ab7919daa9bb0a2e86c2d6aa5109b7de28448cd6481a9ee4a, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
