@@ -48,19 +48,19 @@ direction, increasing and concave (N(free) convex), so Newton from a = 0
 approaches the root from below without overshoot.
 
 Warm start across time steps (the law's ``memory``, see :mod:`symbolic.law`): the
-time loop carries the amplitudes a of the last two calls and each roller's last
-solve (s, slope, margin, free approach). The warm kernel starts the coupling
-at the linear extrapolation 2 a_n - a_(n-1) of the carried amplitudes (the
-calls come at equal steps of time, so the start is second-order close) and
-every roller at its Newton predictor from the carried root, and takes
-:data:`WARM_COUPLING_STEPS` coupling steps with
+time loop carries the amplitudes a of the last three calls, how many warm calls
+are behind them, and each roller's last solve (s, slope, margin, free approach).
+The warm kernel starts the coupling at the quadratic extrapolation
+3 a_n - 3 a_(n-1) + a_(n-2) of the carried amplitudes (the calls come at equal
+steps of time, so the start is third-order close; linear, then constant, while
+fewer calls are behind) and every roller at its Newton predictor from the
+carried root, and takes :data:`WARM_COUPLING_STEPS` coupling step with
 :data:`WARM_ROLLER_STEPS` roller steps per pass instead of the cold solve's
-``newton_steps`` and :data:`ROLLER_STEPS_PER_PASS`. Between two time steps the
-rings move by a small fraction of the rollers' deflection, so the carried root
-is within the quadratic range of Newton's method: from the second call on the
-coupled residuals are at rounding in smooth motion; after a roller's contact
-onset the solve leaves ~1e-8 of the force range for some steps
-(tests/test_warm_start.py).
+``newton_steps`` and :data:`ROLLER_STEPS_PER_PASS`: two passes over the rollers
+instead of five. Newton's step from a start that close leaves the square of its
+error: along a fast ring orbit the coupled residuals are ~1e-10 of the loads
+(the first two calls, with less history, ~1e-4), where two coupling steps
+reached rounding at 1.5 times the cost (tests/test_warm_start.py).
 
 Everything in the iteration is built under ``sp.evaluate(False)`` as in
 bearing_flexible: every iterate and every pivot is one shared node of the
@@ -95,8 +95,9 @@ NEWTON_STEPS = 3  # default number of outer (coupling) Newton steps
 ROLLER_STEPS_PER_PASS = (bf.NEWTON_STEPS - 1, bf.NEWTON_STEPS, 4, 2)
 # The warm solve (module docstring): coupling steps from the carried amplitudes, and roller
 # Newton steps per pass, every pass starting at the predictor from the last root.
-WARM_COUPLING_STEPS = 2
+WARM_COUPLING_STEPS = 1
 WARM_ROLLER_STEPS = (1,)
+HISTORY = 2  # the warm start extrapolates the amplitudes of up to this many + 1 past calls
 AMPLITUDES = ("S0", "C1", "S1", "C2", "S2")
 DISTORTION_KEYS = tuple(f"{ring}_ring_distortion_k{k}" for ring in ("outer", "inner") for k in (0, 1, 2))
 
@@ -179,6 +180,9 @@ def memory_ports(roller_count: int) -> tuple[Port, ...]:
     return (Port("coupling_amplitudes", "N", "Load amplitudes a = sum N_k (1, cos, sin, cos 2, sin 2) psi_k of the "
                  "last solve", 5),
             Port("coupling_amplitudes_before", "N", "The load amplitudes of the solve before the last", 5),
+            Port("coupling_amplitudes_third", "N", "The load amplitudes of the solve two before the last", 5),
+            Port("coupling_history", "1", f"Warm calls behind the amplitudes, up to {HISTORY} (0 after a cold solve): "
+                 "the order of the extrapolation"),
             Port("roller_deflection_root", "m", "Inner-contact deflection s of each roller at the last solve", z,
                  (ROLLER_DIMENSION,)),
             Port("roller_newton_slope", "1", "d residual/ds of each roller's series equation at the last solve", z,
@@ -260,8 +264,14 @@ def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS,
 
             warm = memory[0].name in v
             if warm:  # start from the last calls' solves (module docstring)
-                a = [2 * last - before for last, before in zip(v["coupling_amplitudes"], v["coupling_amplitudes_before"])]
-                states = [tuple(v[port.name][j] for port in memory[2:]) for j in range(z)]
+                history = v["coupling_history"]
+                a = [_select(sp.StrictGreaterThan(history, sp.Rational(3, 2), evaluate=False),
+                             3 * last - 3 * before + third,
+                             _select(sp.StrictGreaterThan(history, sp.Rational(1, 2), evaluate=False),
+                                     2 * last - before, last))
+                     for last, before, third in zip(v["coupling_amplitudes"], v["coupling_amplitudes_before"],
+                                                    v["coupling_amplitudes_third"])]
+                states = [tuple(v[port.name][j] for port in memory[4:]) for j in range(z)]
                 coupling_steps, pass_steps = warm_newton_steps, warm_roller_steps
             else:
                 a, states = None, [None] * z  # states: each roller's last solve, for the next pass's start
@@ -304,8 +314,10 @@ def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS,
                 film_inner.append(bf.film(films[0], n_i, q_f))
         solved = list(a) if a is not None else [sp.Integer(0)] * 5
         remembered = {"coupling_amplitudes": solved,
-                      "coupling_amplitudes_before": list(v["coupling_amplitudes"]) if warm else solved}
-        for k, port in enumerate(memory[2:]):
+                      "coupling_amplitudes_before": list(v["coupling_amplitudes"]) if warm else solved,
+                      "coupling_amplitudes_third": list(v["coupling_amplitudes_before"]) if warm else solved,
+                      "coupling_history": sp.Min(v["coupling_history"] + 1, HISTORY) if warm else sp.Integer(0)}
+        for k, port in enumerate(memory[4:]):
             remembered[port.name] = [state[k] for state in states]
         return {"force_x": f_x, "force_z": f_z, "roller_load": loads, "roller_outer_load": outer,
                 "roller_azimuth": azimuths, "potential_energy": energy,

@@ -7,13 +7,13 @@ solve. Checked here:
 
 * the warm kernel, chained along a moving ring orbit with the cage turning,
   solves the coupled equations at every step, by the independent numpy/brentq
-  residuals of tests/test_ring_distortion.py, as tightly as the cold kernel
-  with 4 coupling steps does at a single state;
+  residuals of tests/test_ring_distortion.py, to ~1e-10 of the loads once
+  three calls are behind it (one coupling step from a quadratic extrapolation);
 * warm from the memory of a cold solve at the same state it returns the cold
   solve's values;
 * the compiled loop of the FM rig (which carries the memory) against a Python
-  Zhai loop over the cold ``acceleration``: the same trajectory to the solves'
-  convergence, far below the integration error.
+  Zhai loop over the cold ``acceleration``: the same trajectory to the warm
+  solves' accuracy, far below the integration error.
 """
 import math
 
@@ -55,15 +55,15 @@ def warm_call(warm, p, memory, x, z, time):
 
 def test_memory_ports_are_the_coupling_and_each_rollers_last_solve(law):
     assert [(p.name, p.size) for p in law.memory] == [
-        ("coupling_amplitudes", 5), ("coupling_amplitudes_before", 5), ("roller_deflection_root", Z),
-        ("roller_newton_slope", Z),
+        ("coupling_amplitudes", 5), ("coupling_amplitudes_before", 5), ("coupling_amplitudes_third", 5),
+        ("coupling_history", 1), ("roller_deflection_root", Z), ("roller_newton_slope", Z),
         ("roller_contact_margin", Z), ("roller_free_approach", Z)]
     warm = law.to_casadi_warm()
     assert warm.name_in()[-len(law.memory):] == [p.name for p in law.memory]
     assert warm.name_out()[-len(law.memory):] == [f"{p.name}_next" for p in law.memory]
-    # fewer Newton steps than the cold solve: that is the point (2 coupling steps, 1 roller step each)
-    assert (WARM_COUPLING_STEPS, WARM_ROLLER_STEPS) == (2, (1,))
-    assert warm.n_instructions() < 0.6 * law.to_casadi().n_instructions()
+    # fewer Newton steps than the cold solve: that is the point (1 coupling step, 1 roller step per pass)
+    assert (WARM_COUPLING_STEPS, WARM_ROLLER_STEPS) == (1, (1,))
+    assert warm.n_instructions() < 0.4 * law.to_casadi().n_instructions()
 
 
 def test_warm_from_a_cold_solve_at_the_same_state_returns_it():
@@ -89,12 +89,15 @@ def test_warm_chain_along_a_fast_orbit_solves_the_coupled_equations(law):
         loads_seen.append(np.max(out["roller_load"]))
         residuals.append(max(coupled_residuals(out, P_DISTORTED, x, z)))
     assert np.ptp(loads_seen) > 0.05 * np.max(loads_seen)  # the orbit really moves the loads (~6 %)
-    # The first call has one solve behind it, no extrapolation of the amplitudes yet: Newton from
-    # the last root, as tight as the cold kernel's 1e-8 with its default 3 coupling steps
-    # (test_ring_distortion). From the second call on, the start is second-order close and two
-    # coupling steps reach rounding (1e-15 measured).
-    assert residuals[0] < 1e-9, residuals[0]
-    assert max(residuals[1:]) < 1e-13, max(residuals[1:])
+    # The first call has one solve behind it, at the orbit's previous point, and starts from it
+    # unextrapolated: one Newton step from a start a whole fast step away (5.8e-5 measured; a run
+    # starts warm at its own cold solve's state, where this is exact). The second call extrapolates
+    # linearly, the later ones quadratically (third-order close): one coupling step leaves the
+    # square of the start's error, 1e-10 of the loads (median measured 1.1e-10, worst 1.6e-8 at
+    # the third call), far below the integration error of a step (1e-4 of the range or more).
+    assert residuals[0] < 1e-4, residuals[0]
+    assert max(residuals[1:]) < 1e-7, max(residuals[1:])
+    assert np.median(residuals[2:]) < 1e-9, np.median(residuals[2:])
 
 
 @pytest.fixture(scope="module")
@@ -105,7 +108,7 @@ def flexible_rig():
 
 def test_compiled_warm_loop_follows_the_cold_equations(flexible_rig, params):
     model = flexible_rig
-    assert model.memory_size == 2 * (10 + 4 * model.manifest["structure"]["rollers_per_bearing"])
+    assert model.memory_size == 2 * (16 + 4 * model.manifest["structure"]["rollers_per_bearing"])
     t_end = 0.01
     result = model.simulate(params, t_end, dt=DT, output_interval=DT)
     ds = result.dataset
@@ -129,5 +132,9 @@ def test_compiled_warm_loop_follows_the_cold_equations(flexible_rig, params):
         compiled = ds[name].values
         span = np.ptp(reference[:, i])
         assert span > 1e-7, name
-        # the run moves by ~10 um; the solves converge to ~1e-10 of the loads (test above)
-        assert np.max(np.abs(compiled - reference[:, i])) < 1e-8 * span, name
+        # The run moves by ~10 um. One warm coupling step leaves ~1e-10 of the loads in smooth
+        # motion (test above) and more for some steps where rollers come into or out of contact;
+        # the trajectory stays within 7e-6 of the range of the fully converged loop (measured
+        # 3.9e-6, 7.0e-6, 5.9e-6; over 0.05 s at most 5.1e-6: it does not accumulate), far
+        # below Zhai's own error at this step (~1e-3 of the range, tests/test_mesh_averaging.py).
+        assert np.max(np.abs(compiled - reference[:, i])) < 2e-5 * span, name
