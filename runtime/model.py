@@ -39,6 +39,7 @@ class Model:
         self._statics: dict[bytes, np.ndarray] = {}
         self._bounds: dict[bytes, float] = {}  # omega_max per (parameter vector, time, q, q_dot)
         self._tables: dict[tuple, tuple] = {}  # (table, profile) per (parameters, case, seed, t_end, lead_in)
+        self._buffers: dict[str, tuple] = {}  # function name -> (FunctionBuffer, trigger) for evaluate
 
     # --- discovery and loading ---------------------------------------------------------
     @staticmethod
@@ -112,8 +113,23 @@ class Model:
         For one-off calls with the long parameter vector of a model that reads an excitation
         table: no DM conversion of the inputs and outputs. Outputs are flat copies.
         """
-        call = self.prepared_call(name, *args)
-        return [x.copy() for x in call()]
+        f = self.function(name)
+        if len(args) != f.n_in():
+            raise OptionError(f"{name} takes {f.n_in()} inputs {f.name_in()}, got {len(args)}")
+        if name not in self._buffers:  # a buffer takes ~0.1 ms to make: one per function, rebound per call
+            self._buffers[name] = f.buffer()
+        buffer, trigger = self._buffers[name]
+        # the buffer only reads the inputs during this call: contiguous float arrays are not copied
+        inputs = [np.ascontiguousarray(np.ravel(x), dtype=float) for x in args]
+        for i, x in enumerate(inputs):
+            if x.size != f.numel_in(i):
+                raise OptionError(f"{name}: input {f.name_in(i)!r} needs {f.numel_in(i)} values, got {x.size}")
+            buffer.set_arg(i, memoryview(x))
+        outputs = [np.zeros(f.numel_out(i)) for i in range(f.n_out())]
+        for i, x in enumerate(outputs):
+            buffer.set_res(i, memoryview(x))
+        trigger()
+        return outputs
 
     def prepared_call(self, name: str, *args) -> "PreparedCall":
         """A :class:`PreparedCall` of the named function: for repeated calls that change some inputs in place."""
