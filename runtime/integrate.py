@@ -145,7 +145,7 @@ class RunSetup:
     """Everything a run starts from: checked options, the parameter vector, the initial state and the step."""
 
     params: Parameters
-    p: np.ndarray  # [parameters; excitation table]
+    p: np.ndarray  # [parameters; excitation table; time step (dt for Zhai, 0 for RK4)]
     profile: object  # the TrackIrregularity used, or None
     q0: np.ndarray
     v0: np.ndarray

@@ -111,7 +111,8 @@ class Model:
         """The named function at numpy (or scalar) inputs, through CasADi's Function.buffer.
 
         For one-off calls with the long parameter vector of a model that reads an excitation
-        table: no DM conversion of the inputs and outputs. Outputs are flat copies.
+        table: no DM conversion of the inputs and outputs. Returns new flat arrays. Not for
+        concurrent calls from several threads (one buffer per function and Model).
         """
         f = self.function(name)
         if len(args) != f.n_in():

@@ -59,8 +59,8 @@ carried root, and takes :data:`WARM_COUPLING_STEPS` coupling step with
 ``newton_steps`` and :data:`ROLLER_STEPS_PER_PASS`: two passes over the rollers
 instead of five. Newton's step from a start that close leaves the square of its
 error: along a fast ring orbit the coupled residuals are ~1e-10 of the loads
-(the first two calls, with less history, ~1e-4), where two coupling steps
-reached rounding at 1.5 times the cost (tests/test_warm_start.py).
+(the first call, with no history, ~1e-4), where two coupling steps reached
+rounding at 1.5 times the cost (tests/test_warm_start.py).
 
 Everything in the iteration is built under ``sp.evaluate(False)`` as in
 bearing_flexible: every iterate and every pivot is one shared node of the
@@ -329,7 +329,7 @@ def distorted_bearing_law(roller_count: int, newton_steps: int = NEWTON_STEPS,
                "u_j = sum_k N_k [K0 + K1 cos(psi_j - psi_k) + K2 cos 2(psi_j - psi_k)] (inner + outer K) "
                "+ F_c Z K0_outer, coupled through the load amplitudes a = sum N_k (1, cos, sin, cos 2, sin 2) psi_k, "
                f"solved by {newton_steps} unrolled Newton steps from a = 0 (roller solves warm started after the "
-               f"first pass, {', '.join(map(str, roller_steps))} roller Newton steps per pass; warm from the last two "
-               f"calls, extrapolated: {warm_newton_steps} coupling steps, {', '.join(map(str, warm_roller_steps))} roller steps per "
+               f"first pass, {', '.join(map(str, roller_steps))} roller Newton steps per pass; warm from the last three "
+               f"calls, extrapolated quadratically: {warm_newton_steps} coupling step(s), {', '.join(map(str, warm_roller_steps))} roller steps per "
                f"pass); potential adds N^T C N / 2",
                flexible.inputs + distortion_ports, outputs, build, memory)

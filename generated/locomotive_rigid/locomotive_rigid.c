@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_rigid
  * B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track
- * symbolic source digest 217938efc7c67f6b33c6d3100eb82a39c7f6c299cf2d811287ff62f896a426e7, CasADi 3.8.2
+ * symbolic source digest 95dc7022fe8922713f24ae4df66edfda824b76ca228a2af1be20442c33bae945, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]

@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest a21eb72eb95b8676aadcefba8b241cfacc91d5640ab7727afa8ee57e2d39bc36, CasADi 3.8.2
+ * symbolic source digest 5afec995b714acba71aa77c0ae515677056671e1c1e16f7e0dd86f8326d16908, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
