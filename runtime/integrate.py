@@ -177,7 +177,6 @@ def prepare_run(model, params: Parameters, t_end, dt, method, output_interval, i
         table, profile = model.excitation_table(params, chosen, t_end)
     elif track is not None:
         raise OptionError(f"model {model.name!r} has no track; track = {track!r} applies to the locomotive models")
-    p = model.parameter_vector(params, table)
     q0, v0 = initial_conditions(model, params, initial_state, initial_velocity, table)
     dt_bound, omega_max = step_bound(model, params, method, q0, initial_state, v0, table)
     if dt is None:
@@ -199,8 +198,7 @@ def prepare_run(model, params: Parameters, t_end, dt, method, output_interval, i
     n_samples = math.ceil(t_end / output_interval - 1e-9)
     # the equations as the method steps them: Zhai's steps average the mesh stiffness over their
     # weight (symbolic.gear_mesh.averaged_square_wave_mesh_stiffness); RK4 takes point values
-    p = p.copy()
-    p[-1] = dt if method == "zhai" else 0.0
+    p = model.parameter_vector(params, table, time_step=dt if method == "zhai" else 0.0)
     return RunSetup(params, p, profile, q0, v0, dt, dt_bound, omega_max, t_end, steps_per_sample, n_samples)
 
 

@@ -114,30 +114,24 @@ class Model:
         table: no DM conversion of the inputs and outputs. Returns new flat arrays. Not for
         concurrent calls from several threads (one buffer per function and Model).
         """
-        f = self.function(name)
-        if len(args) != f.n_in():
-            raise OptionError(f"{name} takes {f.n_in()} inputs {f.name_in()}, got {len(args)}")
+        f = self._checked_function(name, args)
         if name not in self._buffers:  # a buffer takes ~0.1 ms to make: one per function, rebound per call
             self._buffers[name] = f.buffer()
         buffer, trigger = self._buffers[name]
         # the buffer only reads the inputs during this call: contiguous float arrays are not copied
-        inputs = [np.ascontiguousarray(np.ravel(x), dtype=float) for x in args]
-        for i, x in enumerate(inputs):
-            if x.size != f.numel_in(i):
-                raise OptionError(f"{name}: input {f.name_in(i)!r} needs {f.numel_in(i)} values, got {x.size}")
-            buffer.set_arg(i, memoryview(x))
-        outputs = [np.zeros(f.numel_out(i)) for i in range(f.n_out())]
-        for i, x in enumerate(outputs):
-            buffer.set_res(i, memoryview(x))
+        outputs = _bind(f, buffer, [np.ascontiguousarray(np.ravel(x), dtype=float) for x in args])
         trigger()
         return outputs
 
     def prepared_call(self, name: str, *args) -> "PreparedCall":
         """A :class:`PreparedCall` of the named function: for repeated calls that change some inputs in place."""
+        return PreparedCall(self._checked_function(name, args), args)
+
+    def _checked_function(self, name: str, args) -> ca.Function:
         f = self.function(name)
         if len(args) != f.n_in():
             raise OptionError(f"{name} takes {f.n_in()} inputs {f.name_in()}, got {len(args)}")
-        return PreparedCall(f, args)
+        return f
 
     def describe(self, name: str) -> str:
         """Signature and documentation of a generated function, with units."""
@@ -351,13 +345,10 @@ class Model:
         if self.n <= AD_JACOBIAN_STATES:
             return np.asarray(self.function("acceleration_jacobian")(q, q_dot, time, p)[0])
         if self.memory_size:  # warm solves from the memory at q: a quarter of the cold cost, converged as well
-            call = self.prepared_call("acceleration_warm", q, q_dot, time, p, self.solver_memory(q, q_dot, p, time))
-
-            def warm(x):
-                call.inputs[0][:] = x
-                return call()[0].copy()
-            return _difference_jacobian(warm, q)
-        evaluate = _buffered(self.function("acceleration"), self.n, time, p)
+            evaluate = _buffered(self.function("acceleration_warm"), self.n, time, p,
+                                 self.solver_memory(q, q_dot, p, time))
+        else:
+            evaluate = _buffered(self.function("acceleration"), self.n, time, p)
         return _difference_jacobian(lambda x: evaluate(x, q_dot), q)
 
     def simulate(self, params: Parameters, t_end: float, dt: float | None = None, method: str = "zhai", **options):
@@ -381,19 +372,25 @@ class PreparedCall:
 
     def __init__(self, f: ca.Function, args):
         self.inputs = [np.array(np.ravel(x), dtype=float) for x in args]
-        for i, x in enumerate(self.inputs):
-            if x.size != f.numel_in(i):
-                raise OptionError(f"{f.name()}: input {f.name_in(i)!r} needs {f.numel_in(i)} values, got {x.size}")
-        self.outputs = [np.zeros(f.numel_out(i)) for i in range(f.n_out())]
         self._buffer, self._trigger = f.buffer()  # the buffer must outlive its trigger
-        for i, x in enumerate(self.inputs):
-            self._buffer.set_arg(i, memoryview(x))
-        for i, x in enumerate(self.outputs):
-            self._buffer.set_res(i, memoryview(x))
+        self.outputs = _bind(f, self._buffer, self.inputs)
 
     def __call__(self) -> list[np.ndarray]:
         self._trigger()
         return self.outputs
+
+
+def _bind(f: ca.Function, buffer, inputs: list) -> list[np.ndarray]:
+    """Point ``buffer``'s arguments at ``inputs`` (flat float arrays, checked against f's sizes) and its
+    results at new zero arrays, which it returns."""
+    for i, x in enumerate(inputs):
+        if x.size != f.numel_in(i):
+            raise OptionError(f"{f.name()}: input {f.name_in(i)!r} needs {f.numel_in(i)} values, got {x.size}")
+        buffer.set_arg(i, memoryview(x))
+    outputs = [np.zeros(f.numel_out(i)) for i in range(f.n_out())]
+    for i, x in enumerate(outputs):
+        buffer.set_res(i, memoryview(x))
+    return outputs
 
 
 DENSE_EIGENVALUE_STATES = 60  # above this, the largest eigenvalue by ARPACK (ms) instead of all of them

@@ -125,30 +125,27 @@ def solve_static(model, p: np.ndarray, time: float = 0.0, guess=None):
     return q, np.zeros(n)
 
 
-def _buffered(acc, n: int, time: float, p: np.ndarray):
+def _buffered(acc, n: int, time: float, p: np.ndarray, memory=None):
     """q_ddot(q, q_dot) evaluated into numpy memory (no DM conversion of the long parameter vector)."""
-    return _Acceleration(acc, n, time, p)
+    return _Acceleration(acc, n, time, p, memory)
 
 
 class _Acceleration:
-    """q_ddot(q, q_dot) of the compiled model at a fixed time, through CasADi's Function.buffer.
+    """q_ddot(q, q_dot) of the compiled model at a fixed time (and, for a warm function, solver memory).
 
-    ``parameters`` is the buffer's own parameter vector: changing an entry in place
-    (the eccentricity of a continuation) takes effect on the next call.
+    ``parameters`` is the call's own parameter vector: changing an entry in place (the
+    eccentricity of a continuation) takes effect on the next call.
     """
 
-    def __init__(self, acc, n: int, time: float, p: np.ndarray):
-        self.q, self.v, self.out = np.zeros(n), np.zeros(n), np.zeros(n)
-        self.time, self.parameters = np.array([float(time)]), np.array(p, dtype=float)
-        self._buffer, self._trigger = acc.buffer()  # the buffer must outlive its trigger
-        for i, arr in enumerate((self.q, self.v, self.time, self.parameters)):
-            self._buffer.set_arg(i, memoryview(arr))
-        self._buffer.set_res(0, memoryview(self.out))
+    def __init__(self, acc, n: int, time: float, p: np.ndarray, memory=None):
+        from .model import PreparedCall
+        extra = [] if memory is None else [memory]
+        self._call = PreparedCall(acc, [np.zeros(n), np.zeros(n), float(time), p, *extra])
+        self.parameters = self._call.inputs[3]
 
     def __call__(self, q, v):
-        self.q[:], self.v[:] = q, v
-        self._trigger()
-        return self.out.copy()
+        self._call.inputs[0][:], self._call.inputs[1][:] = q, v
+        return self._call()[0].copy()
 
 
 def _difference_jacobian(residual, z: np.ndarray) -> np.ndarray:

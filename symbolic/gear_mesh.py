@@ -113,9 +113,11 @@ def averaged_square_wave_mesh_stiffness(time, time_step, mesh_frequency, k_singl
     window = time_step * sp.Abs(mesh_frequency) / (2 * sp.pi)  # in mesh cycles
     width = sp.Min(sp.Max(window, _TINY_WINDOW), 1)
     double = contact_ratio - 1
-    hat = sum(hat_cdf((j + double - position) / width) - hat_cdf((j - position) / width) for j in (-1, 0, 1))
-    ramp = sum(ramp_cdf((j + double - position) / width) - ramp_cdf((j - position) / width) for j in (-1, 0, 1))
-    share = sp.Piecewise((ramp, sp.Eq(time, 0)), (hat, True))
+
+    def double_pair_share(cdf):
+        return sum(cdf((j + double - position) / width) - cdf((j - position) / width) for j in (-1, 0, 1))
+
+    share = sp.Piecewise((double_pair_share(ramp_cdf), sp.Eq(time, 0)), (double_pair_share(hat_cdf), True))
     point = square_wave_mesh_stiffness(time, mesh_frequency, k_single, k_double, contact_ratio, phase)
     # a standing mesh (omega_m = 0) has no window: the point value, also exactly at a switch
     return sp.Piecewise((k_single + (k_double - k_single) * share, window > 0), (point, True))

@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_rigid
  * B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track
- * symbolic source digest 95dc7022fe8922713f24ae4df66edfda824b76ca228a2af1be20442c33bae945, CasADi 3.8.2
+ * symbolic source digest 6838844e59a6b380ba3e28bcdf3330840e97cb2b609b7deccbdbd72fa959961b, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]

@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_flexible
  * Traction motor on a test rig with elastic shaft and bearings (the paper's FM)
- * symbolic source digest 5afec995b714acba71aa77c0ae515677056671e1c1e16f7e0dd86f8326d16908, CasADi 3.8.2
+ * symbolic source digest 39de135aca8520c220572199946e6b263e2e42c29bed7e57aac887226b3c1259, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
