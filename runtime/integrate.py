@@ -21,6 +21,7 @@ METHODS = ("zhai", "rk4")
 RUNAWAY_LIMITS = {"m": 0.1, "rad": 1.0, "m/s": 100.0, "rad/s": 1.0e4}
 STEPS_PER_PERIOD = 20  # default dt resolves the fastest linear mode with this many steps
 ACCURACY_FRACTION = 0.5  # warn above this fraction of the stability bound
+LISTED_STATES = 12  # offending states named in a divergence message (all are in the exception's .states)
 
 
 def nice_step(dt_max: float) -> float:
@@ -44,23 +45,35 @@ class BufferedChunk:
     outputs are copied back into their inputs after each call.
     """
 
-    def __init__(self, chunk, carry: np.ndarray, dt: float, p: np.ndarray, tangent=None, dp=None):
+    def __init__(self, chunk, carry: np.ndarray, dt: float, p: np.ndarray, tangent=None, dp=None,
+                 pool: list | None = None):
         def own(x):
             return np.array(x, dtype=float, order="F")  # CasADi is column-major
 
         carried = [own(carry)] + ([] if tangent is None else [own(tangent)])
-        inputs = carried + [own([dt]), own(p)] + ([] if dp is None else [own(dp)])
+        # read-only inputs are not copied when already float and column-major (p: 263 kB for the locomotive)
+        inputs = carried + [own([dt]), np.asfortranarray(p, dtype=float)] + \
+            ([] if dp is None else [np.asfortranarray(dp, dtype=float)])
         outputs = [np.zeros_like(x) for x in carried] + [np.zeros(chunk.size_out(i), order="F")
                                                         for i in range(len(carried), chunk.n_out())]
         self._carried = list(zip(carried, outputs))
         self.samples = outputs[len(carried)]
         self.sample_tangents = outputs[len(carried) + 1] if tangent is not None else None
-        self._buffer, self._trigger = chunk.buffer()
+        # a buffer takes ~0.1 ms to make: taken from ``pool`` (a list of (buffer, trigger) of this
+        # chunk function, e.g. Model.buffer_pool) if given, and handed back by release()
+        self._pool = pool
+        self._buffer, self._trigger = pool.pop() if pool else chunk.buffer()
         for i, arr in enumerate(inputs):
             self._buffer.set_arg(i, memoryview(arr.reshape(-1, order="F")))
         for i, arr in enumerate(outputs):
             self._buffer.set_res(i, memoryview(arr.reshape(-1, order="F")))
         self._arrays = inputs + outputs  # the buffer reads and writes these: keep them alive
+
+    def release(self) -> None:
+        """Hand the buffer back to its pool; the runner cannot advance after this."""
+        if self._pool is not None and self._buffer is not None:
+            self._pool.append((self._buffer, self._trigger))
+        self._buffer = self._trigger = None
 
     @property
     def carry(self) -> np.ndarray:
@@ -84,12 +97,13 @@ def _positive_number(name: str, value, unit: str) -> float:
     return value
 
 
-def initial_conditions(model, params: Parameters, initial_state, initial_velocity, excitation=None):
+def initial_conditions(model, p: np.ndarray, key: bytes, initial_state, initial_velocity):
+    """(q0, v0) of a run with the parameter vector ``p`` (its :meth:`Model._evaluation_key` at t = 0: ``key``)."""
     n = model.n
     steady_v = None
     if isinstance(initial_state, str):
         if initial_state == "static":
-            q0, steady_v = model.steady_state(params, excitation=excitation)
+            q0, steady_v = model._steady_state(p, 0.0, key=key)
         elif initial_state == "zero":
             q0 = np.zeros(n)
         else:
@@ -112,17 +126,17 @@ def initial_conditions(model, params: Parameters, initial_state, initial_velocit
     return q0, v0
 
 
-def step_bound(model, params, method, q0, initial_state, v0=None, excitation=None):
+def step_bound(model, p, key, method, q0, initial_state, v0=None):
     """Stability bound at the initial state and at the loaded static state, whichever is tighter.
 
     Contacts open at an unloaded start have no stiffness yet, so the bound there
     alone would be far too generous.
     """
-    bound, omega = model.stability_bound(params, method, q=q0, q_dot=v0, excitation=excitation)
+    bound, omega = model._stability_bound(p, method, q0, v0, key=key)
     if not (isinstance(initial_state, str) and initial_state == "static"):
         from .errors import TmdynError
         try:
-            loaded = model.stability_bound(params, method, excitation=excitation)
+            loaded = model._stability_bound(p, method, key=key)
         except TmdynError as exc:
             warnings.warn(f"stability bound from the initial state only ({exc})", StepSizeWarning, stacklevel=3)
         else:
@@ -131,13 +145,35 @@ def step_bound(model, params, method, q0, initial_state, v0=None, excitation=Non
     return bound, omega
 
 
-def _runaway_limits(model, overrides) -> np.ndarray:
-    """Per state and rate: the size beyond which a run counts as diverged (none for cyclic angles)."""
-    states = model.manifest["states"]
-    limits = dict(RUNAWAY_LIMITS)
-    limits.update(overrides or {})
-    angle = [np.inf if s.get("cyclic") else limits.get(s["unit"], np.inf) for s in states]
-    return np.array(angle + [limits.get(r["unit"], np.inf) for r in model.manifest["rates"]])
+@dataclasses.dataclass(frozen=True)
+class DivergenceCriteria:
+    """What stops a run: per state and rate the distance from its start beyond which it ran away
+    (none for cyclic angles), and the outputs with a limit (convergence checks of in-step solves)."""
+
+    runaway: np.ndarray  # 2n, in each state's unit (read-only)
+    limited_outputs: tuple  # manifest entries of the outputs that have a "limit"
+
+
+def divergence_criteria(model, overrides=None) -> DivergenceCriteria:
+    """The :class:`DivergenceCriteria` of ``model``, with runaway limits per unit ``overrides``
+    (e.g. ``{"m": 0.05}``) in place of :data:`RUNAWAY_LIMITS`; cached per model and overrides."""
+    if overrides is not None and not isinstance(overrides, dict):
+        raise OptionError(f"runaway_limits must be a dict of unit -> limit, got {overrides!r}")
+    for unit, value in (overrides or {}).items():
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)) \
+                or math.isnan(value) or value <= 0:
+            raise OptionError(f"runaway_limits[{unit!r}] = {value!r}: must be a number > 0 (inf for none), "
+                              f"in the unit {unit!r}")
+    key = tuple(sorted((str(unit), float(value)) for unit, value in (overrides or {}).items()))
+    cache = model._derived.setdefault("divergence_criteria", {})
+    if key not in cache:
+        limits = dict(RUNAWAY_LIMITS, **dict(key))
+        runaway = np.array([np.inf if s.get("cyclic") else limits.get(s["unit"], np.inf)
+                            for s in model.manifest["states"]]
+                           + [limits.get(r["unit"], np.inf) for r in model.manifest["rates"]])
+        runaway.setflags(write=False)
+        cache[key] = DivergenceCriteria(runaway, tuple(o for o in model.manifest["outputs"] if "limit" in o))
+    return cache[key]
 
 
 @dataclasses.dataclass
@@ -177,8 +213,11 @@ def prepare_run(model, params: Parameters, t_end, dt, method, output_interval, i
         table, profile = model.excitation_table(params, chosen, t_end)
     elif track is not None:
         raise OptionError(f"model {model.name!r} has no track; track = {track!r} applies to the locomotive models")
-    q0, v0 = initial_conditions(model, params, initial_state, initial_velocity, table)
-    dt_bound, omega_max = step_bound(model, params, method, q0, initial_state, v0, table)
+    # the equations (time step 0): statics and bounds are of them, looked up by one evaluation key
+    p = model.parameter_vector(params, table)
+    key = model._evaluation_key(p, 0.0)
+    q0, v0 = initial_conditions(model, p, key, initial_state, initial_velocity)
+    dt_bound, omega_max = step_bound(model, p, key, method, q0, initial_state, v0)
     if dt is None:
         dt = nice_step(2 * math.pi / omega_max / STEPS_PER_PERIOD)
     dt = _positive_number("dt", dt, "s")
@@ -197,8 +236,9 @@ def prepare_run(model, params: Parameters, t_end, dt, method, output_interval, i
         raise OptionError(f"output_interval = {output_interval:g} s must be a whole multiple of dt = {dt:g} s")
     n_samples = math.ceil(t_end / output_interval - 1e-9)
     # the equations as the method steps them: Zhai's steps average the mesh stiffness over their
-    # weight (symbolic.gear_mesh.averaged_square_wave_mesh_stiffness); RK4 takes point values
-    p = model.parameter_vector(params, table, time_step=dt if method == "zhai" else 0.0)
+    # weight (symbolic.gear_mesh.averaged_square_wave_mesh_stiffness); RK4 takes point values.
+    # The last entry is the time step (Model.parameter_vector's time_step, dt checked above).
+    p[-1] = dt if method == "zhai" else 0.0
     return RunSetup(params, p, profile, q0, v0, dt, dt_bound, omega_max, t_end, steps_per_sample, n_samples)
 
 
@@ -231,34 +271,37 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     keep_every = run.steps_per_sample // decimation
     per_chunk = integ["samples_per_chunk"]
     chunk = model.function(f"chunk_{method}_{decimation}")
-    limits = _runaway_limits(model, runaway_limits)
+    criteria = divergence_criteria(model, runaway_limits)
     n = model.n
 
-    runner = BufferedChunk(chunk, model.initial_carry(q0, v0, p), dt, p)
+    runner = BufferedChunk(chunk, model.initial_carry(q0, v0, p), dt, p, pool=model.buffer_pool(chunk))
     first = np.concatenate([[0.0], q0, v0, model.evaluate("outputs", q0, v0, 0.0, p)[0]])
-    rows = [first[:, None]]
-    stored, raw_index = 0, 0
+    data = np.empty((first.size, n_samples + 1))  # sample rows [t; q; q_dot; y], filled as the run goes
+    data[:, 0] = first
+    filled, raw_index = 1, 0
     bar = _progress(progress, t_end, model.name)
     try:
-        while stored < n_samples:
-            # row j is the state at step (raw_index + j) * decimation (a sample starts its steps);
-            # raw index 0, t = 0, is the first row above
-            picks = [j for j in range(per_chunk)
-                     if (raw_index + j) % keep_every == 0 and raw_index + j > 0][: n_samples - stored]
+        while filled <= n_samples:
+            # row j of a chunk is the state at step (raw_index + j) * decimation (a sample starts its
+            # steps); raw index 0, t = 0, is the first column above
+            first_j = (-raw_index) % keep_every or (keep_every if raw_index == 0 else 0)
+            count = min(len(range(first_j, per_chunk, keep_every)), n_samples + 1 - filled)
             raw_index += per_chunk
-            if picks == [0]:  # the last sample is the state the carry holds: no chunk for it
+            if count == 1 and first_j == 0 and filled == n_samples:
+                # the last sample is the state the carry holds: no chunk for it
                 kept = _row_at_carry(model, runner.carry, dt, p)[:, None]
             else:
-                kept = runner.advance()[:, picks]
-            _check_divergence(model, kept, limits, n, rows, params, method, dt, profile)
-            rows.append(kept)
-            stored += kept.shape[1]
-            if bar is not None:
-                bar.update(min(kept[0, -1], t_end) - bar.n)
+                kept = runner.advance()[:, first_j: first_j + keep_every * (count - 1) + 1: keep_every]
+            if count:
+                _check_divergence(model, kept, criteria, n, data[:, :filled], params, method, dt, profile)
+                data[:, filled: filled + count] = kept
+                filled += count
+                if bar is not None:
+                    bar.update(min(kept[0, -1], t_end) - bar.n)
     finally:
+        runner.release()
         if bar is not None:
             bar.close()
-    data = np.concatenate(rows, axis=1)
     return Result.from_samples(model, params, data, method=method, dt=dt, t_end=t_end,
                                dt_bound=run.dt_bound, omega_max=run.omega_max, track=profile)
 
@@ -274,23 +317,31 @@ def _row_at_carry(model, carry: np.ndarray, dt: float, p: np.ndarray) -> np.ndar
     return np.concatenate([[t], q, v, y])
 
 
-def _check_divergence(model, kept, limits, n, rows, params, method, dt, profile=None):
-    """Stop at the first sample with non-finite values, runaway states or an output beyond its limit.
+def _check_divergence(model, kept, criteria: DivergenceCriteria, n, done, params, method, dt, profile=None):
+    """Stop at the first sample of ``kept`` with non-finite values, runaway states or an output beyond its
+    limit; ``done``: the samples before it (the first one is the initial state).
 
     A state runs away when it moves from its initial value by more than its limit.
     """
+    limits = criteria.runaway
     states = kept[1:1 + 2 * n]
-    start = rows[0][1:1 + 2 * n, 0]
-    bad = ~np.isfinite(kept).all(axis=0) | (np.abs(states - start[:, None]) > limits[:, None]).any(axis=0)
-    for o in model.manifest["outputs"]:  # outputs with a limit are convergence checks of in-step solves
-        if "limit" in o:
-            values = np.abs(kept[1 + 2 * n + o["offset"]])
-            over = values > o["limit"]
-            if over.any() and (not bad.any() or np.argmax(over) <= np.argmax(bad)):
-                j = int(np.argmax(over))
-                _stop(model, params, rows, kept, j, method, dt, profile, {o["name"]: float(values[j])},
-                      f"the in-step solve did not converge: {o['name']} = {values[j]:.3g} {o['unit']} > "
-                      f"{o['limit']:g}; {o.get('limit_reason', o['description'])}")
+    start = done[1:1 + 2 * n, 0]
+    # a sum over each sample is finite unless the sample holds inf or nan (or it overflows: checked in full)
+    finite = np.isfinite(kept.sum(axis=0))
+    if not finite.all():
+        finite &= np.isfinite(kept).all(axis=0)
+    low, high = start - limits, start + limits
+    if (states.max(axis=1) > high).any() or (states.min(axis=1) < low).any():  # one pass per bound first
+        finite &= ~((states > high[:, None]) | (states < low[:, None])).any(axis=0)
+    bad = ~finite
+    for o in criteria.limited_outputs:  # convergence checks of in-step solves
+        values = np.abs(kept[1 + 2 * n + o["offset"]])
+        over = values > o["limit"]
+        if over.any() and (not bad.any() or np.argmax(over) <= np.argmax(bad)):
+            j = int(np.argmax(over))
+            _stop(model, params, done, kept, j, method, dt, profile, {o["name"]: float(values[j])},
+                  f"the in-step solve did not converge: {o['name']} = {values[j]:.3g} {o['unit']} > "
+                  f"{o['limit']:g}; {o.get('limit_reason', o['description'])}")
     if not bad.any():
         return
     j = int(np.argmax(bad))
@@ -298,16 +349,18 @@ def _check_divergence(model, kept, limits, n, rows, params, method, dt, profile=
     column = states[:, j]
     offending = {names[i]: float(column[i]) for i in range(2 * n)
                  if not np.isfinite(column[i]) or abs(column[i] - start[i]) > limits[i]} or {"outputs": float("nan")}
-    listing = ", ".join(f"{k} = {v:.3g}" for k, v in offending.items())
-    _stop(model, params, rows, kept, j, method, dt, profile, offending,
+    listing = ", ".join(f"{k} = {v:.3g}" for k, v in list(offending.items())[:LISTED_STATES])
+    if len(offending) > LISTED_STATES:
+        listing += f" and {len(offending) - LISTED_STATES} more states (SimulationDiverged.states)"
+    _stop(model, params, done, kept, j, method, dt, profile, offending,
           f"simulation diverged ({method}, dt = {dt:g} s): {listing}; try a smaller dt")
 
 
-def _stop(model, params, rows, kept, j, method, dt, profile, states: dict, reason: str):
-    """Raise SimulationDiverged at sample j of this chunk, keeping every sample before it."""
+def _stop(model, params, done, kept, j, method, dt, profile, states: dict, reason: str):
+    """Raise SimulationDiverged at sample j of ``kept``, keeping every sample before it."""
     from .result import Result
     time = float(kept[0, j])
-    partial = Result.from_samples(model, params, np.concatenate(rows + [kept[:, :j]], axis=1), method=method,
+    partial = Result.from_samples(model, params, np.concatenate([done, kept[:, :j]], axis=1), method=method,
                                   dt=dt, t_end=time, diverged=True, track=profile)
     raise SimulationDiverged(f"at t = {time:.6g} s {reason}", time, states, partial)
 

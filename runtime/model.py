@@ -40,6 +40,8 @@ class Model:
         self._bounds: dict[bytes, float] = {}  # omega_max per (parameter vector, time, q, q_dot)
         self._tables: dict[tuple, tuple] = {}  # (table, profile) per (parameters, case, seed, t_end, lead_in)
         self._buffers: dict[str, tuple] = {}  # function name -> (FunctionBuffer, trigger) for evaluate
+        self._pools: dict[str, list] = {}  # function name -> free (FunctionBuffer, trigger) of chunk runners
+        self._derived: dict[str, dict] = {}  # constants the drivers derive from the manifest, cached
 
     # --- discovery and loading ---------------------------------------------------------
     @staticmethod
@@ -123,6 +125,11 @@ class Model:
         trigger()
         return outputs
 
+    def buffer_pool(self, f: ca.Function) -> list:
+        """The free (FunctionBuffer, trigger) pairs of ``f`` (a list to pop from and hand back to): runners
+        such as :class:`runtime.integrate.BufferedChunk` reuse them across runs."""
+        return self._pools.setdefault(f.name(), [])
+
     def prepared_call(self, name: str, *args) -> "PreparedCall":
         """A :class:`PreparedCall` of the named function: for repeated calls that change some inputs in place."""
         return PreparedCall(self._checked_function(name, args), args)
@@ -144,11 +151,15 @@ class Model:
     # --- layout ------------------------------------------------------------------------
     @property
     def state_names(self) -> list[str]:
-        return [s["name"] for s in self.manifest["states"]]
+        return list(self._names["states"])
 
     @property
     def parameter_names(self) -> list[str]:
-        return [p["name"] for p in self.manifest["parameters"]]
+        return list(self._names["parameters"])
+
+    @cached_property
+    def _names(self) -> dict[str, tuple[str, ...]]:
+        return {part: tuple(e["name"] for e in self.manifest[part]) for part in ("states", "parameters")}
 
     @property
     def output_names(self) -> list[str]:
@@ -309,31 +320,46 @@ class Model:
 
     def steady_state(self, params: Parameters, time: float = 0.0, guess=None, excitation=None):
         """(q, q_dot): static equilibrium, with steady slip rates where the model declares them."""
+        return self._steady_state(self.parameter_vector(params, excitation), time, guess)
+
+    def _steady_state(self, p: np.ndarray, time: float = 0.0, guess=None, key: bytes | None = None):
+        """:meth:`steady_state` of a parameter vector (its time-step slot is not read; statics are of the
+        equations), cached by its :meth:`_evaluation_key` (pass ``key`` if already known)."""
         from .statics import solve_static
-        p = self.parameter_vector(params, excitation)
-        key = self._evaluation_key(p, time) + (b"" if guess is None else np.asarray(guess, float).tobytes())
+        key = (self._evaluation_key(p, time) if key is None else key) + \
+            (b"" if guess is None else np.asarray(guess, float).tobytes())
         if key not in self._statics:
             if len(self._statics) >= 64:
                 self._statics.pop(next(iter(self._statics)))
-            self._statics[key] = solve_static(self, p, time, guess)
+            equations = np.array(p, dtype=float)
+            equations[-1] = 0.0
+            self._statics[key] = solve_static(self, equations, time, guess)
         q, v = self._statics[key]
         return q.copy(), v.copy()
 
     def stability_bound(self, params: Parameters, method: str = "zhai", q=None, time: float = 0.0, q_dot=None,
                         excitation=None):
         """(dt_max, omega_max): the explicit method's step bound at the linearization about q."""
+        return self._stability_bound(self.parameter_vector(params, excitation), method, q, q_dot, time)
+
+    def _stability_bound(self, p: np.ndarray, method: str = "zhai", q=None, q_dot=None, time: float = 0.0,
+                         key: bytes | None = None):
+        """:meth:`stability_bound` of a parameter vector (time-step slot not read), cached like
+        :meth:`_steady_state`; q = None: at the steady state."""
         if method not in STABILITY_LIMIT:
             raise OptionError(f"method {method!r} is not one of {sorted(STABILITY_LIMIT)}")
-        p = self.parameter_vector(params, excitation)
+        key = self._evaluation_key(p, time) if key is None else key
         if q is None:
-            q, q_dot = self.steady_state(params, time, excitation=excitation)
+            q, q_dot = self._steady_state(p, time, key=key)
         q = np.asarray(q, float)
         q_dot = np.zeros(self.n) if q_dot is None else np.asarray(q_dot, float)
-        key = self._evaluation_key(p, time) + q.tobytes() + q_dot.tobytes()
+        key += q.tobytes() + q_dot.tobytes()
         if key not in self._bounds:  # omega_max only; the method's limit is applied below
             if len(self._bounds) >= 64:
                 self._bounds.pop(next(iter(self._bounds)))
-            self._bounds[key] = float(np.sqrt(_spectral_radius(self._position_jacobian(q, q_dot, time, p))))
+            equations = np.array(p, dtype=float)
+            equations[-1] = 0.0
+            self._bounds[key] = float(np.sqrt(_spectral_radius(self._position_jacobian(q, q_dot, time, equations))))
         omega_max = self._bounds[key]
         return STABILITY_LIMIT[method] / omega_max, omega_max
 

@@ -28,7 +28,7 @@ import numpy as np
 import xarray as xr
 
 from .errors import OptionError, TmdynError
-from .integrate import BufferedChunk, _check_divergence, _progress, _runaway_limits, prepare_run
+from .integrate import BufferedChunk, _check_divergence, _progress, divergence_criteria, prepare_run
 from .parameters import Parameters
 from .files import atomic_path
 from .result import NETCDF_ENGINE, Result, compressed
@@ -154,11 +154,12 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
     keep_every = run.steps_per_sample // decimation
     per_chunk = model.manifest["integrators"]["samples_per_chunk"]
     chunk = model.function(f"tangent_chunk_zhai_{decimation}")
-    limits = _runaway_limits(model, runaway_limits)
+    criteria = divergence_criteria(model, runaway_limits)
     a0, da0 = _tangent(model, run.q0, run.v0, run.p, dq0, dv0, dp_all)
     y0 = model.evaluate("outputs", run.q0, run.v0, 0.0, run.p)[0]
     n_y = y0.size
-    rows = [np.concatenate([[0.0], run.q0, run.v0, y0])[:, None]]
+    rows = np.empty((1 + 2 * n + y0.size, run.n_samples + 1))  # the run's sample rows, filled as it goes
+    rows[:, 0] = np.concatenate([[0.0], run.q0, run.v0, y0])
     tangent_rows = np.zeros((len(index), 2 * n + n_y, run.n_samples + 1))
     for start in range(0, len(index), m):
         cols = list(range(start, min(start + m, len(index))))
@@ -168,7 +169,8 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
         _, dy_first = model.function("outputs_tangent")(run.q0, run.v0, 0.0, run.p, tangent0[:n], tangent0[n:2 * n], dp,
                                                         *_memory(model, run.q0, run.v0, run.p))
         tangent_rows[cols, :, 0] = np.vstack([tangent0[:2 * n], np.asarray(dy_first)])[:, : len(cols)].T
-        runner = BufferedChunk(chunk, model.initial_carry(run.q0, run.v0, run.p, a0), run.dt, run.p, tangent0, dp)
+        runner = BufferedChunk(chunk, model.initial_carry(run.q0, run.v0, run.p, a0), run.dt, run.p, tangent0, dp,
+                               pool=model.buffer_pool(chunk))
         stored, raw_index = 0, 0
         bar = _progress(progress, run.t_end, f"{model.name} d/d{','.join(names[c] for c in cols)}")
         try:
@@ -179,8 +181,9 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
                 picks = picks[: run.n_samples - stored]
                 kept = samples[:, picks]
                 if start == 0:
-                    _check_divergence(model, kept, limits, n, rows, run.params, "zhai", run.dt, run.profile)
-                    rows.append(kept.copy())
+                    _check_divergence(model, kept, criteria, n, rows[:, : 1 + stored], run.params, "zhai", run.dt,
+                                      run.profile)
+                    rows[:, 1 + stored: 1 + stored + len(picks)] = kept
                 # columns are sample-major: sample j, direction i at column j m + i
                 block = sample_tangents.reshape(sample_tangents.shape[0], m, per_chunk, order="F")[:, : len(cols), picks]
                 if not np.all(np.isfinite(block[: 2 * n])):  # an output may be non-differentiable (a norm at 0)
@@ -191,15 +194,15 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
                                      f"its onset, a clamp); perturb the parameters or shorten the run")
                 tangent_rows[cols, :, 1 + stored: 1 + stored + len(picks)] = np.transpose(block, (1, 0, 2))
                 stored += len(picks)
-                if bar is not None:
+                if bar is not None and picks:
                     bar.update(min(kept[0, -1], run.t_end) - bar.n)
         finally:
+            runner.release()
             if bar is not None:
                 bar.close()
-    data = np.concatenate(rows, axis=1)
-    nominal = Result.from_samples(model, run.params, data, method="zhai", dt=run.dt, t_end=run.t_end,
+    nominal = Result.from_samples(model, run.params, rows, method="zhai", dt=run.dt, t_end=run.t_end,
                                   dt_bound=run.dt_bound, omega_max=run.omega_max, track=run.profile)
-    return SensitivityResult.from_tangents(model, run.params, nominal, data[0], names, tangent_rows)
+    return SensitivityResult.from_tangents(model, run.params, nominal, rows[0], names, tangent_rows)
 
 
 def _tangent_dataset(m: dict, time, names, rows) -> xr.Dataset:

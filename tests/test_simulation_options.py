@@ -90,3 +90,27 @@ def test_a_last_sample_taken_from_the_carry_equals_the_chunks_row(variant, param
     assert len(names) > 2 * model.n
     for name in names:
         np.testing.assert_array_equal(short[name].values, long[name].values[:per_chunk + 1], err_msg=name)
+
+
+def test_samples_sparser_than_a_chunk_fall_on_their_steps(model, params):
+    """An output interval of 53 steps (prime, so the chunks run one step per row) is longer than a
+    chunk's 50 rows: some chunks hold no sample, some start on one. Every sample must be the state
+    of a run sampled at every step, at the same step, bit for bit, and its time k dt."""
+    dt = 1e-5
+    per_chunk = model.manifest["integrators"]["samples_per_chunk"]
+    every = 53
+    assert every > per_chunk
+    t_end = (per_chunk + 4) * every * dt  # past step 50 * 53, where a chunk starts on a sample
+    sparse = model.simulate(params, t_end, dt=dt, output_interval=every * dt).dataset
+    dense = model.simulate(params, t_end, dt=dt, output_interval=dt).dataset
+    assert sparse.sizes["time"] == per_chunk + 5
+    np.testing.assert_allclose(sparse["time"].values, np.arange(per_chunk + 5) * every * dt, rtol=1e-12, atol=0)
+    for name in ("rotor_x", "rotor_z", "rotor_z_dot", "bearing_force_z_db"):
+        np.testing.assert_array_equal(sparse[name].values, dense[name].values[::every], err_msg=name)
+
+
+def test_runaway_limits_are_checked_where_they_are_set(model, params):
+    with pytest.raises(OptionError, match=r"runaway_limits\['m'\] = -1"):
+        model.simulate(params, t_end=0.001, runaway_limits={"m": -1})
+    with pytest.raises(OptionError, match="dict of unit"):
+        model.simulate(params, t_end=0.001, runaway_limits=[0.1])
