@@ -32,6 +32,10 @@ BASE_FLAGS = ("-O3", "-fPIC", "-shared")
 OPTIONAL_FLAGS = ("-fno-semantic-interposition", "-fno-math-errno")
 FLAGS = BASE_FLAGS + OPTIONAL_FLAGS  # what a compiler that accepts them all gets
 SUFFIX = ".dylib" if sys.platform == "darwin" else ".so"
+# For sources with vector code (the lane tangent chunks, symbolic/lane_tangent.py), where the CPU has
+# AVX2: four doubles per instruction instead of two. Without FMA contraction every lane computes what
+# the scalar code would, bit for bit, so the numbers do not depend on whether the flags were used.
+VECTOR_FLAGS = ("-mavx2", "-ffp-contract=off")
 
 # Put in front of every generated source before compiling: pow of the generated code (every
 # exponent is a constant, so the tests on y fold away at compile time).
@@ -106,37 +110,68 @@ _accepted: dict[str, tuple[str, ...]] = {}
 def compiler_flags(compiler: str) -> tuple[str, ...]:
     """BASE_FLAGS and those OPTIONAL_FLAGS that ``compiler`` accepts (probed once per process)."""
     if compiler not in _accepted:
-        with tempfile.TemporaryDirectory() as probe_dir:
-            probe = Path(probe_dir) / "probe.c"
-            probe.write_text("double tmdyn_probe(double x) { return x; }\n")
-
-            def accepts(flags) -> bool:
-                try:
-                    proc = subprocess.run([compiler, *BASE_FLAGS, *flags, "-Werror", str(probe), "-o",
-                                           str(Path(probe_dir) / f"probe{SUFFIX}")],
-                                          capture_output=True, text=True, timeout=60)
-                except (OSError, subprocess.SubprocessError):
-                    return False
-                return proc.returncode == 0
-
-            accepted = OPTIONAL_FLAGS if accepts(OPTIONAL_FLAGS) else tuple(f for f in OPTIONAL_FLAGS if accepts((f,)))
+        accepted = OPTIONAL_FLAGS if _accepts(compiler, OPTIONAL_FLAGS) else \
+            tuple(f for f in OPTIONAL_FLAGS if _accepts(compiler, (f,)))
         _accepted[compiler] = BASE_FLAGS + accepted
     return _accepted[compiler]
 
 
-def cache_key(c_source: bytes, compiler: str) -> str:
+def cpu_has_avx2() -> bool:
+    """Whether this machine's CPU has AVX2 (x86-64 Linux: /proc/cpuinfo; macOS: sysctl; else no)."""
+    import platform
+    if platform.machine().lower() not in ("x86_64", "amd64"):
+        return False
+    try:
+        if sys.platform.startswith("linux"):
+            return any(line.startswith("flags") and " avx2" in line
+                       for line in Path("/proc/cpuinfo").read_text().splitlines())
+        if sys.platform == "darwin":
+            out = subprocess.run(["sysctl", "-n", "machdep.cpu.leaf7_features"], capture_output=True, text=True,
+                                 timeout=10)
+            return "AVX2" in out.stdout
+    except (OSError, subprocess.SubprocessError):
+        pass
+    return False
+
+
+_vector: dict[str, tuple[str, ...]] = {}
+
+
+def vector_flags(compiler: str) -> tuple[str, ...]:
+    """VECTOR_FLAGS if the CPU has AVX2 and ``compiler`` takes them, else () (probed once per process)."""
+    if compiler not in _vector:
+        _vector[compiler] = VECTOR_FLAGS if cpu_has_avx2() and _accepts(compiler, VECTOR_FLAGS) else ()
+    return _vector[compiler]
+
+
+def _accepts(compiler: str, flags) -> bool:
+    with tempfile.TemporaryDirectory() as probe_dir:
+        probe = Path(probe_dir) / "probe.c"
+        probe.write_text("double tmdyn_probe(double x) { return x; }\n")
+        try:
+            proc = subprocess.run([compiler, *BASE_FLAGS, *flags, "-Werror", str(probe), "-o",
+                                   str(Path(probe_dir) / f"probe{SUFFIX}")], capture_output=True, text=True, timeout=60)
+        except (OSError, subprocess.SubprocessError):
+            return False
+        return proc.returncode == 0
+
+
+def cache_key(c_source: bytes, compiler: str, flags: tuple[str, ...] | None = None) -> str:
+    flags = compiler_flags(compiler) if flags is None else flags
     digest = hashlib.sha256()
-    for part in (PRELUDE, c_source, _compiler_identity(compiler).encode(), " ".join(compiler_flags(compiler)).encode()):
+    for part in (PRELUDE, c_source, _compiler_identity(compiler).encode(), " ".join(flags).encode()):
         digest.update(part)
         digest.update(b"\0")
     return digest.hexdigest()
 
 
-def compile_shared_library(c_file: Path, name: str) -> CompiledLibrary:
-    """Compile ``c_file`` (or reuse the cached build) and return the library path."""
+def compile_shared_library(c_file: Path, name: str, vector: bool = False) -> CompiledLibrary:
+    """Compile ``c_file`` (or reuse the cached build) and return the library path; ``vector``: the source
+    has vector code, compiled with :func:`vector_flags` too."""
     source = Path(c_file).read_bytes()
     compiler = find_compiler()
-    key = cache_key(source, compiler)
+    flags = compiler_flags(compiler) + (vector_flags(compiler) if vector else ())
+    key = cache_key(source, compiler, flags)
     target_dir = cache_dir() / key[:2]
     target = target_dir / f"{name}-{key[:16]}{SUFFIX}"
     if target.is_file():
@@ -152,7 +187,7 @@ def compile_shared_library(c_file: Path, name: str) -> CompiledLibrary:
             with tempfile.TemporaryDirectory() as build_dir:
                 src = Path(build_dir) / f"{name}.c"
                 src.write_bytes(PRELUDE + source)
-                proc = subprocess.run([compiler, *compiler_flags(compiler), str(src), "-o", str(tmp), "-lm"],
+                proc = subprocess.run([compiler, *flags, str(src), "-o", str(tmp), "-lm"],
                                       capture_output=True, text=True)
             if proc.returncode != 0:
                 raise CompilationFailed(f"{compiler} failed on {c_file.name} (exit {proc.returncode}):\n"

@@ -84,8 +84,10 @@ class Model:
         """The compiled tangent functions (a second library, built on first use; None: the VM)."""
         if self.library is None:
             return None
-        c_file = generated.variant_dir(self.name) / self.manifest["sensitivity"]["c_file"]
-        return compiler.compile_shared_library(c_file, f"{self.name}_sensitivity")
+        spec = self.manifest["sensitivity"]
+        c_file = generated.variant_dir(self.name) / spec["c_file"]
+        return compiler.compile_shared_library(c_file, f"{self.name}_sensitivity",
+                                               vector=spec.get("chunk_code") == "lanes")
 
     def function_names(self) -> list[str]:
         return list(self.manifest["functions"])

@@ -19,7 +19,7 @@ from pathlib import Path
 import casadi as ca
 
 import generated
-from . import integrators, sensitivity
+from . import integrators, lane_tangent, sensitivity
 from .variants import VARIANTS, build
 
 # Called a few times per run (energy checks), not per step: kept out of the C, run from the bundle.
@@ -97,8 +97,9 @@ def source_closure(variant: str) -> list[str]:
     return sorted(seen)
 
 
-def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
-    """All CasADi functions of a variant, in a fixed order, and its manifest (without file hashes)."""
+def build_variant(variant: str) -> tuple[dict, list[ca.Function], dict[str, str]]:
+    """All CasADi functions of a variant, in a fixed order, its manifest (without file hashes), and C
+    written by tmdyn itself per library (the lane tangent chunks), appended to CasADi's."""
     spec = VARIANTS[variant]
     system = build(variant)
     from .system import build_functions
@@ -157,12 +158,22 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
 
     expand = bool(codegen.get("expand_system"))
     outputs_function = cs.functions["outputs_warm" if warm else "outputs"]
-    for f in sensitivity.functions(acc, outputs_function, n, len(system.parameters), expand):
+    tangent_functions = sensitivity.functions(acc, outputs_function, n, len(system.parameters), expand)
+    lanes = bool(codegen.get("lane_tangents"))
+    for f in tangent_functions:
         functions.append(f)
         entries[f.name()] = {**_function_entry(f, _sensitivity_doc(f.name()), units_int, units_int),
                              "kind": "sensitivity", "library": "sensitivity"}
         if f.name().startswith("tangent_chunk_zhai_"):
             entries[f.name()]["decimation"] = int(f.name().rsplit("_", 1)[1])
+            if lanes:  # compiled from the lane C below; the serialized CasADi chunk is the VM's
+                entries[f.name()]["code"] = "lanes"
+    extra_c = {}
+    if lanes:
+        chunks = [f for f in tangent_functions if f.name().startswith("tangent_chunk_zhai_")]
+        extra_c["sensitivity"] = lane_tangent.tangent_chunks_c(
+            _as_sx(steps["zhai"]), _as_sx(outputs_function), chunks, n, len(system.parameters),
+            sensitivity.DIRECTIONS, integrators.SAMPLES_PER_CHUNK)
 
     outputs = [{"name": o.name, "unit": o.unit, "description": o.description, "offset": off,
                 "size": o.size, "dims": list(o.dims), **({"limit": o.limit, "limit_reason": o.limit_reason} if o.limit is not None else {})}
@@ -206,11 +217,16 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function]]:
                         "zhai": {"psi": integrators.ZHAI_PSI, "phi": integrators.ZHAI_PHI}},
         "sensitivity": {"directions": sensitivity.DIRECTIONS, "decimations": list(sensitivity.DECIMATIONS),
                         "tangent_layout": ["dq", "dq_dot", "da_prev"], "c_file": f"{variant}_sensitivity.c",
-                        "sample_tangent_rows": ["dq", "dq_dot", "dy"]},
+                        "sample_tangent_rows": ["dq", "dq_dot", "dy"],
+                        "chunk_code": "lanes" if lanes else "casadi"},
         "functions": entries,
         "aliases": dict(spec.get("aliases", {})),
     }
-    return manifest, functions
+    return manifest, functions, extra_c
+
+
+def _as_sx(f: ca.Function) -> ca.Function:
+    return f if f.is_a("SXFunction") else f.expand()
 
 
 def _sensitivity_doc(name: str) -> str:
@@ -249,6 +265,9 @@ def _c_header(manifest: dict, library: str = "main") -> str:
         lines.append(" *   chunk_<method>_<d> for every d in the manifest: same signature as chunk_<method>_1")
     else:
         lines.append(" *   tangent_chunk_zhai_<d> for every d in the manifest: same signature as tangent_chunk_zhai_1")
+        if manifest["sensitivity"]["chunk_code"] == "lanes":
+            lines.append(" *   (at the end of this file, written by symbolic/lane_tangent.py: vector forward mode, the m")
+            lines.append(" *   directions in one vector; runtime/compiler.py adds its VECTOR_FLAGS where the CPU has them)")
     lines.append(f" *   not compiled (serialized only): {', '.join(VM_ONLY)}; derived at load time: "
                  f"{', '.join(DERIVED)}")
     lines.append(" */")
@@ -256,7 +275,7 @@ def _c_header(manifest: dict, library: str = "main") -> str:
 
 
 def write_variant(variant: str, out_root: Path = generated.GENERATED_DIR) -> Path:
-    manifest, functions = build_variant(variant)
+    manifest, functions, extra_c = build_variant(variant)
     out_root.mkdir(parents=True, exist_ok=True)
     # CasADi refuses an output prefix that contains "<name>.c", which ".<variant>.<random>" would
     # do whenever the random part starts with "c"; keep a separator other than "." after the name.
@@ -267,11 +286,12 @@ def write_variant(variant: str, out_root: Path = generated.GENERATED_DIR) -> Pat
             cg = ca.CodeGenerator(c_name, {"with_header": False})
             for f in functions:
                 entry = manifest["functions"].get(f.name(), {})
-                if f.name() not in VM_ONLY and entry.get("library", "main") == library:
+                if f.name() not in VM_ONLY and entry.get("library", "main") == library \
+                        and entry.get("code", "casadi") == "casadi":
                     cg.add(f)
             cg.generate(str(tmp) + os.sep)
             c_path = tmp / c_name
-            c_path.write_text(_c_header(manifest, library) + c_path.read_text())
+            c_path.write_text(_c_header(manifest, library) + c_path.read_text() + extra_c.get(library, ""))
         bundle = ca.StringSerializer()
         for f in functions:
             bundle.pack(f)

@@ -13,7 +13,7 @@ VARIANTS: dict[str, dict] = {
         "structure": {"rollers_per_bearing": 14},
         # The rig is small: expanding its whole graph to SX makes a step ~1.6x faster for
         # little more code. Large systems (the locomotive) keep MX with SX kernels.
-        "codegen": {"expand_system": True},
+        "codegen": {"expand_system": True, "lane_tangents": True},
     },
     "motor_rig_flexible": {
         "builder": "symbolic.motor_rig:motor_rig_flexible",
@@ -21,7 +21,9 @@ VARIANTS: dict[str, dict] = {
         "structure": {"rollers_per_bearing": 14, "shaft_iterations": 6},
         # Seven unrolled passes of the air-gap laws (six Newton steps): expanded to SX the C
         # grows several-fold and compiles in tens of seconds; as MX calling the SX kernels it stays small.
-        "codegen": {"expand_system": False},
+        # lane_tangents: the tangent chunks as vector forward mode (symbolic/lane_tangent.py), for
+        # variants whose step expands to SX; the locomotive's table look-ups at a computed index do not.
+        "codegen": {"expand_system": False, "lane_tangents": True},
         "aliases": {"bearing_forces": "bearing_forces_flexible"},
     },
     "locomotive_rigid": {

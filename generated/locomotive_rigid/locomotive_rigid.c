@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_rigid
  * B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track
- * symbolic source digest 6838844e59a6b380ba3e28bcdf3330840e97cb2b609b7deccbdbd72fa959961b, CasADi 3.8.2
+ * symbolic source digest 16fb0a82876c705664c1ebca421cd34a8ceae36d133e4cf27208da0f586dfb4c, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]

@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest 39de135aca8520c220572199946e6b263e2e42c29bed7e57aac887226b3c1259, CasADi 3.8.2
+ * symbolic source digest 63f56aae7809375449de22da80ee643c65abbc4eaf2b5198aca658fbc25d0ff9, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
