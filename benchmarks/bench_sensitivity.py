@@ -45,7 +45,8 @@ def cold_compile_seconds(model) -> float:
         os.environ["TMDYN_CACHE_DIR"] = tmp
         try:
             t0 = time.perf_counter()
-            compiler.compile_shared_library(c_file, f"{model.name}_sensitivity")
+            compiler.compile_shared_library(c_file, f"{model.name}_sensitivity",
+                                            vector=model.manifest["sensitivity"]["chunk_code"] == "lanes")
             return time.perf_counter() - t0
         finally:
             if old is None:
