@@ -46,7 +46,7 @@ def cold_compile_seconds(model) -> float:
         try:
             t0 = time.perf_counter()
             compiler.compile_shared_library(c_file, f"{model.name}_sensitivity",
-                                            vector=model.manifest["sensitivity"]["chunk_code"] == "lanes")
+                                            vector=model.manifest["sensitivity"]["code"] == "lanes")
             return time.perf_counter() - t0
         finally:
             if old is None:

@@ -87,7 +87,7 @@ class Model:
         spec = self.manifest["sensitivity"]
         c_file = generated.variant_dir(self.name) / spec["c_file"]
         return compiler.compile_shared_library(c_file, f"{self.name}_sensitivity",
-                                               vector=spec.get("chunk_code") == "lanes")
+                                               vector=spec.get("code") == "lanes")
 
     def function_names(self) -> list[str]:
         return list(self.manifest["functions"])

@@ -166,14 +166,13 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function], dict[str, str]
                              "kind": "sensitivity", "library": "sensitivity"}
         if f.name().startswith("tangent_chunk_zhai_"):
             entries[f.name()]["decimation"] = int(f.name().rsplit("_", 1)[1])
-            if lanes:  # compiled from the lane C below; the serialized CasADi chunk is the VM's
-                entries[f.name()]["code"] = "lanes"
+        if lanes:  # compiled from the lane C below; the serialized CasADi function is the VM's
+            entries[f.name()]["code"] = "lanes"
     extra_c = {}
     if lanes:
-        chunks = [f for f in tangent_functions if f.name().startswith("tangent_chunk_zhai_")]
-        extra_c["sensitivity"] = lane_tangent.tangent_chunks_c(
-            _as_sx(steps["zhai"]), _as_sx(outputs_function), chunks, n, len(system.parameters),
-            sensitivity.DIRECTIONS, integrators.SAMPLES_PER_CHUNK)
+        extra_c["sensitivity"] = lane_tangent.sensitivity_library_c(
+            acc, outputs_function, steps["zhai"], {f.name(): f for f in tangent_functions}, n,
+            len(system.parameters), sensitivity.DIRECTIONS, integrators.SAMPLES_PER_CHUNK)
 
     outputs = [{"name": o.name, "unit": o.unit, "description": o.description, "offset": off,
                 "size": o.size, "dims": list(o.dims), **({"limit": o.limit, "limit_reason": o.limit_reason} if o.limit is not None else {})}
@@ -218,15 +217,11 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function], dict[str, str]
         "sensitivity": {"directions": sensitivity.DIRECTIONS, "decimations": list(sensitivity.DECIMATIONS),
                         "tangent_layout": ["dq", "dq_dot", "da_prev"], "c_file": f"{variant}_sensitivity.c",
                         "sample_tangent_rows": ["dq", "dq_dot", "dy"],
-                        "chunk_code": "lanes" if lanes else "casadi"},
+                        "code": "lanes" if lanes else "casadi"},
         "functions": entries,
         "aliases": dict(spec.get("aliases", {})),
     }
     return manifest, functions, extra_c
-
-
-def _as_sx(f: ca.Function) -> ca.Function:
-    return f if f.is_a("SXFunction") else f.expand()
 
 
 def _sensitivity_doc(name: str) -> str:
@@ -265,9 +260,9 @@ def _c_header(manifest: dict, library: str = "main") -> str:
         lines.append(" *   chunk_<method>_<d> for every d in the manifest: same signature as chunk_<method>_1")
     else:
         lines.append(" *   tangent_chunk_zhai_<d> for every d in the manifest: same signature as tangent_chunk_zhai_1")
-        if manifest["sensitivity"]["chunk_code"] == "lanes":
-            lines.append(" *   (at the end of this file, written by symbolic/lane_tangent.py: vector forward mode, the m")
-            lines.append(" *   directions in one vector; runtime/compiler.py adds its VECTOR_FLAGS where the CPU has them)")
+        if manifest["sensitivity"]["code"] == "lanes":
+            lines.append(" *   all written by symbolic/lane_tangent.py (vector forward mode: the m directions in one vector")
+            lines.append(" *   of doubles); runtime/compiler.py adds its VECTOR_FLAGS where the CPU has them")
     lines.append(f" *   not compiled (serialized only): {', '.join(VM_ONLY)}; derived at load time: "
                  f"{', '.join(DERIVED)}")
     lines.append(" */")
@@ -284,14 +279,19 @@ def write_variant(variant: str, out_root: Path = generated.GENERATED_DIR) -> Pat
     try:
         for library, c_name in (("main", f"{variant}.c"), ("sensitivity", f"{variant}_sensitivity.c")):
             cg = ca.CodeGenerator(c_name, {"with_header": False})
+            added = 0
             for f in functions:
                 entry = manifest["functions"].get(f.name(), {})
                 if f.name() not in VM_ONLY and entry.get("library", "main") == library \
                         and entry.get("code", "casadi") == "casadi":
                     cg.add(f)
-            cg.generate(str(tmp) + os.sep)
+                    added += 1
             c_path = tmp / c_name
-            c_path.write_text(_c_header(manifest, library) + c_path.read_text() + extra_c.get(library, ""))
+            casadi_c = ""
+            if added:
+                cg.generate(str(tmp) + os.sep)
+                casadi_c = c_path.read_text()
+            c_path.write_text(_c_header(manifest, library) + casadi_c + extra_c.get(library, ""))
         bundle = ca.StringSerializer()
         for f in functions:
             bundle.pack(f)

@@ -13,6 +13,8 @@ VARIANTS: dict[str, dict] = {
         "structure": {"rollers_per_bearing": 14},
         # The rig is small: expanding its whole graph to SX makes a step ~1.6x faster for
         # little more code. Large systems (the locomotive) keep MX with SX kernels.
+        # lane_tangents (every variant): the tangent chunks written by symbolic/lane_tangent.py, the
+        # parameter directions in one vector (vector forward mode), instead of CasADi's forward mode.
         "codegen": {"expand_system": True, "lane_tangents": True},
     },
     "motor_rig_flexible": {
@@ -21,8 +23,6 @@ VARIANTS: dict[str, dict] = {
         "structure": {"rollers_per_bearing": 14, "shaft_iterations": 6},
         # Seven unrolled passes of the air-gap laws (six Newton steps): expanded to SX the C
         # grows several-fold and compiles in tens of seconds; as MX calling the SX kernels it stays small.
-        # lane_tangents: the tangent chunks as vector forward mode (symbolic/lane_tangent.py), for
-        # variants whose step expands to SX; the locomotive's table look-ups at a computed index do not.
         "codegen": {"expand_system": False, "lane_tangents": True},
         "aliases": {"bearing_forces": "bearing_forces_flexible"},
     },
@@ -30,14 +30,14 @@ VARIANTS: dict[str, dict] = {
         "builder": "symbolic.locomotive:locomotive_rigid",
         "description": "B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track",
         "structure": {"rollers_per_bearing": 14, "sleepers": 60, "mode_pairs": 36, "irregularity_samples": 16384},
-        "codegen": {"expand_system": False},
+        "codegen": {"expand_system": False, "lane_tangents": True},
     },
     "locomotive_flexible": {
         "builder": "symbolic.locomotive:locomotive_flexible",
         "description": "B0-B0 locomotive with four flexible traction motors (FM) on a ballasted track",
         "structure": {"rollers_per_bearing": 14, "sleepers": 60, "mode_pairs": 36, "irregularity_samples": 16384,
                       "shaft_iterations": 6},
-        "codegen": {"expand_system": False},
+        "codegen": {"expand_system": False, "lane_tangents": True},
         "aliases": {"bearing_forces": "bearing_forces_flexible"},
     },
 }

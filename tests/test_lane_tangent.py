@@ -99,7 +99,7 @@ def test_lane_chunks_match_casadis_tangent_chunks(variant, params):
     """The compiled lane chunk against the serialized CasADi chunk (virtual machine), 250 steps from the
     static state with random state seeds and the 4 parameters of the sensitivity benchmark."""
     model = Model.load(variant)
-    assert model.manifest["sensitivity"]["chunk_code"] == "lanes"
+    assert model.manifest["sensitivity"]["code"] == "lanes"
     n, names = model.n, model.parameter_names
     dt = 2e-5
     p = model.parameter_vector(params, None, dt)
@@ -135,9 +135,8 @@ def test_lane_chunks_match_casadis_tangent_chunks(variant, params):
 
 @pytest.mark.parametrize("variant", ["motor_rig_rigid", "motor_rig_flexible"])
 def test_lane_chunks_carry_the_plain_run(variant, params):
-    """The nominal part of a lane chunk is the plain chunk's run: bit for bit for the rigid rig (whose
-    system is SX already), to rounding for the flexible one (its MX graph expanded to SX orders some
-    sums differently)."""
+    """The nominal part of a lane chunk is the plain chunk's run, bit for bit: the same operations of the
+    same graph in the same order."""
     model = Model.load(variant)
     n = model.n
     dt = 2e-5
@@ -147,11 +146,32 @@ def test_lane_chunks_carry_the_plain_run(variant, params):
     dp = np.zeros((len(model.parameter_names), LANES))
     end_lanes = np.asarray(model.function("tangent_chunk_zhai_5")(carry, np.zeros((3 * n, LANES)), dt, p, dp)[0])
     end_plain = np.asarray(model.function("chunk_zhai_5")(carry, dt, p)[0])
-    if variant == "motor_rig_rigid":
-        np.testing.assert_array_equal(end_lanes, end_plain)
-    else:
-        span = np.maximum(np.abs(end_plain[:2 * n] - carry[:2 * n]), 1e-30)
-        assert np.max(np.abs(end_lanes[:2 * n] - end_plain[:2 * n]) / span) < 1e-8
+    np.testing.assert_array_equal(end_lanes, end_plain)
+
+
+@pytest.mark.parametrize("variant", ["motor_rig_rigid", "motor_rig_flexible"])
+def test_lane_tangent_functions_match_casadis(variant, params):
+    """acceleration_tangent, outputs_tangent and tangent_step_zhai in lanes against CasADi's (VM), at the
+    static state with random seeds of states and of every parameter."""
+    model = Model.load(variant)
+    n, n_b = model.n, len(model.parameter_names)
+    rng = np.random.default_rng(11)
+    p = model.parameter_vector(params, None, 2e-5)
+    q0, v0 = model.steady_state(params)
+    q = q0 + 1e-7 * rng.normal(size=n)
+    memory = [model.solver_memory(q, v0, p)] if model.memory_size else []
+    dq, dv = rng.normal(size=(n, LANES)) * 1e-6, rng.normal(size=(n, LANES)) * 1e-4
+    dp = rng.normal(size=(n_b, LANES)) * np.abs(p[:n_b, None]) * 1e-3
+    calls = {"acceleration_tangent": (q, v0, 0.0, p, dq, dv, dp, *memory),
+             "outputs_tangent": (q, v0, 0.0, p, dq, dv, dp, *memory),
+             "tangent_step_zhai": (model.initial_carry(q, v0, p), np.vstack([dq, dv, dv]), 2e-5, p, dp)}
+    for name, args in calls.items():
+        lanes = [np.asarray(v) for v in model.function(name)(*args)]
+        casadi = [np.asarray(v) for v in model._bundle[name](*args)]
+        for k, (a, b) in enumerate(zip(lanes, casadi)):
+            finite = np.isfinite(b) & np.isfinite(a)
+            scale = np.max(np.abs(b[finite]), initial=0.0)
+            assert np.max(np.abs(a - b)[finite], initial=0.0) <= 1e-12 * scale, (name, k)
 
 
 def test_vector_flags_change_no_number(params):

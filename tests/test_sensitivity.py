@@ -129,12 +129,12 @@ def test_locomotive_tangents_from_the_steady_running_state_match_central_differe
     """The locomotive's start is steady running (slip rates, the unit's uniform acceleration, gauges of
     runtime.statics); its tangent by the implicit-function theorem must match re-solved steady states.
 
-    Tangents in CasADi's VM (their C takes minutes to compile); the x coordinates are left out, the
+    The compiled lane tangents (symbolic/lane_tangent.py); the x coordinates are left out, the
     anchor of the unit's free translation being arbitrary. h = 1e-4 of each parameter: the steady
     states are solved to ~1e-9 m/s^2, whose noise a smaller h would amplify past the tolerance.
     """
     model = Model.load("locomotive_rigid")
-    model.__dict__["_sensitivity_library"] = None
+    assert model.manifest["sensitivity"]["code"] == "lanes"
     p = Parameters.load("hx_locomotive")
     t_end, wrt = 0.002, ["rotor_initial_eccentricity", "bearing_radial_clearance_db"]
     sens = model.sensitivity(p, t_end, wrt)

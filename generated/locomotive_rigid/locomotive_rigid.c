@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_rigid
  * B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track
- * symbolic source digest 16fb0a82876c705664c1ebca421cd34a8ceae36d133e4cf27208da0f586dfb4c, CasADi 3.8.2
+ * symbolic source digest de029841907fba14d977c321a303be1220b7e72de249a72b7b9c7dd0fceab1ea, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]

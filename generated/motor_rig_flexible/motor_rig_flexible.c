@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_flexible
  * Traction motor on a test rig with elastic shaft and bearings (the paper's FM)
- * symbolic source digest 63f56aae7809375449de22da80ee643c65abbc4eaf2b5198aca658fbc25d0ff9, CasADi 3.8.2
+ * symbolic source digest 3f03bc9587faf68c4981dca7156a21b8f167be81543a5e9b44fdefd9ce29a334, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
