@@ -60,20 +60,26 @@ def _memory(model, q, v, p) -> list:
 
 
 def _tangent(model, q, v, p, dq, dv, dp):
-    """(q_ddot, d q_ddot) at time 0 for the columns of dq, dv, dp (batched by the model's m)."""
+    """(q_ddot, d q_ddot) at time 0 for the columns of dq, dv, dp (batched by the model's m).
+
+    One buffered call (:meth:`runtime.model.Model.prepared_call`) per batch: the parameter vector (with
+    the locomotive's excitation table, 32 876 numbers) is bound once, not converted per call.
+    """
     f = model.function("acceleration_tangent")
-    m = f.size2_in(4)
-    memory = _memory(model, q, v, p)
+    n, m = model.n, f.size2_in(4)
     cols = dq.shape[1]
-    out = np.zeros((model.n, cols))
-    a = None
+    seeds = [np.zeros((x.shape[0], m)) for x in (dq, dv, dp)]
+    call = model.prepared_call("acceleration_tangent", q, v, 0.0, p, *seeds, *_memory(model, q, v, p))
+    out = np.zeros((n, cols))
     for start in range(0, cols, m):
-        sl = slice(start, min(start + m, cols))
-        pad = lambda x: np.pad(x[:, sl], ((0, 0), (0, m - (sl.stop - sl.start))))  # noqa: E731
-        a_, da = f(q, v, 0.0, p, pad(dq), pad(dv), pad(dp), *memory)[:2]
-        out[:, sl] = np.asarray(da)[:, : sl.stop - sl.start]
-        a = np.asarray(a_).ravel()
-    return a, out
+        width = min(m, cols - start)
+        for slot, x in zip((4, 5, 6), (dq, dv, dp)):
+            block = np.zeros((x.shape[0], m))
+            block[:, :width] = x[:, start:start + width]
+            call.inputs[slot][:] = block.ravel(order="F")  # CasADi's matrices are column-major
+        a, da = call()[:2]
+        out[:, start:start + width] = da.reshape(n, m, order="F")[:, :width]
+    return a.copy(), out
 
 
 def initial_tangent(model, params: Parameters, p: np.ndarray, q0, v0, dp: np.ndarray, static: bool):
@@ -160,41 +166,50 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
     n_y = y0.size
     rows = np.empty((1 + 2 * n + y0.size, run.n_samples + 1))  # the run's sample rows, filled as it goes
     rows[:, 0] = np.concatenate([[0.0], run.q0, run.v0, y0])
-    tangent_rows = np.zeros((len(index), 2 * n + n_y, run.n_samples + 1))
+    # (time, wrt, row): the order the chunks write their sample tangents in, so each block is one copy
+    tangents = np.zeros((run.n_samples + 1, len(index), 2 * n + n_y))
     for start in range(0, len(index), m):
         cols = list(range(start, min(start + m, len(index))))
         pad = m - len(cols)
         dp = np.pad(dp_all[:, cols], ((0, 0), (0, pad)))
         tangent0 = np.pad(np.vstack([dq0[:, cols], dv0[:, cols], da0[:, cols]]), ((0, 0), (0, pad)))
-        _, dy_first = model.function("outputs_tangent")(run.q0, run.v0, 0.0, run.p, tangent0[:n], tangent0[n:2 * n], dp,
-                                                        *_memory(model, run.q0, run.v0, run.p))
-        tangent_rows[cols, :, 0] = np.vstack([tangent0[:2 * n], np.asarray(dy_first)])[:, : len(cols)].T
+        dy_first = model.evaluate("outputs_tangent", run.q0, run.v0, 0.0, run.p, tangent0[:n].ravel(order="F"),
+                                  tangent0[n:2 * n].ravel(order="F"), dp.ravel(order="F"),
+                                  *_memory(model, run.q0, run.v0, run.p))[1].reshape(-1, m, order="F")
+        tangents[0, cols, :] = np.vstack([tangent0[:2 * n], np.asarray(dy_first)])[:, : len(cols)].T
         runner = BufferedChunk(chunk, model.initial_carry(run.q0, run.v0, run.p, a0), run.dt, run.p, tangent0, dp,
                                pool=model.buffer_pool(chunk))
         stored, raw_index = 0, 0
+        directions = slice(cols[0], cols[-1] + 1)
         bar = _progress(progress, run.t_end, f"{model.name} d/d{','.join(names[c] for c in cols)}")
         try:
             while stored < run.n_samples:
                 samples, sample_tangents = runner.advance(), runner.sample_tangents
-                picks = [j for j in range(per_chunk) if (raw_index + j + 1) % keep_every == 0]
+                # row j of a tangent chunk is the state after its steps: raw step index raw_index + j + 1
+                first_j = (keep_every - 1 - raw_index) % keep_every
+                count = min(len(range(first_j, per_chunk, keep_every)), run.n_samples - stored)
                 raw_index += per_chunk
-                picks = picks[: run.n_samples - stored]
+                if not count:
+                    continue
+                picks = slice(first_j, first_j + keep_every * (count - 1) + 1, keep_every)
                 kept = samples[:, picks]
                 if start == 0:
                     _check_divergence(model, kept, criteria, n, rows[:, : 1 + stored], run.params, "zhai", run.dt,
                                       run.profile)
-                    rows[:, 1 + stored: 1 + stored + len(picks)] = kept
-                # columns are sample-major: sample j, direction i at column j m + i
-                block = sample_tangents.reshape(sample_tangents.shape[0], m, per_chunk, order="F")[:, : len(cols), picks]
-                if not np.all(np.isfinite(block[: 2 * n])):  # an output may be non-differentiable (a norm at 0)
-                    bad = int(np.argmax(~np.isfinite(block[: 2 * n]).all(axis=(1, 2))))
+                    rows[:, 1 + stored: 1 + stored + count] = kept
+                # columns are sample-major: sample j, direction i at column j m + i; as (sample, direction, row)
+                block = sample_tangents.reshape(sample_tangents.shape[0], m, per_chunk, order="F").transpose(2, 1, 0)
+                block = block[picks, : len(cols)]
+                # one sum screens the block (inf or nan make it non-finite; a finite overflow is checked in full)
+                if not np.isfinite(block[..., : 2 * n].sum()) and not np.isfinite(block[..., : 2 * n]).all():
+                    bad = int(np.argmax(~np.isfinite(block[..., : 2 * n]).all(axis=(0, 1))))
                     state = (model.state_names + [r["name"] for r in model.manifest["rates"]])[bad]
                     raise TmdynError(f"the tangent of {state} by {[names[c] for c in cols]} is not finite near "
                                      f"t = {kept[0, -1]:.6g} s (a non-differentiable point: a contact exactly at "
                                      f"its onset, a clamp); perturb the parameters or shorten the run")
-                tangent_rows[cols, :, 1 + stored: 1 + stored + len(picks)] = np.transpose(block, (1, 0, 2))
-                stored += len(picks)
-                if bar is not None and picks:
+                tangents[1 + stored: 1 + stored + count, directions] = block
+                stored += count
+                if bar is not None:
                     bar.update(min(kept[0, -1], run.t_end) - bar.n)
         finally:
             runner.release()
@@ -202,7 +217,7 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
                 bar.close()
     nominal = Result.from_samples(model, run.params, rows, method="zhai", dt=run.dt, t_end=run.t_end,
                                   dt_bound=run.dt_bound, omega_max=run.omega_max, track=run.profile)
-    return SensitivityResult.from_tangents(model, run.params, nominal, rows[0], names, tangent_rows)
+    return SensitivityResult.from_tangents(model, run.params, nominal, rows[0], names, tangents.transpose(1, 2, 0))
 
 
 def _tangent_dataset(m: dict, time, names, rows) -> xr.Dataset:

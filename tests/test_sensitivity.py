@@ -149,3 +149,18 @@ def test_locomotive_tangents_from_the_steady_running_state_match_central_differe
             scale = np.max(np.abs(fd))
             assert scale > 0, (name, var)
             assert np.max(np.abs(ad - fd)) <= 1e-4 * scale, (name, var, np.max(np.abs(ad - fd)) / scale)
+
+
+def test_samples_sparser_than_a_chunk_are_the_dense_runs_samples(rig, smooth):
+    """53 steps per sample (prime: one step per chunk row) is more than a chunk's 50 rows; the samples
+    and their tangents must be those of the run sampled every step, at the same steps, bit for bit."""
+    dt, every = 1e-5, 53
+    t_end = 56 * every * dt
+    wrt = WRT[:2]
+    sparse = rig.sensitivity(smooth, t_end, wrt, dt=dt, output_interval=every * dt)
+    dense = rig.sensitivity(smooth, t_end, wrt, dt=dt, output_interval=dt)
+    assert sparse.result.dataset.sizes["time"] == 57
+    np.testing.assert_allclose(sparse.result.dataset["time"].values, np.arange(57) * every * dt, rtol=1e-12)
+    for var in ("rotor_z", "mesh_force"):
+        np.testing.assert_array_equal(sparse.result.dataset[var].values, dense.result.dataset[var].values[::every])
+        np.testing.assert_array_equal(sparse.derivative(var).values, dense.derivative(var).values[:, ::every])
