@@ -1,34 +1,37 @@
-"""Vector forward mode as C: the value of an SX function and its tangents along m directions in lanes.
+"""Vector forward mode as C: CasADi functions' values and their tangents along m directions in lanes.
 
-CasADi's forward derivative of a function for m directions is m scalar copies of
-the tangent code, one after the other. Here every tangent is a short vector of
-m doubles (GCC/Clang vector extension), so one vector operation advances all
-directions: the vector forward mode of Griewank & Walther, *Evaluating
-Derivatives*, 2nd ed., SIAM 2008, Sec. 3.1 (Tapenade's and ADOL-C's
-multi-directional mode). For each instruction of the function's SX algorithm
-(``casadi.Function.instruction_id`` ...) the generator writes the nominal
-operation, the same C operation as CasADi's code generator, so the values are
-the same bit for bit, and the tangent rule of Griewank & Walther Table 2.3
-(CasADi's partial derivatives). Activity analysis at generation time: a register
-that holds a value independent of the seeded inputs carries no tangent code.
+CasADi's forward derivative for m directions is m scalar copies of the tangent code
+(through an MX graph of kernel calls, each kernel's forward function also recomputes
+the kernel). Here every tangent is a short vector of m doubles (GCC/Clang vector
+extension) and one vector operation advances all directions: the vector forward
+mode of Griewank & Walther, *Evaluating Derivatives*, 2nd ed., SIAM 2008, Sec. 3.1
+(ADOL-C's and Tapenade's multi-directional mode), in one pass with the values.
 
-Rule differences from CasADi, same derivative: pow(x, c) with a constant c has
-the partial c r / x (r = x^c) for x != 0, one division instead of a second pow
-(CasADi: c pow(x, c - 1), kept at x = 0); a quotient's tangent is
-(dx - r dy) / y.
+* An SX function: each instruction of its algorithm (``casadi.Function.instruction_id``
+  ...) becomes the nominal C operation, as CasADi's code generator writes it (so the
+  values are the same bit for bit), and its tangent rule (Griewank & Walther Table 2.3;
+  CasADi's partial derivatives).
+* An MX function (the locomotive: its table look-ups at computed indices do not
+  expand to SX): the same over the small arrays of nonzeros of its work elements;
+  inputs, outputs, constants, gathers at fixed and at computed indices,
+  concatenations, elementwise operations, and calls of SX or MX functions, which
+  call their duals (:class:`DualRegistry`: one per function and activity pattern).
+* Activity analysis at generation time: values independent of the seeds carry no
+  tangent code.
 
-Public pieces:
+Rule differences from CasADi, same derivative: pow(x, c) with a constant c has the
+partial c r / x (r = x^c) for x != 0, one division instead of a second pow (CasADi:
+c pow(x, c - 1), kept at x = 0); a quotient's tangent is (dx - r dy) / y.
 
-* :func:`dual_function_c`: a static C function ``(x, dx, y, dy)`` of an SX function;
-* :func:`tangent_chunk_c`: ``tangent_chunk_zhai_<d>`` with CasADi's external calling
-  convention (``casadi.external`` loads it), the Zhai loop over the dual step and
-  the dual outputs at every sample (same signature and sample convention as
-  :func:`symbolic.sensitivity.tangent_chunk`).
+:func:`sensitivity_library_c` writes a variant's whole sensitivity library this way
+(``acceleration_tangent``, ``outputs_tangent``, ``tangent_step_zhai``, every
+``tangent_chunk_zhai_<d>``, with the signatures of :mod:`symbolic.sensitivity`'s
+CasADi versions and CasADi's external calling convention, so ``casadi.external``
+loads them); the CasADi versions stay serialized for the virtual machine.
 """
 from __future__ import annotations
 
 import casadi as ca
-import numpy as np
 
 LANE_TYPE = "tm_lane"
 
@@ -314,9 +317,7 @@ def mx_dual_function_c(f: ca.Function, name: str, seeded: list[int], tangents: l
                     body.append(f"  dy[{j}][{offset + i}] = {lane(w, i) or LANE_TYPE + '_zero'};")
         elif op == ca.OP_CONST:
             (w,) = outs
-            data = [float(v) for v in np.asarray(ca.evalf(node)).ravel(order="F")] if node.nnz() else []
-            if node.nnz() and not node.sparsity().is_dense():
-                data = [float(v) for v in ca.evalf(node).nonzeros()]
+            data = [float(v) for v in ca.evalf(node).nonzeros()]
             size[w] = max(size.get(w, 0), len(data))
             body.append("  " + " ".join(f"W{w}[{i}] = {_c_double(v)};" for i, v in enumerate(data)))
             work[w], nnz[w], active[w] = ("const", data), len(data), False
@@ -565,7 +566,8 @@ def sensitivity_library_c(acceleration: ca.Function, outputs: ca.Function, step:
     ``outputs_tangent``, ``tangent_step_zhai`` and every ``tangent_chunk_zhai_<d>``, with the signatures
     of the CasADi versions in ``references`` (:mod:`symbolic.sensitivity`)."""
     chunks = [f for name, f in references.items() if name.startswith("tangent_chunk_zhai_")]
-    chunk_c, registry = tangent_chunks_c(step, outputs, chunks, n, n_base, m, samples, with_prelude=False)
+    registry = DualRegistry()
+    chunk_c = tangent_chunks_c(step, outputs, chunks, n, n_base, m, samples, registry)
     n_z = acceleration.n_in() - 4
     zeros = max(acceleration.nnz_in(i) for i in range(acceleration.n_in()))
     parts = [prelude(m), f"static double tm_zeros[{zeros}];  /* an absent argument reads zeros */\n"]
@@ -583,21 +585,20 @@ def sensitivity_library_c(acceleration: ca.Function, outputs: ca.Function, step:
 
 
 def tangent_chunks_c(step: ca.Function, outputs: ca.Function, chunks: list[ca.Function], n: int, n_base: int,
-                     m: int, samples: int, with_prelude: bool = True):
+                     m: int, samples: int, registry: DualRegistry) -> str:
     """C of every ``tangent_chunk_zhai_<d>`` in ``chunks`` (the CasADi versions: their signatures), in
     CasADi's external convention, over the dual of the Zhai step and of the sample outputs.
 
     ``step`` (carry, dt, parameters) -> carry_next and ``outputs`` (q, q_dot, t, parameters[, z]) -> (y, ...)
-    are SX or MX functions (MX: :func:`mx_dual_function_c`). Seeds: the carry's [q; q_dot; a_prev] by the tangent, the first n_base
-    parameters by dparameters; the solver memory z and the excitation table have none (as in
-    :func:`symbolic.sensitivity.tangent_function`). Samples as in :func:`symbolic.sensitivity.tangent_chunk`:
-    rows [t; q; q_dot; y] at the end of each sample's steps and their tangents [dq; dq_dot; dy],
-    m columns per sample (sample-major).
+    are SX or MX functions; their duals go into ``registry``. Seeds: the carry's [q; q_dot; a_prev] by
+    the tangent, the first n_base parameters by dparameters; the solver memory z and the excitation
+    table have none (as in :func:`symbolic.sensitivity.tangent_function`). Samples as in
+    :func:`symbolic.sensitivity.tangent_chunk`: rows [t; q; q_dot; y] at the end of each sample's steps
+    and their tangents [dq; dq_dot; dy], m columns per sample (sample-major).
     """
     n_carry, n_y = step.size1_in(0), outputs.size1_out(0)
     warm = outputs.n_in() > 4
     extra = outputs.n_out() - 1
-    registry = DualRegistry()
     step_dual = registry.dual(step, [3 * n, 0, n_base], [3 * n])
     outputs_dual = registry.dual(outputs, [n, n, 0, n_base] + [0] * (outputs.n_in() - 4), [n_y] + [0] * extra,
                                  [True] + [False] * extra)
@@ -623,6 +624,4 @@ def tangent_chunks_c(step: ca.Function, outputs: ca.Function, chunks: list[ca.Fu
                    f"casadi_real* w, int mem) {{\n  (void)iw; (void)w; (void)mem;\n"
                    f"  return tm_tangent_chunk(arg, res, {decimation});\n}}\n")
         out.append(_interface_c(name, chunk, "tm_chunk_sp"))
-    if with_prelude:  # the whole source: the lane prelude, the duals, the chunks
-        return "".join([prelude(m)] + registry.code + out)
-    return "".join(out), registry  # the chunks alone, and the duals they call (registry.code) to write before
+    return "".join(out)  # the duals they call are in registry.code, to be written before

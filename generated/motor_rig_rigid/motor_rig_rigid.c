@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest 3f03bc9587faf68c4981dca7156a21b8f167be81543a5e9b44fdefd9ce29a334, CasADi 3.8.2
+ * symbolic source digest 97d673639c2379393e35f2b2ebc0a3d1440ff0a0b913bfda77cc92b2388f94d0, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
