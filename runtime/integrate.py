@@ -327,13 +327,13 @@ def _check_divergence(model, kept, criteria: DivergenceCriteria, n, done, params
     states = kept[1:1 + 2 * n]
     start = done[1:1 + 2 * n, 0]
     # a sum over each sample is finite unless the sample holds inf or nan (or it overflows: checked in full)
-    finite = np.isfinite(kept.sum(axis=0))
-    if not finite.all():
-        finite &= np.isfinite(kept).all(axis=0)
+    good = np.isfinite(kept.sum(axis=0))
+    if not good.all():
+        good &= np.isfinite(kept).all(axis=0)
     low, high = start - limits, start + limits
     if (states.max(axis=1) > high).any() or (states.min(axis=1) < low).any():  # one pass per bound first
-        finite &= ~((states > high[:, None]) | (states < low[:, None])).any(axis=0)
-    bad = ~finite
+        good &= ~((states > high[:, None]) | (states < low[:, None])).any(axis=0)
+    bad = ~good
     for o in criteria.limited_outputs:  # convergence checks of in-step solves
         values = np.abs(kept[1 + 2 * n + o["offset"]])
         over = values > o["limit"]

@@ -71,7 +71,7 @@ def _tangent(model, q, v, p, dq, dv, dp):
     seeds = [np.zeros((x.shape[0], m)) for x in (dq, dv, dp)]
     call = model.prepared_call("acceleration_tangent", q, v, 0.0, p, *seeds, *_memory(model, q, v, p))
     out = np.zeros((n, cols))
-    for start in range(0, cols, m):
+    for start in range(0, max(cols, 1), m):  # one call at least: q_ddot itself
         width = min(m, cols - start)
         for slot, x in zip((4, 5, 6), (dq, dv, dp)):
             block = np.zeros((x.shape[0], m))

@@ -99,7 +99,7 @@ def source_closure(variant: str) -> list[str]:
 
 def build_variant(variant: str) -> tuple[dict, list[ca.Function], dict[str, str]]:
     """All CasADi functions of a variant, in a fixed order, its manifest (without file hashes), and C
-    written by tmdyn itself per library (the lane tangent chunks), appended to CasADi's."""
+    written by tmdyn itself per library (the sensitivity library in lanes), after CasADi's."""
     spec = VARIANTS[variant]
     system = build(variant)
     from .system import build_functions

@@ -13,8 +13,8 @@ VARIANTS: dict[str, dict] = {
         "structure": {"rollers_per_bearing": 14},
         # The rig is small: expanding its whole graph to SX makes a step ~1.6x faster for
         # little more code. Large systems (the locomotive) keep MX with SX kernels.
-        # lane_tangents (every variant): the tangent chunks written by symbolic/lane_tangent.py, the
-        # parameter directions in one vector (vector forward mode), instead of CasADi's forward mode.
+        # lane_tangents (every variant): the sensitivity library (tangent functions and chunks) written by
+        # symbolic/lane_tangent.py, the parameter directions in one vector (vector forward mode).
         "codegen": {"expand_system": True, "lane_tangents": True},
     },
     "motor_rig_flexible": {

@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_rigid
  * B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track
- * symbolic source digest c5798cdc4f3bfe168687b27aba87421d778e50abb46ef8132291230e3053c0c2, CasADi 3.8.2
+ * symbolic source digest 060b3ec80f53b4c30621b242bb5af86d113a84da8d426af6894057707b753172, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]

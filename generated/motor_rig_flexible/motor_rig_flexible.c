@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_flexible
  * Traction motor on a test rig with elastic shaft and bearings (the paper's FM)
- * symbolic source digest 97d673639c2379393e35f2b2ebc0a3d1440ff0a0b913bfda77cc92b2388f94d0, CasADi 3.8.2
+ * symbolic source digest 23df3370d53ba5dab93b3945fcdfc8876e763fbb86f6b1a8f69a30f4bddcd157, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
