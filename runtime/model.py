@@ -86,8 +86,13 @@ class Model:
             return None
         spec = self.manifest["sensitivity"]
         c_file = generated.variant_dir(self.name) / spec["c_file"]
-        return compiler.compile_shared_library(c_file, f"{self.name}_sensitivity",
-                                               vector=spec.get("code") == "lanes")
+        try:
+            return compiler.compile_shared_library(c_file, f"{self.name}_sensitivity",
+                                                   vector=spec.get("code") == "lanes")
+        except compiler.CompilationFailed as exc:  # e.g. a compiler without GCC/Clang vector extensions
+            warnings.warn(f"{exc}\nthe tangent functions of {self.name} run in CasADi's virtual machine instead "
+                          f"(same derivatives, much slower)", CompilerWarning, stacklevel=3)
+            return None
 
     def function_names(self) -> list[str]:
         return list(self.manifest["functions"])

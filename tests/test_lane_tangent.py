@@ -200,3 +200,20 @@ def test_the_lane_generator_refuses_what_it_cannot_write():
     x = ca.MX.sym("x", 2)
     with pytest.raises(ValueError, match="SX function"):
         lane_tangent.dual_function_c(ca.Function("f", [x], [ca.sin(x)]), "f_dual", [2], [2])
+
+
+def test_a_failing_tangent_compile_falls_back_to_the_virtual_machine(params, monkeypatch):
+    """A compiler that cannot build the lane C (no vector extensions) leaves sensitivities working, in the
+    VM, with a warning; the derivatives are the compiled ones to rounding."""
+    from runtime.errors import CompilerWarning
+    compiled = Model.load("motor_rig_rigid").sensitivity(params, 0.002, ["air_gap"], dt=2e-5)
+    vm = Model.load("motor_rig_rigid")
+
+    def refuse(c_file, name, vector=False):
+        raise compiler.CompilationFailed(f"cc failed on {c_file.name} (exit 1):\nerror: vector_size")
+
+    monkeypatch.setattr(compiler, "compile_shared_library", refuse)
+    with pytest.warns(CompilerWarning, match="virtual machine"):
+        sens = vm.sensitivity(params, 0.002, ["air_gap"], dt=2e-5)
+    a, b = sens.derivative("rotor_z").values, compiled.derivative("rotor_z").values
+    np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-9 * np.max(np.abs(b)))
