@@ -8,6 +8,7 @@ sensitivity library is timed once, separately), plus the compiled chunks alone
 
     PYTHONPATH=. .venv/bin/python benchmarks/bench_sensitivity.py            # rig and rigid locomotive
     PYTHONPATH=. .venv/bin/python benchmarks/bench_sensitivity.py --models motor_rig_rigid --quick
+    PYTHONPATH=. .venv/bin/python benchmarks/bench_sensitivity.py --casadi   # and CasADi's forward mode, compiled
 """
 from __future__ import annotations
 
@@ -55,7 +56,26 @@ def cold_compile_seconds(model) -> float:
                 os.environ["TMDYN_CACHE_DIR"] = old
 
 
-def chunk_ratio(model, params, dt, repeats):
+def casadi_tangent_chunk(model, d: int):
+    """CasADi's own forward mode for comparison: the serialized ``tangent_chunk_zhai_<d>`` (CasADi's forward
+    AD, symbolic/sensitivity.py) generated as C by CasADi and compiled like the model (cached)."""
+    import casadi as ca
+
+    from runtime import compiler
+    f = model._bundle[f"tangent_chunk_zhai_{d}"]
+    with tempfile.TemporaryDirectory() as tmp:
+        name = f"{model.name}_casadi_tangent.c"
+        cg = ca.CodeGenerator(name, {"with_header": False})
+        cg.add(f)
+        cg.generate(tmp + os.sep)
+        t0 = time.perf_counter()
+        lib = compiler.compile_shared_library(Path(tmp) / name, f"{model.name}_casadi_tangent")
+        seconds = time.perf_counter() - t0
+    return ca.external(f.name(), str(lib.path)), (seconds if lib.built else None)
+
+
+def chunk_ratio(model, params, dt, repeats, casadi_chunk=None):
+    """Per step: the plain chunk, the lane tangent chunk, and (given) CasADi's tangent chunk, in turn."""
     from runtime.integrate import BufferedChunk
     n, m = model.n, model.manifest["sensitivity"]["directions"]
     d = 5
@@ -65,11 +85,11 @@ def chunk_ratio(model, params, dt, repeats):
     plain = BufferedChunk(model.function(f"chunk_zhai_{d}"), carry, dt, p)
     dp = np.zeros((len(model.parameter_names), m))
     dp[[model.parameter_names.index(w) for w in WRT], range(m)] = 1.0
-    tangent = BufferedChunk(model.function(f"tangent_chunk_zhai_{d}"), carry, dt, p, np.zeros((3 * n, m)), dp)
+    runners = [plain, BufferedChunk(model.function(f"tangent_chunk_zhai_{d}"), carry, dt, p, np.zeros((3 * n, m)), dp)]
+    if casadi_chunk is not None:
+        runners.append(BufferedChunk(casadi_chunk, carry, dt, p, np.zeros((3 * n, m)), dp))
     steps = d * model.manifest["integrators"]["samples_per_chunk"]
-    t_plain = best(plain.advance, repeats) / steps
-    t_tangent = best(tangent.advance, repeats) / steps
-    return t_plain, t_tangent
+    return [best(r.advance, repeats) / steps for r in runners]
 
 
 def main(argv=None):
@@ -78,6 +98,8 @@ def main(argv=None):
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--quick", action="store_true", help="one repeat, shorter windows, no cold compile")
     parser.add_argument("--no-compile", action="store_true", help="skip the cold compile timing")
+    parser.add_argument("--casadi", action="store_true",
+                        help="also time CasADi's own forward-mode tangent chunk, compiled (minutes for a locomotive)")
     args = parser.parse_args(argv)
     import warnings
 
@@ -89,9 +111,10 @@ def main(argv=None):
     print(f"- machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, load average "
           f"{', '.join(f'{x:.2f}' for x in os.getloadavg())}")
     print(f"- parameters: {', '.join(WRT)} (4 directions, one tangent pass)\n")
+    extra_head = " CasADi forward-mode tangent step [us] | its step ratio | its compile [s] |" if args.casadi else ""
     print("| model | window [s] | dt [s] | plain run [s] | sensitivity run [s] | ratio | per direction | "
-          "chunk step plain [us] | tangent step [us] | step ratio | cold compile of the tangent C [s] |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "chunk step plain [us] | tangent step [us] | step ratio | cold compile of the tangent C [s] |" + extra_head)
+    print("|---|---|---|---|---|---|---|---|---|---|---|" + ("---|---|---|" if args.casadi else ""))
     for name in args.models.split(","):
         model = Model.load(name)
         window = WINDOW_S.get(name, 0.05) * (0.25 if args.quick else 1.0)
@@ -100,12 +123,18 @@ def main(argv=None):
         dt = model.simulate(params, window / 10).dataset.attrs["dt"]
         t_plain = best(lambda: model.simulate(params, window).dataset, repeats)
         t_sens = best(lambda: model.sensitivity(params, window, WRT).tangents, repeats)
-        step_plain, step_tangent = chunk_ratio(model, params, dt, repeats)
+        casadi_chunk, casadi_compile = casadi_tangent_chunk(model, 5) if args.casadi else (None, None)
+        steps = chunk_ratio(model, params, dt, repeats, casadi_chunk)
+        step_plain, step_tangent = steps[:2]
         compile_s = "" if (args.quick or args.no_compile) else f"{cold_compile_seconds(model):.1f}"
         ratio = t_sens / t_plain
+        extra = ""
+        if args.casadi:
+            extra = (f" {steps[2] * 1e6:.2f} | {steps[2] / step_plain:.2f} | "
+                     f"{'cached' if casadi_compile is None else f'{casadi_compile:.1f}'} |")
         print(f"| {name} | {window:g} | {dt:g} | {t_plain:.3f} | {t_sens:.3f} | {ratio:.2f} | "
               f"{(ratio - 1) / 4:.2f} | {step_plain * 1e6:.2f} | {step_tangent * 1e6:.2f} | "
-              f"{step_tangent / step_plain:.2f} | {compile_s} |", flush=True)
+              f"{step_tangent / step_plain:.2f} | {compile_s} |" + extra, flush=True)
     print("\nratio = sensitivity run / plain run, both from the static state (statics, its tangent by the "
           "implicit-function theorem, the loop, the labelled Dataset); per direction = (ratio - 1) / 4; "
           "target: ratio <= 3 for 4 parameters.")
