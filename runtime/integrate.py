@@ -285,13 +285,13 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
             # row j of a chunk is the state at step (raw_index + j) * decimation (a sample starts its
             # steps); raw index 0, t = 0, is the first column above
             first_j = (-raw_index) % keep_every or (keep_every if raw_index == 0 else 0)
-            count = min(len(range(first_j, per_chunk, keep_every)), n_samples + 1 - filled)
+            picks, count = sample_slice(first_j, keep_every, per_chunk, n_samples + 1 - filled)
             raw_index += per_chunk
             if count == 1 and first_j == 0 and filled == n_samples:
                 # the last sample is the state the carry holds: no chunk for it
                 kept = _row_at_carry(model, runner.carry, dt, p)[:, None]
             else:
-                kept = runner.advance()[:, first_j: first_j + keep_every * (count - 1) + 1: keep_every]
+                kept = runner.advance()[:, picks]
             if count:
                 _check_divergence(model, kept, criteria, n, data[:, :filled], params, method, dt, profile)
                 data[:, filled: filled + count] = kept
@@ -304,6 +304,13 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
             bar.close()
     return Result.from_samples(model, params, data, method=method, dt=dt, t_end=t_end,
                                dt_bound=run.dt_bound, omega_max=run.omega_max, track=profile)
+
+
+def sample_slice(first: int, every: int, rows: int, wanted: int) -> tuple[slice, int]:
+    """(rows to keep, how many) of a chunk of ``rows`` rows: every ``every``-th from row ``first``, at most
+    ``wanted`` of them."""
+    count = min(len(range(first, rows, every)), wanted)
+    return slice(first, first + every * (count - 1) + 1, every), count
 
 
 def _row_at_carry(model, carry: np.ndarray, dt: float, p: np.ndarray) -> np.ndarray:

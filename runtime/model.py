@@ -39,8 +39,7 @@ class Model:
         self._statics: dict[bytes, np.ndarray] = {}
         self._bounds: dict[bytes, float] = {}  # omega_max per (parameter vector, time, q, q_dot)
         self._tables: dict[tuple, tuple] = {}  # (table, profile) per (parameters, case, seed, t_end, lead_in)
-        self._buffers: dict[str, tuple] = {}  # function name -> (FunctionBuffer, trigger) for evaluate
-        self._pools: dict[str, list] = {}  # function name -> free (FunctionBuffer, trigger) of chunk runners
+        self._pools: dict[str, list] = {}  # function name -> free (FunctionBuffer, trigger), for evaluate and runners
         self._derived: dict[str, dict] = {}  # constants the drivers derive from the manifest, cached
 
     # --- discovery and loading ---------------------------------------------------------
@@ -120,21 +119,22 @@ class Model:
         """The named function at numpy (or scalar) inputs, through CasADi's Function.buffer.
 
         For one-off calls with the long parameter vector of a model that reads an excitation
-        table: no DM conversion of the inputs and outputs. Returns new flat arrays. Not for
-        concurrent calls from several threads (one buffer per function and Model).
+        table: no DM conversion of the inputs and outputs. Returns new flat arrays.
         """
         f = self._checked_function(name, args)
-        if name not in self._buffers:  # a buffer takes ~0.1 ms to make: one per function, rebound per call
-            self._buffers[name] = f.buffer()
-        buffer, trigger = self._buffers[name]
-        # the buffer only reads the inputs during this call: contiguous float arrays are not copied
-        outputs = _bind(f, buffer, [np.ascontiguousarray(np.ravel(x), dtype=float) for x in args])
-        trigger()
+        pool = self.buffer_pool(f)  # a buffer takes ~0.1 ms to make: reused, rebound per call
+        buffer, trigger = pool.pop() if pool else f.buffer()
+        try:
+            # the buffer only reads the inputs during this call: contiguous float arrays are not copied
+            outputs = _bind(f, buffer, [np.ascontiguousarray(np.ravel(x), dtype=float) for x in args])
+            trigger()
+        finally:
+            pool.append((buffer, trigger))
         return outputs
 
     def buffer_pool(self, f: ca.Function) -> list:
-        """The free (FunctionBuffer, trigger) pairs of ``f`` (a list to pop from and hand back to): runners
-        such as :class:`runtime.integrate.BufferedChunk` reuse them across runs."""
+        """The free (FunctionBuffer, trigger) pairs of ``f`` (a list to pop from and hand back to):
+        :meth:`evaluate` and runners such as :class:`runtime.integrate.BufferedChunk` reuse them."""
         return self._pools.setdefault(f.name(), [])
 
     def prepared_call(self, name: str, *args) -> "PreparedCall":
@@ -338,9 +338,7 @@ class Model:
         if key not in self._statics:
             if len(self._statics) >= 64:
                 self._statics.pop(next(iter(self._statics)))
-            equations = np.array(p, dtype=float)
-            equations[-1] = 0.0
-            self._statics[key] = solve_static(self, equations, time, guess)
+            self._statics[key] = solve_static(self, point_values(p), time, guess)
         q, v = self._statics[key]
         return q.copy(), v.copy()
 
@@ -364,9 +362,8 @@ class Model:
         if key not in self._bounds:  # omega_max only; the method's limit is applied below
             if len(self._bounds) >= 64:
                 self._bounds.pop(next(iter(self._bounds)))
-            equations = np.array(p, dtype=float)
-            equations[-1] = 0.0
-            self._bounds[key] = float(np.sqrt(_spectral_radius(self._position_jacobian(q, q_dot, time, equations))))
+            self._bounds[key] = float(np.sqrt(_spectral_radius(self._position_jacobian(q, q_dot, time,
+                                                                                  point_values(p)))))
         omega_max = self._bounds[key]
         return STABILITY_LIMIT[method] / omega_max, omega_max
 
@@ -411,6 +408,14 @@ class PreparedCall:
     def __call__(self) -> list[np.ndarray]:
         self._trigger()
         return self.outputs
+
+
+def point_values(p: np.ndarray) -> np.ndarray:
+    """A copy of the parameter vector ``p`` with its time step 0: the equations themselves, point values
+    (statics, step bounds and their tangents are of these, whatever step a run takes)."""
+    equations = np.array(p, dtype=float)
+    equations[-1] = 0.0
+    return equations
 
 
 def _bind(f: ca.Function, buffer, inputs: list) -> list[np.ndarray]:

@@ -28,7 +28,8 @@ import numpy as np
 import xarray as xr
 
 from .errors import OptionError, TmdynError
-from .integrate import BufferedChunk, _check_divergence, _progress, divergence_criteria, prepare_run
+from .integrate import BufferedChunk, _check_divergence, _progress, divergence_criteria, prepare_run, sample_slice
+from .model import point_values
 from .parameters import Parameters
 from .files import atomic_path
 from .result import NETCDF_ENGINE, Result, compressed
@@ -151,8 +152,7 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
     static = isinstance(initial_state, str) and initial_state == "static"
     dp_all = np.zeros((n_b, len(index)))
     dp_all[index, np.arange(len(index))] = 1.0
-    equations = run.p.copy()
-    equations[-1] = 0.0  # the static state is of the equations themselves (point values)
+    equations = point_values(run.p)  # the static state is of the equations themselves
     dq0, dv0 = initial_tangent(model, run.params, equations, run.q0, run.v0, dp_all, static)
     integ = model.manifest["sensitivity"]
     m = integ["directions"]
@@ -186,12 +186,11 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
             while stored < run.n_samples:
                 samples, sample_tangents = runner.advance(), runner.sample_tangents
                 # row j of a tangent chunk is the state after its steps: raw step index raw_index + j + 1
-                first_j = (keep_every - 1 - raw_index) % keep_every
-                count = min(len(range(first_j, per_chunk, keep_every)), run.n_samples - stored)
+                picks, count = sample_slice((keep_every - 1 - raw_index) % keep_every, keep_every, per_chunk,
+                                            run.n_samples - stored)
                 raw_index += per_chunk
                 if not count:
                     continue
-                picks = slice(first_j, first_j + keep_every * (count - 1) + 1, keep_every)
                 kept = samples[:, picks]
                 if start == 0:
                     _check_divergence(model, kept, criteria, n, rows[:, : 1 + stored], run.params, "zhai", run.dt,

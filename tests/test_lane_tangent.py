@@ -12,6 +12,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
+import generated
 from runtime import Model, Parameters, compiler
 from symbolic import lane_tangent
 
@@ -64,6 +65,13 @@ void lane_probe(const double* x0, const double* x1, const double* dx0, const dou
     return lib.lane_probe, n_y
 
 
+def _static_start(model, params, dt):
+    """(parameter vector for Zhai at dt, the carry at the static state)."""
+    p = model.parameter_vector(params, None, dt)
+    q0, v0 = model.steady_state(params)
+    return p, model.initial_carry(q0, v0, p)
+
+
 def test_every_lane_rule_matches_casadi_forward_ad(tmp_path):
     f = _probe_function()
     ops = {f.instruction_id(k) for k in range(f.n_instructions())}
@@ -102,9 +110,7 @@ def test_lane_chunks_match_casadis_tangent_chunks(variant, params):
     assert model.manifest["sensitivity"]["code"] == "lanes"
     n, names = model.n, model.parameter_names
     dt = 2e-5
-    p = model.parameter_vector(params, None, dt)
-    q0, v0 = model.steady_state(params)
-    carry = model.initial_carry(q0, v0, p)
+    p, carry = _static_start(model, params, dt)
     tangent = np.random.default_rng(3).normal(size=(3 * n, LANES)) * 1e-6
     dp = np.zeros((len(names), LANES))
     for j, name in enumerate(["bearing_radial_clearance_db", "rotor_initial_eccentricity", "air_gap",
@@ -140,9 +146,7 @@ def test_lane_chunks_carry_the_plain_run(variant, params):
     model = Model.load(variant)
     n = model.n
     dt = 2e-5
-    p = model.parameter_vector(params, None, dt)
-    q0, v0 = model.steady_state(params)
-    carry = model.initial_carry(q0, v0, p)
+    p, carry = _static_start(model, params, dt)
     dp = np.zeros((len(model.parameter_names), LANES))
     end_lanes = np.asarray(model.function("tangent_chunk_zhai_5")(carry, np.zeros((3 * n, LANES)), dt, p, dp)[0])
     end_plain = np.asarray(model.function("chunk_zhai_5")(carry, dt, p)[0])
@@ -178,15 +182,12 @@ def test_vector_flags_change_no_number(params):
     """The rigid rig's sensitivity library built without the vector flags gives the same bits."""
     model = Model.load("motor_rig_rigid")
     spec = model.manifest["sensitivity"]
-    import generated
     c_file = generated.variant_dir(model.name) / spec["c_file"]
     with_flags = compiler.compile_shared_library(c_file, "motor_rig_rigid_sensitivity", vector=True)
     without = compiler.compile_shared_library(c_file, "motor_rig_rigid_sensitivity", vector=False)
     assert (with_flags.key != without.key) == bool(compiler.vector_flags(compiler.find_compiler()))
     n, dt = model.n, 2e-5
-    p = model.parameter_vector(params, None, dt)
-    q0, v0 = model.steady_state(params)
-    carry = model.initial_carry(q0, v0, p)
+    p, carry = _static_start(model, params, dt)
     tangent = np.random.default_rng(5).normal(size=(3 * n, LANES)) * 1e-6
     dp = np.zeros((len(model.parameter_names), LANES))
     dp[:LANES] = np.eye(LANES)
