@@ -16,7 +16,9 @@ import numpy as np
 from .errors import OptionError, SimulationDiverged, StepSizeWarning, UnstableStepError
 from .parameters import Parameters
 
-METHODS = ("zhai", "rk4")
+FIXED_STEP_METHODS = ("zhai", "rk4")  # generated chunks (symbolic/integrators.py)
+ADAPTIVE_METHODS = ("dopri5",)  # the compiled driver of runtime/adaptive.py
+METHODS = FIXED_STEP_METHODS + ADAPTIVE_METHODS
 #: |state - initial state| beyond which a run counts as diverged, by unit
 RUNAWAY_LIMITS = {"m": 0.1, "rad": 1.0, "m/s": 100.0, "rad/s": 1.0e4}
 STEPS_PER_PERIOD = 20  # default dt resolves the fastest linear mode with this many steps
@@ -185,12 +187,13 @@ class RunSetup:
     profile: object  # the TrackIrregularity used, or None
     q0: np.ndarray
     v0: np.ndarray
-    dt: float  # s
-    dt_bound: float  # s
-    omega_max: float  # rad/s
+    dt: float  # s (nan: adaptive)
+    dt_bound: float  # s (nan: adaptive)
+    omega_max: float  # rad/s (nan: adaptive)
     t_end: float  # s
-    steps_per_sample: int
+    steps_per_sample: int  # (0: adaptive)
     n_samples: int
+    output_interval: float  # s
 
 
 def prepare_run(model, params: Parameters, t_end, dt, method, output_interval, initial_state, initial_velocity,
@@ -217,6 +220,16 @@ def prepare_run(model, params: Parameters, t_end, dt, method, output_interval, i
     p = model.parameter_vector(params, table)
     key = model._evaluation_key(p, 0.0)
     q0, v0 = initial_conditions(model, p, key, initial_state, initial_velocity)
+    if method in ADAPTIVE_METHODS:
+        if dt is not None:
+            raise OptionError(f"dt = {dt!r}: {method} chooses its own steps; set rtol, atol or max_step instead "
+                              f"(dt applies to {list(FIXED_STEP_METHODS)})")
+        output_interval = 1e-4 if output_interval is None else output_interval
+        output_interval = _positive_number("output_interval", output_interval, "s")
+        n_samples = math.ceil(t_end / output_interval - 1e-9)
+        p[-1] = 0.0  # point values of the mesh stiffness, as for RK4
+        return RunSetup(params, p, profile, q0, v0, math.nan, math.nan, math.nan, t_end, 0, n_samples,
+                        output_interval)
     dt_bound, omega_max = step_bound(model, p, key, method, q0, initial_state, v0)
     if dt is None:
         dt = nice_step(2 * math.pi / omega_max / STEPS_PER_PERIOD)
@@ -239,14 +252,22 @@ def prepare_run(model, params: Parameters, t_end, dt, method, output_interval, i
     # weight (symbolic.gear_mesh.averaged_square_wave_mesh_stiffness); RK4 takes point values.
     # The last entry is the time step (Model.parameter_vector's time_step, dt checked above).
     p[-1] = dt if method == "zhai" else 0.0
-    return RunSetup(params, p, profile, q0, v0, dt, dt_bound, omega_max, t_end, steps_per_sample, n_samples)
+    return RunSetup(params, p, profile, q0, v0, dt, dt_bound, omega_max, t_end, steps_per_sample, n_samples,
+                    output_interval)
 
 
 def simulate(model, params: Parameters, t_end: float, dt: float | None = None, method: str = "zhai",
              output_interval: float | None = None, initial_state="static", initial_velocity=None,
              progress: bool = False, allow_unstable_dt: bool = False, runaway_limits: dict | None = None,
-             track=None, seed: int = 0, speed_kmh: float | None = None):
+             track=None, seed: int = 0, speed_kmh: float | None = None, rtol: float | None = None,
+             atol=None, max_step: float | None = None, max_steps: int | None = None):
     """Integrate ``model`` from t = 0 to ``t_end`` [s] and return a :class:`runtime.result.Result`.
+
+    method: 'zhai' (default; Zhai's explicit two-step method) or 'rk4' at the fixed step dt, or
+    'dopri5' (Dormand-Prince 5(4), adaptive: :mod:`runtime.adaptive`), which chooses its steps to keep
+    each step's error estimate within atol + rtol |y| per state: rtol (default 1e-6), atol [unit of each
+    state] (default rtol x :data:`runtime.adaptive.ABSOLUTE_SCALES`; a number, a dict unit -> value or
+    2n values), max_step [s] (default: none), max_steps (default 1e7 steps in all).
 
     dt [s]: time step; default 1/20 of the period of the fastest linear mode at
     the initial state, on a 1-2-5 grid. output_interval [s]: spacing of the
@@ -262,8 +283,17 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     """
     from .result import Result
 
+    adaptive_options = {"rtol": rtol, "atol": atol, "max_step": max_step, "max_steps": max_steps}
+    if method in FIXED_STEP_METHODS:
+        given = [k for k, v in adaptive_options.items() if v is not None]
+        if given:
+            raise OptionError(f"{', '.join(given)} apply to method {ADAPTIVE_METHODS[0]!r}, not to {method!r}, "
+                              f"whose step is dt")
     run = prepare_run(model, params, t_end, dt, method, output_interval, initial_state, initial_velocity,
                       allow_unstable_dt, track, seed, speed_kmh)
+    if method in ADAPTIVE_METHODS:
+        from .adaptive import simulate_adaptive
+        return simulate_adaptive(model, run, runaway_limits, progress, **adaptive_options)
     params, p, q0, v0, dt, profile = run.params, run.p, run.q0, run.v0, run.dt, run.profile
     n_samples, t_end = run.n_samples, run.t_end
     integ = model.manifest["integrators"]
@@ -273,6 +303,7 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     chunk = model.function(f"chunk_{method}_{decimation}")
     criteria = divergence_criteria(model, runaway_limits)
     n = model.n
+    setting = {"method": method, "dt": dt}
 
     runner = BufferedChunk(chunk, model.initial_carry(q0, v0, p), dt, p, pool=model.buffer_pool(chunk))
     first = np.concatenate([[0.0], q0, v0, model.evaluate("outputs", q0, v0, 0.0, p)[0]])
@@ -293,7 +324,7 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
             else:
                 kept = runner.advance()[:, picks]
             if count:
-                _check_divergence(model, kept, criteria, n, data[:, :filled], params, method, dt, profile)
+                _check_divergence(model, kept, criteria, n, data[:, :filled], params, setting, profile)
                 data[:, filled: filled + count] = kept
                 filled += count
                 if bar is not None:
@@ -302,7 +333,7 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
         runner.release()
         if bar is not None:
             bar.close()
-    return Result.from_samples(model, params, data, method=method, dt=dt, t_end=t_end,
+    return Result.from_samples(model, params, data, **setting, t_end=t_end,
                                dt_bound=run.dt_bound, omega_max=run.omega_max, track=profile)
 
 
@@ -324,9 +355,10 @@ def _row_at_carry(model, carry: np.ndarray, dt: float, p: np.ndarray) -> np.ndar
     return np.concatenate([[t], q, v, y])
 
 
-def _check_divergence(model, kept, criteria: DivergenceCriteria, n, done, params, method, dt, profile=None):
+def _check_divergence(model, kept, criteria: DivergenceCriteria, n, done, params, setting: dict, profile=None):
     """Stop at the first sample of ``kept`` with non-finite values, runaway states or an output beyond its
-    limit; ``done``: the samples before it (the first one is the initial state).
+    limit; ``done``: the samples before it (the first one is the initial state); ``setting``: the method and
+    its step or tolerances (``{"method": "zhai", "dt": 1e-5}``), named in the message and stored with the result.
 
     A state runs away when it moves from its initial value by more than its limit.
     """
@@ -346,7 +378,7 @@ def _check_divergence(model, kept, criteria: DivergenceCriteria, n, done, params
         over = values > o["limit"]
         if over.any() and (not bad.any() or np.argmax(over) <= np.argmax(bad)):
             j = int(np.argmax(over))
-            _stop(model, params, done, kept, j, method, dt, profile, {o["name"]: float(values[j])},
+            _stop(model, params, done, kept, j, setting, profile, {o["name"]: float(values[j])},
                   f"the in-step solve did not converge: {o['name']} = {values[j]:.3g} {o['unit']} > "
                   f"{o['limit']:g}; {o.get('limit_reason', o['description'])}")
     if not bad.any():
@@ -359,16 +391,32 @@ def _check_divergence(model, kept, criteria: DivergenceCriteria, n, done, params
     listing = ", ".join(f"{k} = {v:.3g}" for k, v in list(offending.items())[:LISTED_STATES])
     if len(offending) > LISTED_STATES:
         listing += f" and {len(offending) - LISTED_STATES} more states (SimulationDiverged.states)"
-    _stop(model, params, done, kept, j, method, dt, profile, offending,
-          f"simulation diverged ({method}, dt = {dt:g} s): {listing}; try a smaller dt")
+    _stop(model, params, done, kept, j, setting, profile, offending,
+          f"simulation diverged ({describe(setting)}): {listing}; {remedy(setting)}")
 
 
-def _stop(model, params, done, kept, j, method, dt, profile, states: dict, reason: str):
+def describe(setting: dict) -> str:
+    """'zhai, dt = 1e-05 s' or 'dopri5, rtol = 1e-06'."""
+    if "dt" in setting:
+        return f"{setting['method']}, dt = {setting['dt']:g} s"
+    return f"{setting['method']}, rtol = {setting['rtol']:g}"
+
+
+def remedy(setting: dict) -> str:
+    return "try a smaller dt" if "dt" in setting else "try a smaller rtol or max_step"
+
+
+def _stop(model, params, done, kept, j, setting: dict, profile, states: dict, reason: str):
     """Raise SimulationDiverged at sample j of ``kept``, keeping every sample before it."""
-    from .result import Result
     time = float(kept[0, j])
-    partial = Result.from_samples(model, params, np.concatenate([done, kept[:, :j]], axis=1), method=method,
-                                  dt=dt, t_end=time, diverged=True, track=profile)
+    _raise_diverged(model, params, np.concatenate([done, kept[:, :j]], axis=1), time, setting, profile, states,
+                    reason)
+
+
+def _raise_diverged(model, params, data, time: float, setting: dict, profile, states: dict, reason: str):
+    """SimulationDiverged at ``time`` with the result of the samples ``data`` before it."""
+    from .result import Result
+    partial = Result.from_samples(model, params, data, **setting, t_end=time, diverged=True, track=profile)
     raise SimulationDiverged(f"at t = {time:.6g} s {reason}", time, states, partial)
 
 

@@ -193,8 +193,8 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
                     continue
                 kept = samples[:, picks]
                 if start == 0:
-                    _check_divergence(model, kept, criteria, n, rows[:, : 1 + stored], run.params, "zhai", run.dt,
-                                      run.profile)
+                    _check_divergence(model, kept, criteria, n, rows[:, : 1 + stored], run.params,
+                                      {"method": "zhai", "dt": run.dt}, run.profile)
                     rows[:, 1 + stored: 1 + stored + count] = kept
                 # columns are sample-major: sample j, direction i at column j m + i; as (sample, direction, row)
                 block = sample_tangents.reshape(sample_tangents.shape[0], m, per_chunk, order="F").transpose(2, 1, 0)

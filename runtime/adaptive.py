@@ -1,0 +1,282 @@
+"""Adaptive time stepping: Dormand-Prince 5(4) with error control, in compiled code.
+
+``simulate(method="dopri5", rtol=..., atol=...)`` chooses its own steps to keep the
+local error estimate within ``atol + rtol |y|`` for every state, and writes samples
+at the output times from the pair's continuous extension. The loop lives in C
+(``runtime/native/dopri5.c``, compiled once into the cache); it calls the model's
+compiled ``acceleration`` and ``outputs`` through their C entry points, so Python
+only hands it blocks of output times, as it hands the fixed-step chunks their
+samples. Without a compiler the same pair runs as scipy's ``RK45`` on CasADi's
+virtual machine (same method and step control, much slower).
+
+References: Dormand & Prince, J. Comput. Appl. Math. 6 (1980) 19-26; Hairer,
+Norsett & Wanner, Solving Ordinary Differential Equations I, 2nd ed. (1993),
+Sec. II.4 (step control, starting step), II.5 (the pair), II.6 (dense output).
+"""
+from __future__ import annotations
+
+import ctypes
+import functools
+import math
+from pathlib import Path
+
+import numpy as np
+
+from . import compiler
+from .errors import OptionError
+
+DRIVER_SOURCE = Path(__file__).parent / "native" / "dopri5.c"
+# t, h, rhs calls, accepted, rejected, smallest step, largest step, last step rejected, start and length
+# of the last accepted step
+CARRY_HEADER = 10
+CARRY_VECTORS = 7  # of 2n doubles each: y, y', the last accepted step's continuous extension (5)
+TIME, STEP, RHS_CALLS, ACCEPTED, REJECTED, STEP_MIN, STEP_MAX = range(7)
+DONE, STEP_TOO_SMALL, MODEL_FAILED, STEP_LIMIT, NOT_FINITE_AT_START = range(5)
+WORK_VECTORS = 10  # of 2n doubles each: error, y1, k2..k7, stage, dense
+
+DEFAULT_RTOL = 1e-6
+#: default absolute tolerance = rtol x this scale of the state's unit (a size below which a state's
+#: relative error does not matter: 10 µm of bearing clearance, 1e-4 rad of tilt, and their rates at ~1 kHz)
+ABSOLUTE_SCALES = {"m": 1e-5, "rad": 1e-4, "m/s": 1e-2, "rad/s": 1e-1}
+DEFAULT_MAX_STEPS = 10_000_000
+
+
+def tolerances(model, rtol, atol) -> tuple[float, np.ndarray]:
+    """(rtol, atol per state and rate) from the options of :func:`runtime.integrate.simulate`.
+
+    ``atol``: None (rtol times :data:`ABSOLUTE_SCALES` of each state's unit), a number, a dict unit -> value
+    (the other units keep their default), or 2n values in the order of states then rates.
+    """
+    if rtol is None:
+        rtol = DEFAULT_RTOL
+    if isinstance(rtol, bool) or not isinstance(rtol, (int, float, np.floating, np.integer)) \
+            or not (1e-13 <= float(rtol) <= 0.1):
+        raise OptionError(f"rtol = {rtol!r}: must be a number in [1e-13, 0.1] (relative error per step)")
+    rtol = float(rtol)
+    units = [s["unit"] for s in model.manifest["states"]] + [r["unit"] for r in model.manifest["rates"]]
+    default = np.array([rtol * ABSOLUTE_SCALES.get(u, 1.0) for u in units])
+    if atol is None:
+        values = default
+    elif isinstance(atol, dict):
+        unknown = sorted(set(atol) - set(units))
+        if unknown:
+            raise OptionError(f"atol has units {unknown} that no state has; the states' units are "
+                              f"{sorted(set(units))}")
+        values = np.array([atol.get(u, d) for u, d in zip(units, default)], dtype=object)
+    elif np.ndim(atol) == 0:
+        values = np.full(len(units), atol, dtype=object)
+    else:
+        values = np.asarray(atol, dtype=object).ravel()
+        if values.size != len(units):
+            raise OptionError(f"atol has {values.size} values; {model.name} needs {len(units)} "
+                              f"(states {model.state_names}, then their rates), a number or a dict unit -> value")
+    for i, value in enumerate(values):
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)) \
+                or not (math.isfinite(value) and value > 0):
+            raise OptionError(f"atol for {units[i]} (entry {i}) = {value!r}: must be a finite number > 0 "
+                              f"in the state's unit")
+    return rtol, np.asarray(values, dtype=float)
+
+
+@functools.cache
+def _driver():
+    """The compiled driver (built into the cache on first use), its entry point typed."""
+    library = compiler.compile_shared_library(DRIVER_SOURCE, "tmdyn_dopri5")
+    lib = ctypes.CDLL(str(library.path))
+    advance = lib.tmdyn_dopri5_advance
+    pointer = ctypes.c_void_p
+    advance.argtypes = [pointer, pointer, pointer, pointer, pointer, pointer,
+                        ctypes.c_int, ctypes.c_int, pointer,
+                        ctypes.c_double, pointer, ctypes.c_double, ctypes.c_double,
+                        ctypes.c_longlong, pointer, pointer,
+                        pointer, ctypes.c_int, pointer, ctypes.POINTER(ctypes.c_int)]
+    advance.restype = ctypes.c_int
+    return advance
+
+
+def _address(array: np.ndarray) -> int:
+    return array.ctypes.data
+
+
+class Dopri5Runner:
+    """The compiled Dormand-Prince loop of one run: its carry (t, h, counters, y, y') and work arrays.
+
+    ``advance(times)`` integrates through the output times and returns their sample rows
+    [t; q; q_dot; outputs] (a view of ``samples``) and the driver's status.
+    """
+
+    def __init__(self, library_path, acceleration, outputs, p: np.ndarray, q0, v0, rtol: float,
+                 atol: np.ndarray, max_step: float, t_bound: float, max_steps: int, samples_per_call: int):
+        """``acceleration`` (q, q_dot, time, parameters) -> q_ddot and ``outputs`` (same inputs) -> y: CasADi
+        functions whose C entry points of the same names are in the shared library ``library_path``."""
+        library = ctypes.CDLL(str(library_path))
+        functions = [acceleration, outputs]
+        self._entries = [ctypes.cast(getattr(library, f.name()), ctypes.c_void_p).value for f in functions]
+        self._library = library  # keeps the entry points loaded
+        n = acceleration.numel_out(0)
+        m = 2 * n
+        self.n, self.n_outputs = n, functions[1].numel_out(0)
+        self._arg = (ctypes.c_void_p * max(f.sz_arg() for f in functions))()
+        self._res = (ctypes.c_void_p * max(f.sz_res() for f in functions))()
+        self._iw = np.zeros(max(max(f.sz_iw() for f in functions), 1), dtype=np.int64)
+        self._w = np.zeros(max(max(f.sz_w() for f in functions), 1))
+        self.p = np.ascontiguousarray(p, dtype=float)
+        self.atol = np.ascontiguousarray(atol, dtype=float)
+        self.rtol, self.max_step, self.t_bound, self.max_steps = rtol, max_step, t_bound, max_steps
+        self.carry = np.zeros(CARRY_HEADER + CARRY_VECTORS * m)
+        self.carry[CARRY_HEADER:CARRY_HEADER + m] = np.concatenate([q0, v0])
+        self.work = np.zeros(WORK_VECTORS * m)
+        self.samples = np.zeros((samples_per_call, 1 + m + self.n_outputs))  # C order: one row per sample
+        self._times = np.zeros(samples_per_call)
+        self._written = ctypes.c_int(0)
+
+    @classmethod
+    def of_model(cls, model, p, q0, v0, rtol, atol, max_step, t_bound, max_steps, samples_per_call):
+        """The runner of a compiled :class:`runtime.Model`: its ``acceleration`` and ``outputs``."""
+        int_size = getattr(ctypes.CDLL(str(model.library.path)), f"{model.name}_casadi_int_size")()
+        if int_size != ctypes.sizeof(ctypes.c_longlong):
+            raise compiler.CompilationFailed(f"{model.name} was compiled with a {int_size}-byte casadi_int; the "
+                                             f"dopri5 driver needs {ctypes.sizeof(ctypes.c_longlong)}")
+        return cls(model.library.path, model.function("acceleration"), model.function("outputs"), p, q0, v0,
+                   rtol, atol, max_step, t_bound, max_steps, samples_per_call)
+
+    @property
+    def state(self) -> np.ndarray:
+        """y = [q; q_dot] at the carry's time (a view)."""
+        return self.carry[CARRY_HEADER:CARRY_HEADER + 2 * self.n]
+
+    @property
+    def error_estimate(self) -> np.ndarray:
+        """The last attempted step's local error estimate per state and rate (a view)."""
+        return self.work[:2 * self.n]
+
+    def advance(self, times: np.ndarray) -> tuple[np.ndarray, int]:
+        """Integrate through ``times`` (increasing, at most ``samples_per_call``); (samples, status), where
+        samples is (1 + 2n + outputs) x (samples written) and status one of DONE, STEP_TOO_SMALL, ..."""
+        k = len(times)
+        self._times[:k] = times
+        budget = self.max_steps - int(self.carry[ACCEPTED] + self.carry[REJECTED])
+        status = _driver()(*self._entries, ctypes.addressof(self._arg), ctypes.addressof(self._res),
+                           _address(self._iw), _address(self._w), self.n, self.n_outputs, _address(self.p),
+                           self.rtol, _address(self.atol), self.max_step, self.t_bound, max(budget, 0),
+                           _address(self.carry), _address(self.work), _address(self._times), k,
+                           _address(self.samples), ctypes.byref(self._written))
+        return self.samples[:self._written.value].T, status
+
+    def statistics(self) -> dict:
+        """Counters of the run so far, for the Result's attributes."""
+        c = self.carry
+        return {"rhs_calls": int(c[RHS_CALLS]), "steps_accepted": int(c[ACCEPTED]),
+                "steps_rejected": int(c[REJECTED]), "dt_min": float(c[STEP_MIN]), "dt_max": float(c[STEP_MAX])}
+
+
+def _check_options(max_step, max_steps) -> tuple[float, int]:
+    if max_step is None:
+        max_step = math.inf
+    elif isinstance(max_step, bool) or not isinstance(max_step, (int, float, np.floating, np.integer)) \
+            or math.isnan(max_step) or max_step <= 0:
+        raise OptionError(f"max_step = {max_step!r}: must be a number > 0 in s (inf for none)")
+    if max_steps is None:
+        max_steps = DEFAULT_MAX_STEPS
+    elif isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
+        raise OptionError(f"max_steps = {max_steps!r}: must be an integer >= 1 (accepted and rejected steps "
+                          f"of the whole run)")
+    return float(max_step), int(max_steps)
+
+
+def simulate_adaptive(model, run, runaway_limits, progress: bool, rtol, atol, max_step, max_steps):
+    """The body of :func:`runtime.integrate.simulate` for ``method="dopri5"`` (``run``: its checked setup)."""
+    from .integrate import _check_divergence, _progress, divergence_criteria
+    from .result import Result
+
+    rtol, atol = tolerances(model, rtol, atol)
+    max_step, max_steps = _check_options(max_step, max_steps)
+    criteria = divergence_criteria(model, runaway_limits)
+    setting = {"method": "dopri5", "rtol": rtol}
+    n, p, n_samples = model.n, run.p, run.n_samples
+    times = run.output_interval * np.arange(n_samples + 1)
+    first = np.concatenate([[0.0], run.q0, run.v0, model.evaluate("outputs", run.q0, run.v0, 0.0, p)[0]])
+    data = np.empty((first.size, n_samples + 1))  # sample rows [t; q; q_dot; y], filled as the run goes
+    data[:, 0] = first
+    if model.library is None:
+        statistics = _run_in_vm(model, run, data, times, rtol, atol, max_step, max_steps, criteria, setting)
+    else:
+        per_call = model.manifest["integrators"]["samples_per_chunk"]
+        runner = Dopri5Runner.of_model(model, p, run.q0, run.v0, rtol, atol, max_step, times[-1], max_steps, per_call)
+        filled = 1
+        bar = _progress(progress, run.t_end, model.name)
+        try:
+            while filled <= n_samples:
+                kept, status = runner.advance(times[filled: filled + per_call])
+                count = kept.shape[1]
+                if count:
+                    _check_divergence(model, kept, criteria, n, data[:, :filled], run.params, setting, run.profile)
+                    data[:, filled: filled + count] = kept
+                    filled += count
+                    if bar is not None:
+                        bar.update(min(kept[0, -1], run.t_end) - bar.n)
+                if status != DONE:
+                    _failed(model, run, data[:, :filled], runner, status, max_steps, setting)
+        finally:
+            if bar is not None:
+                bar.close()
+        statistics = runner.statistics()
+    return Result.from_samples(model, run.params, data, **setting, atol=atol, max_step=max_step,
+                               t_end=run.t_end, **statistics, track=run.profile)
+
+
+def _failed(model, run, done, runner: Dopri5Runner, status: int, max_steps: int, setting: dict):
+    """Raise SimulationDiverged for a driver status other than DONE, keeping the samples ``done``."""
+    from .integrate import LISTED_STATES, _raise_diverged
+    names = model.state_names + [r["name"] for r in model.manifest["rates"]]
+    time, y = float(runner.carry[TIME]), runner.state
+    scale = runner.atol + runner.rtol * np.abs(y)
+    scaled = np.abs(runner.error_estimate) / scale
+    scaled[~np.isfinite(scaled)] = np.inf
+    order = np.argsort(-scaled, kind="stable")
+    limiting = [i for i in order if scaled[i] > 1.0][:max(LISTED_STATES, 1)] or list(order[:3])
+    states = {names[i]: float(y[i]) for i in limiting}
+    listing = ", ".join(f"{names[i]} = {y[i]:.3g} (error/tolerance {scaled[i]:.3g})" for i in limiting[:LISTED_STATES])
+    if status == STEP_TOO_SMALL:
+        reason = (f"dopri5's step fell to {runner.carry[STEP]:.3g} s, the resolution of t: the states change faster "
+                  f"than any step can follow (a run blowing up, or a singular force law); the states whose error "
+                  f"estimate limits the step: {listing}")
+    elif status == STEP_LIMIT:
+        reason = (f"dopri5 used its max_steps = {max_steps} steps (the last ones {runner.carry[STEP]:.3g} s): the "
+                  f"equations are too stiff here for an explicit method at this tolerance; raise max_steps or "
+                  f"rtol, or use method 'zhai' at a fixed dt; the states limiting the step: {listing}")
+    elif status == NOT_FINITE_AT_START:
+        bad = {names[i]: float(v) for i, v in enumerate(y) if not np.isfinite(v)}
+        states = bad or states
+        reason = f"the initial state or its acceleration is not finite ({', '.join(bad) or 'the acceleration'})"
+    else:
+        reason = "the compiled model reported an error in one of its function calls"
+    _raise_diverged(model, run.params, done, time, setting, run.profile, states, reason)
+
+
+def _run_in_vm(model, run, data, times, rtol, atol, max_step, max_steps, criteria, setting) -> dict:
+    """Without a compiled model: the same pair and step control as scipy's RK45 on CasADi's virtual machine,
+    samples from its continuous extension; fills ``data`` and returns the counters."""
+    from scipy.integrate import solve_ivp
+
+    from .integrate import _check_divergence, _raise_diverged
+    n, p = model.n, run.p
+
+    def rhs(t, y):
+        return np.concatenate([y[n:], model.evaluate("acceleration", y[:n], y[n:], t, p)[0]])
+
+    y0 = np.concatenate([run.q0, run.v0])
+    solution = solve_ivp(rhs, (0.0, times[-1]), y0, method="RK45", t_eval=times[1:], rtol=rtol, atol=atol,
+                         max_step=max_step)
+    count = solution.y.shape[1]
+    outputs = [model.evaluate("outputs", y[:n], y[n:], t, p)[0] for t, y in zip(solution.t, solution.y.T)]
+    kept = np.vstack([solution.t[None, :], solution.y] + ([np.array(outputs).T] if outputs else []))
+    if count:
+        _check_divergence(model, kept, criteria, n, data[:, :1], run.params, setting, run.profile)
+        data[:, 1:1 + count] = kept
+    if not solution.success or count < len(times) - 1:
+        time = float(solution.t[-1]) if count else 0.0
+        _raise_diverged(model, run.params, data[:, :1 + count], time, setting, run.profile, {},
+                        f"scipy's RK45 (dopri5 in the virtual machine) stopped: {solution.message}")
+    return {"rhs_calls": int(solution.nfev), "steps_accepted": -1, "steps_rejected": -1,
+            "dt_min": math.nan, "dt_max": math.nan}
