@@ -7,7 +7,9 @@ static equilibrium, over a short window (0.02 s by default). Compared in one run
 
 * the compiled loop, ``model.simulate(..., method="zhai")`` (and ``"rk4"``), and
   the same generated chunk functions called without ``simulate``'s setup;
-* a Python loop calling the compiled ``step_zhai`` once per step;
+* a Python loop calling the compiled ``step_zhai`` once per step (DM arguments, numpy arguments, and
+  ``Function.buffer`` on numpy arrays in place);
+* the compiled adaptive loop, ``simulate(method="dopri5")``, at solve_ivp's tolerances;
 * ``scipy.integrate.solve_ivp`` (RK45, DOP853, LSODA) on the CasADi
   ``acceleration`` function and on the plain-numpy ``tests/numpy_rig.RigModel``.
 
@@ -200,6 +202,37 @@ class Problem:
                 return rows
         return run
 
+    def python_loop_buffer(self, dt: float):
+        """One ``step_zhai`` call per step through ``Function.buffer``: the carry, dt and parameters are numpy
+        arrays the function reads and writes in place; the loop copies the new carry over the old."""
+        step = self.model.function("step_zhai")
+        k, n_samples, two_n = self.steps_per_sample(dt), self.n_samples, 2 * self.n
+        carry_in, carry_out = self.carry0.copy(), np.zeros_like(self.carry0)
+        dt_in, pv = np.array([dt]), np.ascontiguousarray(self.pv)
+        buffer, trigger = step.buffer()
+
+        def run():
+            # the buffer holds raw pointers: run() keeps these arrays alive (a freed dt array read garbage)
+            for i, arr in enumerate((carry_in, dt_in, pv)):
+                buffer.set_arg(i, memoryview(arr))
+            buffer.set_res(0, memoryview(carry_out))
+            carry_in[:] = self.carry0
+            rows = [self.carry0[:two_n]]
+            for _ in range(n_samples):
+                for _ in range(k):
+                    trigger()
+                    carry_in[:] = carry_out
+                rows.append(carry_in[:two_n].copy())
+            return rows
+        run.keep = (buffer, trigger)  # the buffer must outlive its trigger
+        return run
+
+    def dopri5(self, rtol: float):
+        """``simulate(method="dopri5")`` with solve_ivp's tolerances (atol = rtol x max|y_i| per state)."""
+        atol = rtol * self.scale
+        return lambda: self.model.simulate(self.params, self.t_end, method="dopri5", rtol=rtol, atol=atol,
+                                           output_interval=SAMPLE_INTERVAL)
+
     @staticmethod
     def loop_states(rows) -> np.ndarray:
         return np.array(rows).T
@@ -242,6 +275,17 @@ def sweep_fixed_step(pb: Problem, method: str, target: float):
         if err <= target:
             return dt, err, tried
     return None, None, tried
+
+
+def sweep_dopri5(pb: Problem, target: float):
+    for rtol in RTOLS:
+        result = pb.dopri5(rtol)()
+        err = pb.error(pb.simulate_states(result))
+        calls = result.dataset.attrs["rhs_calls"]
+        log(f"  dopri5 rtol = {rtol:.3g}: error {err:.3g}, rhs calls {calls}")
+        if err <= target:
+            return rtol, err, calls
+    return None, None, None
 
 
 def sweep_ivp(pb: Problem, rhs, method: str, target: float):
@@ -360,6 +404,7 @@ def main(argv=None):
     dt_rk4, err_rk4, _ = sweep_fixed_step(pb, "rk4", target)
     if dt_zhai is None:
         raise SystemExit("compiled Zhai loop did not reach the target on the dt grid")
+    rtol_dopri5, _, calls_dopri5 = sweep_dopri5(pb, target)
     rhs = {"casadi": pb.casadi_rhs(), "numpy": pb.numpy_rig.rhs}
     ivp_settings = {}
     for rhs_name, f in rhs.items():
@@ -385,6 +430,11 @@ def main(argv=None):
         states_of["simulate_rk4"] = pb.simulate_states
     cases["chunks_zhai"] = pb.chunks("zhai", dt_zhai)
     states_of["chunks_zhai"] = pb.chunk_states
+    if rtol_dopri5 is not None:
+        cases["simulate_dopri5"] = pb.dopri5(rtol_dopri5)
+        states_of["simulate_dopri5"] = pb.simulate_states
+    cases["loop_buffer"] = pb.python_loop_buffer(dt_zhai)
+    states_of["loop_buffer"] = pb.loop_states
     cases["loop_dm"] = pb.python_loop(dt_zhai)
     cases["loop_numpy"] = pb.python_loop(dt_zhai, numpy_io=True)
     states_of["loop_dm"] = states_of["loop_numpy"] = pb.loop_states
@@ -464,8 +514,16 @@ def main(argv=None):
                        times["simulate_rk4"] / steps_rk4, "µs/step"))
     else:
         out.append("| compiled loop: `model.simulate(method=\"rk4\")` | target not reached on the dt grid | | | | | |")
+    if "simulate_dopri5" in cases:
+        out.append(row("compiled adaptive loop: `model.simulate(method=\"dopri5\")`, solve_ivp's atol rule",
+                       "simulate_dopri5", f"rtol = {rtol_dopri5:.2g} ({calls_dopri5} rhs calls)",
+                       times["simulate_dopri5"] / calls_dopri5, "µs/call"))
+    else:
+        out.append("| compiled adaptive loop: `model.simulate(method=\"dopri5\")` | target not reached | | | | | |")
     out.append(row("compiled chunks only (no statics / step bound / Dataset)", "chunks_zhai", f"dt = {dt_zhai:g} s",
                    base_chunks / steps_zhai, "µs/step"))
+    out.append(row("Python loop over `step_zhai` (`Function.buffer`, numpy arrays in place)", "loop_buffer",
+                   f"dt = {dt_zhai:g} s", times["loop_buffer"] / steps_zhai, "µs/step"))
     out.append(row("Python loop over `step_zhai` (DM arguments)", "loop_dm", f"dt = {dt_zhai:g} s",
                    times["loop_dm"] / steps_zhai, "µs/step"))
     out.append(row("Python loop over `step_zhai` (numpy in/out)", "loop_numpy", f"dt = {dt_zhai:g} s",
@@ -514,7 +572,8 @@ def main(argv=None):
     out += ["Per-call costs (best of 3 × 2000 calls, one fixed state):", "", "| call | µs |", "|---|---|"]
     out += [f"| {label} | {sec * 1e6:.3g} |" for label, sec in calls.items()]
 
-    verdicts = [("Python loop over `step_zhai` (DM arguments)", times["loop_dm"], TARGETS["python_loop"])]
+    verdicts = [("Python loop over `step_zhai` (DM arguments)", times["loop_dm"], TARGETS["python_loop"]),
+                ("Python loop over `step_zhai` (`Function.buffer`)", times["loop_buffer"], TARGETS["python_loop"])]
     for rhs_name in fastest:
         verdicts.append((f"fastest solve_ivp on the {rhs_name} rhs", times[fastest[rhs_name]], TARGETS["solve_ivp"]))
     out += ["", "Targets (speed-up of the compiled loop over the alternative, at equal accuracy):", ""]
@@ -523,6 +582,16 @@ def main(argv=None):
         out.append(f"- {label}: {sim:.3g}× vs `simulate`, {chk:.3g}× vs the chunks alone; target ≥ {goal:g}×: "
                    f"**{'met' if sim >= goal else 'missed'}** (vs `simulate`), "
                    f"{'met' if chk >= goal else 'missed'} (vs chunks)")
+    if "simulate_dopri5" in cases:
+        adaptive = times["simulate_dopri5"]
+        for rhs_name in fastest:
+            ratio = times[fastest[rhs_name]] / adaptive
+            out.append(f"- fastest solve_ivp on the {rhs_name} rhs against compiled `dopri5`: {ratio:.3g}×; target ≥ "
+                       f"{TARGETS['solve_ivp']:g}×: **{'met' if ratio >= TARGETS['solve_ivp'] else 'missed'}**")
+        for ivp_key in [k for k in cases if k.endswith("_RK45")]:
+            out.append(f"- the same method, scipy's RK45 on the {ivp_key.split('_')[1]} rhs against compiled "
+                       f"`dopri5`: {times[ivp_key] / adaptive:.3g}× ({nfev[ivp_key]} against {calls_dopri5} rhs "
+                       f"calls)")
     asym = times["loop_dm"] / steps_zhai / per_step_chunks
     out.append(f"- per step, long run: Python loop {times['loop_dm'] / steps_zhai * 1e6:.3g} µs vs compiled "
                f"{per_step_chunks * 1e6:.3g} µs, {asym:.3g}× (the Python-loop ratio for long windows)")

@@ -94,8 +94,11 @@ def _driver():
     return advance
 
 
-def _address(array: np.ndarray) -> int:
-    return array.ctypes.data
+@functools.cache
+def _entry_points(library_path: str, names: tuple[str, ...]):
+    """(the loaded library, the C entry points of ``names`` in it), loaded once per library."""
+    library = ctypes.CDLL(library_path)
+    return library, tuple(ctypes.cast(getattr(library, name), ctypes.c_void_p).value for name in names)
 
 
 class Dopri5Runner:
@@ -109,10 +112,8 @@ class Dopri5Runner:
                  atol: np.ndarray, max_step: float, t_bound: float, max_steps: int, samples_per_call: int):
         """``acceleration`` (q, q_dot, time, parameters) -> q_ddot and ``outputs`` (same inputs) -> y: CasADi
         functions whose C entry points of the same names are in the shared library ``library_path``."""
-        library = ctypes.CDLL(str(library_path))
         functions = [acceleration, outputs]
-        self._entries = [ctypes.cast(getattr(library, f.name()), ctypes.c_void_p).value for f in functions]
-        self._library = library  # keeps the entry points loaded
+        self._library, entries = _entry_points(str(library_path), tuple(f.name() for f in functions))
         n = acceleration.numel_out(0)
         m = 2 * n
         self.n, self.n_outputs = n, functions[1].numel_out(0)
@@ -129,11 +130,18 @@ class Dopri5Runner:
         self.samples = np.zeros((samples_per_call, 1 + m + self.n_outputs))  # C order: one row per sample
         self._times = np.zeros(samples_per_call)
         self._written = ctypes.c_int(0)
+        # the driver's arguments before the step budget, and those after it up to the sample count
+        self._head = (*entries, ctypes.addressof(self._arg), ctypes.addressof(self._res), self._iw.ctypes.data,
+                      self._w.ctypes.data, n, self.n_outputs, self.p.ctypes.data, rtol, self.atol.ctypes.data,
+                      max_step, t_bound)
+        self._middle = (self.carry.ctypes.data, self.work.ctypes.data, self._times.ctypes.data)
+        self._tail = (self.samples.ctypes.data, ctypes.byref(self._written))
 
     @classmethod
     def of_model(cls, model, p, q0, v0, rtol, atol, max_step, t_bound, max_steps, samples_per_call):
         """The runner of a compiled :class:`runtime.Model`: its ``acceleration`` and ``outputs``."""
-        int_size = getattr(ctypes.CDLL(str(model.library.path)), f"{model.name}_casadi_int_size")()
+        library, (int_size_of,) = _entry_points(str(model.library.path), (f"{model.name}_casadi_int_size",))
+        int_size = ctypes.CFUNCTYPE(ctypes.c_int)(int_size_of)()
         if int_size != ctypes.sizeof(ctypes.c_longlong):
             raise compiler.CompilationFailed(f"{model.name} was compiled with a {int_size}-byte casadi_int; the "
                                              f"dopri5 driver needs {ctypes.sizeof(ctypes.c_longlong)}")
@@ -156,11 +164,7 @@ class Dopri5Runner:
         k = len(times)
         self._times[:k] = times
         budget = self.max_steps - int(self.carry[ACCEPTED] + self.carry[REJECTED])
-        status = _driver()(*self._entries, ctypes.addressof(self._arg), ctypes.addressof(self._res),
-                           _address(self._iw), _address(self._w), self.n, self.n_outputs, _address(self.p),
-                           self.rtol, _address(self.atol), self.max_step, self.t_bound, max(budget, 0),
-                           _address(self.carry), _address(self.work), _address(self._times), k,
-                           _address(self.samples), ctypes.byref(self._written))
+        status = _driver()(*self._head, max(budget, 0), *self._middle, k, *self._tail)
         return self.samples[:self._written.value].T, status
 
     def statistics(self) -> dict:

@@ -287,7 +287,8 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     if method in FIXED_STEP_METHODS:
         given = [k for k, v in adaptive_options.items() if v is not None]
         if given:
-            raise OptionError(f"{', '.join(given)} apply to method {ADAPTIVE_METHODS[0]!r}, not to {method!r}, "
+            verb = "applies" if len(given) == 1 else "apply"
+            raise OptionError(f"{', '.join(given)} {verb} to method {ADAPTIVE_METHODS[0]!r}, not to {method!r}, "
                               f"whose step is dt")
     run = prepare_run(model, params, t_end, dt, method, output_interval, initial_state, initial_velocity,
                       allow_unstable_dt, track, seed, speed_kmh)

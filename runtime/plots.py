@@ -44,7 +44,8 @@ def _has_display() -> bool:
 
 def _title(result, what: str) -> str:
     a = result.dataset.attrs
-    return f"{what}: {a.get('variant')} ({a.get('method')}, dt = {a.get('dt'):g} s)"
+    step = f"dt = {a['dt']:g} s" if "dt" in a else f"rtol = {a.get('rtol', float('nan')):g}"
+    return f"{what}: {a.get('variant')} ({a.get('method')}, {step})"
 
 
 def rotor_orbit(result, skip_fraction: float = 0.2):

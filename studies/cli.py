@@ -38,6 +38,16 @@ def _seconds(text: str) -> float:
     return value
 
 
+def _relative_tolerance(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a relative tolerance such as 1e-6, got {text!r}") from None
+    if not 1e-13 <= value <= 0.1:
+        raise argparse.ArgumentTypeError(f"must be in [1e-13, 0.1], got {text}")
+    return value
+
+
 _LENGTH_UNITS_MM = {"mm": 1.0, "um": 1e-3, "µm": 1e-3, "m": 1e3}
 
 
@@ -134,7 +144,14 @@ def build_parser() -> argparse.ArgumentParser:
                    help="time step [s] (default: from the model's fastest mode, checked against stability)")
     s.add_argument("--output-interval", type=_seconds, default=None,
                    help="spacing of stored samples [s], a multiple of dt (default: about 1e-4 s)")
-    s.add_argument("--method", default="zhai", choices=["zhai", "rk4"], help="integrator (default: zhai)")
+    s.add_argument("--method", default="zhai", choices=["zhai", "rk4", "dopri5"],
+                   help="integrator: zhai or rk4 at the fixed step --dt, or dopri5 (adaptive Dormand-Prince "
+                        "5(4), steps chosen for --rtol) (default: zhai)")
+    s.add_argument("--rtol", type=_relative_tolerance, default=None,
+                   help="dopri5 only: relative error allowed per step [1] (default: 1e-6); the absolute "
+                        "tolerance is rtol x 10 um for displacements, 1e-4 rad for tilts, 1 cm/s and "
+                        "0.1 rad/s for their rates")
+    s.add_argument("--max-step", type=_seconds, default=None, help="dopri5 only: longest step [s] (default: none)")
     s.add_argument("--initial-state", default="static", choices=["static", "zero"],
                    help="start at the static equilibrium (default) or at zero displacement")
     s.add_argument("--track", default=None,
@@ -195,12 +212,17 @@ def _simulate(args) -> int:
     if track is not None and track.lower().endswith(".csv"):
         from runtime.irregularity import TrackIrregularity
         track = TrackIrregularity.load_csv(track)
+    adaptive = {k: v for k, v in (("rtol", args.rtol), ("max_step", args.max_step)) if v is not None}
     result = model.simulate(params, t_end=args.t_end, dt=args.dt, method=args.method,
                             output_interval=args.output_interval, initial_state=args.initial_state,
-                            progress=not args.no_progress, track=track, seed=args.seed, speed_kmh=args.speed_kmh)
+                            progress=not args.no_progress, track=track, seed=args.seed, speed_kmh=args.speed_kmh,
+                            **adaptive)
     path = result.save(args.out)
     ds = result.dataset
-    print(f"{args.model}: {ds.sizes['time']} samples to t = {args.t_end:g} s, dt = {ds.attrs['dt']:g} s "
+    steps = (f"dt = {ds.attrs['dt']:g} s" if "dt" in ds.attrs else
+             f"rtol = {ds.attrs['rtol']:g}, {ds.attrs['steps_accepted']} steps of {ds.attrs['dt_min']:.3g} to "
+             f"{ds.attrs['dt_max']:.3g} s")
+    print(f"{args.model}: {ds.sizes['time']} samples to t = {args.t_end:g} s, {steps} "
           f"({ds.attrs['method']}, {model.backend}); wrote {path}")
     return 0
 
