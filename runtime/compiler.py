@@ -47,15 +47,22 @@ VECTOR_FLAGS = ("-mavx2", "-ffp-contract=off")
 # * x = 0, y > 0 not an odd integer: +0 exactly (C99 Annex F.9.4.4), which the library reaches only
 #   through its special-case path; a rigid roller out of contact evaluates pow(max(delta, 0), 10/9)
 #   at 0 every step.
+# fmax and fmin inline (every contact law's max(delta, 0)): without -ffinite-math-only the compiler
+# calls the library's through the PLT, ~5 % of a rig step. These return what glibc's do for every
+# pair of operands, signed zeros and NaNs included (the second operand's NaN when both are NaN).
 PRELUDE = b"""/* tmdyn compile prelude (runtime/compiler.py): pow by exp(y log x) for x > 0 and a
-   non-integer y, and exactly 0 at a zero base */
+   non-integer y, and exactly 0 at a zero base; fmax and fmin inline */
 #include <math.h>
 static inline double tmdyn_pow(double x, double y) {
   if (x > 0.0 && isfinite(y) && y != floor(y)) return exp(y * log(x));
   if (x == 0.0 && y > 0.0 && fmod(y, 2.0) != 1.0) return 0.0;
   return pow(x, y);
 }
+static inline double tmdyn_fmax(double x, double y) { return (x >= y || (y != y && x == x)) ? x : y; }
+static inline double tmdyn_fmin(double x, double y) { return (x <= y || (y != y && x == x)) ? x : y; }
 #define pow tmdyn_pow
+#define fmax tmdyn_fmax
+#define fmin tmdyn_fmin
 """
 
 
