@@ -34,13 +34,14 @@ def compressed(ds: xr.Dataset) -> xr.Dataset:
     return ds
 
 
-def _with_track(ds: xr.Dataset, track) -> xr.Dataset:
-    """The irregularity profile the run used, over its own distance axis."""
+def _track_parts(track) -> tuple[dict, dict, dict]:
+    """(variables, coordinates, attributes) of the irregularity profile the run used, over its own distance
+    axis, to go into the result's Dataset (built in one go: adding them afterwards copies every variable)."""
     profile = track.to_dataset().rename({"distance": "track_distance", "irregularity_left": "track_profile_left",
                                          "irregularity_right": "track_profile_right"})
-    for key, value in profile.attrs.items():
-        ds.attrs[f"track_{key}"] = value if value is not None else "none"
-    return ds.assign({k: v for k, v in profile.data_vars.items()}).assign_coords(track_distance=profile["track_distance"])
+    attrs = {f"track_{key}": value if value is not None else "none" for key, value in profile.attrs.items()}
+    variables = {k: v.variable for k, v in profile.data_vars.items()}
+    return variables, {"track_distance": profile["track_distance"].variable}, attrs
 
 
 class Result:
@@ -75,8 +76,7 @@ class Result:
         track = meta.pop("track", None)
 
         def build():
-            ds = _dataset(manifest, info, vector, data, meta)
-            return ds if track is None else _with_track(ds, track)
+            return _dataset(manifest, info, vector, data, meta, None if track is None else _track_parts(track))
 
         return cls(build=build)
 
@@ -123,8 +123,10 @@ class Result:
         return plot(self, kind, **options)
 
 
-def _dataset(m: dict, info: dict, parameter_vector: np.ndarray, data: np.ndarray, meta: dict) -> xr.Dataset:
-    """Label raw sample rows with names, units and dimensions from the manifest."""
+def _dataset(m: dict, info: dict, parameter_vector: np.ndarray, data: np.ndarray, meta: dict,
+             track_parts: tuple | None = None) -> xr.Dataset:
+    """Label raw sample rows with names, units and dimensions from the manifest (and the track profile's
+    :func:`_track_parts`)."""
     n = len(m["states"])
     time = data[0]
     variables = {}
@@ -156,4 +158,8 @@ def _dataset(m: dict, info: dict, parameter_vector: np.ndarray, data: np.ndarray
              "structure": json.dumps(m["structure"], sort_keys=True), "software": "tmdyn"}
     for key, value in meta.items():
         attrs[key] = int(value) if isinstance(value, bool) else value
+    if track_parts is not None:
+        variables.update(track_parts[0])
+        coords.update(track_parts[1])
+        attrs.update(track_parts[2])
     return xr.Dataset(variables, coords=coords, attrs=attrs)
