@@ -60,8 +60,8 @@ def oscillator_pair(tmp_path_factory):
 def test_error_follows_the_tolerance_on_a_damped_oscillator(oscillator_pair):
     """Global error against the closed form: a 5th-order pair under error-per-step control gives an error
     roughly proportional to rtol; at samples between steps (the continuous extension, 4th order) as well.
-    Measured: about 10-40 x rtol over 10 periods; a wrong tableau or dense-output coefficient leaves
-    an error that does not fall with rtol."""
+    Measured: 0.9-1.0 x rtol over 10 periods, samples every 0.2 ms (several per step); a wrong tableau
+    or dense-output coefficient leaves an error that does not fall with rtol."""
     times = np.linspace(0.0, 0.2, 1001)  # samples every 0.2 ms: several inside each step
     errors, calls = [], []
     for rtol in (1e-6, 1e-8, 1e-10):
@@ -73,7 +73,7 @@ def test_error_follows_the_tolerance_on_a_damped_oscillator(oscillator_pair):
         # outputs are evaluated at the sample's state: y = [q, q_ddot(q, q_dot)]
         np.testing.assert_allclose(samples[4], -OMEGA ** 2 * samples[1] - 2 * ZETA * OMEGA * samples[2], rtol=1e-12)
     errors = np.array(errors)
-    assert np.all(errors < 100 * np.array([1e-6, 1e-8, 1e-10])), errors
+    assert np.all(errors < 10 * np.array([1e-6, 1e-8, 1e-10])), errors
     ratios = errors[:-1] / errors[1:]  # 100x tighter rtol: the error falls by 100x (within 3x)
     assert np.all((ratios > 30) & (ratios < 300)), ratios
     # steps scale as rtol^(-1/5): 100x tighter costs 100^(1/5) = 2.5x the calls
@@ -126,22 +126,26 @@ def rig_problem(params):
 
 
 def test_agrees_with_scipy_rk45_on_the_independent_numpy_rig(model, rig_problem):
-    """The same method and step control as scipy's RK45, on equations implemented twice: the numbers of
-    right-hand-side calls agree within 3 %, and the samples within 0.1 x rtol of each state's range."""
+    """The same method and step control as scipy's RK45, on equations implemented twice (compiled CasADi
+    and numpy). The numbers of right-hand-side calls agree within 3 % (measured: equal at rtol 1e-5
+    and 1e-7), and the states within 30 x rtol of each state's range, the size of either run's own
+    error. Where the step sequences are the same (equal calls), only rounding separates the two:
+    then within 1e-8 of the range (measured 2e-10)."""
     p, numpy_rig = rig_problem
     t_end, rtol = 0.01, 1e-7
-    result = model.simulate(p, t_end, method="dopri5", rtol=rtol)
-    ds = result.dataset
+    ds = model.simulate(p, t_end, method="dopri5", rtol=rtol).dataset
     _, atol = tolerances(model, rtol, None)
-    y0 = np.concatenate([ds[model.state_names[i]].values[:1] for i in range(model.n)]
-                        + [ds[r["name"]].values[:1] for r in model.manifest["rates"]])
-    ivp = solve_ivp(numpy_rig.rhs, (0.0, ds.time.values[-1]), y0, method="RK45", t_eval=ds.time.values,
+    names = model.state_names + [r["name"] for r in model.manifest["rates"]]
+    compiled = np.vstack([ds[name].values for name in names])
+    ivp = solve_ivp(numpy_rig.rhs, (0.0, ds.time.values[-1]), compiled[:, 0], method="RK45", t_eval=ds.time.values,
                     rtol=rtol, atol=atol)
     assert ivp.success
-    assert abs(ds.attrs["rhs_calls"] / ivp.nfev - 1) < 0.03, (ds.attrs["rhs_calls"], ivp.nfev)
-    compiled = np.vstack([ds[s].values for s in model.state_names])
-    scale = np.ptp(ivp.y[:model.n], axis=1) + atol[:model.n] / rtol
-    assert np.max(np.abs(compiled - ivp.y[:model.n]) / scale[:, None]) < 0.1 * rtol * 1e3
+    calls = ds.attrs["rhs_calls"]
+    assert abs(calls / ivp.nfev - 1) < 0.03, (calls, ivp.nfev)
+    difference = np.max(np.abs(compiled - ivp.y) / np.ptp(ivp.y, axis=1)[:, None])
+    assert difference < 30 * rtol, difference
+    if calls == ivp.nfev:
+        assert difference < 1e-8, difference
 
 
 def test_rig_error_against_a_converged_reference_follows_rtol(model, rig_problem):
