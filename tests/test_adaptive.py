@@ -217,3 +217,22 @@ def test_running_out_of_steps_stops_with_the_time_the_states_and_the_samples_so_
     partial = error.partial.dataset
     assert partial.attrs["diverged"] == 1 and partial.time.values[-1] <= error.time
     assert partial.sizes["time"] == 1 + int(np.floor(error.time / 1e-4 + 1e-9))
+
+
+def test_command_line_runs_dopri5_and_the_file_keeps_its_step_statistics(model, params, tmp_path):
+    """`tmdyn simulate --method dopri5 --rtol R`: the same samples as the Python call, and the saved file
+    keeps the tolerances and step counts; a bad --rtol is one line naming the allowed range."""
+    from test_cli_and_results import tmdyn
+    from runtime import Result
+    out = tmp_path / "adaptive.nc"
+    run = tmdyn("simulate", "--t-end", "0.003", "--method", "dopri5", "--rtol", "1e-7", "--out", str(out),
+                "--no-progress")
+    assert run.returncode == 0, run.stderr
+    saved = Result.load(out).dataset
+    direct = model.simulate(params, 0.003, method="dopri5", rtol=1e-7).dataset
+    assert saved.attrs["rtol"] == 1e-7 and saved.attrs["steps_accepted"] == direct.attrs["steps_accepted"] > 0
+    np.testing.assert_array_equal(saved["rotor_x"].values, direct["rotor_x"].values)
+    assert f"{direct.attrs['steps_accepted']} steps" in run.stdout
+    bad = tmdyn("simulate", "--t-end", "0.003", "--method", "dopri5", "--rtol", "2", "--out", str(out))
+    assert bad.returncode != 0 and "must be in [1e-13, 0.1], got 2" in bad.stderr
+    assert len(bad.stderr.strip().splitlines()) <= 2  # usage line and the message, no traceback
