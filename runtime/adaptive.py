@@ -87,7 +87,7 @@ def _driver():
     pointer = ctypes.c_void_p
     advance.argtypes = [pointer, pointer, pointer, pointer, pointer, pointer,
                         ctypes.c_int, ctypes.c_int, pointer,
-                        ctypes.c_double, pointer, ctypes.c_double, ctypes.c_double,
+                        pointer, pointer, ctypes.c_double, ctypes.c_double,
                         ctypes.c_longlong, pointer, pointer,
                         pointer, ctypes.c_int, pointer, ctypes.POINTER(ctypes.c_int)]
     advance.restype = ctypes.c_int
@@ -109,9 +109,11 @@ class Dopri5Runner:
     """
 
     def __init__(self, library_path, acceleration, outputs, p: np.ndarray, q0, v0, rtol: float,
-                 atol: np.ndarray, max_step: float, t_bound: float, max_steps: int, samples_per_call: int):
+                 atol: np.ndarray, max_step: float, t_bound: float, max_steps: int, samples_per_call: int,
+                 relative=None):
         """``acceleration`` (q, q_dot, time, parameters) -> q_ddot and ``outputs`` (same inputs) -> y: CasADi
-        functions whose C entry points of the same names are in the shared library ``library_path``."""
+        functions whose C entry points of the same names are in the shared library ``library_path``.
+        ``relative``: per state and rate, whether rtol applies (default all); atol alone bounds the others."""
         functions = [acceleration, outputs]
         self._library, entries = _entry_points(str(library_path), tuple(f.name() for f in functions))
         n = acceleration.numel_out(0)
@@ -123,7 +125,9 @@ class Dopri5Runner:
         self._w = np.zeros(max(max(f.sz_w() for f in functions), 1))
         self.p = np.ascontiguousarray(p, dtype=float)
         self.atol = np.ascontiguousarray(atol, dtype=float)
-        self.rtol, self.max_step, self.t_bound, self.max_steps = rtol, max_step, t_bound, max_steps
+        relative = np.ones(m, bool) if relative is None else np.asarray(relative, bool)
+        self.rtol = np.where(relative, rtol, 0.0)  # per state and rate: 0 where atol alone applies
+        self.max_step, self.t_bound, self.max_steps = max_step, t_bound, max_steps
         self.carry = np.zeros(CARRY_HEADER + CARRY_VECTORS * m)
         self.carry[CARRY_HEADER:CARRY_HEADER + m] = np.concatenate([q0, v0])
         self.work = np.zeros(WORK_VECTORS * m)
@@ -132,7 +136,8 @@ class Dopri5Runner:
         self._written = ctypes.c_int(0)
         # the driver's arguments before the step budget, and those after it up to the sample count
         self._head = (*entries, ctypes.addressof(self._arg), ctypes.addressof(self._res), self._iw.ctypes.data,
-                      self._w.ctypes.data, n, self.n_outputs, self.p.ctypes.data, rtol, self.atol.ctypes.data,
+                      self._w.ctypes.data, n, self.n_outputs, self.p.ctypes.data, self.rtol.ctypes.data,
+                      self.atol.ctypes.data,
                       max_step, t_bound)
         self._middle = (self.carry.ctypes.data, self.work.ctypes.data, self._times.ctypes.data)
         self._tail = (self.samples.ctypes.data, ctypes.byref(self._written))
@@ -146,7 +151,7 @@ class Dopri5Runner:
             raise compiler.CompilationFailed(f"{model.name} was compiled with a {int_size}-byte casadi_int; the "
                                              f"dopri5 driver needs {ctypes.sizeof(ctypes.c_longlong)}")
         return cls(model.library.path, model.function("acceleration"), model.function("outputs"), p, q0, v0,
-                   rtol, atol, max_step, t_bound, max_steps, samples_per_call)
+                   rtol, atol, max_step, t_bound, max_steps, samples_per_call, relative_control(model))
 
     @property
     def state(self) -> np.ndarray:
@@ -167,11 +172,21 @@ class Dopri5Runner:
         status = _driver()(*self._head, max(budget, 0), *self._middle, k, *self._tail)
         return self.samples[:self._written.value].T, status
 
+    def scale(self) -> np.ndarray:
+        """atol + rtol |y| per state and rate at the carry's state: what the error estimate is measured in."""
+        return self.atol + self.rtol * np.abs(self.state)
+
     def statistics(self) -> dict:
         """Counters of the run so far, for the Result's attributes."""
         c = self.carry
         return {"rhs_calls": int(c[RHS_CALLS]), "steps_accepted": int(c[ACCEPTED]),
                 "steps_rejected": int(c[REJECTED]), "dt_min": float(c[STEP_MIN]), "dt_max": float(c[STEP_MAX])}
+
+
+def relative_control(model) -> np.ndarray:
+    """Per state and rate, whether the relative tolerance applies: not to cyclic angles (a wheel's or
+    rotor's rotation), which grow without bound while their error does not scale with them."""
+    return np.array([not s.get("cyclic") for s in model.manifest["states"]] + [True] * len(model.manifest["rates"]))
 
 
 def _check_options(max_step, max_steps) -> tuple[float, int]:
@@ -234,8 +249,7 @@ def _failed(model, run, done, runner: Dopri5Runner, status: int, max_steps: int,
     from .integrate import LISTED_STATES, _raise_diverged
     names = model.state_names + [r["name"] for r in model.manifest["rates"]]
     time, y = float(runner.carry[TIME]), runner.state
-    scale = runner.atol + runner.rtol * np.abs(y)
-    scaled = np.abs(runner.error_estimate) / scale
+    scaled = np.abs(runner.error_estimate) / runner.scale()
     scaled[~np.isfinite(scaled)] = np.inf
     order = np.argsort(-scaled, kind="stable")
     limiting = [i for i in order if scaled[i] > 1.0][:max(LISTED_STATES, 1)] or list(order[:3])
@@ -270,7 +284,9 @@ def _run_in_vm(model, run, data, times, rtol, atol, max_step, max_steps, criteri
         return np.concatenate([y[n:], model.evaluate("acceleration", y[:n], y[n:], t, p)[0]])
 
     y0 = np.concatenate([run.q0, run.v0])
-    solution = solve_ivp(rhs, (0.0, times[-1]), y0, method="RK45", t_eval=times[1:], rtol=rtol, atol=atol,
+    # scipy's smallest rtol (100 eps) where the compiled driver has 0 (cyclic angles)
+    rtols = np.where(relative_control(model), rtol, 100 * np.finfo(float).eps)
+    solution = solve_ivp(rhs, (0.0, times[-1]), y0, method="RK45", t_eval=times[1:], rtol=rtols, atol=atol,
                          max_step=max_step)
     count = solution.y.shape[1]
     outputs = [model.evaluate("outputs", y[:n], y[n:], t, p)[0] for t, y in zip(solution.t, solution.y.T)]

@@ -236,3 +236,29 @@ def test_command_line_runs_dopri5_and_the_file_keeps_its_step_statistics(model, 
     bad = tmdyn("simulate", "--t-end", "0.003", "--method", "dopri5", "--rtol", "2", "--out", str(out))
     assert bad.returncode != 0 and "must be in [1e-13, 0.1], got 2" in bad.stderr
     assert len(bad.stderr.strip().splitlines()) <= 2  # usage line and the message, no traceback
+
+
+def test_on_the_locomotive_zhai_converges_at_second_order_to_the_adaptive_solution():
+    """The locomotive (MX functions with work arrays, track irregularity, square-wave mesh stiffness,
+    cyclic wheel and rotor angles under atol alone): Zhai with its averaged mesh stiffness and dopri5
+    resolving the jumps by step control are two independent routes to the same solution. Zhai's
+    distance from dopri5 at rtol 1e-8 falls about 4x per halving of dt (measured 3.9, 3.7; a
+    difference of O(dt) would fall 2x)."""
+    import warnings
+    from runtime import Parameters
+    from runtime.adaptive import relative_control
+    loco, p = Model.load("locomotive_rigid"), Parameters.load("hx_locomotive")
+    cyclic = [s["name"] for s in loco.manifest["states"] if s.get("cyclic")]
+    assert np.count_nonzero(~relative_control(loco)) == len(cyclic) > 0
+    run = {"track": "aar5", "seed": 1}
+    adaptive = loco.simulate(p, 0.003, method="dopri5", rtol=1e-8, **run).dataset
+    names = [s for s in loco.state_names if s.startswith("rotor") and s[-2:] in ("_x", "_z")]
+    distances = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for dt in (1e-5, 5e-6, 2.5e-6):
+            zhai = loco.simulate(p, 0.003, dt=dt, **run).dataset
+            distances.append(max(np.max(np.abs(zhai[s].values - adaptive[s].values)) / np.ptp(adaptive[s].values)
+                                 for s in names))
+    ratios = np.array(distances[:-1]) / np.array(distances[1:])
+    assert np.all(ratios > 3.0) and distances[-1] < 3e-4, distances

@@ -8,7 +8,7 @@
  *
  * Method: the 7-stage, FSAL pair of Dormand & Prince (J. Comput. Appl. Math. 6, 1980), the
  * 5th-order solution propagated; Hairer, Norsett & Wanner, Solving ODEs I (2nd ed., 1993),
- * Table II.5.2. Error norm and step control of Sec. II.4: err = rms_i(e_i / (atol_i + rtol max(|y0_i|,
+ * Table II.5.2. Error norm and step control of Sec. II.4: err = rms_i(e_i / (atol_i + rtol_i max(|y0_i|,
  * |y1_i|))), accept when err <= 1, new step h * min(10, max(0.2, 0.9 err^(-1/5))), no growth right
  * after a rejection. Starting step: the algorithm of Sec. II.4 ("Starting Step Size").
  * Samples between steps: the 4th-order continuous extension of the same pair (Sec. II.6, the
@@ -38,7 +38,7 @@ typedef struct {
   int n;            /* degrees of freedom: y has 2n entries */
   int n_outputs;
   const double *parameters;
-  double rtol;
+  const double *rtol;   /* 2n, >= 0 (0 for cyclic angles, whose size says nothing of their error) */
   const double *atol;   /* 2n, > 0 */
   double max_step;      /* s, > 0 */
   double t_bound;       /* s: no stage is evaluated beyond it */
@@ -80,12 +80,12 @@ static int all_finite(const double *x, int m) {
   return sum == 0.0;
 }
 
-/* rms of x / scale with scale_i = atol_i + rtol max(|a_i|, |b_i|) */
+/* rms of x / scale with scale_i = atol_i + rtol_i max(|a_i|, |b_i|) */
 static double scaled_rms(const problem *pb, const double *x, const double *a, const double *b) {
   const int m = 2 * pb->n;
   double sum = 0.0;
   for (int i = 0; i < m; ++i) {
-    double scale = pb->atol[i] + pb->rtol * fmax(fabs(a[i]), fabs(b[i]));
+    double scale = pb->atol[i] + pb->rtol[i] * fmax(fabs(a[i]), fabs(b[i]));
     double r = x[i] / scale;
     sum += r * r;
   }
@@ -142,7 +142,7 @@ static int write_sample(const problem *pb, double t, const double *y, double *ro
 int tmdyn_dopri5_advance(tmdyn_casadi_function acceleration, tmdyn_casadi_function outputs,
                          const double **arg, double **res, tmdyn_int *iw, double *w,
                          int n, int n_outputs, const double *parameters,
-                         double rtol, const double *atol, double max_step, double t_bound,
+                         const double *rtol, const double *atol, double max_step, double t_bound,
                          long long max_steps, double *carry, double *work,
                          const double *sample_times, int n_samples, double *samples, int *written) {
   problem pb = {acceleration, outputs, arg, res, iw, w, n, n_outputs, parameters, rtol, atol, max_step, t_bound};
@@ -176,7 +176,7 @@ int tmdyn_dopri5_advance(tmdyn_casadi_function acceleration, tmdyn_casadi_functi
     if (steps++ >= max_steps) { status = STEP_LIMIT; break; }
     h = fmin(h, pb.max_step);
     double remaining = t_bound - t;
-    if (h >= remaining) h = remaining;
+    if (h >= remaining * (1.0 - 1e-9)) h = remaining;  /* no sliver of a step left before t_bound */
     if (h <= 10.0 * 2.220446049250313e-16 * fmax(fabs(t), remaining)) { status = STEP_TOO_SMALL; break; }
     /* stages 2..7 (k1 = f(t, y) is carried: first same as last) */
     for (int i = 0; i < m; ++i) stage[i] = y[i] + h * (A21 * k1[i]);
