@@ -3,7 +3,8 @@
 Each call of a generated ``chunk_<method>_<d>`` function advances
 ``samples_per_chunk`` output samples of ``d`` steps each inside compiled code.
 Here: option checks, the stability bound, progress, divergence detection and
-decimation to the requested output interval.
+decimation to the requested output interval. The adaptive method ("dopri5")
+has its own compiled loop, driven the same way: :mod:`runtime.adaptive`.
 """
 from __future__ import annotations
 
