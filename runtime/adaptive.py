@@ -252,7 +252,7 @@ def _failed(model, run, done, runner: Dopri5Runner, status: int, max_steps: int,
     scaled = np.abs(runner.error_estimate) / runner.scale()
     scaled[~np.isfinite(scaled)] = np.inf
     order = np.argsort(-scaled, kind="stable")
-    limiting = [i for i in order if scaled[i] > 1.0][:max(LISTED_STATES, 1)] or list(order[:3])
+    limiting = [i for i in order if scaled[i] > 1.0][:LISTED_STATES] or list(order[:3])
     states = {names[i]: float(y[i]) for i in limiting}
     listing = ", ".join(f"{names[i]} = {y[i]:.3g} (error/tolerance {scaled[i]:.3g})" for i in limiting[:LISTED_STATES])
     if status == STEP_TOO_SMALL:
@@ -273,9 +273,10 @@ def _failed(model, run, done, runner: Dopri5Runner, status: int, max_steps: int,
 
 
 def _run_in_vm(model, run, data, times, rtol, atol, max_step, max_steps, criteria, setting) -> dict:
-    """Without a compiled model: the same pair and step control as scipy's RK45 on CasADi's virtual machine,
-    samples from its continuous extension; fills ``data`` and returns the counters."""
-    from scipy.integrate import solve_ivp
+    """Without a compiled model: the same pair and step control as scipy's RK45 (its solver, stepped here) on
+    CasADi's virtual machine, samples from its continuous extension, checked and kept as they come; fills
+    ``data`` and returns the counters."""
+    from scipy.integrate import RK45
 
     from .integrate import _check_divergence, _raise_diverged
     n, p = model.n, run.p
@@ -283,20 +284,33 @@ def _run_in_vm(model, run, data, times, rtol, atol, max_step, max_steps, criteri
     def rhs(t, y):
         return np.concatenate([y[n:], model.evaluate("acceleration", y[:n], y[n:], t, p)[0]])
 
-    y0 = np.concatenate([run.q0, run.v0])
     # scipy's smallest rtol (100 eps) where the compiled driver has 0 (cyclic angles)
     rtols = np.where(relative_control(model), rtol, 100 * np.finfo(float).eps)
-    solution = solve_ivp(rhs, (0.0, times[-1]), y0, method="RK45", t_eval=times[1:], rtol=rtols, atol=atol,
-                         max_step=max_step)
-    count = solution.y.shape[1]
-    outputs = [model.evaluate("outputs", y[:n], y[n:], t, p)[0] for t, y in zip(solution.t, solution.y.T)]
-    kept = np.vstack([solution.t[None, :], solution.y] + ([np.array(outputs).T] if outputs else []))
-    if count:
-        _check_divergence(model, kept, criteria, n, data[:, :1], run.params, setting, run.profile)
-        data[:, 1:1 + count] = kept
-    if not solution.success or count < len(times) - 1:
-        time = float(solution.t[-1]) if count else 0.0
-        _raise_diverged(model, run.params, data[:, :1 + count], time, setting, run.profile, {},
-                        f"scipy's RK45 (dopri5 in the virtual machine) stopped: {solution.message}")
-    return {"rhs_calls": int(solution.nfev), "steps_accepted": -1, "steps_rejected": -1,
+    solver = RK45(rhs, 0.0, np.concatenate([run.q0, run.v0]), times[-1], rtol=rtols, atol=atol, max_step=max_step)
+    filled, steps = 1, 0
+    while filled < len(times):
+        if steps >= max_steps or solver.status != "running":
+            why = (f"used its max_steps = {max_steps} steps" if steps >= max_steps else
+                   f"stopped: {solver.status}")
+            _raise_diverged(model, run.params, data[:, :filled], float(solver.t), setting, run.profile,
+                            dict(zip(model.state_names, map(float, solver.y))),
+                            f"dopri5 (scipy's RK45 in the virtual machine) {why}")
+        message = solver.step()
+        steps += 1
+        if solver.status == "failed":
+            _raise_diverged(model, run.params, data[:, :filled], float(solver.t), setting, run.profile,
+                            dict(zip(model.state_names, map(float, solver.y))),
+                            f"scipy's RK45 (dopri5 in the virtual machine) stopped: {message}")
+        due = times[filled:][times[filled:] <= solver.t]
+        if due.size:
+            states = solver.dense_output()(due)
+            if due[-1] == solver.t:  # a sample at the step's end is its solution
+                states[:, -1] = solver.y
+            rows = [np.concatenate([[t], y, model.evaluate("outputs", y[:n], y[n:], t, p)[0]])
+                    for t, y in zip(due, states.T)]
+            kept = np.array(rows).T
+            _check_divergence(model, kept, criteria, n, data[:, :filled], run.params, setting, run.profile)
+            data[:, filled: filled + due.size] = kept
+            filled += due.size
+    return {"rhs_calls": int(solver.nfev), "steps_accepted": steps, "steps_rejected": -1,
             "dt_min": math.nan, "dt_max": math.nan}

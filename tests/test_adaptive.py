@@ -176,6 +176,15 @@ def test_virtual_machine_fallback_matches_the_compiled_driver(rig_problem):
         assert np.max(np.abs(a - b)) < 1e-6 * np.ptp(a) + 1e-15, name
 
 
+def test_virtual_machine_fallback_keeps_its_samples_when_it_runs_out_of_steps(rig_problem):
+    p, _ = rig_problem
+    vm = Model.load("motor_rig_rigid", compile=False)
+    with pytest.raises(SimulationDiverged, match="used its max_steps = 30 steps") as info:
+        vm.simulate(p, 0.01, method="dopri5", rtol=1e-6, max_steps=30)
+    partial = info.value.partial.dataset
+    assert 1 < partial.sizes["time"] and partial.time.values[-1] <= info.value.time < 0.01
+
+
 def test_runs_are_deterministic(model, rig_problem):
     p, _ = rig_problem
     a = model.simulate(p, 0.003, method="dopri5", rtol=1e-6).dataset
