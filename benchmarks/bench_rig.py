@@ -592,9 +592,11 @@ def main(argv=None):
             out.append(f"- the same method, scipy's RK45 on the {ivp_key.split('_')[1]} rhs against compiled "
                        f"`dopri5`: {times[ivp_key] / adaptive:.3g}× ({nfev[ivp_key]} against {calls_dopri5} rhs "
                        f"calls)")
-    asym = times["loop_dm"] / steps_zhai / per_step_chunks
-    out.append(f"- per step, long run: Python loop {times['loop_dm'] / steps_zhai * 1e6:.3g} µs vs compiled "
-               f"{per_step_chunks * 1e6:.3g} µs, {asym:.3g}× (the Python-loop ratio for long windows)")
+    for label, key in (("DM arguments", "loop_dm"), ("`Function.buffer`", "loop_buffer")):
+        per_loop = times[key] / steps_zhai
+        out.append(f"- per step, long run: Python loop ({label}) {per_loop * 1e6:.3g} µs vs `simulate` "
+                   f"{per_step_sim * 1e6:.3g} µs, {per_loop / per_step_sim:.3g}× (the Python-loop ratio for long "
+                   f"windows; the DM-converting chunks-only row: {per_step_chunks * 1e6:.3g} µs)")
     out.append("")
     out.append(f"Benchmark wall time: {time.perf_counter() - started:.0f} s")
     print("\n".join(out))
