@@ -35,6 +35,7 @@ DONE, STEP_TOO_SMALL, MODEL_FAILED, STEP_LIMIT, NOT_FINITE_AT_START = range(5)
 WORK_VECTORS = 10  # of 2n doubles each: error, y1, k2..k7, stage, dense
 
 DEFAULT_RTOL = 1e-6
+RTOL_RANGE = (1e-13, 0.1)  # allowed rtol: from a few hundred ulp (the error estimate's own rounding) to 10 %
 #: default absolute tolerance = rtol x this scale of the state's unit (a size below which a state's
 #: relative error does not matter: 10 µm of bearing clearance, 1e-4 rad of tilt, and their rates at ~1 kHz)
 ABSOLUTE_SCALES = {"m": 1e-5, "rad": 1e-4, "m/s": 1e-2, "rad/s": 1e-1}
@@ -49,9 +50,10 @@ def tolerances(model, rtol, atol) -> tuple[float, np.ndarray]:
     """
     if rtol is None:
         rtol = DEFAULT_RTOL
+    low, high = RTOL_RANGE
     if isinstance(rtol, bool) or not isinstance(rtol, (int, float, np.floating, np.integer)) \
-            or not (1e-13 <= float(rtol) <= 0.1):
-        raise OptionError(f"rtol = {rtol!r}: must be a number in [1e-13, 0.1] (relative error per step)")
+            or not (low <= float(rtol) <= high):
+        raise OptionError(f"rtol = {rtol!r}: must be a number in [{low:g}, {high:g}] (relative error per step)")
     rtol = float(rtol)
     units = [s["unit"] for s in model.manifest["states"]] + [r["unit"] for r in model.manifest["rates"]]
     default = np.array([rtol * ABSOLUTE_SCALES.get(u, 1.0) for u in units])

@@ -39,12 +39,14 @@ def _seconds(text: str) -> float:
 
 
 def _relative_tolerance(text: str) -> float:
+    from runtime.adaptive import RTOL_RANGE
     try:
         value = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a relative tolerance such as 1e-6, got {text!r}") from None
-    if not 1e-13 <= value <= 0.1:
-        raise argparse.ArgumentTypeError(f"must be in [1e-13, 0.1], got {text}")
+    low, high = RTOL_RANGE
+    if not low <= value <= high:
+        raise argparse.ArgumentTypeError(f"must be in [{low:g}, {high:g}], got {text}")
     return value
 
 
