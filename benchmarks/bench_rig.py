@@ -204,7 +204,9 @@ class Problem:
 
     def python_loop_buffer(self, dt: float):
         """One ``step_zhai`` call per step through ``Function.buffer``: the carry, dt and parameters are numpy
-        arrays the function reads and writes in place; the loop copies the new carry over the old."""
+        arrays the function reads and writes in place; the loop copies the new carry over the old. The bare
+        trigger, not :class:`runtime.model.PreparedCall` (same binding, but its call returning the output list
+        costs 13 % more per step here): this row is the fastest Python loop there is."""
         step = self.model.function("step_zhai")
         k, n_samples, two_n = self.steps_per_sample(dt), self.n_samples, 2 * self.n
         carry_in, carry_out = self.carry0.copy(), np.zeros_like(self.carry0)

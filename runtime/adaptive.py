@@ -207,49 +207,37 @@ def _check_options(max_step, max_steps) -> tuple[float, int]:
 
 def simulate_adaptive(model, run, runaway_limits, progress: bool, rtol, atol, max_step, max_steps):
     """The body of :func:`runtime.integrate.simulate` for ``method="dopri5"`` (``run``: its checked setup)."""
-    from .integrate import _check_divergence, _progress, divergence_criteria
+    from .integrate import SampleRows, divergence_criteria
     from .result import Result
 
     rtol, atol = tolerances(model, rtol, atol)
     max_step, max_steps = _check_options(max_step, max_steps)
-    criteria = divergence_criteria(model, runaway_limits)
     setting = {"method": "dopri5", "rtol": rtol}
-    n, p, n_samples = model.n, run.p, run.n_samples
-    times = run.output_interval * np.arange(n_samples + 1)
-    first = np.concatenate([[0.0], run.q0, run.v0, model.evaluate("outputs", run.q0, run.v0, 0.0, p)[0]])
-    data = np.empty((first.size, n_samples + 1))  # sample rows [t; q; q_dot; y], filled as the run goes
-    data[:, 0] = first
-    if model.library is None:
-        statistics = _run_in_vm(model, run, data, times, rtol, atol, max_step, max_steps, criteria, setting)
-    else:
-        per_call = model.manifest["integrators"]["samples_per_chunk"]
-        runner = Dopri5Runner.of_model(model, p, run.q0, run.v0, rtol, atol, max_step, times[-1], max_steps, per_call)
-        filled = 1
-        bar = _progress(progress, run.t_end, model.name)
-        try:
-            while filled <= n_samples:
-                kept, status = runner.advance(times[filled: filled + per_call])
-                count = kept.shape[1]
-                if count:
-                    _check_divergence(model, kept, criteria, n, data[:, :filled], run.params, setting, run.profile)
-                    data[:, filled: filled + count] = kept
-                    filled += count
-                    if bar is not None:
-                        bar.update(min(kept[0, -1], run.t_end) - bar.n)
+    times = run.output_interval * np.arange(run.n_samples + 1)
+    rows = SampleRows(model, run, divergence_criteria(model, runaway_limits), setting, progress)
+    try:
+        if model.library is None:
+            statistics = _run_in_vm(model, run, rows, times, rtol, atol, max_step, max_steps, setting)
+        else:
+            per_call = model.manifest["integrators"]["samples_per_chunk"]
+            runner = Dopri5Runner.of_model(model, run.p, run.q0, run.v0, rtol, atol, max_step, times[-1],
+                                           max_steps, per_call)
+            while rows.filled <= run.n_samples:
+                kept, status = runner.advance(times[rows.filled: rows.filled + per_call])
+                rows.add(kept)
                 if status != DONE:
-                    _failed(model, run, data[:, :filled], runner, status, max_steps, setting)
-        finally:
-            if bar is not None:
-                bar.close()
-        statistics = runner.statistics()
-    return Result.from_samples(model, run.params, data, **setting, atol=atol, max_step=max_step,
+                    _failed(model, run, rows.data[:, :rows.filled], runner, status, max_steps, setting)
+            statistics = runner.statistics()
+    finally:
+        rows.close()
+    return Result.from_samples(model, run.params, rows.data, **setting, atol=atol, max_step=max_step,
                                t_end=run.t_end, **statistics, track=run.profile)
 
 
 def _failed(model, run, done, runner: Dopri5Runner, status: int, max_steps: int, setting: dict):
     """Raise SimulationDiverged for a driver status other than DONE, keeping the samples ``done``."""
     from .integrate import LISTED_STATES, _raise_diverged
-    names = model.state_names + [r["name"] for r in model.manifest["rates"]]
+    names = model.state_and_rate_names
     time, y = float(runner.carry[TIME]), runner.state
     scaled = np.abs(runner.error_estimate) / runner.scale()
     scaled[~np.isfinite(scaled)] = np.inf
@@ -274,45 +262,42 @@ def _failed(model, run, done, runner: Dopri5Runner, status: int, max_steps: int,
     _raise_diverged(model, run.params, done, time, setting, run.profile, states, reason)
 
 
-def _run_in_vm(model, run, data, times, rtol, atol, max_step, max_steps, criteria, setting) -> dict:
+def _run_in_vm(model, run, rows, times, rtol, atol, max_step, max_steps, setting) -> dict:
     """Without a compiled model: the same pair and step control as scipy's RK45 (its solver, stepped here) on
-    CasADi's virtual machine, samples from its continuous extension, checked and kept as they come; fills
-    ``data`` and returns the counters."""
+    CasADi's virtual machine, samples from its continuous extension, added to ``rows``
+    (:class:`runtime.integrate.SampleRows`) as they come; returns the counters."""
     from scipy.integrate import RK45
 
-    from .integrate import _check_divergence, _raise_diverged
+    from .integrate import _raise_diverged
     n, p = model.n, run.p
 
     def rhs(t, y):
         return np.concatenate([y[n:], model.evaluate("acceleration", y[:n], y[n:], t, p)[0]])
 
+    def stop(why: str):
+        _raise_diverged(model, run.params, rows.data[:, :rows.filled], float(solver.t), setting, run.profile,
+                        dict(zip(model.state_names, map(float, solver.y))),
+                        f"dopri5 (scipy's RK45 in the virtual machine) {why}")
+
     # scipy's smallest rtol (100 eps) where the compiled driver has 0 (cyclic angles)
     rtols = np.where(relative_control(model), rtol, 100 * np.finfo(float).eps)
     solver = RK45(rhs, 0.0, np.concatenate([run.q0, run.v0]), times[-1], rtol=rtols, atol=atol, max_step=max_step)
-    filled, steps = 1, 0
-    while filled < len(times):
-        if steps >= max_steps or solver.status != "running":
-            why = (f"used its max_steps = {max_steps} steps" if steps >= max_steps else
-                   f"stopped: {solver.status}")
-            _raise_diverged(model, run.params, data[:, :filled], float(solver.t), setting, run.profile,
-                            dict(zip(model.state_names, map(float, solver.y))),
-                            f"dopri5 (scipy's RK45 in the virtual machine) {why}")
+    steps = 0
+    while rows.filled < len(times):
+        if steps >= max_steps:
+            stop(f"used its max_steps = {max_steps} steps")
+        if solver.status != "running":
+            stop(f"stopped: {solver.status}")
         message = solver.step()
         steps += 1
         if solver.status == "failed":
-            _raise_diverged(model, run.params, data[:, :filled], float(solver.t), setting, run.profile,
-                            dict(zip(model.state_names, map(float, solver.y))),
-                            f"scipy's RK45 (dopri5 in the virtual machine) stopped: {message}")
-        due = times[filled:][times[filled:] <= solver.t]
+            stop(f"stopped: {message}")
+        due = times[rows.filled:][times[rows.filled:] <= solver.t]
         if due.size:
             states = solver.dense_output()(due)
             if due[-1] == solver.t:  # a sample at the step's end is its solution
                 states[:, -1] = solver.y
-            rows = [np.concatenate([[t], y, model.evaluate("outputs", y[:n], y[n:], t, p)[0]])
-                    for t, y in zip(due, states.T)]
-            kept = np.array(rows).T
-            _check_divergence(model, kept, criteria, n, data[:, :filled], run.params, setting, run.profile)
-            data[:, filled: filled + due.size] = kept
-            filled += due.size
+            rows.add(np.array([np.concatenate([[t], y, model.evaluate("outputs", y[:n], y[n:], t, p)[0]])
+                               for t, y in zip(due, states.T)]).T)
     return {"rhs_calls": int(solver.nfev), "steps_accepted": steps, "steps_rejected": -1,
             "dt_min": math.nan, "dt_max": math.nan}

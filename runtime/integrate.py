@@ -303,40 +303,61 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     keep_every = run.steps_per_sample // decimation
     per_chunk = integ["samples_per_chunk"]
     chunk = model.function(f"chunk_{method}_{decimation}")
-    criteria = divergence_criteria(model, runaway_limits)
-    n = model.n
     setting = {"method": method, "dt": dt}
 
     runner = BufferedChunk(chunk, model.initial_carry(q0, v0, p), dt, p, pool=model.buffer_pool(chunk))
-    first = np.concatenate([[0.0], q0, v0, model.evaluate("outputs", q0, v0, 0.0, p)[0]])
-    data = np.empty((first.size, n_samples + 1))  # sample rows [t; q; q_dot; y], filled as the run goes
-    data[:, 0] = first
-    filled, raw_index = 1, 0
-    bar = _progress(progress, t_end, model.name)
+    rows = SampleRows(model, run, divergence_criteria(model, runaway_limits), setting, progress)
+    raw_index = 0
     try:
-        while filled <= n_samples:
+        while rows.filled <= n_samples:
             # row j of a chunk is the state at step (raw_index + j) * decimation (a sample starts its
-            # steps); raw index 0, t = 0, is the first column above
+            # steps); raw index 0, t = 0, is the rows' first column
             first_j = (-raw_index) % keep_every or (keep_every if raw_index == 0 else 0)
-            picks, count = sample_slice(first_j, keep_every, per_chunk, n_samples + 1 - filled)
+            picks, count = sample_slice(first_j, keep_every, per_chunk, n_samples + 1 - rows.filled)
             raw_index += per_chunk
-            if count == 1 and first_j == 0 and filled == n_samples:
+            if count == 1 and first_j == 0 and rows.filled == n_samples:
                 # the last sample is the state the carry holds: no chunk for it
-                kept = _row_at_carry(model, runner.carry, dt, p)[:, None]
+                rows.add(_row_at_carry(model, runner.carry, dt, p)[:, None])
             else:
-                kept = runner.advance()[:, picks]
-            if count:
-                _check_divergence(model, kept, criteria, n, data[:, :filled], params, setting, profile)
-                data[:, filled: filled + count] = kept
-                filled += count
-                if bar is not None:
-                    bar.update(min(kept[0, -1], t_end) - bar.n)
+                rows.add(runner.advance()[:, picks])
     finally:
         runner.release()
-        if bar is not None:
-            bar.close()
-    return Result.from_samples(model, params, data, **setting, t_end=t_end,
+        rows.close()
+    return Result.from_samples(model, params, rows.data, **setting, t_end=t_end,
                                dt_bound=run.dt_bound, omega_max=run.omega_max, track=profile)
+
+
+class SampleRows:
+    """The sample rows [t; q; q_dot; y] of a run, preallocated and filled as it goes: each block is checked
+    for divergence (which stops the run, keeping the rows before it), stored, and shown on the progress bar.
+
+    Column 0 is the initial state with its outputs; ``filled`` counts the columns stored.
+    """
+
+    def __init__(self, model, run: "RunSetup", criteria: DivergenceCriteria, setting: dict, progress: bool):
+        first = np.concatenate([[0.0], run.q0, run.v0, model.evaluate("outputs", run.q0, run.v0, 0.0, run.p)[0]])
+        self.data = np.empty((first.size, run.n_samples + 1))
+        self.data[:, 0] = first
+        self.filled = 1
+        self._model, self._run, self._criteria, self._setting = model, run, criteria, setting
+        self._bar = _progress(progress, run.t_end, model.name)
+
+    def add(self, kept: np.ndarray) -> None:
+        """Check and store the next block of sample columns."""
+        count = kept.shape[1]
+        if not count:
+            return
+        run = self._run
+        _check_divergence(self._model, kept, self._criteria, self._model.n, self.data[:, :self.filled], run.params,
+                          self._setting, run.profile)
+        self.data[:, self.filled: self.filled + count] = kept
+        self.filled += count
+        if self._bar is not None:
+            self._bar.update(min(kept[0, -1], run.t_end) - self._bar.n)
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()
 
 
 def sample_slice(first: int, every: int, rows: int, wanted: int) -> tuple[slice, int]:
@@ -386,7 +407,7 @@ def _check_divergence(model, kept, criteria: DivergenceCriteria, n, done, params
     if not bad.any():
         return
     j = int(np.argmax(bad))
-    names = model.state_names + [r["name"] for r in model.manifest["rates"]]
+    names = model.state_and_rate_names
     column = states[:, j]
     offending = {names[i]: float(column[i]) for i in range(2 * n)
                  if not np.isfinite(column[i]) or abs(column[i] - start[i]) > limits[i]} or {"outputs": float("nan")}

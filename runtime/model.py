@@ -164,9 +164,14 @@ class Model:
     def parameter_names(self) -> list[str]:
         return list(self._names["parameters"])
 
+    @property
+    def state_and_rate_names(self) -> list[str]:
+        """The states, then their rates (q_dot): the order of y = [q; q_dot]."""
+        return list(self._names["states"] + self._names["rates"])
+
     @cached_property
     def _names(self) -> dict[str, tuple[str, ...]]:
-        return {part: tuple(e["name"] for e in self.manifest[part]) for part in ("states", "parameters")}
+        return {part: tuple(e["name"] for e in self.manifest[part]) for part in ("states", "rates", "parameters")}
 
     @property
     def output_names(self) -> list[str]:

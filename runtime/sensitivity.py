@@ -202,7 +202,7 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
                 # one sum screens the block (inf or nan make it non-finite; a finite overflow is checked in full)
                 if not np.isfinite(block[..., : 2 * n].sum()) and not np.isfinite(block[..., : 2 * n]).all():
                     bad = int(np.argmax(~np.isfinite(block[..., : 2 * n]).all(axis=(0, 1))))
-                    state = (model.state_names + [r["name"] for r in model.manifest["rates"]])[bad]
+                    state = model.state_and_rate_names[bad]
                     raise TmdynError(f"the tangent of {state} by {[names[c] for c in cols]} is not finite near "
                                      f"t = {kept[0, -1]:.6g} s (a non-differentiable point: a contact exactly at "
                                      f"its onset, a clamp); perturb the parameters or shorten the run")
