@@ -16,16 +16,14 @@ Sec. II.4 (step control, starting step), II.5 (the pair), II.6 (dense output).
 from __future__ import annotations
 
 import ctypes
-import functools
 import math
-from pathlib import Path
 
 import numpy as np
 
-from . import compiler
+from . import native_calls
 from .errors import OptionError
 
-DRIVER_SOURCE = Path(__file__).parent / "native" / "dopri5.c"
+DRIVER_SOURCE = "dopri5.c"  # in runtime/native/
 # t, h, rhs calls, accepted, rejected, smallest step, largest step, last step rejected, start and length
 # of the last accepted step
 CARRY_HEADER = 10
@@ -80,27 +78,16 @@ def tolerances(model, rtol, atol) -> tuple[float, np.ndarray]:
     return rtol, np.asarray(values, dtype=float)
 
 
-@functools.cache
+_ADVANCE_ARGUMENTS = ((ctypes.c_void_p,) * 6 + (ctypes.c_int, ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p,
+                                                ctypes.c_void_p, ctypes.c_double, ctypes.c_double,
+                                                ctypes.c_longlong, ctypes.c_void_p, ctypes.c_void_p,
+                                                ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p,
+                                                ctypes.POINTER(ctypes.c_int)))
+
+
 def _driver():
     """The compiled driver (built into the cache on first use), its entry point typed."""
-    library = compiler.compile_shared_library(DRIVER_SOURCE, "tmdyn_dopri5")
-    lib = ctypes.CDLL(str(library.path))
-    advance = lib.tmdyn_dopri5_advance
-    pointer = ctypes.c_void_p
-    advance.argtypes = [pointer, pointer, pointer, pointer, pointer, pointer,
-                        ctypes.c_int, ctypes.c_int, pointer,
-                        pointer, pointer, ctypes.c_double, ctypes.c_double,
-                        ctypes.c_longlong, pointer, pointer,
-                        pointer, ctypes.c_int, pointer, ctypes.POINTER(ctypes.c_int)]
-    advance.restype = ctypes.c_int
-    return advance
-
-
-@functools.cache
-def _entry_points(library_path: str, names: tuple[str, ...]):
-    """(the loaded library, the C entry points of ``names`` in it), loaded once per library."""
-    library = ctypes.CDLL(library_path)
-    return library, tuple(ctypes.cast(getattr(library, name), ctypes.c_void_p).value for name in names)
+    return native_calls.loop_entry(DRIVER_SOURCE, "tmdyn_dopri5", "tmdyn_dopri5_advance", _ADVANCE_ARGUMENTS)
 
 
 class Dopri5Runner:
@@ -117,14 +104,11 @@ class Dopri5Runner:
         functions whose C entry points of the same names are in the shared library ``library_path``.
         ``relative``: per state and rate, whether rtol applies (default all); atol alone bounds the others."""
         functions = [acceleration, outputs]
-        self._library, entries = _entry_points(str(library_path), tuple(f.name() for f in functions))
+        self._library, entries = native_calls.entry_points(str(library_path), tuple(f.name() for f in functions))
         n = acceleration.numel_out(0)
         m = 2 * n
         self.n, self.n_outputs = n, functions[1].numel_out(0)
-        self._arg = (ctypes.c_void_p * max(f.sz_arg() for f in functions))()
-        self._res = (ctypes.c_void_p * max(f.sz_res() for f in functions))()
-        self._iw = np.zeros(max(max(f.sz_iw() for f in functions), 1), dtype=np.int64)
-        self._w = np.zeros(max(max(f.sz_w() for f in functions), 1))
+        self._work = native_calls.WorkArrays(functions)
         self.p = np.ascontiguousarray(p, dtype=float)
         self.atol = np.ascontiguousarray(atol, dtype=float)
         relative = np.ones(m, bool) if relative is None else np.asarray(relative, bool)
@@ -137,8 +121,7 @@ class Dopri5Runner:
         self._times = np.zeros(samples_per_call)
         self._written = ctypes.c_int(0)
         # the driver's arguments before the step budget, and those after it up to the sample count
-        self._head = (*entries, ctypes.addressof(self._arg), ctypes.addressof(self._res), self._iw.ctypes.data,
-                      self._w.ctypes.data, n, self.n_outputs, self.p.ctypes.data, self.rtol.ctypes.data,
+        self._head = (*entries, *self._work.pointers, n, self.n_outputs, self.p.ctypes.data, self.rtol.ctypes.data,
                       self.atol.ctypes.data,
                       max_step, t_bound)
         self._middle = (self.carry.ctypes.data, self.work.ctypes.data, self._times.ctypes.data)
@@ -147,11 +130,7 @@ class Dopri5Runner:
     @classmethod
     def of_model(cls, model, p, q0, v0, rtol, atol, max_step, t_bound, max_steps, samples_per_call):
         """The runner of a compiled :class:`runtime.Model`: its ``acceleration`` and ``outputs``."""
-        library, (int_size_of,) = _entry_points(str(model.library.path), (f"{model.name}_casadi_int_size",))
-        int_size = ctypes.CFUNCTYPE(ctypes.c_int)(int_size_of)()
-        if int_size != ctypes.sizeof(ctypes.c_longlong):
-            raise compiler.CompilationFailed(f"{model.name} was compiled with a {int_size}-byte casadi_int; the "
-                                             f"dopri5 driver needs {ctypes.sizeof(ctypes.c_longlong)}")
+        native_calls.check_integer_size(model)
         return cls(model.library.path, model.function("acceleration"), model.function("outputs"), p, q0, v0,
                    rtol, atol, max_step, t_bound, max_steps, samples_per_call, relative_control(model))
 
@@ -207,7 +186,7 @@ def _check_options(max_step, max_steps) -> tuple[float, int]:
 
 def simulate_adaptive(model, run, runaway_limits, progress: bool, rtol, atol, max_step, max_steps):
     """The body of :func:`runtime.integrate.simulate` for ``method="dopri5"`` (``run``: its checked setup)."""
-    from .integrate import SampleRows, divergence_criteria
+    from .integrate import BLOCK_BYTES, SampleRows, divergence_criteria
     from .result import Result
 
     rtol, atol = tolerances(model, rtol, atol)
@@ -219,7 +198,8 @@ def simulate_adaptive(model, run, runaway_limits, progress: bool, rtol, atol, ma
         if model.library is None:
             statistics = _run_in_vm(model, run, rows, times, rtol, atol, max_step, max_steps, setting)
         else:
-            per_call = model.manifest["integrators"]["samples_per_chunk"]
+            # as many output times per call as the fixed-step loop's blocks hold (runtime.integrate)
+            per_call = max(1, min(BLOCK_BYTES // (8 * rows.data.shape[0]), run.n_samples + 1))
             runner = Dopri5Runner.of_model(model, run.p, run.q0, run.v0, rtol, atol, max_step, times[-1],
                                            max_steps, per_call)
             while rows.filled <= run.n_samples:

@@ -1,19 +1,23 @@
-"""The simulation driver: Python loops over compiled chunks of the time loop.
+"""The simulation driver: Python hands the compiled time loop blocks of samples.
 
-Each call of a generated ``chunk_<method>_<d>`` function advances
-``samples_per_chunk`` output samples of ``d`` steps each inside compiled code.
-Here: option checks, the stability bound, progress, divergence detection and
-decimation to the requested output interval. The adaptive method ("dopri5")
-has its own compiled loop, driven the same way: :mod:`runtime.adaptive`.
+A compiled model runs in tmdyn's C loop (``runtime/native/fixed_step.c``), which calls
+the generated ``sample_<method>`` once per output sample and ``step_<method>`` for the
+steps between, for a block of samples per call. Without a compiler, each call of a
+generated ``chunk_<method>_<d>`` advances ``samples_per_chunk`` samples of ``d`` steps
+on CasADi's virtual machine. Here: option checks, the stability bound, progress,
+divergence detection and the output interval. The adaptive method ("dopri5") has
+its own compiled loop, driven the same way: :mod:`runtime.adaptive`.
 """
 from __future__ import annotations
 
+import ctypes
 import dataclasses
 import math
 import warnings
 
 import numpy as np
 
+from . import native_calls
 from .errors import OptionError, SimulationDiverged, StepSizeWarning, UnstableStepError
 from .parameters import Parameters
 
@@ -296,17 +300,94 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
     if method in ADAPTIVE_METHODS:
         from .adaptive import simulate_adaptive
         return simulate_adaptive(model, run, runaway_limits, progress, **adaptive_options)
-    params, p, q0, v0, dt, profile = run.params, run.p, run.q0, run.v0, run.dt, run.profile
-    n_samples, t_end = run.n_samples, run.t_end
+    setting = {"method": method, "dt": run.dt}
+    rows = SampleRows(model, run, divergence_criteria(model, runaway_limits), setting, progress)
+    try:
+        if model.library is not None and f"sample_{method}" in model.manifest["functions"]:
+            _run_compiled_loop(model, run, rows, method, setting)
+        else:
+            _run_chunks(model, run, rows, method)
+    finally:
+        rows.close()
+    return Result.from_samples(model, run.params, rows.data, **setting, t_end=run.t_end,
+                               dt_bound=run.dt_bound, omega_max=run.omega_max, track=run.profile)
+
+
+#: samples per call of the compiled fixed-step loop: enough for about BLOCK_STEPS steps (Python's
+#: checks and progress then cost nothing per step), in at most BLOCK_BYTES of sample rows
+BLOCK_STEPS = 20_000
+BLOCK_BYTES = 1 << 20
+LOOP_DONE, LOOP_NOT_FINITE, LOOP_MODEL_FAILED = range(3)  # return codes of runtime/native/fixed_step.c
+_LOOP_ARGUMENTS = ((ctypes.c_void_p,) * 6 + (ctypes.c_int,) * 3 + (ctypes.c_double, ctypes.c_void_p)
+                   + (ctypes.c_int,) * 2 + (ctypes.c_void_p,) * 3 + (ctypes.POINTER(ctypes.c_int),))
+
+
+class CompiledFixedStepLoop:
+    """The compiled fixed-step loop of one run (``runtime/native/fixed_step.c``): per sample the model's
+    ``sample_<method>`` (its first step and its row), then ``steps_per_sample - 1`` calls of ``step_<method>``.
+
+    ``advance(count)`` runs ``count`` samples from the carry (which moves on) and returns their rows
+    [t; q; q_dot; y], one column per sample (a view), and the loop's status.
+    """
+
+    def __init__(self, model, method: str, carry: np.ndarray, dt: float, p: np.ndarray, steps_per_sample: int,
+                 samples_per_call: int):
+        native_calls.check_integer_size(model)
+        functions = [model.function(f"sample_{method}"), model.function(f"step_{method}")]
+        self._library, entries = native_calls.entry_points(str(model.library.path),
+                                                           tuple(f.name() for f in functions))
+        self._work = native_calls.WorkArrays(functions)
+        self.carry = np.array(carry, dtype=float)
+        self._spare = np.zeros_like(self.carry)
+        self.p = np.ascontiguousarray(p, dtype=float)
+        row_size = functions[0].numel_out(1)
+        self.rows = np.zeros((samples_per_call, row_size))  # C order: one sample per row
+        self._written = ctypes.c_int(0)
+        self._head = (*entries, *self._work.pointers, self.carry.size, row_size, 2 * model.n, float(dt),
+                      self.p.ctypes.data, int(steps_per_sample))
+        self._tail = (self.carry.ctypes.data, self._spare.ctypes.data, self.rows.ctypes.data,
+                      ctypes.byref(self._written))
+
+    def advance(self, count: int) -> tuple[np.ndarray, int]:
+        if not 1 <= count <= self.rows.shape[0]:
+            raise ValueError(f"count = {count}: must be in [1, {self.rows.shape[0]}]")
+        status = native_calls.loop_entry("fixed_step.c", "tmdyn_fixed_step", "tmdyn_fixed_step_advance",
+                                         _LOOP_ARGUMENTS)(*self._head, count, *self._tail)
+        return self.rows[:self._written.value].T, status
+
+
+def _run_compiled_loop(model, run: "RunSetup", rows: "SampleRows", method: str, setting: dict) -> None:
+    """Fill ``rows`` from the compiled fixed-step loop: blocks of samples, each checked by ``rows``."""
+    k, n_samples = run.steps_per_sample, run.n_samples
+    row_bytes = 8 * rows.data.shape[0]
+    per_call = max(1, min(math.ceil(BLOCK_STEPS / k), BLOCK_BYTES // row_bytes, n_samples))
+    loop = CompiledFixedStepLoop(model, method, model.initial_carry(run.q0, run.v0, run.p), run.dt, run.p, k,
+                                 per_call)
+    index = 0  # the sample the carry is at; the loop writes its row and those after it
+    while index < n_samples:
+        count = min(per_call, n_samples - index)
+        kept, status = loop.advance(count)
+        rows.add(kept[:, 1:] if index == 0 else kept)  # sample 0 is the rows' first column already
+        if status != LOOP_DONE:  # rows.add has raised for a row that is not finite; a failed call is left
+            time = float(loop.carry[3 * model.n] * run.dt)
+            _raise_diverged(model, run.params, rows.data[:, :rows.filled], time, setting, run.profile, {},
+                            f"the compiled model reported an error in one of its function calls "
+                            f"({describe(setting)}, loop status {status})")
+        index += count
+    rows.add(_row_at_carry(model, loop.carry, run.dt, run.p)[:, None])  # the last sample: the carry's state
+
+
+def _run_chunks(model, run: "RunSetup", rows: "SampleRows", method: str) -> None:
+    """Fill ``rows`` from the generated chunk functions (the path without a compiler: CasADi's virtual
+    machine runs each chunk), taking every sample of the chunk with the largest decimation that divides
+    the steps per sample and dropping the rows in between."""
+    dt, p, n_samples = run.dt, run.p, run.n_samples
     integ = model.manifest["integrators"]
     decimation = max(d for d in integ["decimations"] if run.steps_per_sample % d == 0)
     keep_every = run.steps_per_sample // decimation
     per_chunk = integ["samples_per_chunk"]
     chunk = model.function(f"chunk_{method}_{decimation}")
-    setting = {"method": method, "dt": dt}
-
-    runner = BufferedChunk(chunk, model.initial_carry(q0, v0, p), dt, p, pool=model.buffer_pool(chunk))
-    rows = SampleRows(model, run, divergence_criteria(model, runaway_limits), setting, progress)
+    runner = BufferedChunk(chunk, model.initial_carry(run.q0, run.v0, p), dt, p, pool=model.buffer_pool(chunk))
     raw_index = 0
     try:
         while rows.filled <= n_samples:
@@ -322,9 +403,6 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
                 rows.add(runner.advance()[:, picks])
     finally:
         runner.release()
-        rows.close()
-    return Result.from_samples(model, params, rows.data, **setting, t_end=t_end,
-                               dt_bound=run.dt_bound, omega_max=run.omega_max, track=profile)
 
 
 class SampleRows:

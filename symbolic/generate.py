@@ -56,6 +56,10 @@ SYSTEM_DOCS = {
     "solver_memory": "The solver memory of the cold solves at (q, q_dot, time): where a run's warm chain starts",
     "step_zhai": "One step of Zhai's explicit two-step method on carry [q; q_dot; a_prev; step_count; solver_memory]",
     "step_rk4": "One classical Runge-Kutta step on carry [q; q_dot; a_prev; step_count; solver_memory]",
+    "sample_zhai": "The first Zhai step of an output sample and the sample's row [time; q; q_dot; y] of the carry's "
+                   "state (the compiled fixed-step loop calls it once per sample and step_zhai between)",
+    "sample_rk4": "The first RK4 step of an output sample and the sample's row [time; q; q_dot; y] of the carry's "
+                  "state (the compiled fixed-step loop calls it once per sample and step_rk4 between)",
 }
 
 
@@ -143,13 +147,15 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function], dict[str, str]
     units_int = {"carry": carry_text, "carry_next": carry_text, "dt": "s",
                  "parameters": "see parameters", "carry_end": carry_text,
                  "samples": "rows [time; q; q_dot; y], one column per sample"}
+    firsts = {method: integrators.sample_step(steps[method], sampler, acc, n) for method in integrators.METHODS}
+    units_int["row"] = "[time; q; q_dot; y] (manifest sample_rows)"
     for method in integrators.METHODS:
-        f = steps[method]
-        functions.append(f)
-        entries[f.name()] = {**_function_entry(f, SYSTEM_DOCS[f.name()], units_int, units_int), "kind": "step"}
+        for f, kind in ((steps[method], "step"), (firsts[method], "sample")):
+            functions.append(f)
+            entries[f.name()] = {**_function_entry(f, SYSTEM_DOCS[f.name()], units_int, units_int), "kind": kind}
     for method in integrators.METHODS:
         for d in integrators.DECIMATIONS:
-            f = integrators.chunk(steps[method], sampler, acc, n, d)
+            f = integrators.chunk(steps[method], firsts[method], n, d)
             functions.append(f)
             entries[f.name()] = {**_function_entry(
                 f, f"{integrators.SAMPLES_PER_CHUNK} samples of {d} {method} steps each, each sample taken at the "

@@ -18,9 +18,15 @@ each solve at the last step's root and returns the next memory
   Second order; stable for omega_max dt <= 2 (undamped).
 * Classical fourth-order Runge-Kutta on (q, q_dot).
 
+``sample_<method>`` is a sample's first step: one step and the row ``[t; q; q_dot; y]`` of
+the state it starts from. The compiled model's runs call it once per sample and
+``step_<method>`` between, in a C loop (``runtime/native/fixed_step.c``), so any
+number of steps per sample costs no more outputs than one per sample.
+
 A chunk function ``chunk_<method>_<d>`` advances ``S`` output samples of
 ``d`` steps each and returns every sample row ``[t; q; q_dot; y]``; the time
-loop lives in the generated C, Python only loops over chunks. A sample is
+loop lives in the generated C, and without a C compiler (CasADi's virtual machine)
+Python loops over chunks. A sample is
 taken at the start of its ``d`` steps, from the evaluation that gives the
 first step its acceleration (``acceleration_outputs[_warm]``: the outputs and
 the acceleration from the same kernel calls), so sampling costs no second
@@ -148,13 +154,14 @@ def repeated(step: ca.Function, times: int) -> ca.Function:
     return function(times, out)
 
 
-def chunk(step: ca.Function, sampler: ca.Function, acceleration: ca.Function, n: int, decimation: int,
-          samples: int = SAMPLES_PER_CHUNK) -> ca.Function:
-    """``samples`` output samples, each ``decimation`` steps apart, from one call (module docstring).
+def sample_step(step: ca.Function, sampler: ca.Function, acceleration: ca.Function, n: int) -> ca.Function:
+    """``sample_<method>``: the first step of an output sample, with the sample's row (module docstring).
 
+    (carry, dt, parameters) -> (carry after one step, row [t; q; q_dot; y] of the carry's state).
     ``sampler`` is ``acceleration_outputs`` (q, v, t, p) -> (q_ddot, y), or for a model with a
     solver memory ``acceleration_outputs_warm`` (q, v, t, p, z) -> (q_ddot, z_next, y); it gives
-    each sample's first step its acceleration, exactly the one the plain step would compute.
+    the step its acceleration, exactly the one the plain step would compute. The compiled
+    fixed-step loop (runtime/native/fixed_step.c) calls it once per sample and ``step`` between.
     """
     method = step.name().removeprefix("step_")
     c, dt, p = ca.MX.sym("carry", step.size1_in(0)), ca.MX.sym("dt"), ca.MX.sym("parameters", step.sparsity_in(2))
@@ -164,10 +171,23 @@ def chunk(step: ca.Function, sampler: ca.Function, acceleration: ca.Function, n:
         a, z, y = sampler(q, v, t, p, _memory(c, n))
     else:
         (a, y), z = sampler(q, v, t, p), _memory(c, n)
-    c_next = UPDATES[method](acceleration, c, a, z, dt, p, n)
+    return ca.Function(f"sample_{method}", [c, dt, p], [UPDATES[method](acceleration, c, a, z, dt, p, n),
+                                                         ca.vertcat(t, q, v, y)],
+                       ["carry", "dt", "parameters"], ["carry_next", "row"])
+
+
+def chunk(step: ca.Function, first: ca.Function, n: int, decimation: int,
+          samples: int = SAMPLES_PER_CHUNK) -> ca.Function:
+    """``samples`` output samples, each ``decimation`` steps apart, from one call (module docstring).
+
+    ``first`` is the method's :func:`sample_step`: each sample's first step and its row.
+    """
+    method = step.name().removeprefix("step_")
+    c, dt, p = ca.MX.sym("carry", step.size1_in(0)), ca.MX.sym("dt"), ca.MX.sym("parameters", step.sparsity_in(2))
+    c_next, row = first(c, dt, p)
     if decimation > 1:
         c_next = repeated(step, decimation - 1)(c_next, dt, p)
-    sample = ca.Function(f"sample_{method}_{decimation}", [c, dt, p], [c_next, ca.vertcat(t, q, v, y)],
+    sample = ca.Function(f"sample_{method}_{decimation}", [c, dt, p], [c_next, row],
                          ["carry", "dt", "parameters"], ["carry_next", "row"])
     carry, rows = c, []
     for _ in range(samples):

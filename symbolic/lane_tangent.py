@@ -152,7 +152,7 @@ def dual_function_c(f: ca.Function, name: str, seeded: list[int], tangents: list
                     values: list[bool] | None = None) -> str:
     """A static C function ``name(x, dx, y, dy)``: f's values and tangents along the lanes.
 
-    ``x[i]``: input i (dense); ``dx[i]``: the tangents of its first ``seeded[i]`` entries (the
+    ``x[i]``: the nonzeros of input i, in CasADi's order; ``dx[i]``: the tangents of its first ``seeded[i]`` entries (the
     rest have none; not read if 0); ``y[j]``: output j, written if ``values[j]`` (default all);
     ``dy[j]``: the tangents of its first ``tangents[j]`` entries (zero lanes where independent of
     the seeds). What no written output needs is left out (the C compiler drops it).

@@ -27,7 +27,7 @@ def exact(t, x0=1.0):
 def run(method, dt, t_end=0.4, decimation=10):
     acc, sampler = oscillator()
     step = {"zhai": integrators.zhai_step, "rk4": integrators.rk4_step}[method](acc, 1, 2)
-    chunk = integrators.chunk(step, sampler, acc, 1, decimation, samples=20)
+    chunk = integrators.chunk(step, integrators.sample_step(step, sampler, acc, 1), 1, decimation, samples=20)
     p = np.array([OMEGA, ZETA])
     a0 = float(acc(1.0, 0.0, 0.0, p))
     carry = np.array([1.0, 0.0, a0, 0.0])

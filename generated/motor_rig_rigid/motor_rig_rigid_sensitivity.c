@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest 23df3370d53ba5dab93b3945fcdfc8876e763fbb86f6b1a8f69a30f4bddcd157, CasADi 3.8.2
+ * symbolic source digest ac2ab119084e705653b380e68633343807d38bb24e83807aec449e6b9fbe7246, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
