@@ -8,7 +8,9 @@ static equilibrium, over a short window (0.02 s by default). Compared in one run
 * the compiled loop, ``model.simulate(..., method="zhai")`` (and ``"rk4"``), and
   the same generated chunk functions called without ``simulate``'s setup;
 * a Python loop calling the compiled ``step_zhai`` once per step (DM arguments, numpy arguments, and
-  ``Function.buffer`` on numpy arrays in place);
+  ``Function.buffer`` on numpy arrays in place); for this model its hoisted twin ``step_zhai_hoisted``
+  (the same bits, the parameter-only operations done once: symbolic/hoisting.py), the fastest
+  compiled step, which the compiled loop calls too, and likewise ``acceleration_hoisted`` for solve_ivp;
 * the compiled adaptive loop, ``simulate(method="dopri5")``, at solve_ivp's tolerances;
 * ``scipy.integrate.solve_ivp`` (RK45, DOP853, LSODA) on the CasADi
   ``acceleration`` function and on the plain-numpy ``tests/numpy_rig.RigModel``.
@@ -55,7 +57,7 @@ for _path in (ROOT, ROOT / "tests"):
 import generated  # noqa: E402
 from numpy_rig import RigModel  # noqa: E402
 from runtime import Model, Parameters, TmdynError  # noqa: E402
-from runtime import compiler  # noqa: E402
+from runtime import compiler, native_calls  # noqa: E402
 from runtime.errors import StepSizeWarning  # noqa: E402
 
 VARIANT = "motor_rig_rigid"
@@ -98,7 +100,12 @@ class Problem:
         self.pv_dm = ca.DM(self.pv)
         self.q0 = m.static_equilibrium(self.params)
         self.y0 = np.concatenate([self.q0, np.zeros(self.n)])
-        self.acc = m.function("acceleration")
+        # The compiled calls of every row are the fastest there are: for this model the hoisted twins
+        # (runtime.native_calls.loop_parameters), which the compiled loops call too.
+        self.pv_loop, suffix = native_calls.loop_parameters(m, self.pv)
+        self.pv_loop_dm = ca.DM(self.pv_loop)
+        self.acc = m.function(f"acceleration{suffix}")
+        self.step = m.function(f"step_zhai{suffix}")
         self.carry0 = m.initial_carry(self.q0, np.zeros(self.n), self.pv)
         self.carry0_dm = ca.DM(self.carry0)
         self.error_rows = [m.state_names.index(s) for s in ERROR_STATES]
@@ -178,10 +185,10 @@ class Problem:
     def python_loop(self, dt: float, numpy_io: bool = False):
         """One ``step_zhai`` call per step. Default: carry, dt and parameters stay CasADi DMs
         (converted once); ``numpy_io``: numpy carry and parameter vector, float dt, every step."""
-        step = self.model.function("step_zhai")
+        step = self.step
         k, n_samples, two_n = self.steps_per_sample(dt), self.n_samples, 2 * self.n
         if numpy_io:
-            pv, carry0 = self.pv, self.carry0
+            pv, carry0 = self.pv_loop, self.carry0
 
             def run():
                 c, rows = carry0, [carry0[:two_n]]
@@ -191,7 +198,7 @@ class Problem:
                     rows.append(c[:two_n])
                 return rows
         else:
-            dt_dm, pv_dm, c0 = ca.DM(dt), self.pv_dm, self.carry0_dm
+            dt_dm, pv_dm, c0 = ca.DM(dt), self.pv_loop_dm, self.carry0_dm
 
             def run():
                 c, rows = c0, [self.carry0[:two_n]]
@@ -207,10 +214,10 @@ class Problem:
         arrays the function reads and writes in place; the loop copies the new carry over the old. The bare
         trigger, not :class:`runtime.model.PreparedCall` (same binding, but its call returning the output list
         costs 13 % more per step here): this row is the fastest Python loop there is."""
-        step = self.model.function("step_zhai")
+        step = self.step
         k, n_samples, two_n = self.steps_per_sample(dt), self.n_samples, 2 * self.n
         carry_in, carry_out = self.carry0.copy(), np.zeros_like(self.carry0)
-        dt_in, pv = np.array([dt]), np.ascontiguousarray(self.pv)
+        dt_in, pv = np.array([dt]), np.ascontiguousarray(self.pv_loop)
         buffer, trigger = step.buffer()
 
         def run():
@@ -245,11 +252,11 @@ class Problem:
         one numpy -> DM conversion per call (faster than calling acceleration on q and q_dot slices)."""
         n = self.n
         t, y = ca.MX.sym("t"), ca.MX.sym("y", 2 * n)
-        f = ca.Function("rig_rhs", [t, y], [ca.vertcat(y[n:], self.acc(y[:n], y[n:], t, self.pv_dm))])
+        f = ca.Function("rig_rhs", [t, y], [ca.vertcat(y[n:], self.acc(y[:n], y[n:], t, self.pv_loop_dm))])
         return lambda t, y: f(t, y).full().ravel()
 
     def casadi_rhs_direct(self):
-        n, acc, pv_dm = self.n, self.acc, self.pv_dm
+        n, acc, pv_dm = self.n, self.acc, self.pv_loop_dm
         return lambda t, y: np.concatenate((y[n:], acc(y[:n], y[n:], t, pv_dm).full().ravel()))
 
     def ivp(self, rhs, method: str, rtol: float):
@@ -459,13 +466,13 @@ def main(argv=None):
     statics = per_call_cost(lambda: pb.model.static_equilibrium(pb.params), 5)
 
     log("per-call costs:")
-    step = pb.model.function("step_zhai")
+    step = pb.step
     dt_dm = ca.DM(dt_zhai)
     direct = pb.casadi_rhs_direct()
     calls = {
-        "`step_zhai`, DM carry/dt/parameters": per_call_cost(lambda: step(pb.carry0_dm, dt_dm, pb.pv_dm), 2000),
+        "`step_zhai`, DM carry/dt/parameters": per_call_cost(lambda: step(pb.carry0_dm, dt_dm, pb.pv_loop_dm), 2000),
         "`step_zhai`, numpy carry and parameters, float dt, `.full()`":
-            per_call_cost(lambda: step(pb.carry0, dt_zhai, pb.pv).full(), 2000),
+            per_call_cost(lambda: step(pb.carry0, dt_zhai, pb.pv_loop).full(), 2000),
         "solve_ivp rhs, CasADi (t, y) wrapper of `acceleration`":
             per_call_cost(lambda: rhs["casadi"](0.0, pb.y0), 2000),
         "solve_ivp rhs, `acceleration(q, q_dot, t, p)` on slices":

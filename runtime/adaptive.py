@@ -129,9 +129,12 @@ class Dopri5Runner:
 
     @classmethod
     def of_model(cls, model, p, q0, v0, rtol, atol, max_step, t_bound, max_steps, samples_per_call):
-        """The runner of a compiled :class:`runtime.Model`: its ``acceleration`` and ``outputs``."""
+        """The runner of a compiled :class:`runtime.Model`: its ``acceleration`` and ``outputs`` (their
+        ``_hoisted`` twins on the hoisted parameter vector, where the model has them)."""
         native_calls.check_integer_size(model)
-        return cls(model.library.path, model.function("acceleration"), model.function("outputs"), p, q0, v0,
+        p, suffix = native_calls.loop_parameters(model, p)
+        return cls(model.library.path, model.function(f"acceleration{suffix}"), model.function(f"outputs{suffix}"),
+                   p, q0, v0,
                    rtol, atol, max_step, t_bound, max_steps, samples_per_call, relative_control(model))
 
     @property

@@ -333,7 +333,8 @@ class CompiledFixedStepLoop:
     def __init__(self, model, method: str, carry: np.ndarray, dt: float, p: np.ndarray, steps_per_sample: int,
                  samples_per_call: int):
         native_calls.check_integer_size(model)
-        functions = [model.function(f"sample_{method}"), model.function(f"step_{method}")]
+        p, suffix = native_calls.loop_parameters(model, p)
+        functions = [model.function(f"sample_{method}{suffix}"), model.function(f"step_{method}{suffix}")]
         self._library, entries = native_calls.entry_points(str(model.library.path),
                                                            tuple(f.name() for f in functions))
         self._work = native_calls.WorkArrays(functions)

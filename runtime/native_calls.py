@@ -55,3 +55,16 @@ class WorkArrays:
         self._w = np.zeros(max(max(f.sz_w() for f in functions), 1))
         self.pointers = (ctypes.addressof(self._arg), ctypes.addressof(self._res), self._iw.ctypes.data,
                          self._w.ctypes.data)
+
+
+def loop_parameters(model, p: np.ndarray) -> tuple[np.ndarray, str]:
+    """(the parameter vector the compiled loops pass, the suffix of the functions that take it).
+
+    A model generated with a hoisted loop (manifest ``hoisting``, :mod:`symbolic.hoisting`) has twins of
+    its loop functions, ``<name>_hoisted``, that read every quantity of the parameters alone from the
+    vector ``hoisted_parameters(p)`` instead of computing it at every call: that vector and
+    ``"_hoisted"``. Other models: ``p`` and ``""``.
+    """
+    if model.manifest.get("hoisting"):
+        return model.evaluate("hoisted_parameters", p)[0], "_hoisted"
+    return p, ""

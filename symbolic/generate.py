@@ -19,7 +19,7 @@ from pathlib import Path
 import casadi as ca
 
 import generated
-from . import integrators, lane_tangent, sensitivity
+from . import hoisting, integrators, lane_tangent, sensitivity
 from .variants import VARIANTS, build
 
 # Called a few times per run (energy checks), not per step: kept out of the C, run from the bundle.
@@ -143,16 +143,31 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function], dict[str, str]
     sampler = cs.functions["acceleration_outputs_warm" if warm else "acceleration_outputs"]
     n_p_vector = acc.size1_in(3)  # the parameters, the excitation table if the system has one, the time step
     steps = {"zhai": integrators.zhai_step(acc, n, n_p_vector), "rk4": integrators.rk4_step(acc, n, n_p_vector)}
+    firsts = {method: integrators.sample_step(steps[method], sampler, acc, n) for method in integrators.METHODS}
+    zhai_calls = steps["zhai"]  # the step as a call of the acceleration, for the lane tangents' dual
+    if codegen.get("expand_system"):
+        # Zhai's step as one SX graph: its update fused with the acceleration's code, no copies between
+        # them (-3.5 % per step on the rig, the same bits); RK4's four stages stay calls (4x the C)
+        steps["zhai"], firsts["zhai"] = steps["zhai"].expand(), firsts["zhai"].expand()
     carry_text = "[q; q_dot; a; step_count" + ("; solver_memory]" if warm else "]")
     units_int = {"carry": carry_text, "carry_next": carry_text, "dt": "s",
                  "parameters": "see parameters", "carry_end": carry_text,
                  "samples": "rows [time; q; q_dot; y], one column per sample"}
-    firsts = {method: integrators.sample_step(steps[method], sampler, acc, n) for method in integrators.METHODS}
     units_int["row"] = "[time; q; q_dot; y] (manifest sample_rows)"
     for method in integrators.METHODS:
         for f, kind in ((steps[method], "step"), (firsts[method], "sample")):
             functions.append(f)
             entries[f.name()] = {**_function_entry(f, SYSTEM_DOCS[f.name()], units_int, units_int), "kind": kind}
+    hoisted = None  # the manifest's entry: none without a hoisted loop
+    if codegen.get("expand_system"):
+        loop = _hoisted_loop_functions(acc, sampler, cs.functions["outputs"], n)
+        units_hoisted = {**units_system, **units_int, "hoisted_parameters": "see parameters, then manifest hoisting"}
+        for f in loop["functions"]:
+            functions.append(f)
+            entries[f.name()] = {**_function_entry(f, _hoisted_doc(f.name()), units_hoisted, units_hoisted),
+                                 "kind": "hoisted"}
+        hoisted = {"size": loop["size"], "derived": loop["size"] - n_p_vector,
+                   "functions": [f.name() for f in loop["functions"]]}
     for method in integrators.METHODS:
         for d in integrators.DECIMATIONS:
             f = integrators.chunk(steps[method], firsts[method], n, d)
@@ -177,7 +192,7 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function], dict[str, str]
     extra_c = {}
     if lanes:
         extra_c["sensitivity"] = lane_tangent.sensitivity_library_c(
-            acc, outputs_function, steps["zhai"], {f.name(): f for f in tangent_functions}, n,
+            acc, outputs_function, zhai_calls, {f.name(): f for f in tangent_functions}, n,
             len(system.parameters), sensitivity.DIRECTIONS, integrators.SAMPLES_PER_CHUNK)
 
     outputs = [{"name": o.name, "unit": o.unit, "description": o.description, "offset": off,
@@ -220,6 +235,7 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function], dict[str, str]
         "integrators": {"methods": list(integrators.METHODS), "decimations": list(integrators.DECIMATIONS),
                         "samples_per_chunk": integrators.SAMPLES_PER_CHUNK,
                         "zhai": {"psi": integrators.ZHAI_PSI, "phi": integrators.ZHAI_PHI}},
+        "hoisting": hoisted,
         "sensitivity": {"directions": sensitivity.DIRECTIONS, "decimations": list(sensitivity.DECIMATIONS),
                         "tangent_layout": ["dq", "dq_dot", "da_prev"], "c_file": f"{variant}_sensitivity.c",
                         "sample_tangent_rows": ["dq", "dq_dot", "dy"],
@@ -228,6 +244,38 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function], dict[str, str]
         "aliases": dict(spec.get("aliases", {})),
     }
     return manifest, functions, extra_c
+
+
+def _hoisted_loop_functions(acc: ca.Function, sampler: ca.Function, outputs: ca.Function, n: int) -> dict:
+    """What the compiled loops call instead of acceleration, outputs, step_<method> and sample_<method>: their
+    twins on the hoisted parameter vector (:mod:`symbolic.hoisting`), and ``hoisted_parameters`` that makes it."""
+    hoisted_parameters, twins = hoisting.hoist({"acceleration": acc, "outputs": outputs,
+                                                "acceleration_outputs": sampler})
+    size = hoisted_parameters.size1_out(0)
+    acc_h, sampler_h = twins["acceleration"], twins["acceleration_outputs"]
+    steps = {"zhai": integrators.zhai_step(acc_h, n, size), "rk4": integrators.rk4_step(acc_h, n, size)}
+    loop = [hoisted_parameters, acc_h, twins["outputs"]]
+    for method, step in steps.items():
+        first = integrators.sample_step(step, sampler_h, acc_h, n)
+        if method == "zhai":  # as the plain Zhai step: one SX graph
+            loop += [step.expand(f"step_{method}_hoisted"), first.expand(f"sample_{method}_hoisted")]
+        else:
+            loop += [_renamed(step, f"step_{method}_hoisted"), _renamed(first, f"sample_{method}_hoisted")]
+    return {"functions": loop, "size": size}
+
+
+def _renamed(f: ca.Function, name: str) -> ca.Function:
+    """``f`` under another name: a function that calls it."""
+    args = [ca.MX.sym(f.name_in(i), f.sparsity_in(i)) for i in range(f.n_in())]
+    return ca.Function(name, args, f.call(args), [f.name_in(i) for i in range(f.n_in())],
+                       [f.name_out(i) for i in range(f.n_out())])
+
+
+def _hoisted_doc(name: str) -> str:
+    if name == "hoisted_parameters":
+        return ("[parameters; derived]: the parameter vector, then every quantity of the parameters alone that "
+                "the functions *_hoisted read instead of computing it (symbolic/hoisting.py)")
+    return f"{name.removesuffix('_hoisted')} on the hoisted parameter vector (hoisted_parameters): the same bits"
 
 
 def _sensitivity_doc(name: str) -> str:

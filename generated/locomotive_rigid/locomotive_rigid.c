@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_rigid
  * B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track
- * symbolic source digest 336d80f92766bc03fa26441204d9b2e2073909f728b67a263df179b4cd7c7387, CasADi 3.8.2
+ * symbolic source digest 56db86b1568987c7546cb1ec8b769dd960bde15136cdc04c1c3d4e15117c1465, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]

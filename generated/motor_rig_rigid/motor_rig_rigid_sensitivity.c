@@ -1,6 +1,6 @@
 /* tmdyn generated model: motor_rig_rigid
  * Traction motor on a test rig, rigid rotor, shaft and bearing rings (the paper's RM)
- * symbolic source digest ac2ab119084e705653b380e68633343807d38bb24e83807aec449e6b9fbe7246, CasADi 3.8.2
+ * symbolic source digest 2741eba9b6f6967f9ee08ea7797a7280cd0bb0aef7be279c1fae5aa9a8e84612, CasADi 3.8.2
  *
  * states q (in order):
  *     0 rotor_x [m]
