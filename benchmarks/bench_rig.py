@@ -6,9 +6,11 @@ stiffness (``mesh_stiffness_double_pair = mesh_stiffness_single_pair``), from th
 static equilibrium, over a short window (0.02 s by default). Compared in one run:
 
 * the compiled loop, ``model.simulate(..., method="zhai")`` (and ``"rk4"``), and
-  the same generated chunk functions called without ``simulate``'s setup;
-* a Python loop calling the compiled ``step_zhai`` once per step (DM arguments, numpy arguments, and
-  ``Function.buffer`` on numpy arrays in place); for this model its hoisted twin ``step_zhai_hoisted``
+  the same compiled loop (``runtime.integrate.CompiledFixedStepLoop``) called alone, without
+  ``simulate``'s setup, checks and Result;
+* a Python loop calling the compiled ``step_zhai`` once per step (DM arguments, numpy arguments,
+  ``Function.buffer`` on numpy arrays in place, and DM arguments with the model's ``outputs`` at
+  each sample, which ``simulate`` returns too); for this model its hoisted twin ``step_zhai_hoisted``
   (the same bits, the parameter-only operations done once: symbolic/hoisting.py), the fastest
   compiled step, which the compiled loop calls too, and likewise ``acceleration_hoisted`` for solve_ivp;
 * the compiled adaptive loop, ``simulate(method="dopri5")``, at solve_ivp's tolerances;
@@ -57,7 +59,7 @@ for _path in (ROOT, ROOT / "tests"):
 import generated  # noqa: E402
 from numpy_rig import RigModel  # noqa: E402
 from runtime import Model, Parameters, TmdynError  # noqa: E402
-from runtime import compiler, native_calls  # noqa: E402
+from runtime import compiler, integrate, native_calls  # noqa: E402
 from runtime.errors import StepSizeWarning  # noqa: E402
 
 VARIANT = "motor_rig_rigid"
@@ -106,6 +108,7 @@ class Problem:
         self.pv_loop_dm = ca.DM(self.pv_loop)
         self.acc = m.function(f"acceleration{suffix}")
         self.step = m.function(f"step_zhai{suffix}")
+        self.outputs = m.function(f"outputs{suffix}")
         self.carry0 = m.initial_carry(self.q0, np.zeros(self.n), self.pv)
         self.carry0_dm = ca.DM(self.carry0)
         self.error_rows = [m.state_names.index(s) for s in ERROR_STATES]
@@ -155,38 +158,47 @@ class Problem:
         names = self.model.state_names + [r["name"] for r in self.model.manifest["rates"]]
         return np.array([ds[name].values for name in names])
 
-    def chunks(self, method: str, dt: float, t_end: float | None = None):
-        """The generated chunk loop of ``simulate``, without its setup (statics, step bound, Dataset)."""
+    def loop_only(self, method: str, dt: float, t_end: float | None = None):
+        """``simulate``'s compiled loop (runtime.integrate.CompiledFixedStepLoop) alone: one call for the whole
+        window, without the statics, the step bound, the divergence checks and the Result."""
         t_end = self.t_end if t_end is None else t_end
-        integ = self.model.manifest["integrators"]
         k = self.steps_per_sample(dt)
-        d = max(x for x in integ["decimations"] if k % x == 0)
-        keep = k // d
         n_samples = math.ceil(t_end / SAMPLE_INTERVAL - 1e-9)
-        # a chunk's row j is the state at step (raw index) * d: sample m is raw row m * keep
-        n_calls = math.ceil((n_samples * keep + 1) / integ["samples_per_chunk"])
-        chunk = self.model.function(f"chunk_{method}_{d}")
-        dt_dm, pv_dm, c0 = ca.DM(dt), self.pv_dm, self.carry0_dm
+        p = self.pv.copy()
+        p[-1] = dt if method == "zhai" else 0.0
 
         def run():
-            c, out = c0, []
-            for _ in range(n_calls):
-                c, samples = chunk(c, dt_dm, pv_dm)
-                out.append(samples.full())
-            return keep, out
+            loop = integrate.CompiledFixedStepLoop(self.model, method, self.carry0, dt, p, k, n_samples + 1)
+            rows, status = loop.advance(n_samples + 1)
+            assert status == integrate.LOOP_DONE
+            return rows
         return run
 
-    def chunk_states(self, raw) -> np.ndarray:
-        keep, out = raw
-        data = np.concatenate(out, axis=1)[:, keep::keep][:, : self.n_samples]
-        return np.concatenate([self.y0[:, None], data[1:1 + 2 * self.n]], axis=1)
+    def loop_only_states(self, rows) -> np.ndarray:
+        return rows[1:1 + 2 * self.n, : self.n_samples + 1]
 
     # --- 2. Python loop over the compiled step ----------------------------------------------
-    def python_loop(self, dt: float, numpy_io: bool = False):
+    def python_loop(self, dt: float, numpy_io: bool = False, with_outputs: bool = False):
         """One ``step_zhai`` call per step. Default: carry, dt and parameters stay CasADi DMs
-        (converted once); ``numpy_io``: numpy carry and parameter vector, float dt, every step."""
+        (converted once); ``numpy_io``: numpy carry and parameter vector, float dt, every step;
+        ``with_outputs`` (DM arguments): also the model's outputs at each sample, as ``simulate`` returns."""
         step = self.step
         k, n_samples, two_n = self.steps_per_sample(dt), self.n_samples, 2 * self.n
+        if with_outputs:
+            dt_dm, pv_dm, c0, outputs, n = ca.DM(dt), self.pv_loop_dm, self.carry0_dm, self.outputs, self.n
+
+            def run():
+                c, rows = c0, []
+                for j in range(n_samples + 1):
+                    row = c.full().ravel()
+                    rows.append(np.concatenate([row[:two_n], outputs(row[:n], row[n:two_n], j * k * dt,
+                                                                     pv_dm).full().ravel()]))
+                    if j == n_samples:
+                        break
+                    for _ in range(k):
+                        c = step(c, dt_dm, pv_dm)
+                return rows
+            return run
         if numpy_io:
             pv, carry0 = self.pv_loop, self.carry0
 
@@ -242,9 +254,8 @@ class Problem:
         return lambda: self.model.simulate(self.params, self.t_end, method="dopri5", rtol=rtol, atol=atol,
                                            output_interval=SAMPLE_INTERVAL)
 
-    @staticmethod
-    def loop_states(rows) -> np.ndarray:
-        return np.array(rows).T
+    def loop_states(self, rows) -> np.ndarray:
+        return np.array(rows).T[:2 * self.n]
 
     # --- 3./4. solve_ivp ----------------------------------------------------------------------
     def casadi_rhs(self):
@@ -437,8 +448,8 @@ def main(argv=None):
     if dt_rk4 is not None:
         cases["simulate_rk4"] = pb.simulate("rk4", dt_rk4)
         states_of["simulate_rk4"] = pb.simulate_states
-    cases["chunks_zhai"] = pb.chunks("zhai", dt_zhai)
-    states_of["chunks_zhai"] = pb.chunk_states
+    cases["loop_only_zhai"] = pb.loop_only("zhai", dt_zhai)
+    states_of["loop_only_zhai"] = pb.loop_only_states
     if rtol_dopri5 is not None:
         cases["simulate_dopri5"] = pb.dopri5(rtol_dopri5)
         states_of["simulate_dopri5"] = pb.simulate_states
@@ -446,7 +457,8 @@ def main(argv=None):
     states_of["loop_buffer"] = pb.loop_states
     cases["loop_dm"] = pb.python_loop(dt_zhai)
     cases["loop_numpy"] = pb.python_loop(dt_zhai, numpy_io=True)
-    states_of["loop_dm"] = states_of["loop_numpy"] = pb.loop_states
+    cases["loop_dm_outputs"] = pb.python_loop(dt_zhai, with_outputs=True)
+    states_of["loop_dm"] = states_of["loop_numpy"] = states_of["loop_dm_outputs"] = pb.loop_states
     nfev = {}
     for (rhs_name, method), (rtol, _, nf) in ivp_settings.items():
         if rtol is not None:
@@ -461,7 +473,8 @@ def main(argv=None):
         warnings.simplefilter("ignore", StepSizeWarning)
         times = best_times(cases, repeats)
         log("long run (per-step cost):")
-        long_cases = {"simulate": pb.simulate("zhai", dt_zhai, t_long), "chunks": pb.chunks("zhai", dt_zhai, t_long)}
+        long_cases = {"simulate": pb.simulate("zhai", dt_zhai, t_long),
+                      "loop_only": pb.loop_only("zhai", dt_zhai, t_long)}
         long_times = best_times(long_cases, max(repeats, 2))
     statics = per_call_cost(lambda: pb.model.static_equilibrium(pb.params), 5)
 
@@ -487,7 +500,7 @@ def main(argv=None):
 
     # --- print -----------------------------------------------------------------------------------
     c_size = (generated.variant_dir(VARIANT) / f"{VARIANT}.c").stat().st_size
-    base, base_chunks = times["simulate_zhai"], times["chunks_zhai"]
+    base, base_loop = times["simulate_zhai"], times["loop_only_zhai"]
     steps_zhai = pb.steps_per_sample(dt_zhai) * pb.n_samples
     fastest = {}
     for rhs_name in rhs:
@@ -498,7 +511,7 @@ def main(argv=None):
     def row(label, key, setting, per, per_label):
         t = times[key]
         return (f"| {label} | {setting} | {errors[key]:.2g} | {fmt_ms(t)} | {per * 1e6:.3g} {per_label} | "
-                f"{t / base:.3g} | {t / base_chunks:.3g} |")
+                f"{t / base:.3g} | {t / base_loop:.3g} |")
 
     out = [f"# tmdyn benchmark: `{VARIANT}`, `{PARAMETER_SET}`, constant mesh stiffness", ""]
     out += header
@@ -512,7 +525,7 @@ def main(argv=None):
             "- solve_ivp: atol = rtol × max|y_i| of the reference per state; rtol tried in half decades from 1e-2",
             ""]
     out += ["| method | setting | error | wall time [ms] | per step / rhs call | time / simulate(zhai) | "
-            "time / chunks(zhai) |", "|---|---|---|---|---|---|---|"]
+            "time / loop only |", "|---|---|---|---|---|---|---|"]
     out.append(row("compiled loop: `model.simulate(method=\"zhai\")`", "simulate_zhai", f"dt = {dt_zhai:g} s",
                    base / steps_zhai, "µs/step"))
     out.append(row("compiled loop and its labelled xarray Dataset (`simulate(...).dataset`)", "simulate_dataset_zhai",
@@ -529,14 +542,17 @@ def main(argv=None):
                        times["simulate_dopri5"] / calls_dopri5, "µs/call"))
     else:
         out.append("| compiled adaptive loop: `model.simulate(method=\"dopri5\")` | target not reached | | | | | |")
-    out.append(row("compiled chunks only (no statics / step bound / Dataset)", "chunks_zhai", f"dt = {dt_zhai:g} s",
-                   base_chunks / steps_zhai, "µs/step"))
+    out.append(row("compiled loop only (`CompiledFixedStepLoop`, one call: no statics / step bound / checks / "
+                   "Result)", "loop_only_zhai", f"dt = {dt_zhai:g} s", base_loop / steps_zhai, "µs/step"))
     out.append(row("Python loop over `step_zhai` (`Function.buffer`, numpy arrays in place)", "loop_buffer",
                    f"dt = {dt_zhai:g} s", times["loop_buffer"] / steps_zhai, "µs/step"))
     out.append(row("Python loop over `step_zhai` (DM arguments)", "loop_dm", f"dt = {dt_zhai:g} s",
                    times["loop_dm"] / steps_zhai, "µs/step"))
     out.append(row("Python loop over `step_zhai` (numpy in/out)", "loop_numpy", f"dt = {dt_zhai:g} s",
                    times["loop_numpy"] / steps_zhai, "µs/step"))
+    out.append(row("Python loop over `step_zhai` (DM arguments) and `outputs` at each sample (what `simulate` "
+                   "returns)", "loop_dm_outputs", f"dt = {dt_zhai:g} s", times["loop_dm_outputs"] / steps_zhai,
+                   "µs/step"))
     for rhs_name, label in (("casadi", "CasADi `acceleration`"), ("numpy", "numpy `RigModel.rhs`")):
         if rhs_name in fastest:
             key = fastest[rhs_name]
@@ -546,7 +562,7 @@ def main(argv=None):
         else:
             out.append(f"| solve_ivp on {label} | target not reached | | | | | |")
     out += ["", "All solve_ivp runs at the loosest tolerance reaching the target:", "",
-            "| rhs | method | rtol | rhs calls | error | wall time [ms] | time / simulate(zhai) | time / chunks(zhai) |",
+            "| rhs | method | rtol | rhs calls | error | wall time [ms] | time / simulate(zhai) | time / loop only |",
             "|---|---|---|---|---|---|---|---|"]
     for (rhs_name, method), (rtol, _, _) in ivp_settings.items():
         key = f"ivp_{rhs_name}_{method}"
@@ -555,11 +571,11 @@ def main(argv=None):
         else:
             t = times[key]
             out.append(f"| {rhs_name} | {method} | {rtol:.2g} | {nfev[key]} | {errors[key]:.2g} | {fmt_ms(t)} | "
-                       f"{t / base:.3g} | {t / base_chunks:.3g} |")
+                       f"{t / base:.3g} | {t / base_loop:.3g} |")
 
     long_steps = pb.steps_per_sample(dt_zhai) * math.ceil(t_long / SAMPLE_INTERVAL - 1e-9)
     per_step_sim = long_times["simulate"] / long_steps
-    per_step_chunks = long_times["chunks"] / long_steps
+    per_step_loop = long_times["loop_only"] / long_steps
     out += ["", "Other measurements:", "",
             f"- generated C `generated/{VARIANT}/{VARIANT}.c`: {c_size} bytes",
             (f"- cold compile (`compile_shared_library` into an empty temporary `TMDYN_CACHE_DIR`): "
@@ -567,7 +583,7 @@ def main(argv=None):
              else "- cold compile: not measured in this run (--quick / --no-compile)"),
             f"- per-step cost of the compiled Zhai loop, {t_long:g} s simulated at dt = {dt_zhai:g} s "
             f"({long_steps} steps): `simulate` {fmt_ms(long_times['simulate'])} ms = {per_step_sim * 1e6:.3g} µs/step; "
-            f"chunks only {fmt_ms(long_times['chunks'])} ms = {per_step_chunks * 1e6:.3g} µs/step",
+            f"the compiled loop only {fmt_ms(long_times['loop_only'])} ms = {per_step_loop * 1e6:.3g} µs/step",
             f"- `model.static_equilibrium` (part of every `simulate` call from the static state): "
             f"{statics * 1e3:.3g} ms", ""]
     out += ["Convergence of the compiled integrators (error as above; observed order log2(e(dt) / e(dt/2))):", "",
@@ -582,15 +598,17 @@ def main(argv=None):
     out += [f"| {label} | {sec * 1e6:.3g} |" for label, sec in calls.items()]
 
     verdicts = [("Python loop over `step_zhai` (DM arguments)", times["loop_dm"], TARGETS["python_loop"]),
+                ("Python loop over `step_zhai` (DM arguments) and `outputs` at each sample", times["loop_dm_outputs"],
+                 TARGETS["python_loop"]),
                 ("Python loop over `step_zhai` (`Function.buffer`)", times["loop_buffer"], TARGETS["python_loop"])]
     for rhs_name in fastest:
         verdicts.append((f"fastest solve_ivp on the {rhs_name} rhs", times[fastest[rhs_name]], TARGETS["solve_ivp"]))
     out += ["", "Targets (speed-up of the compiled loop over the alternative, at equal accuracy):", ""]
     for label, t, goal in verdicts:
-        sim, chk = t / base, t / base_chunks
-        out.append(f"- {label}: {sim:.3g}× vs `simulate`, {chk:.3g}× vs the chunks alone; target ≥ {goal:g}×: "
-                   f"**{'met' if sim >= goal else 'missed'}** (vs `simulate`), "
-                   f"{'met' if chk >= goal else 'missed'} (vs chunks)")
+        sim, alone = t / base, t / base_loop
+        out.append(f"- {label}: {sim:.3g}× vs `simulate`, {alone:.3g}× vs the compiled loop alone; target ≥ "
+                   f"{goal:g}×: **{'met' if sim >= goal else 'missed'}** (vs `simulate`), "
+                   f"{'met' if alone >= goal else 'missed'} (vs the loop alone)")
     if "simulate_dopri5" in cases:
         adaptive = times["simulate_dopri5"]
         for rhs_name in fastest:
@@ -601,11 +619,12 @@ def main(argv=None):
             out.append(f"- the same method, scipy's RK45 on the {ivp_key.split('_')[1]} rhs against compiled "
                        f"`dopri5`: {times[ivp_key] / adaptive:.3g}× ({nfev[ivp_key]} against {calls_dopri5} rhs "
                        f"calls)")
-    for label, key in (("DM arguments", "loop_dm"), ("`Function.buffer`", "loop_buffer")):
+    for label, key in (("DM arguments", "loop_dm"), ("DM arguments, and the outputs", "loop_dm_outputs"),
+                       ("`Function.buffer`", "loop_buffer")):
         per_loop = times[key] / steps_zhai
         out.append(f"- per step, long run: Python loop ({label}) {per_loop * 1e6:.3g} µs vs `simulate` "
                    f"{per_step_sim * 1e6:.3g} µs, {per_loop / per_step_sim:.3g}× (the Python-loop ratio for long "
-                   f"windows; the DM-converting chunks-only row: {per_step_chunks * 1e6:.3g} µs)")
+                   f"windows; the compiled loop alone: {per_step_loop * 1e6:.3g} µs/step)")
     out.append("")
     out.append(f"Benchmark wall time: {time.perf_counter() - started:.0f} s")
     print("\n".join(out))

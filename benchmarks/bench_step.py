@@ -7,11 +7,12 @@ For each model (default: ``motor_rig_rigid`` and ``motor_rig_flexible``, paramet
 * ``simulate``: wall time of ``model.simulate(p, t_end, dt)`` over a long window, per step
   (includes the statics, the stability bound, the outputs at every sample and the Dataset-free
   Result; ``--t-end`` sets the window);
-* the compiled time loop alone: the generated ``chunk_zhai_<d>`` called through
-  ``Function.buffer`` (no Python conversion), per step, ``d`` = steps per output sample;
-* single compiled calls through ``Function.buffer``: ``step_zhai``, ``acceleration``,
-  ``outputs``, and the bearing kernel ``bearing_forces`` at the drive-end bearing's state of
-  the static equilibrium (the step calls it once per bearing);
+* the compiled time loop alone: ``runtime.integrate.CompiledFixedStepLoop``, one call for the
+  window, per step;
+* single compiled calls through ``Function.buffer``: the loop's ``step_zhai``, ``acceleration``
+  and ``outputs`` (their hoisted twins where the model has them: symbolic/hoisting.py), the
+  public ``acceleration``, and the bearing kernel ``bearing_forces`` at the drive-end bearing's
+  state of the static equilibrium (the step calls it once per bearing);
 * the seconds of wall time one simulated second costs, per motor.
 
 Timings are the best of ``--repeats`` rounds (time.perf_counter), taken round-robin over the
@@ -39,7 +40,7 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from runtime import Model, Parameters  # noqa: E402
-from runtime import compiler  # noqa: E402
+from runtime import compiler, integrate, native_calls  # noqa: E402
 
 PARAMETER_SET = "hx_locomotive"
 MODELS = ("motor_rig_rigid", "motor_rig_flexible")
@@ -118,34 +119,36 @@ def measure(name: str, p: Parameters, repeats: int, t_end: float | None):
     n = model.n
     carry0 = model.initial_carry(q0, np.zeros(n), pv)
     per_sample = max(1, round(1e-4 / dt))
-    decimation = max(d for d in model.manifest["integrators"]["decimations"] if per_sample % d == 0)
-    per_chunk = model.manifest["integrators"]["samples_per_chunk"] * decimation
-    n_chunks = max(1, math.ceil(t_end / dt / per_chunk))
+    n_samples = max(1, math.ceil(t_end / dt / per_sample))
+    pv_run = pv.copy()
+    pv_run[-1] = dt  # as simulate sets it for Zhai
 
-    chunk = Buffered(model.function(f"chunk_zhai_{decimation}"), [carry0, dt, pv])
+    def loop():  # simulate's compiled loop alone, one call for the whole window
+        rows, status = integrate.CompiledFixedStepLoop(model, "zhai", carry0, dt, pv_run, per_sample,
+                                                       n_samples).advance(n_samples)
+        assert status == integrate.LOOP_DONE
 
-    def chunks():
-        chunk.ins[0][:] = carry0
-        for _ in range(n_chunks):
-            chunk.trigger()
-            chunk.ins[0][:] = chunk.outs[0]
-
-    step = Buffered(model.function("step_zhai"), [carry0, dt, pv])
-    acc = Buffered(model.function("acceleration"), [q0, np.zeros(n), 0.0, pv])
-    out = Buffered(model.function("outputs"), [q0, np.zeros(n), 0.0, pv])
+    # what the loop calls: the hoisted twins where the model has them (runtime.native_calls.loop_parameters)
+    pv_loop, suffix = native_calls.loop_parameters(model, pv_run)
+    step = Buffered(model.function(f"step_zhai{suffix}"), [carry0, dt, pv_loop])
+    acc = Buffered(model.function(f"acceleration{suffix}"), [q0, np.zeros(n), 0.0, pv_loop])
+    acc_public = Buffered(model.function("acceleration"), [q0, np.zeros(n), 0.0, pv_run])
+    out = Buffered(model.function(f"outputs{suffix}"), [q0, np.zeros(n), 0.0, pv_loop])
     kernel, kernel_args = bearing_inputs(model, p, pv, q0)
     bearing = Buffered(kernel, kernel_args)
     reps = 2000 if name.endswith("rigid") else 50
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        cases = {"simulate": lambda: model.simulate(p, t_end, dt=dt), "chunks": chunks,
+        cases = {"simulate": lambda: model.simulate(p, t_end, dt=dt), "loop": loop,
                  "step": calls(step.trigger, reps), "acceleration": calls(acc.trigger, reps),
+                 "acceleration_public": calls(acc_public.trigger, reps),
                  "outputs": calls(out.trigger, reps), "bearing": calls(bearing.trigger, reps)}
         t = best_times(cases, repeats)
     steps = round(t_end / dt)
-    return {"dt": dt, "t_end": t_end, "steps": steps, "chunk_steps": n_chunks * per_chunk, "decimation": decimation,
-            "simulate": t["simulate"] / steps, "chunks": t["chunks"] / (n_chunks * per_chunk),
-            "step": t["step"] / reps, "acceleration": t["acceleration"] / reps, "outputs": t["outputs"] / reps,
+    return {"dt": dt, "t_end": t_end, "steps": steps, "loop_steps": n_samples * per_sample, "suffix": suffix,
+            "simulate": t["simulate"] / steps, "loop": t["loop"] / (n_samples * per_sample),
+            "step": t["step"] / reps, "acceleration": t["acceleration"] / reps,
+            "acceleration_public": t["acceleration_public"] / reps, "outputs": t["outputs"] / reps,
             "bearing": t["bearing"] / reps, "bearing_load": float(np.max(bearing.outs[2]))}
 
 
@@ -164,20 +167,22 @@ def main(argv=None):
              f"- CPU: {platform.processor() or platform.machine()}, {os.cpu_count()} logical CPUs; load average at start "
              f"{', '.join(f'{x:.2f}' for x in os.getloadavg())}",
              f"- C compiler `{Path(cc).name}`, flags `{flags}`; best of {repeats} rounds", "",
-             "| model | dt [s] | `simulate` per step [µs] | compiled loop per step [µs] | `step_zhai` [µs] | "
-             "`acceleration` [µs] | `outputs` [µs] | `bearing_forces` (one bearing) [µs] | "
-             "wall s per simulated s, one motor |", "|---|---|---|---|---|---|---|---|---|"]
+             "| model | dt [s] | `simulate` per step [µs] | compiled loop per step [µs] | the loop's `step_zhai` [µs] | "
+             "the loop's `acceleration` [µs] | public `acceleration` [µs] | the loop's `outputs` [µs] | "
+             "`bearing_forces` (one bearing) [µs] | wall s per simulated s, one motor |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for name in args.model or MODELS:
         t_end = args.t_end if args.t_end is not None else (
             (0.1 if name.endswith("rigid") else 0.01) if args.quick else None)
         r = measure(name, p, repeats, t_end)
-        us = {k: r[k] * 1e6 for k in ("simulate", "chunks", "step", "acceleration", "outputs", "bearing")}
-        lines.append(f"| `{name}` | {r['dt']:g} | {us['simulate']:.3g} | {us['chunks']:.3g} | {us['step']:.3g} | "
-                     f"{us['acceleration']:.3g} | {us['outputs']:.3g} | {us['bearing']:.3g} | "
-                     f"{r['simulate'] / r['dt']:.3g} |")
-        print(f"{name}: simulate {r['t_end']:g} s ({r['steps']} steps), compiled loop chunk_zhai_{r['decimation']} "
-              f"({r['chunk_steps']} steps), DB bearing kernel at its static load {r['bearing_load']:.4g} N",
-              file=sys.stderr)
+        us = {k: r[k] * 1e6 for k in ("simulate", "loop", "step", "acceleration", "acceleration_public", "outputs",
+                                      "bearing")}
+        lines.append(f"| `{name}` | {r['dt']:g} | {us['simulate']:.3g} | {us['loop']:.3g} | {us['step']:.3g} | "
+                     f"{us['acceleration']:.3g} | {us['acceleration_public']:.3g} | {us['outputs']:.3g} | "
+                     f"{us['bearing']:.3g} | {r['simulate'] / r['dt']:.3g} |")
+        print(f"{name}: simulate {r['t_end']:g} s ({r['steps']} steps), the compiled loop alone ({r['loop_steps']} "
+              f"steps; its functions: step_zhai{r['suffix']} ...), DB bearing kernel at its static load "
+              f"{r['bearing_load']:.4g} N", file=sys.stderr)
     print("\n".join(lines))
 
 

@@ -38,6 +38,7 @@ RTOL_RANGE = (1e-13, 0.1)  # allowed rtol: from a few hundred ulp (the error est
 #: relative error does not matter: 10 µm of bearing clearance, 1e-4 rad of tilt, and their rates at ~1 kHz)
 ABSOLUTE_SCALES = {"m": 1e-5, "rad": 1e-4, "m/s": 1e-2, "rad/s": 1e-1}
 DEFAULT_MAX_STEPS = 10_000_000
+FIRST_BLOCK = 50  # output times in the first call of a run; the calls after it are sized by their wall time
 
 
 def tolerances(model, rtol, atol) -> tuple[float, np.ndarray]:
@@ -189,7 +190,7 @@ def _check_options(max_step, max_steps) -> tuple[float, int]:
 
 def simulate_adaptive(model, run, runaway_limits, progress: bool, rtol, atol, max_step, max_steps):
     """The body of :func:`runtime.integrate.simulate` for ``method="dopri5"`` (``run``: its checked setup)."""
-    from .integrate import BLOCK_BYTES, SampleRows, divergence_criteria
+    from .integrate import BLOCK_BYTES, BlockSizes, SampleRows, divergence_criteria
     from .result import Result
 
     rtol, atol = tolerances(model, rtol, atol)
@@ -201,12 +202,14 @@ def simulate_adaptive(model, run, runaway_limits, progress: bool, rtol, atol, ma
         if model.library is None:
             statistics = _run_in_vm(model, run, rows, times, rtol, atol, max_step, max_steps, setting)
         else:
-            # as many output times per call as the fixed-step loop's blocks hold (runtime.integrate)
-            per_call = max(1, min(BLOCK_BYTES // (8 * rows.data.shape[0]), run.n_samples + 1))
+            # blocks of output times as the fixed-step loop's (runtime.integrate.BlockSizes), the first small:
+            # the steps per sample are not known before
+            capacity = max(1, min(BLOCK_BYTES // (8 * rows.data.shape[0]), run.n_samples + 1))
+            sizes = BlockSizes(FIRST_BLOCK, capacity)
             runner = Dopri5Runner.of_model(model, run.p, run.q0, run.v0, rtol, atol, max_step, times[-1],
-                                           max_steps, per_call)
+                                           max_steps, capacity)
             while rows.filled <= run.n_samples:
-                kept, status = runner.advance(times[rows.filled: rows.filled + per_call])
+                kept, status = runner.advance(times[rows.filled: rows.filled + sizes.next()])
                 rows.add(kept)
                 if status != DONE:
                     _failed(model, run, rows.data[:, :rows.filled], runner, status, max_steps, setting)

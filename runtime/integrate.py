@@ -13,6 +13,7 @@ from __future__ import annotations
 import ctypes
 import dataclasses
 import math
+import time
 import warnings
 
 import numpy as np
@@ -313,10 +314,34 @@ def simulate(model, params: Parameters, t_end: float, dt: float | None = None, m
                                dt_bound=run.dt_bound, omega_max=run.omega_max, track=run.profile)
 
 
-#: samples per call of the compiled fixed-step loop: enough for about BLOCK_STEPS steps (Python's
-#: checks and progress then cost nothing per step), in at most BLOCK_BYTES of sample rows
+#: samples per call of the compiled loops: enough for about BLOCK_STEPS steps (Python's checks and
+#: progress then cost nothing per step), in at most BLOCK_BYTES of sample rows, and fewer where a
+#: call would take longer than BLOCK_SECONDS (progress and divergence checks at least that often)
 BLOCK_STEPS = 20_000
 BLOCK_BYTES = 1 << 20
+BLOCK_SECONDS = 0.25
+FIRST_BLOCK_STEPS = 2_000  # a run's first call: its wall time sizes the calls after it
+
+
+class BlockSizes:
+    """The number of samples for each call of a compiled loop: at first ``first`` (at most ``capacity``), then
+    scaled by the last call's wall time towards :data:`BLOCK_SECONDS`, never above ``capacity``.
+    (Blocks do not change a run's numbers: only how often Python checks them.)"""
+
+    def __init__(self, first: int, capacity: int):
+        self.capacity = max(1, capacity)
+        self.size = max(1, min(first, self.capacity))
+        self._started = None
+
+    def next(self) -> int:
+        """The size of the next call's block; times the call until the next ``next``."""
+        now = time.perf_counter()
+        if self._started is not None:
+            elapsed = now - self._started
+            if elapsed > 0:
+                self.size = max(1, min(self.capacity, int(self.size * min(2.0, BLOCK_SECONDS / elapsed))))
+        self._started = now
+        return self.size
 LOOP_DONE, LOOP_NOT_FINITE, LOOP_MODEL_FAILED = range(3)  # return codes of runtime/native/fixed_step.c
 _LOOP_ARGUMENTS = ((ctypes.c_void_p,) * 6 + (ctypes.c_int,) * 3 + (ctypes.c_double, ctypes.c_void_p)
                    + (ctypes.c_int,) * 2 + (ctypes.c_void_p,) * 3 + (ctypes.POINTER(ctypes.c_int),))
@@ -360,18 +385,18 @@ class CompiledFixedStepLoop:
 def _run_compiled_loop(model, run: "RunSetup", rows: "SampleRows", method: str, setting: dict) -> None:
     """Fill ``rows`` from the compiled fixed-step loop: blocks of samples, each checked by ``rows``."""
     k, n_samples = run.steps_per_sample, run.n_samples
-    row_bytes = 8 * rows.data.shape[0]
-    per_call = max(1, min(math.ceil(BLOCK_STEPS / k), BLOCK_BYTES // row_bytes, n_samples))
+    capacity = max(1, min(math.ceil(BLOCK_STEPS / k), BLOCK_BYTES // (8 * rows.data.shape[0]), n_samples))
+    sizes = BlockSizes(math.ceil(FIRST_BLOCK_STEPS / k), capacity)
     loop = CompiledFixedStepLoop(model, method, model.initial_carry(run.q0, run.v0, run.p), run.dt, run.p, k,
-                                 per_call)
+                                 capacity)
     index = 0  # the sample the carry is at; the loop writes its row and those after it
     while index < n_samples:
-        count = min(per_call, n_samples - index)
+        count = min(sizes.next(), n_samples - index)
         kept, status = loop.advance(count)
         rows.add(kept[:, 1:] if index == 0 else kept)  # sample 0 is the rows' first column already
         if status != LOOP_DONE:  # rows.add has raised for a row that is not finite; a failed call is left
-            time = float(loop.carry[3 * model.n] * run.dt)
-            _raise_diverged(model, run.params, rows.data[:, :rows.filled], time, setting, run.profile, {},
+            t_stop = float(loop.carry[3 * model.n] * run.dt)
+            _raise_diverged(model, run.params, rows.data[:, :rows.filled], t_stop, setting, run.profile, {},
                             f"the compiled model reported an error in one of its function calls "
                             f"({describe(setting)}, loop status {status})")
         index += count
@@ -510,8 +535,8 @@ def remedy(setting: dict) -> str:
 
 def _stop(model, params, done, kept, j, setting: dict, profile, states: dict, reason: str):
     """Raise SimulationDiverged at sample j of ``kept``, keeping every sample before it."""
-    time = float(kept[0, j])
-    _raise_diverged(model, params, np.concatenate([done, kept[:, :j]], axis=1), time, setting, profile, states,
+    t_stop = float(kept[0, j])
+    _raise_diverged(model, params, np.concatenate([done, kept[:, :j]], axis=1), t_stop, setting, profile, states,
                     reason)
 
 

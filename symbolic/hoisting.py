@@ -1,8 +1,10 @@
 """Operations on the parameters alone, taken out of the functions the compiled loops call every step.
 
-Of the rigid rig's acceleration, about 5 % of the operations read parameters and nothing else
-(a contact constant ``C l^(8/9) / 2^(10/9)``, the cage speed ratio ``(1 - D_w/d_m)/2``, the
-mass reciprocals, the pressure angle's cosine): the same numbers at every step of a run. CasADi's
+Of the rigid rig's acceleration, 44 subexpressions (51 of its 1126 operations, but 12 % of its
+time: two fractional powers, a sine and a cosine, divisions) read parameters and nothing else:
+the roller contact constants ``C l^(8/9) / 2^(10/9)``, the cage speed ratio ``1 - D_w/d_m``, the
+pressure angle's sine and cosine, the mesh-averaging window, the magnetic-pull coefficients; the
+same numbers at every step of a run. CasADi's
 ``extract_parametric`` finds every largest such subexpression; here they become the tail of a
 *hoisted parameter vector* ``[parameters; derived]``, computed once per run by
 ``hoisted_parameters``, and each function gets a ``<name>_hoisted`` twin that reads them instead

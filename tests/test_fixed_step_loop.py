@@ -91,3 +91,18 @@ def test_the_loop_stops_after_the_first_row_that_is_not_finite(model, params):
     assert np.isfinite(states[:, :-1]).all() and not np.isfinite(states[:, -1]).all()
     assert loop.carry[3 * model.n] == written  # step count: one step per sample, the last one's included
     np.testing.assert_allclose(rows[0], np.arange(written) * dt, rtol=1e-12, atol=0)
+
+
+def test_block_sizes_follow_the_calls_wall_time(monkeypatch):
+    """Blocks aim at BLOCK_SECONDS per call: a call 10x too long cuts the next block 10x, a fast one at most
+    doubles it, and no block exceeds the capacity or falls below one sample."""
+    clock = iter([0.0, 2.5, 2.5 + 0.0025, 3.0, 3.0 + 1e3])  # perf_counter at each next()
+    monkeypatch.setattr(integrate.time, "perf_counter", lambda: next(clock))
+    assert integrate.BLOCK_SECONDS == 0.25
+    sizes = integrate.BlockSizes(first=400, capacity=500)
+    assert sizes.next() == 400  # first
+    assert sizes.next() == 40  # that call took 2.5 s: 10x the aim
+    assert sizes.next() == 80  # 2.5 ms: 100x too fast, at most doubled
+    assert integrate.BlockSizes(first=900, capacity=500).size == 500
+    assert sizes.next() == 40  # 0.5 s: halved
+    assert sizes.next() == 1  # 1000 s: one sample, never zero

@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_rigid
  * B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track
- * symbolic source digest 56db86b1568987c7546cb1ec8b769dd960bde15136cdc04c1c3d4e15117c1465, CasADi 3.8.2
+ * symbolic source digest 22071d4255310e3ffeadb165e953b44062c56ff31a64ed767d4ebe1c670bee46, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]
