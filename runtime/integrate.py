@@ -342,6 +342,8 @@ class BlockSizes:
                 self.size = max(1, min(self.capacity, int(self.size * min(2.0, BLOCK_SECONDS / elapsed))))
         self._started = now
         return self.size
+
+
 LOOP_DONE, LOOP_NOT_FINITE, LOOP_MODEL_FAILED = range(3)  # return codes of runtime/native/fixed_step.c
 _LOOP_ARGUMENTS = ((ctypes.c_void_p,) * 6 + (ctypes.c_int,) * 3 + (ctypes.c_double, ctypes.c_void_p)
                    + (ctypes.c_int,) * 2 + (ctypes.c_void_p,) * 3 + (ctypes.POINTER(ctypes.c_int),))
