@@ -99,7 +99,6 @@ class Problem:
         self.times = SAMPLE_INTERVAL * np.arange(self.n_samples + 1)
         # time step entry 0: immaterial here, the constant mesh stiffness has nothing to average
         self.pv = m.parameter_vector(self.params)
-        self.pv_dm = ca.DM(self.pv)
         self.q0 = m.static_equilibrium(self.params)
         self.y0 = np.concatenate([self.q0, np.zeros(self.n)])
         # The compiled calls of every row are the fastest there are: for this model the hoisted twins

@@ -190,7 +190,7 @@ def _check_options(max_step, max_steps) -> tuple[float, int]:
 
 def simulate_adaptive(model, run, runaway_limits, progress: bool, rtol, atol, max_step, max_steps):
     """The body of :func:`runtime.integrate.simulate` for ``method="dopri5"`` (``run``: its checked setup)."""
-    from .integrate import BLOCK_BYTES, BlockSizes, SampleRows, divergence_criteria
+    from .integrate import BlockSizes, SampleRows, divergence_criteria
     from .result import Result
 
     rtol, atol = tolerances(model, rtol, atol)
@@ -204,7 +204,7 @@ def simulate_adaptive(model, run, runaway_limits, progress: bool, rtol, atol, ma
         else:
             # blocks of output times as the fixed-step loop's (runtime.integrate.BlockSizes), the first small:
             # the steps per sample are not known before
-            capacity = max(1, min(BLOCK_BYTES // (8 * rows.data.shape[0]), run.n_samples + 1))
+            capacity = min(rows.block_limit, run.n_samples + 1)
             sizes = BlockSizes(FIRST_BLOCK, capacity)
             runner = Dopri5Runner.of_model(model, run.p, run.q0, run.v0, rtol, atol, max_step, times[-1],
                                            max_steps, capacity)

@@ -365,6 +365,8 @@ class CompiledFixedStepLoop:
         self._library, entries = native_calls.entry_points(str(model.library.path),
                                                            tuple(f.name() for f in functions))
         self._work = native_calls.WorkArrays(functions)
+        self._advance = native_calls.loop_entry("fixed_step.c", "tmdyn_fixed_step", "tmdyn_fixed_step_advance",
+                                                _LOOP_ARGUMENTS)
         self.carry = np.array(carry, dtype=float)
         self._spare = np.zeros_like(self.carry)
         self.p = np.ascontiguousarray(p, dtype=float)
@@ -379,15 +381,14 @@ class CompiledFixedStepLoop:
     def advance(self, count: int) -> tuple[np.ndarray, int]:
         if not 1 <= count <= self.rows.shape[0]:
             raise ValueError(f"count = {count}: must be in [1, {self.rows.shape[0]}]")
-        status = native_calls.loop_entry("fixed_step.c", "tmdyn_fixed_step", "tmdyn_fixed_step_advance",
-                                         _LOOP_ARGUMENTS)(*self._head, count, *self._tail)
+        status = self._advance(*self._head, count, *self._tail)
         return self.rows[:self._written.value].T, status
 
 
 def _run_compiled_loop(model, run: "RunSetup", rows: "SampleRows", method: str, setting: dict) -> None:
     """Fill ``rows`` from the compiled fixed-step loop: blocks of samples, each checked by ``rows``."""
     k, n_samples = run.steps_per_sample, run.n_samples
-    capacity = max(1, min(math.ceil(BLOCK_STEPS / k), BLOCK_BYTES // (8 * rows.data.shape[0]), n_samples))
+    capacity = max(1, min(math.ceil(BLOCK_STEPS / k), rows.block_limit, n_samples))
     sizes = BlockSizes(math.ceil(FIRST_BLOCK_STEPS / k), capacity)
     loop = CompiledFixedStepLoop(model, method, model.initial_carry(run.q0, run.v0, run.p), run.dt, run.p, k,
                                  capacity)
@@ -447,6 +448,11 @@ class SampleRows:
         self.filled = 1
         self._model, self._run, self._criteria, self._setting = model, run, criteria, setting
         self._bar = _progress(progress, run.t_end, model.name)
+
+    @property
+    def block_limit(self) -> int:
+        """The most samples a compiled loop's block may hold: :data:`BLOCK_BYTES` of rows (at least one)."""
+        return max(1, BLOCK_BYTES // self.data[:, 0].nbytes)
 
     def add(self, kept: np.ndarray) -> None:
         """Check and store the next block of sample columns."""

@@ -152,8 +152,8 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function], dict[str, str]
     carry_text = "[q; q_dot; a; step_count" + ("; solver_memory]" if warm else "]")
     units_int = {"carry": carry_text, "carry_next": carry_text, "dt": "s",
                  "parameters": "see parameters", "carry_end": carry_text,
-                 "samples": "rows [time; q; q_dot; y], one column per sample"}
-    units_int["row"] = "[time; q; q_dot; y] (manifest sample_rows)"
+                 "samples": "rows [time; q; q_dot; y], one column per sample",
+                 "row": "[time; q; q_dot; y] (manifest sample_rows)"}
     for method in integrators.METHODS:
         for f, kind in ((steps[method], "step"), (firsts[method], "sample")):
             functions.append(f)

@@ -1,6 +1,6 @@
 /* tmdyn generated model: locomotive_rigid
  * B0-B0 locomotive with four rigid traction motors (RM) on a ballasted track
- * symbolic source digest 22071d4255310e3ffeadb165e953b44062c56ff31a64ed767d4ebe1c670bee46, CasADi 3.8.2
+ * symbolic source digest e3bb549b353f1c38be45abe81f9e5d027562bbe2591956b3db91791807b94909, CasADi 3.8.2
  *
  * states q (in order):
  *     0 carbody_x [m]
