@@ -4,7 +4,7 @@ Imports numpy, casadi, xarray and friends, never sympy or ``symbolic``.
 
 >>> from tmdyn import Model, Parameters
 >>> Model.variants()
-['locomotive_flexible', 'locomotive_rigid', 'motor_rig_flexible', 'motor_rig_rigid']
+['locomotive_flexible', 'locomotive_rigid', 'motor_rig_flexible', 'motor_rig_rigid', 'wheelset_rig']
 """
 from .errors import (
     DynamicPullIn,

@@ -12,6 +12,7 @@ simulate.
 from __future__ import annotations
 
 import gzip
+import hashlib
 import math
 import warnings
 from functools import cached_property
@@ -21,7 +22,7 @@ import numpy as np
 
 from tmdyn import generated
 
-from . import compiler
+from . import compiler, contact_lookup
 from .errors import CompilerWarning, OptionError
 from .irregularity import TrackIrregularity, irregularity_case
 from .parameters import Parameters
@@ -217,6 +218,7 @@ class CompiledModel:
         self._functions: dict[str, ca.Function] = {}
         self._pools: dict[str, list] = {}  # function name -> free (FunctionBuffer, trigger), for evaluate and runners
         self._caches: dict[str, BoundedCache] = {}  # see cache()
+        self._lookups: dict = {}  # lookup table name -> contact_lookup.ContactLookup (see use_lookup)
 
     @property
     def backend(self) -> str:
@@ -342,9 +344,45 @@ class CompiledModel:
         """The excitation table the model reads (track irregularity), or None."""
         return self.manifest.get("excitation")
 
+    @property
+    def lookup_tables(self) -> list[dict]:
+        """The manifest entries of the lookup tables the model reads (the contact geometry), in layout order."""
+        return list(self.manifest.get("lookup_tables", []))
+
+    def use_lookup(self, lookup: "contact_lookup.ContactLookup") -> None:
+        """Read ``lookup`` (a :class:`tmdyn.runtime.contact_lookup.ContactLookup`, e.g. of another profile pair)
+        in every later parameter vector of this model instead of the default table."""
+        entries = {e["name"]: e for e in self.lookup_tables}
+        if not isinstance(lookup, contact_lookup.ContactLookup):
+            raise OptionError(f"lookup must be a runtime.contact_lookup.ContactLookup, got {type(lookup).__name__}")
+        if lookup.name not in entries:
+            raise OptionError(f"model {self.name!r} reads no lookup table {lookup.name!r}; it reads "
+                              f"{sorted(entries) or 'none'}")
+        values = np.asarray(lookup.values, float)
+        if values.shape != (entries[lookup.name]["size"],) or not np.all(np.isfinite(values)):
+            raise OptionError(f"lookup table {lookup.name!r} must be {entries[lookup.name]['size']} finite values, "
+                              f"got shape {values.shape}")
+        values = values.copy()
+        values.setflags(write=False)
+        self._lookups[lookup.name] = lookup._replace(values=values)
+
+    def lookup(self, name: str) -> "contact_lookup.ContactLookup":
+        """The lookup table ``name`` the model reads now (the default one until :meth:`use_lookup`)."""
+        if name not in self._lookups:
+            entry = next((e for e in self.lookup_tables if e["name"] == name), None)
+            if entry is None:
+                raise OptionError(f"model {self.name!r} reads no lookup table {name!r}")
+            self.use_lookup(contact_lookup.default_lookup(entry))
+        return self._lookups[name]
+
+    def lookup_values(self) -> np.ndarray:
+        """The lookup tables' values, in the parameter vector's layout (empty for a model without)."""
+        parts = [self.lookup(e["name"]).values for e in self.lookup_tables]
+        return np.concatenate(parts) if parts else np.zeros(0)
+
     # --- parameter vectors and excitation tables ----------------------------------------
     def parameter_vector(self, params: Parameters, excitation=None, time_step: float = 0.0) -> np.ndarray:
-        """[parameters in manifest order; excitation table (zeros if not given); time step].
+        """[parameters in manifest order; excitation table (zeros if not given); lookup tables; time step].
 
         ``time_step`` [s]: the step of the fixed-step integrator the vector is for (``simulate``
         sets it: dt for Zhai's method, 0 for RK4). Coefficients that jump in time (the
@@ -357,18 +395,28 @@ class CompiledModel:
                 or not math.isfinite(time_step) or time_step < 0:
             raise OptionError(f"time_step must be a finite number of seconds >= 0, got {time_step!r}")
         base = params.vector(self.parameter_names)
+        lookups = self.lookup_values()
         spec = self.excitation
         if spec is None:
             if excitation is not None:
                 raise OptionError(f"model {self.name!r} reads no excitation table; got one")
-            return np.concatenate([base, [float(time_step)]])
+            return np.concatenate([base, lookups, [float(time_step)]])
         if excitation is None:
-            return np.concatenate([base, np.zeros(spec["size"]), [float(time_step)]])
+            return np.concatenate([base, np.zeros(spec["size"]), lookups, [float(time_step)]])
         table = np.asarray(excitation, dtype=float).ravel()
         if table.shape != (spec["size"],) or not np.all(np.isfinite(table)):
             raise OptionError(f"excitation table {spec['name']!r} must be {spec['size']} finite values "
                               f"({spec['samples']} points x channels {spec['channels']}), got shape {table.shape}")
-        return np.concatenate([base, table, [float(time_step)]])
+        return np.concatenate([base, table, lookups, [float(time_step)]])
+
+    def on_level_track(self, p: np.ndarray) -> np.ndarray:
+        """A copy of the parameter vector ``p`` with the excitation table and the time step zeroed (level track,
+        the equations' point values); the parameters and the lookup tables as they are."""
+        level = np.array(p, dtype=float)
+        n_base = len(self.parameter_names)
+        level[n_base:n_base + (self.excitation or {}).get("size", 0)] = 0.0
+        level[-1] = 0.0
+        return level
 
     def excitation_table(self, params: Parameters, track, t_end: float, lead_in: float = LEAD_IN):
         """(table, TrackIrregularity) covering every reading position over 0 ... t_end.
@@ -442,7 +490,8 @@ class CompiledModel:
         channels = len(table["channels"])
         rows = (np.concatenate([nodes, nodes + 1])[:, None] * channels + np.arange(channels)).ravel()
         readings = np.round(p[n_base:][rows] / READING_RESOLUTION) + 0.0  # + 0.0: -0 and +0 alike
-        return p[:n_base].tobytes() + np.float64(time).tobytes() + readings.tobytes()
+        lookups = hashlib.sha256(p[n_base + table["size"]:-1].tobytes()).digest() if self.lookup_tables else b""
+        return p[:n_base].tobytes() + np.float64(time).tobytes() + readings.tobytes() + lookups
 
     # --- the compiled loop's state -------------------------------------------------------
     @property

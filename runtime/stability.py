@@ -4,18 +4,25 @@ For q_ddot = f(q, q_dot), the fastest undamped mode of the linearization about q
 omega_max^2 = rho(d q_ddot / d q) (the spectral radius); Zhai's method and RK4 stay
 stable for omega_max dt below :data:`STABILITY_LIMIT` (2 and 2 sqrt(2): Zhai, Int. J.
 Numer. Meth. Eng. 39 (1996) 4199; the RK4 stability region on the imaginary axis).
+
+Heavily damped motions bound the step too: for q_ddot = -c q_dot, Zhai's velocity update
+v_(n+1) = v_n + (1 + phi) a_n dt - phi a_(n-1) dt has a root z = -1 at c dt = 2 / (1 + 2 phi) = 1,
+and RK4's real stability interval ends at c dt = 2.785 (:data:`DAMPING_LIMIT`). The creep forces
+of a wheelset on rigid rails are such a damping, c = 2 f11 r^2 / (V I_y) ~ 4e3 1/s on its spin.
+So dt_max = min(limit / omega_max, damping limit / rho(d q_ddot / d q_dot)), and the omega_max
+returned is the stiffness-equivalent limit / dt_max.
 """
 from __future__ import annotations
 
 import numpy as np
-from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, eigs
 
-from .core import difference_jacobian, point_values
+from .core import point_values
 from .errors import OptionError
-from .statics import AD_JACOBIAN_STATES, steady_state
+from .linearisation import jacobians, spectral_radius
+from .statics import steady_state
 
 STABILITY_LIMIT = {"zhai": 2.0, "rk4": 2.0 * np.sqrt(2.0)}  # omega_max * dt, undamped
-DENSE_EIGENVALUE_STATES = 60  # above this, the largest eigenvalue by ARPACK (ms) instead of all of them
+DAMPING_LIMIT = {"zhai": 1.0, "rk4": 2.785}  # rho(d q_ddot / d q_dot) * dt, pure damping (module docstring)
 BOUND_CACHE_SIZE = 64  # omega_max kept per model, per (evaluation key, q, q_dot)
 
 
@@ -33,31 +40,14 @@ def stability_bound(model, p: np.ndarray, method: str = "zhai", q=None, q_dot=No
     q = np.asarray(q, float)
     q_dot = np.zeros(model.n) if q_dot is None else np.asarray(q_dot, float)
     key += q.tobytes() + q_dot.tobytes()
-    omega_max = model.cache("stability_bound", BOUND_CACHE_SIZE).get_or_make(
-        key, lambda: float(np.sqrt(spectral_radius(position_jacobian(model, q, q_dot, time, point_values(p))))))
-    return STABILITY_LIMIT[method] / omega_max, omega_max
+    omega_max, damping_rate = model.cache("stability_bound", BOUND_CACHE_SIZE).get_or_make(
+        key, lambda: _radii(model, q, q_dot, time, point_values(p)))
+    dt_max = min(STABILITY_LIMIT[method] / omega_max,
+                 DAMPING_LIMIT[method] / damping_rate if damping_rate > 0 else np.inf)
+    return dt_max, STABILITY_LIMIT[method] / dt_max
 
 
-def position_jacobian(model, q, q_dot, time: float, p: np.ndarray) -> np.ndarray:
-    """d q_ddot / d q: by AD for small models; for large ones (the locomotive, 447 states) by forward
-    differences of the compiled acceleration (n + 1 calls, ~0.1 s, where the AD Jacobian runs in
-    CasADi's virtual machine for seconds); for the step bound, an estimate either way."""
-    if model.n <= AD_JACOBIAN_STATES:
-        return np.asarray(model.function("acceleration_jacobian")(q, q_dot, time, p)[0])
-    # warm solves from the memory at q: a quarter of the cold cost, converged as well
-    memory = model.solver_memory(q, q_dot, p, time) if model.memory_size else None
-    evaluate = model.frozen_acceleration(time, p, memory)
-    return difference_jacobian(lambda x: evaluate(x, q_dot), q)
-
-
-def spectral_radius(matrix: np.ndarray) -> float:
-    """max |eigenvalue|: all eigenvalues for small matrices; for large ones ARPACK's largest in magnitude
-    (Lehoucq, Sorensen & Yang 1998), from a fixed start vector (deterministic), dense on failure."""
-    n = matrix.shape[0]
-    if n > DENSE_EIGENVALUE_STATES:
-        try:
-            top = eigs(matrix, k=1, which="LM", v0=np.ones(n), tol=1e-8, return_eigenvectors=False)
-            return float(np.abs(top[0]))
-        except (ArpackError, ArpackNoConvergence):
-            pass
-    return float(np.max(np.abs(np.linalg.eigvals(matrix))))
+def _radii(model, q, q_dot, time: float, p: np.ndarray) -> tuple[float, float]:
+    """(sqrt(rho(d q_ddot / d q)), rho(d q_ddot / d q_dot)) at (q, q_dot)."""
+    d_q, d_q_dot = jacobians(model, q, q_dot, time, p)
+    return float(np.sqrt(spectral_radius(d_q))), spectral_radius(d_q_dot)

@@ -53,9 +53,9 @@ from scipy import linalg, optimize
 
 from .core import BoundedCache, BufferedChunk, difference_jacobian, is_pull_in_limit, point_values
 from .errors import NoSteadyState, PullIn
+from .linearisation import AD_JACOBIAN_STATES, spectral_radius
 
 RESIDUAL_TOLERANCE = 1e-7  # m/s^2 or rad/s^2
-AD_JACOBIAN_STATES = 60  # larger models: Jacobian by differences of the compiled acceleration (AD runs in the VM)
 INITIAL_SHIFT = 1e6  # 1/s^2: the first steps move q by a/sigma, ~10 um per g
 MAX_ITERATIONS = 400
 
@@ -155,9 +155,13 @@ def _minimum_norm_solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 SETTLING_TIME = 1.5  # s of simulated running from rest on the springs' free lengths
+SETTLING_ATTEMPTS = 5  # settling runs tried: after a divergence with a step SETTLING_STEP_REDUCTION times shorter
+SETTLING_STEP_REDUCTION = 4.0
+SETTLING_STEP_SCALES = (1.0, 1 / 256)  # the steps of the settling runs tried before the steady solve gives up
+MAX_SETTLING_STEPS = 200_000  # a retry with a shorter step is skipped beyond this (a large model: minutes)
 
 
-def _settled_guess(model, p: np.ndarray, rate_map: np.ndarray) -> np.ndarray:
+def _settled_guess(model, p: np.ndarray, rate_map: np.ndarray, step_scale: float = 1.0) -> np.ndarray:
     """A start for Newton: the mean state of a short run from the springs' free lengths (dynamic relaxation).
 
     The soft suspensions deflect by decimetres while the contacts are stiff; continuation
@@ -167,10 +171,36 @@ def _settled_guess(model, p: np.ndarray, rate_map: np.ndarray) -> np.ndarray:
     removes what still rings (a pinion rattling in its backlash, the car body's bounce).
     """
     n = model.n
-    level = np.array(p, dtype=float)
-    level[len(model.parameter_names):] = 0.0
+    level = model.on_level_track(p)
     omega = _omega_max(model, np.zeros(n), level)
-    dt = 0.5 * 2.0 / omega  # half Zhai's bound at the free state (contacts only add a little stiffness)
+    dt = step_scale * 0.5 * 2.0 / omega  # half Zhai's bound at the free state (contacts usually add a little)
+    if step_scale < 1 and SETTLING_TIME / dt > MAX_SETTLING_STEPS:
+        raise NoSteadyState(f"no static equilibrium found for {model.name}: a settling run at dt = {dt:.3g} s "
+                            f"would take more than {MAX_SETTLING_STEPS} steps", model=model.name)
+    for _ in range(SETTLING_ATTEMPTS):
+        states = _settling_run(model, level, dt)
+        q, v = states[:n].mean(axis=1), states[n:].mean(axis=1)
+        if not np.all(np.isfinite(states)) or not _within_limits(model, q, v, level):
+            dt /= SETTLING_STEP_REDUCTION  # diverged, or ran out of the model's range: a shorter step
+            continue
+        # the step must also be stable where the run settled: stiff contacts in series with nothing softer, or
+        # the creep forces' damping of a wheelset on rigid rails (runtime.stability), are not seen at rest
+        settled = _settled_step(model, level, q, v)
+        if dt <= 1.5 * settled:  # within 3/4 of the bound there
+            break
+        dt = settled
+    else:
+        raise NoSteadyState(f"no static equilibrium found for {model.name}: the settling run from rest diverged "
+                            f"or was unstable where it settled ({SETTLING_ATTEMPTS} attempts, last dt = "
+                            f"{dt:.3g} s)", model=model.name)
+    q, v = states[:n].mean(axis=1), states[n:].mean(axis=1)
+    rates = np.linalg.lstsq(rate_map, v, rcond=None)[0] if rate_map.shape[1] else np.zeros(0)
+    return np.concatenate([q, rates])
+
+
+def _settling_run(model, level: np.ndarray, dt: float) -> np.ndarray:
+    """States and rates over the last third of a SETTLING_TIME run from rest at step ``dt``."""
+    n = model.n
     decimations = model.manifest["integrators"]["decimations"]
     samples = model.manifest["integrators"]["samples_per_chunk"]
     decimation = min(decimations, key=lambda d: abs(d * samples * dt - SETTLING_TIME / 12))
@@ -182,13 +212,26 @@ def _settled_guess(model, p: np.ndarray, rate_map: np.ndarray) -> np.ndarray:
         rows = runner.advance()
         if k >= (2 * chunks) // 3:
             kept.append(rows[1:1 + 2 * n].copy())
-    states = np.hstack(kept)
-    if not np.all(np.isfinite(states)):
-        raise NoSteadyState(f"no static equilibrium found for {model.name}: the settling run from rest diverged "
-                            f"(dt = {dt:.3g} s)", model=model.name)
-    q, v = states[:n].mean(axis=1), states[n:].mean(axis=1)
-    rates = np.linalg.lstsq(rate_map, v, rcond=None)[0] if rate_map.shape[1] else np.zeros(0)
-    return np.concatenate([q, rates])
+    return np.hstack(kept)
+
+
+def _within_limits(model, q: np.ndarray, q_dot: np.ndarray, p: np.ndarray) -> bool:
+    """Whether every output with a declared limit holds at (q, q_dot) (a wheelset still on its contact table)."""
+    try:
+        _check_output_limits(model, q, q_dot, 0.0, p, {})
+    except NoSteadyState:
+        return False
+    return True
+
+
+def _settled_step(model, p: np.ndarray, q: np.ndarray, q_dot: np.ndarray) -> float:
+    """Half of Zhai's step bound at (q, q_dot): min(2 / omega_max, 1 / rho(d q_ddot / d q_dot)) / 2
+    (runtime.stability), from difference Jacobians (the AD one is not finite at a power-law contact's onset)."""
+    evaluate = model.frozen_acceleration(0.0, p)
+    d_q = difference_jacobian(lambda x: evaluate(x, q_dot), q)
+    d_q_dot = difference_jacobian(lambda v: evaluate(q, v), q_dot)
+    omega, rate = np.sqrt(spectral_radius(d_q)), spectral_radius(d_q_dot)
+    return 0.5 * min(2.0 / omega, 1.0 / rate if rate > 0 else np.inf)
 
 
 def _omega_max(model, q, p) -> float:
@@ -253,13 +296,23 @@ def _base_solution(model, problem):
         problem.psi = psi.copy()
         return z.copy()
     problem.set_eccentricity(0.0)
-    z = problem.gauged(_settled_guess(model, base, problem.rate_map))
-    problem.find_translation(z)
-    z = np.append(z, 0.0)
-    try:
-        z, _ = problem.newton(z, NEWTON_TOLERANCE, iterations=40)
-    except NoSteadyState:  # contacts at an edge, a pinion inside its backlash: relax, then Newton again
-        z, _ = problem.newton(problem.relax(z), NEWTON_TOLERANCE, iterations=40)
+    first_failure = None
+    for step_scale in SETTLING_STEP_SCALES:
+        try:
+            z = problem.gauged(_settled_guess(model, base, problem.rate_map, step_scale))
+            problem.find_translation(z)
+            z = np.append(z, 0.0)
+            try:
+                z, _ = problem.newton(z, NEWTON_TOLERANCE, iterations=40)
+            except NoSteadyState:  # contacts at an edge, a pinion inside its backlash: relax, then Newton again
+                z, _ = problem.newton(problem.relax(z), NEWTON_TOLERANCE, iterations=40)
+            break
+        except NoSteadyState as failure:
+            # the settling run may have run at a step stable only where the contacts slip (the creep forces
+            # saturated, a period-2 oscillation of a wheelset's spin): settle again with a shorter step
+            first_failure = first_failure or failure
+            if step_scale == SETTLING_STEP_SCALES[-1]:
+                raise first_failure from None
     _BASE_SOLUTIONS[key] = (z.copy(), problem.psi.copy())
     return z
 

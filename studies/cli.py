@@ -16,7 +16,7 @@ import types
 import warnings
 from pathlib import Path
 
-from tmdyn.runtime.errors import OptionError, SimulationDiverged, TmdynError
+from tmdyn.runtime.errors import OptionError, SimulationDiverged, StepSizeWarning, TmdynError
 
 from .destinations import check_output_file, check_output_folder
 
@@ -355,6 +355,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--t-end", type=_seconds, default=1.0, help="simulated time [s] (default: 1.0)")
     s.add_argument("--dt", type=_seconds, default=None,
                    help="time step [s] (default: from the model's fastest mode, checked against stability)")
+    s.add_argument("--allow-unstable-dt", action="store_true",
+                   help="run with a --dt above the linear stability bound (the run may diverge; it is then "
+                        "saved up to there and marked)")
     s.add_argument("--output-interval", type=_seconds, default=None,
                    help="spacing of stored samples [s], a multiple of dt (default: about 1e-4 s)")
     s.add_argument("--method", default="zhai", choices=["zhai", "rk4", "dopri5"],
@@ -460,10 +463,14 @@ def _simulate(args) -> int:
         track = TrackIrregularity.load_csv(track)
     adaptive = {k: v for k, v in (("rtol", args.rtol), ("max_step", args.max_step)) if v is not None}
     try:
-        result = model.simulate(params, t_end=args.t_end, dt=args.dt, method=args.method,
-                                output_interval=args.output_interval, initial_state=args.initial_state,
-                                progress=not args.no_progress, track=track, seed=args.seed,
-                                speed_kmh=args.speed_kmh, **adaptive)
+        with warnings.catch_warnings():
+            if args.allow_unstable_dt:  # asked for: no warning that dt is above the bound
+                warnings.simplefilter("ignore", StepSizeWarning)
+            result = model.simulate(params, t_end=args.t_end, dt=args.dt, method=args.method,
+                                    output_interval=args.output_interval, initial_state=args.initial_state,
+                                    progress=not args.no_progress, track=track, seed=args.seed,
+                                    speed_kmh=args.speed_kmh, allow_unstable_dt=args.allow_unstable_dt,
+                                    **adaptive)
     except SimulationDiverged as diverged:
         return _save_diverged(diverged, args.out)
     path, failure = _save_result(result, args.out)

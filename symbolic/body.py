@@ -1,8 +1,9 @@
-"""Rigid bodies with small displacements in the x-z plane and small rotations.
+"""Rigid bodies with small displacements and small rotations.
 
-A body's generalized coordinates are a subset of ``x, z, roll, pitch, yaw``
+A body's generalized coordinates are a subset of ``x, y, z, roll, pitch, yaw``
 (translations of its centre of mass and rotations about x, y, z). Point
-kinematics follow ``symbolic.conventions``: ``du = theta x r``.
+kinematics follow ``symbolic.conventions``: ``du = theta x r``. The motors and
+the vertical-plane vehicle use x, z and the rotations; the spatial vehicle adds y.
 """
 from __future__ import annotations
 
@@ -12,9 +13,10 @@ import sympy as sp
 
 from .quantities import Coordinate, positive
 
-DOFS = ("x", "z", "roll", "pitch", "yaw")
-_UNITS = {"x": "m", "z": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
-_WORDS = {"x": "longitudinal displacement", "z": "vertical displacement",
+DOFS = ("x", "z", "roll", "pitch", "yaw")  # the motors' bodies
+SPATIAL_DOFS = ("x", "y", "z", "roll", "pitch", "yaw")
+_UNITS = {"x": "m", "y": "m", "z": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
+_WORDS = {"x": "longitudinal displacement", "y": "lateral displacement", "z": "vertical displacement",
           "roll": "rotation about the longitudinal x axis",
           "pitch": "rotation about the lateral y axis",
           "yaw": "rotation about the vertical z axis"}
@@ -35,9 +37,9 @@ class RigidBody:
     inertia: dict
 
     def __post_init__(self):
-        unknown = set(self.dofs) - set(DOFS)
+        unknown = set(self.dofs) - set(SPATIAL_DOFS)
         if unknown:
-            raise ValueError(f"{self.name}: unknown DOFs {sorted(unknown)}; allowed {DOFS}")
+            raise ValueError(f"{self.name}: unknown DOFs {sorted(unknown)}; allowed {SPATIAL_DOFS}")
 
     def coordinates(self, labels: dict | None = None) -> list[Coordinate]:
         labels = labels or {}
@@ -61,6 +63,12 @@ class RigidBody:
         u_x = c("x") + c("pitch") * r_z - c("yaw") * r_y
         u_z = c("z") + c("roll") * r_y - c("pitch") * r_x
         return u_x, u_z
+
+    def lateral_displacement(self, offset, rates: bool = False):
+        """u_y of the point at ``offset``: u_y = y + yaw r_x - roll r_z (the y row of theta x r)."""
+        c = self.q_dot if rates else self.q
+        r_x, _, r_z = offset
+        return c("y") + c("yaw") * r_x - c("roll") * r_z
 
     def mass_diagonal(self) -> list[sp.Expr]:
         return [self.inertia[dof].symbol for dof in self.dofs]

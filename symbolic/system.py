@@ -30,6 +30,8 @@ class Load:
     (a motor frame turned about z against the vehicle frame): the law's force_x is then
     -F_x of the body's frame, and the virtual work is sign (x_sign F_x du_x + F_z du_z).
     ``body`` is anything with ``point_displacement(offset, rates)`` (rigid bodies, the rail).
+    ``force_y``: the law output that acts along y as well (spatial bodies, with
+    ``lateral_displacement(offset)``), or None for loads in the x-z plane.
     """
 
     body: object
@@ -38,6 +40,7 @@ class Load:
     force_x: str = "force_x"
     force_z: str = "force_z"
     x_sign: int = 1
+    force_y: str | None = None
 
 
 @dataclass(frozen=True)
@@ -100,6 +103,43 @@ class Excitation:
                 "size": self.size}
 
 
+@dataclass(frozen=True)
+class LookupTable:
+    """A table of functions of the state (contact geometry over a wheelset's lateral displacement), appended
+    to the parameter vector after the excitation table, read by linear interpolation.
+
+    The table holds ``channels`` values at each of ``samples`` points ``start + k * spacing`` (structural
+    numbers, SI; interleaved point by point); outside the grid the end segments extend linearly.
+    ``readings`` maps reading symbols to ``(channel, argument)``, the argument an expression in the
+    coordinates. The values are runtime data: a new table (another profile pair) needs no regeneration.
+    """
+
+    name: str
+    description: str
+    argument_unit: str
+    channels: tuple[str, ...]
+    channel_units: tuple[str, ...]
+    samples: int
+    start: float
+    spacing: float
+    readings: dict  # sympy Symbol -> (channel index, argument expression)
+
+    @property
+    def size(self) -> int:
+        return len(self.channels) * self.samples
+
+    def reading(self, channel: str, argument, tag: str):
+        """The symbol reading ``channel`` at ``argument`` (registered in ``readings``)."""
+        symbol = sp.Symbol(f"{self.name}__{channel}_{tag}", real=True)
+        self.readings[symbol] = (self.channels.index(channel), argument)
+        return symbol
+
+    def manifest_entry(self) -> dict:
+        return {"name": self.name, "description": self.description, "argument_unit": self.argument_unit,
+                "channels": list(self.channels), "channel_units": list(self.channel_units),
+                "samples": self.samples, "start": self.start, "spacing": self.spacing, "size": self.size}
+
+
 @dataclass
 class MechanicalSystem:
     name: str
@@ -118,6 +158,12 @@ class MechanicalSystem:
     # steady running: groups of coordinates whose rates are a common unknown s_g times a factor
     steady_rates: list = field(default_factory=list)
     linear_elements: list = field(default_factory=list)  # linear_elements.Element: assembled as sparse products
+    lookup_tables: list = field(default_factory=list)  # LookupTable: after the excitation in the parameters
+
+    @property
+    def tables_size(self) -> int:
+        """Entries between the parameters and the time step: the excitation table, then the lookup tables."""
+        return (0 if self.excitation is None else self.excitation.size) + sum(t.size for t in self.lookup_tables)
 
     @property
     def n(self) -> int:
@@ -141,6 +187,11 @@ class MechanicalSystem:
                 moved = (u_x.free_symbols | u_z.free_symbols) & index.keys()
                 for qi in sorted(moved, key=index.get):
                     forces[index[qi]] += load.sign * (load.x_sign * f_x * sp.diff(u_x, qi) + f_z * sp.diff(u_z, qi))
+                if load.force_y is not None:
+                    u_y = sp.sympify(load.body.lateral_displacement(load.offset))
+                    f_y = inter.output_symbol(load.force_y)
+                    for qi in sorted(u_y.free_symbols & index.keys(), key=index.get):
+                        forces[index[qi]] += load.sign * f_y * sp.diff(u_y, qi)
         return [sp.expand(f) for f in forces] if self.expand_forces else forces
 
     def outputs(self) -> list[Output]:
@@ -169,6 +220,8 @@ class MechanicalSystem:
                  | {p.symbol for p in self.parameters})
         if self.excitation is not None:
             known |= set(self.excitation.readings)
+        for table in self.lookup_tables:
+            known |= set(table.readings)
         for inter in self.interactions:  # in order: an interaction may use the outputs of earlier ones
             for name, expr in inter.inputs.items():
                 free = sp.sympify(expr).free_symbols - known
@@ -230,6 +283,10 @@ def _translator(system: MechanicalSystem, bindings: dict, table, kernels: dict, 
     tr.remembered = []
     if system.excitation is not None:
         _bind_excitation(system.excitation, tr, table)
+    offset = 0 if system.excitation is None else system.excitation.size
+    for lookup in system.lookup_tables:
+        _bind_lookup(lookup, tr, table[offset:offset + lookup.size])
+        offset += lookup.size
     for inter in system.interactions:
         kernel = kernels[inter.law.name]
         args = [tr(inter.inputs[port.name]) for port in inter.law.inputs]
@@ -271,6 +328,26 @@ def _bind_excitation(excitation: Excitation, tr: Translator, table) -> None:
             tr.bind(symbol, left + fraction * (right - left))
 
 
+def _bind_lookup(lookup: LookupTable, tr: Translator, values) -> None:
+    """Bind each reading to the linear interpolation of its channel at its argument (one index computation
+    per argument): s = (u - start) / spacing, k = floor(s) kept within the table, T_k + (s - k)(T_(k+1) - T_k).
+
+    The readings of one argument share its bracket; k is piecewise constant, so the derivative of a reading
+    is the segment's slope (the coordinates enter through s only)."""
+    channels = len(lookup.channels)
+    by_argument: dict = {}
+    for symbol, (channel, argument) in lookup.readings.items():
+        by_argument.setdefault(sp.sympify(argument), []).append((channel, symbol))
+    for argument, readings in by_argument.items():
+        s = (tr(argument) - lookup.start) / lookup.spacing
+        k = ca.fmin(ca.fmax(ca.floor(s), 0), lookup.samples - 2)
+        fraction = s - k
+        for channel, symbol in sorted(readings, key=lambda r: (r[0], r[1].name)):
+            left = values[channels * k + channel]
+            right = values[channels * (k + 1) + channel]
+            tr.bind(symbol, left + fraction * (right - left))
+
+
 def memory_layout(system: MechanicalSystem) -> list:
     """(interaction name, memory port, offset) of every solver memory slot, in interaction order."""
     layout, offset = [], 0
@@ -296,13 +373,14 @@ class CasadiSystem:
 def build_functions(system: MechanicalSystem) -> CasadiSystem:
     """CasADi MX functions of the system: acceleration, outputs, energy, Jacobian.
 
-    Their ``parameters`` input is [model parameters (n_p); excitation table (n_table); time step]:
+    Their ``parameters`` input is [model parameters (n_p); excitation table; lookup tables (n_table in
+    all); time step]:
     the last entry is :data:`tmdyn.symbolic.quantities.TIME_STEP`, 0 for the equations themselves, set
     by the compiled integrators to the step they take (symbolic.integrators).
     """
     system.check_parameters()
     n, n_p = system.n, len(system.parameters)
-    n_table = 0 if system.excitation is None else system.excitation.size
+    n_table = system.tables_size
     q = ca.MX.sym("q", n)
     q_dot = ca.MX.sym("q_dot", n)
     t = ca.MX.sym("time")

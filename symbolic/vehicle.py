@@ -44,7 +44,7 @@ SECONDARY_HALF_DISTANCE = positive("secondary_lateral_half_distance", "m",
                                    "Half the lateral distance between the secondary springs", upper=2.0)
 PRIMARY_VERTICAL_STIFFNESS = positive("primary_vertical_stiffness", "N/m", "Primary vertical stiffness per axle box")
 PRIMARY_VERTICAL_DAMPING = nonnegative("primary_vertical_damping", "N*s/m", "Primary vertical damping per axle box")
-PRIMARY_LONGITUDINAL_STIFFNESS = positive("primary_longitudinal_stiffness", "N/m",
+PRIMARY_LONGITUDINAL_STIFFNESS = nonnegative("primary_longitudinal_stiffness", "N/m",
                                           "Primary longitudinal stiffness per axle box")
 PRIMARY_LONGITUDINAL_DAMPING = nonnegative("primary_longitudinal_damping", "N*s/m",
                                            "Primary longitudinal damping per axle box")
@@ -56,6 +56,10 @@ SECONDARY_LONGITUDINAL_STIFFNESS = positive("secondary_longitudinal_stiffness", 
                                             "Longitudinal stiffness of the traction link per side of a bogie")
 SECONDARY_LONGITUDINAL_DAMPING = nonnegative("secondary_longitudinal_damping", "N*s/m",
                                              "Longitudinal damping of the traction link per side of a bogie")
+WHEELSET_ROLL_INERTIA = positive("wheelset_roll_inertia", "kg*m^2", "Moment of inertia of a wheelset about x")
+WHEELSET_YAW_INERTIA = positive("wheelset_yaw_inertia", "kg*m^2", "Moment of inertia of a wheelset about z")
+PRIMARY_LATERAL_STIFFNESS = nonnegative("primary_lateral_stiffness", "N/m", "Primary lateral stiffness per axle box")
+PRIMARY_LATERAL_DAMPING = nonnegative("primary_lateral_damping", "N*s/m", "Primary lateral damping per axle box")
 RUNNING_SPEED = bounded("running_speed", "m/s", "Running speed V of the locomotive", 0.0, 120.0, lower_open=True)
 
 PARAMETERS = (CARBODY_MASS, CARBODY_PITCH_INERTIA, BOGIE_MASS, BOGIE_PITCH_INERTIA, WHEELSET_MASS,
@@ -64,6 +68,10 @@ PARAMETERS = (CARBODY_MASS, CARBODY_PITCH_INERTIA, BOGIE_MASS, BOGIE_PITCH_INERT
               PRIMARY_VERTICAL_STIFFNESS, PRIMARY_VERTICAL_DAMPING, PRIMARY_LONGITUDINAL_STIFFNESS,
               PRIMARY_LONGITUDINAL_DAMPING, SECONDARY_VERTICAL_STIFFNESS, SECONDARY_VERTICAL_DAMPING,
               SECONDARY_LONGITUDINAL_STIFFNESS, SECONDARY_LONGITUDINAL_DAMPING, RUNNING_SPEED)
+
+# the spatial vehicle's own (the wheelset rig so far; the spatial locomotive next)
+SPATIAL_PARAMETERS = (WHEELSET_ROLL_INERTIA, WHEELSET_YAW_INERTIA, PRIMARY_LATERAL_STIFFNESS,
+                      PRIMARY_LATERAL_DAMPING)
 
 SIDES = {"left": 1, "right": -1}
 PLANAR_DOFS = ("x", "z", "pitch")

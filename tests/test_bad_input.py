@@ -22,7 +22,9 @@ ROOT = Path(__file__).resolve().parents[1]
 RIG = "motor_rig_rigid"
 SHORT = ["--t-end", "0.002", "--no-progress"]  # a run of a few ms on the rigid rig
 #: a rotor of 0.1 kg on the rig's bearings: its rates run away within about 3 ms (at the default dt)
-DIVERGING = ["--set", "rotor_mass=0.1", "--t-end", "0.005", "--no-progress"]
+# a 0.1 kg rotor on the mesh damping: stable only below dt ~ 5e-7 s (the step bound's damping criterion), run at
+# 2e-5 s on purpose
+DIVERGING = ["--set", "rotor_mass=0.1", "--t-end", "0.005", "--dt", "2e-5", "--allow-unstable-dt", "--no-progress"]
 BLOCK_SYMPY = textwrap.dedent("""
     import sys
     class _Block:

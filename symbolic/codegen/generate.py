@@ -245,9 +245,11 @@ def build_variant(variant: str) -> tuple[dict, list[ca.Function], dict[str, str]
         "parameters": [p.manifest_entry() for p in system.parameters],
         "relations": [r.manifest_entry() for r in system.relations],
         "excitation": None if system.excitation is None else system.excitation.manifest_entry(),
+        **({"lookup_tables": [t.manifest_entry() for t in system.lookup_tables]} if system.lookup_tables else {}),
         "parameter_vector": {
-            "layout": ["parameters", "excitation_table", "time_step"],
-            "size": len(system.parameters) + (0 if system.excitation is None else system.excitation.size) + 1,
+            "layout": ["parameters", "excitation_table", *(["lookup_tables"] if system.lookup_tables else []),
+                       "time_step"],
+            "size": len(system.parameters) + system.tables_size + 1,
             "time_step": {"unit": "s", "description": "Step of the fixed-step integrator the equations are evaluated "
                           "for: coefficients that jump in time (the mesh stiffness) are averaged over the step's "
                           "weight (Zhai: the hat over t +- dt, at t = 0 the ramp over [0, dt]); 0: the equations "
@@ -330,7 +332,9 @@ def _c_header(manifest: dict, library: str = "main") -> str:
     lines += [f" *   {i:3d} {s['name']} [{s['unit']}]" for i, s in enumerate(manifest["states"])]
     lines += [" * parameters (in order):"]
     lines += [f" *   {i:3d} {p['name']} [{p['unit']}]" for i, p in enumerate(manifest["parameters"])]
-    lines += [" *   then the excitation table (if any) and the time step [s] (manifest parameter_vector)"]
+    lines += [" *   then the excitation table (if any)"
+              + (", the lookup tables" if manifest.get("lookup_tables") else "")
+              + " and the time step [s] (manifest parameter_vector)"]
     lines += [" * outputs y (offset, size):"]
     lines += [f" *   {o['offset']:3d} {o['size']:3d} {o['name']} [{o['unit']}]" for o in manifest["outputs"]]
     lines += [" * functions:"]

@@ -40,6 +40,14 @@ VARIANTS: dict[str, dict] = {
         "codegen": {"expand_system": False, "lane_tangents": True},
         "aliases": {"bearing_forces": "bearing_forces_flexible"},
     },
+    "wheelset_rig": {
+        "builder": "tmdyn.symbolic.wheelset_rig:wheelset_rig",
+        "description": "A wheelset on rigid straight track, sprung to a frame running at V: the spatial wheel-rail "
+                       "contact from profile tables (its test bed)",
+        "structure": {},
+        # the table is read by parametric indexing into the parameter vector, which has no SX form
+        "codegen": {"expand_system": False, "lane_tangents": True},
+    },
 }
 
 
