@@ -38,9 +38,15 @@ What is modelled (all of the generated ``locomotive_rigid`` acceleration):
 * the ring track: 2 rails by 73 periodic modes each, pads, sleepers (z, roll), ballast blocks, subgrade,
   ballast shear; the moving lateral track: under each of the 8 wheels a rail head u_s (lateral, + left) of mass
   m_y on a spring-damper (k_y, c_y) to the ground;
-* the spatial wheel-rail contact at the 8 wheels: the contact table read by linear interpolation at the
-  wheelset's lateral displacement minus its rail's lateral irregularity and its rail head's deflection,
-  y_w - y_irr,s - u_s; Hertz along the normal with the table's contact angle and Hertz constant; Kalker's
+* the spatial wheel-rail contact at the 8 wheels, each with a tread and a flange contact: the contact table
+  read by linear interpolation at the wheelset's lateral displacement minus its rail's lateral irregularity and
+  its rail head's deflection, y_s = y_w - y_irr,s - u_s, plus R_w theta, theta = (z_L - z_R) / (2 b) the roll of
+  the plane through the rails' irregular tops (z_s their vertical irregularity); per zone the vertical
+  interference w_s - (h - z_0) - (l - s r tan(gamma)) (phi - theta - phi_0) - g with w_s the rail's deflection,
+  h = z - (z_L + z_R) / 2 - theta y_s the wheelset's height over that plane (g the zone's gap over the treads'
+  in the table's base configuration); the forces turned by theta into the track frame; Hertz along the normal
+  with the zone's
+  contact angle and Hertz constant; Kalker's
   linear creep (c11, c22, c23 from the table) with the Shen-Hedrick-Elkins saturation; the rail's rise = its
   deflection + its vertical irregularity; the slip velocity over the rail's material velocity
   (0, u_s_dot, w_s_dot); the force on the wheel's material point at the contact, its vertical part -F_z on
@@ -72,8 +78,9 @@ TINY_LOAD = 1e-6  # N, keeps the creep saturation finite without contact
 TINY_FORCE = 1e-3  # N, |T'| = sqrt(T_x'^2 + T_y'^2 + TINY_FORCE^2): smooth at zero creepage
 SPATIAL = ("x", "y", "z", "roll", "pitch", "yaw")
 IRREGULARITY_CHANNELS = ("vertical_left", "vertical_right", "lateral_left", "lateral_right")
-SIDE_CHANNELS = ("rolling_radius_increase", "contact_angle", "contact_lateral", "hertz_constant",
+SIDE_CHANNELS = ("contact_gap", "rolling_radius_increase", "contact_angle", "contact_lateral", "hertz_constant",
                  "longitudinal_creep_factor", "lateral_creep_factor", "spin_creep_factor")
+ZONE_PREFIXES = ("", "flange_")  # the tread's channels, the flange's
 WHEELSET_CHANNELS = ("wheelset_roll", "wheelset_height")
 
 
@@ -276,9 +283,10 @@ class LocomotiveRigid:
         self.contact_samples = int(entry["samples"])
         self.contact_start, self.contact_spacing = float(entry["start"]), float(entry["spacing"])
         self.contact = np.asarray(values, dtype=float).reshape(self.contact_samples, len(channels))
-        # columns (side, channel): the side's own channels, then the wheelset's
-        self.contact_columns = np.array([[channels.index(f"{c}_{s}") for c in SIDE_CHANNELS]
-                                         + [channels.index(c) for c in WHEELSET_CHANNELS] for s in RAILS])
+        # columns (side, zone, channel): the zone's own channels, then the wheelset's
+        self.contact_columns = np.array([[[channels.index(f"{z}{c}_{s}") for c in SIDE_CHANNELS]
+                                          + [channels.index(c) for c in WHEELSET_CHANNELS] for z in ZONE_PREFIXES]
+                                         for s in RAILS])
 
     # ------------------------------------------------------------------ suspension elements
     def _body_columns(self, body: str) -> np.ndarray:
@@ -471,17 +479,17 @@ class LocomotiveRigid:
         return (left + f[:, None] * (right - left)).T
 
     def contact_geometry(self, u):
-        """The contact table at lateral displacements u of shape (J, 2) (wheelset, side): (J, 2, 9) values,
-        the side's channels (SIDE_CHANNELS) then the wheelset's (WHEELSET_CHANNELS); linear interpolation,
-        the end segments extended."""
+        """The contact table at lateral displacements u of shape (J, 2) (wheelset, side): (J, 2, 2, 10) values
+        per zone (tread, flange), the zone's channels (SIDE_CHANNELS) then the wheelset's (WHEELSET_CHANNELS);
+        linear interpolation, the end segments extended."""
         s = (u - self.contact_start) / self.contact_spacing
         k = np.clip(np.floor(s), 0, self.contact_samples - 2)
         f = s - k
         k = k.astype(int)
-        cols = self.contact_columns[None, :, :]                          # (1, 2, 9)
-        left = self.contact[k[..., None], cols]
-        right = self.contact[k[..., None] + 1, cols]
-        return left + f[..., None] * (right - left)
+        cols = self.contact_columns[None, :, :, :]                       # (1, 2, 2, 10)
+        left = self.contact[k[..., None, None], cols]
+        right = self.contact[k[..., None, None] + 1, cols]
+        return left + f[..., None, None] * (right - left)
 
     # ------------------------------------------------------------------ the equations
     def _wheel_rail(self, q, v, t, Q):
@@ -501,25 +509,32 @@ class LocomotiveRigid:
         irr = self.irregularity(x_j)                                        # (4 channels, 4 wheelsets)
         vertical, lateral = irr[0:2].T, irr[2:4].T                          # (4, 2)
         U, Ud = q[self.i_head], v[self.i_head]                              # rail heads (4, 2), + left
-        u = W[:, 1:2] - lateral - U                                         # the table's argument per wheel
-        geo = self.contact_geometry(u)                                      # (4, 2, 9)
-        d_r, gamma, y_c, hertz, c11, c22, c23, roll0, z0 = np.moveaxis(geo, -1, 0)
+        rise = vertical                                                     # the irregular rail tops (4, 2)
+        theta = (rise[:, 0:1] - rise[:, 1:2]) / (2 * p["rail_lateral_half_distance"])  # the track plane's roll
+        relative = W[:, 1:2] - lateral - U                                  # y over each rail head
+        u = relative + r_nom * theta                                        # the table's argument per wheel
+        geo = self.contact_geometry(u)                                      # (4, 2 sides, 2 zones, 10)
+        gap, d_r, gamma, y_c, hertz, c11, c22, c23, roll0, z0 = np.moveaxis(geo, -1, 0)
+        # the wheelset's height and roll over the track plane, per wheel
+        height = (W[:, 2:3] - 0.5 * (rise[:, 0:1] + rise[:, 1:2]) - theta * relative)[..., None]
+        roll_r = (W[:, 3:4] - theta)[..., None]
+        theta, u = theta[..., None], u[..., None]                          # (4, 1|2, 1): over the zones
         radius = r_nom + d_r
         lever = y_c - u
-        x, y, z, roll, pitch, yaw = (W[:, k:k + 1] for k in range(6))
-        x_d, y_d, z_d, roll_d, pitch_d, yaw_d = (Wd[:, k:k + 1] for k in range(6))
-        wheel_rise = (z - z0) + lever * (roll - roll0)
-        rail_rise = w_rail + vertical
+        x, y, z, roll, pitch, yaw = (W[:, k:k + 1, None] for k in range(6))
+        x_d, y_d, z_d, roll_d, pitch_d, yaw_d = (Wd[:, k:k + 1, None] for k in range(6))
+        s = SIDE[None, :, None]
         sg, cg = np.sin(gamma), np.cos(gamma)
-        approach = (rail_rise - wheel_rise) * cg
+        # a roll lifts the point by its lever and moves it by r across the rail's slope tan(gamma)
+        wheel_rise = (height - z0) + (lever - s * radius * sg / cg) * (roll_r - roll0) + gap
+        approach = (w_rail[..., None] - wheel_rise) * cg                     # the rail's deflection raises its top
         load_23 = np.maximum(approach, 0.0) / hertz                         # N^(2/3)
         normal = load_23 ** 1.5
         spin = V / r_nom + pitch_d
         # slip of the wheel's material point at (0, lever, -radius) over the rail, track frame
         v_x = V * (1 - radius / r_nom) + (x_d - pitch_d * radius - yaw_d * lever)
-        v_y = (y_d + roll_d * radius) - V * radius / r_nom * yaw - Ud
-        v_z = (z_d + roll_d * lever) - w_rail_dot
-        s = SIDE[None, :]
+        v_y = (y_d + roll_d * radius) - V * radius / r_nom * yaw - Ud[..., None]
+        v_z = (z_d + roll_d * lever) - w_rail_dot[..., None]
         xi_x = v_x / V
         xi_y = (v_y * cg + s * v_z * sg) / V
         xi_spin = (yaw_d * cg - s * spin * sg) / V
@@ -529,12 +544,14 @@ class LocomotiveRigid:
         ratio = she_ratio(np.sqrt(f_x ** 2 + f_y ** 2 + TINY_FORCE ** 2) / (mu * normal + TINY_LOAD))
         t_x, t_y = f_x * ratio, f_y * ratio
         F_x = t_x
-        F_y = -s * normal * sg + t_y * cg
+        F_y = -s * normal * sg + t_y * cg                                     # in the track plane
         F_z = normal * cg + s * t_y * sg
+        F_y, F_z = F_y - theta * F_z, F_z + theta * F_y                       # turned into the track frame
         # on the wheelset: J(r)' F at r = (0, lever, -radius), the lever held (material point)
         r_y, r_z = lever, -radius
-        QW = np.stack([F_x, F_y, F_z, F_z * r_y - F_y * r_z, F_x * r_z, -F_x * r_y], axis=-1).sum(1)
+        QW = np.stack([F_x, F_y, F_z, F_z * r_y - F_y * r_z, F_x * r_z, -F_x * r_y], axis=-1).sum((1, 2))
         Q[self.i_whl] += QW
+        F_y, F_z = F_y.sum(-1), F_z.sum(-1)                                   # each wheel's two zones
         Q[self.i_rail] -= F_z.T @ psi_w                                      # (2 rails, modes)
         Q[self.i_head] -= F_y                                                # the rail head under each wheel
 

@@ -11,6 +11,12 @@ Method: 2-D, rigid, minimum vertical distance, yaw left out (this increment): fo
 of ``min gap left = min gap right`` (a 1-D Brent search; the height follows), the contact point on each side is
 the minimum of the vertical gap between the rolled wheel profile and the inclined rail profile, refined by a
 parabola through the three nearest points.
+
+Two-point contact: each wheel profile is split into a tread zone and a flange zone where its slope first
+reaches FLANGE_ANGLE on the flange side, and the minimum gap is also found in each zone on its own, in the
+rigid configuration of the wheelset; the zone's gap over the touching point (0 in the zone that touches) is
+what an elastic model compares its approach with, so tread and flange can carry load together
+(docs/model/contact-geometry.md#two-point-contact).
 """
 from __future__ import annotations
 
@@ -40,7 +46,10 @@ ROLL_SCAN = 121  # roll values scanned for the roots of the two-point balance
 SCAN_STRIDE = 4  # ... at every 4th wheel point (0.2 mm apart); each root is then refined at all points
 REFERENCE_WHEEL_LOAD = 122.6e3  # N: the static wheel load of a 25 t axle, 25e3 kg * 9.81 m/s^2 / 2
 FLANGE_ANGLE = math.radians(45.0)  # a contact angle above this counts as flange contact (the S1002/60E1
-# table jumps from about 29 to 59 deg: the lowest flange configuration already lies past the 70 deg flank)
+# table jumps from about 21 to 56 deg: the lowest flange configuration already lies past the 70 deg flank);
+# the wheel's flange zone begins where its profile slope first reaches it
+ZONES = ("tread", "flange")
+ZONE_GAP_OFF_RAIL = 20e-3  # m: the gap given to a zone none of whose points is over the rail
 
 
 @dataclass(frozen=True)
@@ -115,6 +124,7 @@ class _Side:
         reach = 0.06 + track.rolling_radius * ROLL_BRACKET  # |y| + the lateral swing of a rolled wheel's bottom
         near = np.nonzero((self.wy > self.rail_y[0] - reach) & (self.wy < self.rail_y[-1] + reach))[0]
         self.near = near[::SCAN_STRIDE]  # the roll scan looks at every SCAN_STRIDE-th point only
+        self.zone_masks = _zone_masks(self.wheel, wheel.name)
 
     def gaps(self, y: float, roll: float):
         """Vertical gaps wheel - rail at the wheel points (inf off the rail) and their track-frame lateral
@@ -125,17 +135,21 @@ class _Side:
         rail = np.interp(yt, self.rail_y, self.rail_z, left=-np.inf, right=-np.inf)
         return zt - rail, yt
 
-    def min_gaps(self, y: float, rolls: np.ndarray) -> np.ndarray:
-        """The smallest gap (unrefined) for each of ``rolls``, at the wheel points that can be over the rail."""
+    def min_gaps(self, y: float, rolls: np.ndarray, zone: str | None = None) -> np.ndarray:
+        """The smallest gap (unrefined) for each of ``rolls``, at the wheel points that can be over the rail (of
+        ``zone`` only, if given)."""
         c, s = np.cos(rolls)[:, None], np.sin(rolls)[:, None]
-        wy, wz = self.wy[self.near], self.wz[self.near]
+        near = self.near if zone is None else self.near[self.zone_masks[zone][self.near]]
+        wy, wz = self.wy[near], self.wz[near]
         yt = y + wy * c - wz * s
         zt = wy * s + wz * c
         rail = np.interp(yt, self.rail_y, self.rail_z, left=-np.inf, right=-np.inf)
         return np.min(zt - rail, axis=1)
 
-    def min_gap(self, y: float, roll: float) -> float:
+    def min_gap(self, y: float, roll: float, zone: str | None = None) -> float:
         g, _ = self.gaps(y, roll)
+        if zone is not None:
+            g = np.where(self.zone_masks[zone], g, np.inf)
         i = int(np.argmin(g))
         return _refine(g, i)[1]
 
@@ -151,6 +165,28 @@ class _Side:
             if candidate["gap"] - primary["gap"] <= tolerance:
                 second = candidate
         return {"primary": primary, "second": second}
+
+    def zone_points(self, y: float, roll: float) -> dict:
+        """{zone: the contact quantities at the zone's own minimum gap (None where no point of the zone is over
+        the rail)}, each with ``at_zone_edge`` (the minimum on the split: the zone's gap still falls into the
+        other zone)."""
+        g, yt = self.gaps(y, roll)
+        zones = {}
+        for zone, mask in self.zone_masks.items():
+            gz = np.where(mask, g, np.inf)  # the zone alone: its minimum is refined within it
+            k = int(np.argmin(gz))
+            zones[zone] = None
+            if np.isfinite(gz[k]):
+                zones[zone] = self._point(gz, yt, k, roll)
+                zones[zone]["at_zone_edge"] = k in self.zone_edges
+        return zones
+
+    @property
+    def zone_edges(self) -> tuple[int, ...]:
+        """The wheel points on either side of the split between the flange and the tread zone (none if the
+        profile has no flange)."""
+        flange = np.nonzero(self.zone_masks["flange"])[0]
+        return (int(flange.max()), int(flange.max()) + 1) if flange.size else ()
 
     def _point(self, g, yt, i, roll) -> dict:
         t, gap = _refine(g, i)
@@ -186,7 +222,16 @@ class _Side:
         return best
 
 
-def _roll(side: _Side, y: float, wheel: Profile, rail: Profile) -> tuple[float, int]:
+def _zone_masks(wheel: "_Curve", name: str) -> dict:
+    """{zone: mask over the wheel points}: the flange zone from the flange back to the point nearest the taping
+    line (s < 0) where the profile's slope angle atan(-dF/ds) reaches FLANGE_ANGLE, the tread zone beyond (all of
+    the profile if its slope nowhere does)."""
+    steep = np.nonzero((wheel.x < 0) & (np.arctan(-wheel.slope) >= FLANGE_ANGLE))[0]
+    flange = np.arange(wheel.x.size) <= (steep.max() if steep.size else -1)  # no flange (a cone): empty
+    return {"tread": ~flange, "flange": flange}
+
+
+def _roll(side: _Side, y: float, wheel: Profile, rail: Profile, zone: str | None = None) -> tuple[float, int]:
     """The roll at which both wheels touch, for the wheelset at ``y``.
 
     The balance f(roll) = min gap left - min gap right can have several roots once a flange comes near (a
@@ -194,11 +239,12 @@ def _roll(side: _Side, y: float, wheel: Profile, rail: Profile) -> tuple[float, 
     where f rises through 0 are stable (the height of the wheelset, the larger of the two sides' lift, has a
     minimum there); of those, the one with the lowest wheelset centre (least potential energy) is taken.
     Returns it and the number of stable roots found (2: a second, flange-contact configuration exists too).
+    ``zone``: both wheels on that zone of their profile only (the base of the two-point contact).
     """
     if y == 0:
         return 0.0, 1
     scan = np.linspace(-ROLL_BRACKET, ROLL_BRACKET, ROLL_SCAN)
-    left, right = side.min_gaps(y, scan), side.min_gaps(-y, -scan)
+    left, right = side.min_gaps(y, scan, zone), side.min_gaps(-y, -scan, zone)
     f = left - right
     rising = np.nonzero((f[:-1] < 0) & (f[1:] >= 0) & np.isfinite(f[:-1]) & np.isfinite(f[1:]))[0]
     if rising.size == 0:
@@ -207,12 +253,12 @@ def _roll(side: _Side, y: float, wheel: Profile, rail: Profile) -> tuple[float, 
                              f"{ROLL_BRACKET:g} rad; check the gauge, flange-back distance and profiles")
 
     def balance(roll):
-        return side.min_gap(y, roll) - side.min_gap(-y, -roll)
+        return side.min_gap(y, roll, zone) - side.min_gap(-y, -roll, zone)
 
     best, best_height = 0.0, math.inf
     for i in rising:
         roll = brentq(balance, scan[i], scan[i + 1], xtol=1e-13, rtol=1e-12)
-        height = -side.min_gap(y, roll)
+        height = -side.min_gap(y, roll, zone)
         if height < best_height - 1e-12:
             best, best_height = roll, height
     return best, int(rising.size)
@@ -247,6 +293,26 @@ SIDE_VARIABLES = {
     "second_contact_angle": ("rad", "contact angle at the second contact point"),
     "second_rolling_radius": ("m", "rolling radius at the second contact point"),
 }
+
+#: per-side, per-zone variables (dims lateral_displacement, side, zone): each zone's own minimum of the gap in
+#: the rigid configuration (docs/model/contact-geometry.md#two-point-contact)
+ZONE_VARIABLES = {
+    "zone_gap": ("m", "the zone's minimum vertical gap over the treads' in the base configuration (0: the tread; "
+                      "negative: the flange overlaps the rail), ZONE_GAP_OFF_RAIL where no point is over the rail"),
+    "zone_rolling_radius": ("m", "rolling radius at the zone's point"),
+    "zone_contact_angle": ("rad", "contact angle at the zone's point"),
+    "zone_wheel_contact_lateral": ("m", "the zone's point on the wheel, s"),
+    "zone_rail_contact_lateral": ("m", "the zone's point on the rail, u"),
+    "zone_track_contact_lateral": ("m", "the zone's point in the track frame, + to the left"),
+    "zone_wheel_lateral_curvature": ("1/m", "wheel profile curvature at the zone's point, + convex"),
+    "zone_rail_lateral_curvature": ("1/m", "rail profile curvature at the zone's point, + convex"),
+    "zone_at_edge": ("1", "1 where the zone's minimum lies on the split between the zones (its true minimum is "
+                          "in the other zone)"),
+}
+ZONE_KEYS = {"zone_rolling_radius": "rolling_radius", "zone_contact_angle": "contact_angle",
+             "zone_wheel_contact_lateral": "wheel_lateral", "zone_rail_contact_lateral": "rail_lateral",
+             "zone_track_contact_lateral": "track_lateral", "zone_wheel_lateral_curvature": "wheel_curvature",
+             "zone_rail_lateral_curvature": "rail_curvature"}
 
 #: per-side Hertz variables at the (primary) contact point (docs/model/contact-geometry.md#hertz)
 HERTZ_VARIABLES = {
@@ -294,6 +360,7 @@ def contact_table(wheel: Profile, rail: Profile, track: Track | None = None, *, 
     second_keys = {"second_contact_gap": "gap", "second_wheel_contact_lateral": "wheel_lateral",
                    "second_rail_contact_lateral": "rail_lateral", "second_contact_angle": "contact_angle",
                    "second_rolling_radius": "rolling_radius"}
+    per_zone = _zones(side, ys, wheel, rail)
     for k, y in enumerate(ys):
         roll, configurations[k] = _roll(side, y, wheel, rail)
         rolls[k] = roll
@@ -313,11 +380,58 @@ def contact_table(wheel: Profile, rail: Profile, track: Track | None = None, *, 
     for name, values in hertz.items():
         unit, text = HERTZ_VARIABLES[name]
         ds[name] = (("lateral_displacement", "side"), values, {"units": unit, "long_name": text})
+    zone_dims = ("lateral_displacement", "side", "zone")
+    for name, values in per_zone.items():
+        if name in ZONE_VARIABLES:
+            unit, text = ZONE_VARIABLES[name]
+            ds[name] = (zone_dims, values, {"units": unit, "long_name": text})
+    ds["zone_base_roll"] = ("lateral_displacement", per_zone["zone_base_roll"],
+                            {"units": "rad", "long_name": "wheelset roll with both wheels on their treads (the "
+                                                          "flange zones ignored), + left wheel up"})
+    ds["zone_base_height"] = ("lateral_displacement", per_zone["zone_base_height"] - heights[np.argmin(np.abs(ys))],
+                              {"units": "m", "long_name": "wheelset centre height on the treads over the "
+                                                          "centred one"})
+    zone_hertz = _hertz({key: per_zone[f"zone_{key}"] for key in ("contact_angle", "rolling_radius",
+                                                                   "wheel_lateral_curvature",
+                                                                   "rail_lateral_curvature")},
+                        youngs_modulus, poisson_ratio, reference_load)
+    for name, values in zone_hertz.items():
+        unit, text = HERTZ_VARIABLES[name]
+        ds[f"zone_{name}"] = (zone_dims, values, {"units": unit, "long_name": f"{text}, at the zone's point"})
+    ds = ds.assign_coords(zone=("zone", list(ZONES)))
+    edges = side.zone_edges
+    ds.attrs.update({"zone_split_wheel_lateral_m": float(side.wheel.x[edges[0]]) if edges else math.nan,
+                     "zone_gap_off_rail_m": ZONE_GAP_OFF_RAIL})
     ds.attrs.update({"youngs_modulus_Pa": youngs_modulus, "poisson_ratio": poisson_ratio,
                      "reference_load_N": reference_load,
                      "hertz": "Hertz's ellipse at the primary contact, the reference load as the normal force; "
                               "NaN where a relative curvature is <= 0 (conformal, not Hertzian)"})
     return ContactTable(ds)
+
+
+def _zones(side: _Side, ys: np.ndarray, wheel: Profile, rail: Profile) -> dict:
+    """ZONE_VARIABLES over ys: the base configuration (both wheels on their treads), each zone's point in it
+    and its gap over the treads' (0 for the tread, negative where the flange overlaps the rail)."""
+    out = {name: np.full((ys.size, 2, len(ZONES)), np.nan) for name in ZONE_VARIABLES}
+    out["zone_base_roll"], out["zone_base_height"] = np.empty(ys.size), np.empty(ys.size)
+    for k, y in enumerate(ys):
+        roll, _ = _roll(side, y, wheel, rail, zone="tread")
+        out["zone_base_roll"][k] = roll
+        for column, (sy, sroll, sign) in enumerate(((y, roll, 1.0), (-y, -roll, -1.0))):
+            points = side.zone_points(sy, sroll)
+            reference = points["tread"]["gap"]
+            out["zone_base_height"][k] = -reference
+            for z, zone in enumerate(ZONES):
+                point = points[zone]
+                if point is None:  # no point of the zone over the rail: far from touching
+                    out["zone_gap"][k, column, z] = ZONE_GAP_OFF_RAIL
+                    continue
+                out["zone_gap"][k, column, z] = min(point["gap"] - reference, ZONE_GAP_OFF_RAIL)
+                out["zone_at_edge"][k, column, z] = float(point["at_zone_edge"])
+                for name, key in ZONE_KEYS.items():
+                    value = point[key]
+                    out[name][k, column, z] = sign * value if name == "zone_track_contact_lateral" else value
+    return out
 
 
 def _hertz(per_side, youngs_modulus, poisson_ratio, load) -> dict:

@@ -760,7 +760,7 @@ def _stability_inputs(args):
     return params, speeds, tolerance, figure
 
 
-def _conical_lookup(model, conicity: float, spin_creep: bool):
+def _conical_lookup(model, conicity: float, spin_creep: bool, wheel_radius: float):
     """Coned wheels on knife-edge rails at the centred profiles' contact points, with their Hertz constant and
     creep factors (runtime.contact_lookup.conical)."""
     from tmdyn.runtime import contact_lookup
@@ -771,7 +771,8 @@ def _conical_lookup(model, conicity: float, spin_creep: bool):
     if not spin_creep:
         factors = factors[:2] + (0.0,)
     return contact_lookup.conical(entry, conicity, float(centre[channel("contact_lateral_left")]),
-                                  float(centre[channel("hertz_constant_left")]), factors)
+                                  float(centre[channel("hertz_constant_left")]), factors,
+                                  rolling_radius=wheel_radius)
 
 
 def _stability(args) -> int:
@@ -782,7 +783,7 @@ def _stability(args) -> int:
     params, speeds, tolerance, figure = _stability_inputs(args)
     model = Model.load(args.model)
     if args.conicity is not None:
-        model.use_lookup(_conical_lookup(model, args.conicity, not args.no_spin_creep))
+        model.use_lookup(_conical_lookup(model, args.conicity, not args.no_spin_creep, params["wheel_radius"]))
     result = StabilityResult.compute(model, params, speeds, modes_kept=args.modes, critical_tolerance=tolerance)
     path, failure = _save_result(result, args.out)
     if failure:

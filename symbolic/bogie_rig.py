@@ -24,17 +24,12 @@ BOGIE = 1
 WHEELSETS = (1, 2)
 
 
-def wheelset_contacts(axle, j: int, law, table) -> tuple[list, dict]:
-    """Both wheels of wheelset j on rigid rails: (interactions, table readings by side)."""
-    interactions, readings = [], {}
-    for side in wheel_rail_spatial.SIDES:
-        inter, read = wheel_rail_spatial.wheel_contact(
-            f"wheel_rail_{side}_{j}", law, axle, side, table, lateral_displacement=axle.q("y"),
-            roll=axle.q("roll"), nominal_radius=vehicle.WHEEL_RADIUS.symbol,
-            running_speed=vehicle.RUNNING_SPEED.symbol)
-        interactions.append(inter)
-        readings[side] = read
-    return interactions, readings
+def wheelset_contacts(axle, j: int, law, table) -> dict:
+    """Both wheels of wheelset j on rigid rails: side -> WheelContact."""
+    return {side: wheel_rail_spatial.wheel_contact(
+        f"wheel_rail_{side}_{j}", law, axle, side, table, lateral_displacement=axle.q("y"), roll=axle.q("roll"),
+        nominal_radius=vehicle.WHEEL_RADIUS.symbol, running_speed=vehicle.RUNNING_SPEED.symbol)
+        for side in wheel_rail_spatial.SIDES}
 
 
 def bogie_rig() -> MechanicalSystem:
@@ -57,9 +52,8 @@ def bogie_rig() -> MechanicalSystem:
     interactions = [spatial_vehicle.lateral_bump_stop(spatial_vehicle.bump_stop_law(), frame, body, BOGIE)]
     contacts = {}
     for j, axle in axles.items():
-        inters, readings = wheelset_contacts(axle, j, law, table)
-        interactions += inters
-        contacts[j] = (inters, readings)
+        contacts[j] = wheelset_contacts(axle, j, law, table)
+        interactions += [inter for contact in contacts[j].values() for inter in contact.interactions.values()]
     outputs = per_wheel_outputs(contacts) + [
         wheel_rail_spatial.table_range_output(f"wheelset_{j}_lateral_displacement", axle.q("y"),
                                               f"Lateral displacement of wheelset {j} relative to the track")

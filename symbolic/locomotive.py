@@ -43,7 +43,7 @@ from .linear_elements import LinearElements
 from .quantities import TIME, Relation, bounded, nonnegative, positive
 from .system import Excitation, Interaction, Load, MechanicalSystem, Output
 from .traction_motor import SHAFT_ITERATIONS, MotorPlacement, bearing_law, gear_base_radius, motor_laws, traction_motor
-from .wheel_outputs import per_wheel_outputs
+from .wheel_outputs import per_wheel_outputs, zone_sum
 
 MOTORS = vehicle.WHEELSETS
 TRACK_START = bounded("track_start_distance", "m",
@@ -162,40 +162,46 @@ def wheel_position(j: int):
 def _wheel_rail(j: int, rails: dict, laws: dict, table, lateral_rails: dict):
     """The spatial contact at both wheels of wheelset j on its rails; the irregularity readings they use.
 
-    Each wheel reads the contact table at the wheelset's lateral displacement relative to its own rail head
-    (y_w - y_irr,s - u_s: alignment, gauge and the rail's lateral deflection under the wheel), and its rail
-    top rises by the rail's deflection plus its vertical irregularity (profile and cross-level), which rolls
-    the wheelset. The contact force loads the rail's vertical modes and its lateral head under the wheel."""
+    The rails' vertical irregularity under the wheelset (profile and cross-level, z_L and z_R) rolls the track
+    plane by theta = (z_L - z_R) / (2 b) about its centre line at height z_m = (z_L + z_R) / 2. Each wheel reads
+    the contact table in that plane, at the wheelset's lateral displacement relative to its own rail head
+    y_s = y_w - y_irr,s - u_s (alignment, gauge and the rail's lateral deflection under the wheel) plus R_w theta
+    (the wheelset's centre, R_w above the rolled plane), with its roll phi - theta and its height
+    z - z_m - theta y_s over the plane; the rail's deflection w_s raises the rail top in it
+    (docs/model/wheel-rail.md#track-plane). The contact force, turned by theta into the track frame, loads the
+    rail's vertical modes and its lateral head under the wheel."""
     axle = spatial_vehicle.wheelset(j)
     x = wheel_position(j)
     shapes = Interaction(f"rail_modes_{j}", laws["modes"], {"track_position": x, "ring_length": laws["ring_length"]},
                          (), {})
-    interactions, readings, symbols, inters, reads = [shapes], {}, {}, [], {}
+    interactions, readings, symbols, contacts = [shapes], {}, {}, {}
     irregularity = {}
     for channel, name in enumerate(IRREGULARITY_CHANNELS):
         irregularity[name] = sp.Symbol(f"irregularity_{name}_{j}", real=True)
         readings[irregularity[name]] = (channel, x)
+    rail_at = {side: rails[side].at(shapes.output_symbol("mode_values")) for side in track.RAILS}
+    deflection = {side: rail_at[side].point_displacement()[1] for side in track.RAILS}
+    rise = {side: irregularity[f"vertical_{side}"] for side in track.RAILS}
+    track_roll = (rise["left"] - rise["right"]) / (2 * track.RAIL_HALF_GAUGE.symbol)
+    track_height = (rise["left"] + rise["right"]) / 2
     for side in track.RAILS:
-        rail = rails[side].at(shapes.output_symbol("mode_values"))
-        rise = rail.point_displacement()[1]
-        head = lateral_rails[side]
-        contact, read = wheel_rail_spatial.wheel_contact(
-            f"wheel_rail_{side}_{j}", laws["contact"], axle, side, table,
-            lateral_displacement=axle.q("y") - irregularity[f"lateral_{side}"] - head.q("y"), roll=axle.q("roll"),
-            rail_rise=rise + irregularity[f"vertical_{side}"],
+        rail, head = rail_at[side], lateral_rails[side]
+        relative = axle.q("y") - irregularity[f"lateral_{side}"] - head.q("y")
+        argument = relative + vehicle.WHEEL_RADIUS.symbol * track_roll
+        contact = wheel_rail_spatial.wheel_contact(
+            f"wheel_rail_{side}_{j}", laws["contact"], axle, side, table, lateral_displacement=argument,
+            roll=axle.q("roll") - track_roll, height=axle.q("z") - track_height - track_roll * relative,
+            track_roll=track_roll, rail_rise=deflection[side],
             rail_velocity=(0, head.q_dot("y"), rail.point_displacement(rates=True)[1]),
-            nominal_radius=vehicle.WHEEL_RADIUS.symbol, running_speed=vehicle.RUNNING_SPEED.symbol)
-        contact = Interaction(contact.name, contact.law, contact.inputs,
-                              contact.loads + (Load(rail, None, -1), Load(head, (0, 0, 0), -1, force_y="force_y")),
-                              contact.outputs)
-        interactions.append(contact)
-        inters.append(contact)
-        reads[side] = read
-        symbols[side] = {"rail": rise, "vertical": irregularity[f"vertical_{side}"],
-                         "lateral": irregularity[f"lateral_{side}"], "head": head.q("y"),
-                         "creep": contact.output_symbol("creep_force_longitudinal"),
-                         "compression": contact.output_symbol("compression")}
-    return interactions, readings, symbols, (inters, reads)
+            nominal_radius=vehicle.WHEEL_RADIUS.symbol, running_speed=vehicle.RUNNING_SPEED.symbol,
+            rail_loads=(Load(rail, None, -1), Load(head, (0, 0, 0), -1, force_y="force_y")))
+        interactions += contact.interactions.values()
+        contacts[side] = contact
+        symbols[side] = {"rail": deflection[side], "vertical": irregularity[f"vertical_{side}"],
+                         "lateral": irregularity[f"lateral_{side}"], "head": head.q("y"), "argument": argument,
+                         "creep": zone_sum(contact, "creep_force_longitudinal"),
+                         "compression": contact.interactions["tread"].output_symbol("compression")}
+    return interactions, readings, symbols, contacts
 
 
 def locomotive(flexible: bool = False, rollers_per_bearing: int = 14, sleepers: int = 60, mode_pairs: int = 36,
@@ -279,9 +285,14 @@ def locomotive(flexible: bool = False, rollers_per_bearing: int = 14, sleepers: 
         readings.update(read)
         wheels[j] = symbols
     outputs += per_wheel_outputs(contacts) + _vehicle_outputs(wheels, placements) + [
-        wheel_rail_spatial.table_range_output(f"wheelset_{j}_lateral_displacement", axle.q("y"),
-                                              f"Lateral displacement of wheelset {j} relative to the track centre")
-        for j, axle in axles.items()]
+        Output(f"wheelset_{j}_lateral_displacement", "m",
+               f"Lateral displacement of wheelset {j} relative to the nominal track centre line", axle.q("y"))
+        for j, axle in axles.items()] + [
+        wheel_rail_spatial.table_range_output(
+            f"wheelset_{j}_lateral_displacement_{side}_rail", wheels[j][side]["argument"],
+            f"Lateral displacement of wheelset {j} relative to its {side} rail head, y_w - y_irr - u (the contact "
+            f"table's argument: the alignment, the gauge and the rail's deflection taken off)")
+        for j in axles for side in track.RAILS]
 
     potential = ring.modal_potential() + geometric_potential + sum(b.gravity_potential() for b in vehicle_bodies) + sum(
         m.rotor_body.gravity_potential() + m.housing_body.gravity_potential() for m in placements.values())
@@ -347,7 +358,7 @@ def _vehicle_outputs(wheels: dict, placements: dict) -> list[Output]:
                    f"wheel, + to the left", [wheels[j][side]["lateral"] for j in js], ("wheelset",)),
             Output(f"rail_lateral_displacement_{side}", "m", f"Lateral deflection of the {side} rail head under "
                    f"each wheel, + to the left", [wheels[j][side]["head"] for j in js], ("wheelset",)),
-            Output(f"wheel_rail_compression_{side}", "m", f"Normal approach of the {side} wheels' contacts",
+            Output(f"wheel_rail_compression_{side}", "m", f"Normal approach of the {side} wheels' tread contacts",
                    [wheels[j][side]["compression"] for j in js], ("wheelset",)),
         ]
     outs.append(Output("irregularity_vertical_profile", "m", "Vertical profile under each wheelset, the mean of "

@@ -9,11 +9,30 @@ contact point's lateral position y_c,s(y) (track frame) and Hertz's constant G_s
 a :class:`~tmdyn.symbolic.system.LookupTable` (CONTACT_CHANNELS) read by linear interpolation, so a new profile
 pair needs no regeneration.
 
-Normal contact (elastic, Zhai 2020, Ch. 2): the rigid configuration at y has both wheels touching; the wheel's
-contact point lies d_s = (z - z_0) + l_s (phi - phi_0) above it (l_s = y_c,s - y its lever from the wheelset
-centre), the rail's top w_s above its own, so the vertical interference and the normal approach are
+Two-point contact: each wheel's profile has a tread zone and a flange zone, each with its own point, the
+minimum of the gap in that zone (searched apart, as multibody codes do for tread and flange contact, e.g. Pombo,
+Ambrosio and Silva, VSD 45, 2007); the table gives both, and each is an
+elastic contact of its own, so that tread and flange share the load where both touch and nothing jumps when the
+flange comes in (docs/model/contact-geometry.md#two-point-contact).
 
-    delta_z,s = w_s - d_s,   delta_n,s = delta_z,s cos(gamma_s),   N_s = (max(delta_n,s, 0) / G_s)^(3/2).
+Normal contact (elastic, Zhai 2020, Ch. 2), in the track plane under the wheelset (the plane through the two
+rails' irregular tops, rolled by theta = (z_L - z_R) / (2 b); level on smooth track): the table's
+base configuration at y has both wheels on their treads; the zone's point lies g_s (the table's gap: 0 for the
+tread, negative where the flange overlaps the rail) plus
+
+    d_s = (h - z_0) + (l_s - s r_s tan(gamma_s)) (phi_r - phi_0)
+
+above the rail, h and phi_r the wheelset's centre height and roll over the plane (l_s = y_c,s - y the
+point's lever from the wheelset centre; a roll lifts the point by l_s and moves it by r_s across the rail's
+slope tan(gamma_s)), the rail top w_s (its elastic deflection) above its own, so the vertical interference
+and the normal approach are
+
+    delta_z,s = w_s - d_s - g_s,   delta_n,s = delta_z,s cos(gamma_s),   N_s = (max(delta_n,s, 0) / G_s)^(3/2);
+
+the roll lever l_s - s r_s tan(gamma_s) is the one the force's moment has (F_z l_s + F_y r_s), so the contact
+is conservative. The table is read at y = the wheelset's lateral displacement relative to the rail plus
+R_w theta (its centre stands R_w above the rolled plane), and the forces are turned by theta into the track
+frame (docs/model/wheel-rail.md#track-plane).
 
 Creep (Kalker's linear theory, Kalker 1990, with the Shen-Hedrick-Elkins saturation, VSD 12, 1983; the law of
 runtime.creep): in the contact frame (x rolling, t = (0, cos gamma, s sin gamma) lateral in the contact plane,
@@ -33,6 +52,8 @@ reduction factor, and both scaled by eps(beta)/beta, beta = |F'| / (mu N). The s
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import sympy as sp
 
 from .law import Law, ports
@@ -48,19 +69,21 @@ PARAMETERS = (CREEP_REDUCTION,)
 TINY_FORCE = sp.Float(1e-3)  # N: |F'| = sqrt(F_x'^2 + F_y'^2 + TINY_FORCE^2), smooth at zero creepage
 
 SIDES = {"left": 1, "right": -1}
-SIDE_CHANNELS = (("rolling_radius_increase", "m", "r_s - r0: rolling radius over the profile's nominal"),
+ZONES = {"tread": "", "flange": "flange_"}  # zone -> the prefix of its channels (runtime.contact_lookup)
+SIDE_CHANNELS = (("contact_gap", "m", "the zone's gap over the treads' in the base configuration"),
+                 ("rolling_radius_increase", "m", "r_s - r0: rolling radius over the profile's nominal"),
                  ("contact_angle", "rad", "contact angle gamma_s, + towards the flange"),
                  ("contact_lateral", "m", "lateral position of the contact point from the track centre line"),
                  ("hertz_constant", "m/N^(2/3)", "Hertz's G_s in N = (delta_n / G_s)^(3/2)"),
                  ("longitudinal_creep_factor", "N^(1/3)", "c11 = f11 / N^(2/3)"),
                  ("lateral_creep_factor", "N^(1/3)", "c22 = f22 / N^(2/3)"),
                  ("spin_creep_factor", "m", "c23 = f23 / N"))
-WHEELSET_CHANNELS = (("wheelset_roll", "rad", "roll phi_0 of the rigidly supported wheelset, + left wheel up"),
-                     ("wheelset_height", "m", "centre height z_0 of the rigidly supported wheelset over the "
+WHEELSET_CHANNELS = (("wheelset_roll", "rad", "roll phi_0 of the wheelset on its treads, + left wheel up"),
+                     ("wheelset_height", "m", "centre height z_0 of the wheelset on its treads over the "
                                               "centred one"))
-CONTACT_CHANNELS = tuple(f"{name}_{side}" for side in SIDES for name, _, _ in SIDE_CHANNELS) + tuple(
-    name for name, _, _ in WHEELSET_CHANNELS)
-CONTACT_CHANNEL_UNITS = tuple(unit for _ in SIDES for _, unit, _ in SIDE_CHANNELS) + tuple(
+CONTACT_CHANNELS = tuple(f"{prefix}{name}_{side}" for side in SIDES for prefix in ZONES.values()
+                         for name, _, _ in SIDE_CHANNELS) + tuple(name for name, _, _ in WHEELSET_CHANNELS)
+CONTACT_CHANNEL_UNITS = tuple(unit for _ in SIDES for _ in ZONES for _, unit, _ in SIDE_CHANNELS) + tuple(
     unit for _, unit, _ in WHEELSET_CHANNELS)
 
 # the grid of the contact table (structural): the lateral displacement y relative to the track
@@ -112,6 +135,12 @@ def contact_force_on_wheel(side_sign, normal_force, contact_angle, lateral_creep
             normal_force * c + side_sign * lateral_creep_force * s)
 
 
+def turned_by(angle, force_y, force_z):
+    """(F_y, F_z) of the track plane rolled by ``angle`` in the track frame (small angle: the plane's normal
+    leans by -angle in y)."""
+    return force_y - angle * force_z, force_z + angle * force_y
+
+
 def creepages(side_sign, slip_velocity, yaw_rate, spin_rate, contact_angle, running_speed):
     """(xi_x, xi_y, phi): the slip velocity (v_x, v_y, v_z, track frame) on the contact frame, over V."""
     v_x, v_y, v_z = slip_velocity
@@ -146,6 +175,7 @@ def spatial_contact_law() -> Law:
               Port("longitudinal_creep_factor", "N^(1/3)", "c11 = f11 / N^(2/3)"),
               Port("lateral_creep_factor", "N^(1/3)", "c22 = f22 / N^(2/3)"),
               Port("spin_creep_factor", "m", "c23 = f23 / N"),
+              Port("track_roll", "rad", "theta: roll of the track plane the geometry is in, + left rail up"),
               *ports([FRICTION, CREEP_REDUCTION]))
     outputs = (Port("normal_force", "N", "Normal force N along the contact normal"),
                Port("force_x", "N", "Force on the wheel, x"),
@@ -168,7 +198,7 @@ def spatial_contact_law() -> Law:
         t_x, t_y = saturated_creep_forces(
             xi, (v["longitudinal_creep_factor"], v["lateral_creep_factor"], v["spin_creep_factor"]), approach, g,
             normal, v[FRICTION.name], v[CREEP_REDUCTION.name])
-        f_y, f_z = contact_force_on_wheel(sign, normal, gamma, t_y)
+        f_y, f_z = turned_by(v["track_roll"], *contact_force_on_wheel(sign, normal, gamma, t_y))
         return {"normal_force": normal, "force_x": t_x, "force_y": f_y, "force_z": f_z,
                 "creepage_longitudinal": xi[0], "creepage_lateral": xi[1], "creepage_spin": xi[2],
                 "creep_force_longitudinal": t_x, "creep_force_lateral": t_y, "compression": approach,
@@ -180,36 +210,66 @@ def spatial_contact_law() -> Law:
                inputs, outputs, build)
 
 
-def wheel_contact(name: str, law: Law, axle, side: str, table: LookupTable, *, lateral_displacement, roll,
-                  rail_rise=0, rail_velocity=(0, 0, 0), nominal_radius, running_speed):
-    """The contact of one wheel of ``axle`` (a spatial RigidBody with y, z, roll, pitch, yaw) as an Interaction.
+class WheelContact(NamedTuple):
+    """One wheel's contacts: ``interactions`` and ``readings`` (its table readings by channel name) by zone."""
 
-    ``lateral_displacement``, ``roll``: the wheelset's relative to the track (the table's argument, and the roll
-    the table's phi_0 is compared with); ``rail_rise``: w_s, the rail top's vertical displacement plus its
-    irregularity under the wheel; ``rail_velocity``: the rail's material velocity at the contact (track frame);
-    ``nominal_radius``: R_w, the radius the nominal spin V / R_w refers to. Returns (interaction, readings) with
-    the table readings of this wheel by channel name.
+    interactions: dict
+    readings: dict
+
+
+def wheel_contact(name: str, law: Law, axle, side: str, table: LookupTable, *, lateral_displacement, roll,
+                  height=None, track_roll=0, rail_rise=0, rail_velocity=(0, 0, 0), nominal_radius,
+                  running_speed, rail_loads=()) -> WheelContact:
+    """The contacts of one wheel of ``axle`` (a spatial RigidBody with y, z, roll, pitch, yaw), its tread and
+    its flange zone, as Interactions named ``<name>`` and ``<name>_flange``.
+
+    In the track plane under the wheelset (rolled by ``track_roll`` theta; level, rigid track by default):
+    ``lateral_displacement`` the wheelset's relative to the rail (the table's argument), ``roll`` and ``height``
+    its roll and centre height over the plane (the height defaults to the wheelset's z); ``rail_rise`` the rail
+    top's elastic rise in it under the wheel; the contact forces are turned by theta into the track frame.
+    ``rail_velocity``: the rail's material velocity at the contact (track
+    frame); ``nominal_radius``: R_w, the radius the nominal spin V / R_w refers to; ``rail_loads``: the
+    reactions on the track (Loads with sign -1), added to each zone's interaction.
     """
     sign = SIDES[side]
-    read = {ch: table.reading(f"{ch}_{side}", lateral_displacement, name) for ch, _, _ in SIDE_CHANNELS}
-    read.update({ch: table.reading(ch, lateral_displacement, name) for ch, _, _ in WHEELSET_CHANNELS})
+    height = axle.q("z") if height is None else height
+    base = {ch: table.reading(ch, lateral_displacement, name) for ch, _, _ in WHEELSET_CHANNELS}
+    interactions, readings = {}, {}
+    for zone, prefix in ZONES.items():
+        tag = name if zone == "tread" else f"{name}_{zone}"
+        read = {ch: table.reading(f"{prefix}{ch}_{side}", lateral_displacement, tag) for ch, _, _ in SIDE_CHANNELS}
+        read.update(base)
+        inputs, point = _zone_inputs(sign, axle, read, lateral_displacement, roll, height, rail_rise,
+                                     rail_velocity, nominal_radius, running_speed)
+        inputs["track_roll"] = sp.sympify(track_roll)
+        interactions[zone] = Interaction(tag, law, inputs, (Load(axle, point, +1, force_y="force_y"),
+                                                            *rail_loads), {})
+        readings[zone] = read
+    return WheelContact(interactions, readings)
+
+
+def _zone_inputs(sign, axle, read, lateral_displacement, roll, height, rail_rise, rail_velocity, nominal_radius,
+                 running_speed):
+    """The contact law's inputs for one zone's point, and the point (wheelset frame)."""
     radius = nominal_radius + read["rolling_radius_increase"]
     lever = read["contact_lateral"] - lateral_displacement
     point = (0, lever, -radius)
-    wheel_rise = (axle.q("z") - read["wheelset_height"]) + lever * (roll - read["wheelset_roll"])
+    gamma = read["contact_angle"]
+    roll_lever = lever - sign * radius * sp.tan(gamma)
+    wheel_rise = (height - read["wheelset_height"]) + roll_lever * (roll - read["wheelset_roll"])
     spin = running_speed / nominal_radius + axle.q_dot("pitch")
     rate_x, rate_z = axle.point_displacement(point, rates=True)
     slip = (running_speed * (1 - radius / nominal_radius) + rate_x - rail_velocity[0],
             axle.lateral_displacement(point, rates=True) - running_speed * radius / nominal_radius * axle.q("yaw")
             - rail_velocity[1],
             rate_z - rail_velocity[2])
-    inputs = {"side_sign": sp.Integer(sign), "vertical_interference": rail_rise - wheel_rise,
-              "contact_angle": read["contact_angle"], "hertz_constant": read["hertz_constant"],
+    inputs = {"side_sign": sp.Integer(sign),
+              "vertical_interference": rail_rise - wheel_rise - read["contact_gap"],
+              "contact_angle": gamma, "hertz_constant": read["hertz_constant"],
               "slip_velocity_x": slip[0], "slip_velocity_y": slip[1], "slip_velocity_z": slip[2],
               "yaw_rate": axle.q_dot("yaw"), "spin_rate": spin, "running_speed": running_speed,
               "longitudinal_creep_factor": read["longitudinal_creep_factor"],
               "lateral_creep_factor": read["lateral_creep_factor"],
               "spin_creep_factor": read["spin_creep_factor"],
               FRICTION.name: FRICTION.symbol, CREEP_REDUCTION.name: CREEP_REDUCTION.symbol}
-    interaction = Interaction(name, law, inputs, (Load(axle, point, +1, force_y="force_y"),), {})
-    return interaction, read
+    return inputs, point

@@ -49,14 +49,12 @@ def wheelset_rig() -> MechanicalSystem:
     add_axle_box_springs(elements, axle)
     table = wheel_rail_spatial.contact_lookup_table()
     law = wheel_rail_spatial.spatial_contact_law()
-    interactions, readings = [], {}
-    for side in wheel_rail_spatial.SIDES:
-        inter, read = wheel_rail_spatial.wheel_contact(
-            f"wheel_rail_{side}", law, axle, side, table, lateral_displacement=axle.q("y"), roll=axle.q("roll"),
-            nominal_radius=vehicle.WHEEL_RADIUS.symbol, running_speed=vehicle.RUNNING_SPEED.symbol)
-        interactions.append(inter)
-        readings[side] = read
-    outputs = _outputs(interactions, readings) + [wheel_rail_spatial.table_range_output(
+    contacts = {side: wheel_rail_spatial.wheel_contact(
+        f"wheel_rail_{side}", law, axle, side, table, lateral_displacement=axle.q("y"), roll=axle.q("roll"),
+        nominal_radius=vehicle.WHEEL_RADIUS.symbol, running_speed=vehicle.RUNNING_SPEED.symbol)
+        for side in wheel_rail_spatial.SIDES}
+    interactions = [inter for contact in contacts.values() for inter in contact.interactions.values()]
+    outputs = _outputs(contacts) + [wheel_rail_spatial.table_range_output(
         "wheelset_lateral_displacement", axle.q("y"), "Lateral displacement of the wheelset relative to the track")]
     parameters = [vehicle.WHEELSET_MASS, vehicle.WHEELSET_POLAR_INERTIA, vehicle.WHEELSET_ROLL_INERTIA,
                   vehicle.WHEELSET_YAW_INERTIA, vehicle.WHEEL_RADIUS, vehicle.RUNNING_SPEED,
@@ -73,8 +71,8 @@ def wheelset_rig() -> MechanicalSystem:
         structure={"contact_table_samples": table.samples, "contact_table_spacing_m": table.spacing})
 
 
-def _outputs(interactions, readings) -> list[Output]:
-    per_side, axle_force = axle_quantities(interactions, readings)
+def _outputs(contacts) -> list[Output]:
+    per_side, axle_force = axle_quantities(contacts)
     outs = [Output(f"{key}_{side}", unit, f"{text}, {side} wheel", values[key])
             for side, values in per_side.items() for key, (unit, text) in OUTPUT_TEXT.items()]
     outs.append(Output("axle_lateral_force", "N", "Lateral force of the rails on the wheelset, + to the left",

@@ -9,7 +9,9 @@ derivation, the table reading and the assembly.
 Bodies (x forward, y left, z up): the bogie frame and wheelsets 1 (leading, x = +l_t) and 2, each with x, y, z,
 roll, pitch, yaw (a wheelset's pitch is its spin deviation from V t / R_w); the car body is held. Contact
 geometry of cones (conicity lambda) on knife-edge rails at y = +-b: rolling radius R_w + s lambda y, contact angle
-atan(lambda), contact points fixed at +-b, rigid-contact roll lambda y / b, height 0.
+atan(lambda), contact points fixed at +-b, rigid-contact roll lambda y / (b - R_w lambda), height 0; a roll
+phi lifts a wheel's contact point by its lever l and moves its bottom by R phi across the knife edge, along the
+cone, so the wheel rises by (l - s r lambda) phi.
 """
 from __future__ import annotations
 
@@ -130,7 +132,9 @@ class NumpyBogie:
             radius = r_nom + s * lam * y
             lever = s * b - y
             r = (0.0, lever, -radius)
-            approach = -(z + lever * (roll - lam * y / b)) * cg
+            # a roll lifts the point by its lever and moves the wheel's bottom by r phi along the cone
+            roll_lever = lever - s * radius * lam
+            approach = -(z + roll_lever * (roll - lam * y / (b - r_nom * lam))) * cg
             load_23 = max(approach, 0.0) / self.g_hertz
             normal = load_23 ** 1.5
             point_rate = point_jacobian(r) @ vw

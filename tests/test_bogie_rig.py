@@ -30,7 +30,8 @@ def params():
 def _with_cones(rig, params, cone):
     conicity, hertz, factors = cone
     entry = rig.lookup_tables[0]
-    rig.use_lookup(contact_lookup.conical(entry, conicity, params["rail_lateral_half_distance"], hertz, factors))
+    rig.use_lookup(contact_lookup.conical(entry, conicity, params["rail_lateral_half_distance"], hertz, factors,
+                                          rolling_radius=params["wheel_radius"]))
     return NumpyBogie(dict(params.items()), conicity, hertz, factors)
 
 

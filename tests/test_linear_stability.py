@@ -59,7 +59,8 @@ def _coned(rig, params, conicity: float, hertz_scale: float = 1.0, spin: bool = 
     factors = (c["longitudinal_creep_factor_left"], c["lateral_creep_factor_left"],
                c["spin_creep_factor_left"] if spin else 0.0)
     rig.use_lookup(contact_lookup.conical(entry, conicity, params["rail_lateral_half_distance"],
-                                          c["hertz_constant_left"] * hertz_scale, factors))
+                                          c["hertz_constant_left"] * hertz_scale, factors,
+                                          rolling_radius=params["wheel_radius"]))
     try:
         yield c
     finally:
@@ -95,11 +96,12 @@ def _wheelset_terms(p, conicity: float, normal_force: float, creep: dict, full: 
 
     f1 = kappa c11 N^(2/3), f2 = kappa c22 N^(2/3) per wheel; k_y = 2 k_lat, k_psi = 2 k_x d_p^2. Textbook with the
     roll's creepage (``full`` False): lateral damping 2 f2 (1 + eps) / V, eps = lambda r0 / b, coupling
-    4 f1 f2 b lambda / r0. Full (the model's first-order terms, the roll phi = lambda y / b held by rigid contacts):
-    the lateral creep force turned into the lateral equation by the roll balance, 1 / (cos(gamma) (1 - eps)) on the
-    creep force, cos(gamma) (1 + eps + lambda^2) on its creepage; the roll inertia t I_x lambda / b on the mass;
-    the load transfer of the lever shift t 2 N (cos gamma + lambda sin gamma) and the axle-box springs' roll
-    stiffness t 2 k_z d_p^2 lambda / b on k_y; their roll damping t 2 c_z d_p^2 lambda / b as c0; with
+    4 f1 f2 b lambda / r0. Full (the model's first-order terms, the roll phi = rho y held by rigid contacts, rho =
+    lambda / (b (1 - eps)): a roll moves the wheels' bottoms by r0 phi along the cones): the lateral creep force
+    turned into the lateral equation by the roll balance, 1 / (cos(gamma) (1 - eps)) on the creep force,
+    cos(gamma) (1 + lambda^2) / (1 - eps) on its creepage; the roll inertia t I_x rho on the mass; the load
+    transfer of the lever shift t 2 N (cos gamma + lambda sin gamma) and the axle-box springs' roll stiffness
+    t 2 k_z d_p^2 rho on k_y; their roll damping t 2 c_z d_p^2 rho as c0; with
     t = sin(gamma) / (b cos(gamma) - r0 sin(gamma)), gamma = atan(lambda)."""
     kappa = p["creep_reduction_factor"]
     f1 = kappa * creep["longitudinal_creep_factor_left"] * normal_force ** (2 / 3)
@@ -115,10 +117,11 @@ def _wheelset_terms(p, conicity: float, normal_force: float, creep: dict, full: 
         t = math.sin(gamma) / (b * math.cos(gamma) - r0 * math.sin(gamma))
         k_z, c_z = p["primary_vertical_stiffness"], p["primary_vertical_damping"]
         force = 1 / (1 - eps)  # = (1 / (cos(gamma) (1 - eps))) cos(gamma)
-        terms.update(m=m + t * p["wheelset_roll_inertia"] * conicity / b, c0=t * 2 * c_z * d_p ** 2 * conicity / b,
-                     c_y=2 * f2 * force * (1 + eps + conicity ** 2),
+        rho = conicity / (b * (1 - eps))  # phi / y of the rigid contacts
+        terms.update(m=m + t * p["wheelset_roll_inertia"] * rho, c0=t * 2 * c_z * d_p ** 2 * rho,
+                     c_y=2 * f2 * force * (1 + conicity ** 2) / (1 - eps),
                      k_y=k_y + t * 2 * normal_force * (math.cos(gamma) + conicity * math.sin(gamma))
-                     + t * 2 * k_z * d_p ** 2 * conicity / b,
+                     + t * 2 * k_z * d_p ** 2 * rho,
                      coupling=4 * f1 * f2 * b * conicity / r0 * force)
     return terms
 
@@ -165,7 +168,7 @@ def test_the_coned_wheelsets_critical_speed_is_the_closed_forms(rig, params, con
       about W lambda / b, stiffens the lateral motion (+0.26 %, +0.44 %), so do the axle-box springs in roll
       (+0.09 %, +0.24 %); the roll inertia (-0.02 %, -0.06 %) and the dampers in roll (+0.01 %, +0.02 %).
     * The model meets the full form to 1e-4. What remains is the Hertz contacts' compliance (the closed form
-      holds the roll on phi = lambda y / b rigidly): -2.8e-5 and +4.7e-6, first order in 1 / k_n, so
+      holds the roll on phi = rho y rigidly): -2.8e-5 and +4.7e-6, first order in 1 / k_n, so
     * with the contacts 10 x stiffer (Hertz's G / 10) to 1e-5 (measured -2.8e-6, +4.9e-7).
     The hunting frequency at V_c meets the full form's sqrt(a1 / a3) / 2 pi to 2e-4 (measured 3e-5, 7e-5)."""
     p = params.replace(**SOFT)
@@ -196,7 +199,8 @@ def test_the_linearisation_is_the_coned_wheelsets_equations(rig, params):
     """d q_ddot / d q and d q_ddot / d q_dot of the model at the centred steady state on coned wheels (c23 = 0)
     against the linear equations the full closed form starts from, written out here with the contacts' finite
     stiffness (docs/model/stability.md#closed-form): per wheel s = +-1, N_s = N + n_s with
-    n_s = -k_n cos(gamma) (z + s b (phi - lambda y / b)), k_n = 1.5 N^(1/3) / G; T_y,s = -f2 xi_y,s with
+    n_s = -k_n cos(gamma) (z + s (b - r0 lambda) phi - s lambda y), k_n = 1.5 N^(1/3) / G (a roll lifts the
+    contact point by b and moves the wheel's bottom by r0 phi along the cone); T_y,s = -f2 xi_y,s with
     xi_y,s = [cos(gamma) (y_dot + r0 phi_dot - V psi) + s sin(gamma) (z_dot + s b phi_dot)] / V; T_x,s = -f1 xi_x,s
     with xi_x,s = -s lambda y / r0 - r0 beta_dot / V - s b psi_dot / V; the generalized forces
     Q_y = -sin(gamma) (n_L - n_R) + cos(gamma) sum T_y - k_y y,
@@ -224,7 +228,7 @@ def test_the_linearisation_is_the_coned_wheelsets_equations(rig, params):
     order = ["wheelset_y", "wheelset_z", "wheelset_roll", "wheelset_pitch", "wheelset_yaw"]
     y, z, phi, beta, psi = range(5)
     dd = np.zeros(5)  # d(n_L - n_R) / dq
-    dd[y], dd[phi] = 2 * k_n * cg * lam, -2 * k_n * cg * b
+    dd[y], dd[phi] = 2 * k_n * cg * lam, -2 * k_n * cg * (b - r0 * lam)
     t_q, t_v = np.zeros(5), np.zeros(5)  # d(sum T_y) / dq, / dq_dot
     t_q[psi] = 2 * f2 * cg
     t_v[y], t_v[phi] = -2 * f2 * cg / speed, -2 * f2 * (cg * r0 + b * sg) / speed
@@ -452,7 +456,8 @@ def test_a_small_run_saves_the_numbers_of_the_sweep_and_a_figure(rig, params, tm
     entry = rig.lookup_tables[0]
     c = _centre(rig)
     rig.use_lookup(contact_lookup.conical(entry, 0.05, c["contact_lateral_left"], c["hertz_constant_left"],
-                                          (c["longitudinal_creep_factor_left"], c["lateral_creep_factor_left"], 0.0)))
+                                          (c["longitudinal_creep_factor_left"], c["lateral_creep_factor_left"], 0.0),
+                                          rolling_radius=params["wheel_radius"]))
     try:
         here = StabilityResult.compute(rig, params.replace(**SOFT), np.linspace(40.0, 80.0, 5), modes_kept=3,
                                        critical_tolerance=0.01).dataset

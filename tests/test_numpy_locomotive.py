@@ -57,15 +57,18 @@ def _reference(model, params, table=None) -> LocomotiveRigid:
                            contact_grid=model.lookup_tables[0])
 
 
-def _rigid_contact(model, y: float) -> tuple[float, float]:
-    """(phi_0, z_0) of the contact table at lateral displacement y: the rigidly supported wheelset's roll and
-    height there (to place a wheelset on its rails when moving it sideways)."""
+def _channel(model, channel: str, y: float) -> float:
+    """A channel of the contact table at lateral displacement y (linear interpolation)."""
     entry = model.lookup_tables[0]
     values = np.asarray(model.lookup("contact_geometry").values).reshape(entry["samples"], -1)
     grid = entry["start"] + entry["spacing"] * np.arange(entry["samples"])
-    channels = entry["channels"]
-    return (float(np.interp(y, grid, values[:, channels.index("wheelset_roll")])),
-            float(np.interp(y, grid, values[:, channels.index("wheelset_height")])))
+    return float(np.interp(y, grid, values[:, entry["channels"].index(channel)]))
+
+
+def _rigid_contact(model, y: float) -> tuple[float, float]:
+    """(phi_0, z_0) of the contact table at lateral displacement y: the roll and height of the wheelset on its
+    treads there (to place a wheelset on its rails when moving it sideways)."""
+    return _channel(model, "wheelset_roll", y), _channel(model, "wheelset_height", y)
 
 
 def _deflected(model, q, moves: dict):
@@ -98,8 +101,8 @@ def _sideways(model, q, shifts: dict):
 
 # the rail heads pushed outward by the flanges (left wheel of 1, right wheel of 4), the others both ways;
 # left and right differ everywhere (the gauge changes), so a swapped side or wheelset shows
-HEAD_MOVES = {1: (7.05e-3, (1.0e-3, 0.7e-3), "left"), 2: (0.0, (0.3e-3, -0.2e-3), "left"),
-              3: (0.0, (-0.25e-3, 0.35e-3), "right"), 4: (-6.5e-3, (-0.7e-3, -1.0e-3), "right")}
+HEAD_MOVES = {1: (6.2e-3, (1.0e-3, 0.7e-3), "left"), 2: (0.0, (0.3e-3, -0.2e-3), "left"),
+              3: (0.0, (-0.25e-3, 0.35e-3), "right"), 4: (-6.25e-3, (-0.7e-3, -1.0e-3), "right")}
 HEAD_RATES = (0.02, -0.015, 0.01, -0.03, 0.025, 0.005, -0.02, 0.012)  # m/s, wheelset by wheelset, left, right
 
 
@@ -121,7 +124,7 @@ def _cases(model, params, q, v, braking):
     sideways = _sideways(model, q, {1: 1.37e-3, 2: -2.71e-3, 3: 3.55e-3, 4: -0.83e-3})
     yield ("wheelsets moved across the table", params, None, sideways + rng.normal(0, 2e-6, n),
            v + rng.normal(0, 2e-3, n), 3.3e-3)
-    flange = _sideways(model, q, {1: 7.05e-3, 4: -6.5e-3})  # left wheel of 1, right wheel of 4 on the flange
+    flange = _sideways(model, q, {1: 6.2e-3, 4: -6.25e-3})  # left wheel of 1, right wheel of 4 on the flange
     yield "flange contact", params, None, flange + rng.normal(0, 1e-6, n), v + rng.normal(0, 1e-3, n), 5.1e-3
     heads = [names.index(f"rail_{s}_lateral_{j}_y") for j in range(1, 5) for s in ("left", "right")]
     rates = v + rng.normal(0, 1e-3, n)
@@ -186,8 +189,9 @@ def test_numpy_acceleration_matches_generated_code(setup, braking):
 
 def test_the_special_states_do_what_they_say(setup, braking):
     """The cases reach what they are for: the sideways wheelsets read other table points, a wheel touches
-    on its flange (contact angle > 0.5 rad, loaded), also with its rail head deflected by 0.7-1 mm and the
-    table read across the deflection, the bump stops push back, braking runs on the back flanks."""
+    on its tread and its flange at once (both loaded, the flange's contact angle > 1 rad), also with its rail
+    head deflected by 0.7-1 mm and the table read across the deflection, the bump stops push back, braking runs
+    on the back flanks."""
     model, params, q, v = setup
     entry = model.lookup_tables[0]
     names = model.state_names
@@ -195,8 +199,11 @@ def test_the_special_states_do_what_they_say(setup, braking):
     for label in ("flange contact", "flange contact, rail heads deflected"):
         _, qq, vv, t, _ = cases[label]
         out = model.outputs(qq, vv, t, params)
-        assert out["contact_angle_left"][0] > 0.5 and out["wheel_load_left"][0] > 1e4
-        assert out["contact_angle_right"][3] > 0.5 and out["wheel_load_right"][3] > 1e4
+        for side, j in (("left", 0), ("right", 3)):
+            assert out[f"normal_force_{side}"][j] > 1e4 and out[f"flange_normal_force_{side}"][j] > 1e4, label
+            assert out[f"wheel_load_{side}"][j] > 1e4
+            argument = qq[names.index(f"wheelset_{j + 1}_y")] - qq[names.index(f"rail_{side}_lateral_{j + 1}_y")]
+            assert _channel(model, f"flange_contact_angle_{side}", argument) > 1.0
     # in the last one the heads are deflected as asked (left and right apart, so the gauge changes), and the
     # flange wheels read the table 7-10 points (0.7-1 mm) away from where they would on rigid rails
     ref = _reference(model, params)

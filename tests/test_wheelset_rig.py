@@ -41,9 +41,9 @@ def _state(model, **values):
 
 
 def test_the_model_reads_the_profiles_contact_table_at_its_nodes_and_linearly_between(rig, params):
-    """Rolling radius, contact angle and contact position of both wheels at lateral displacements on the model's
-    grid equal the profile computation's values there (the contact table is computed on the same 0.1 mm grid),
-    and half-way between two nodes their mean: the parametric indexing of the table (floor, channel
+    """Rolling radius, contact angle and contact position of both wheels' tread contacts at lateral displacements
+    on the model's grid equal the profile computation's values there (the contact table is computed on the same
+    0.1 mm grid), and half-way between two nodes their mean: the parametric indexing of the table (floor, channel
     interleaving, the end clamp) against the contact table itself."""
     entry = rig.lookup_tables[0]
     ds = contact_lookup.profile_contact_table("S1002", "60E1", 12e-3, entry["spacing"]).dataset
@@ -56,7 +56,7 @@ def test_the_model_reads_the_profiles_contact_table_at_its_nodes_and_linearly_be
             out = _outputs(rig, _state(rig, y=y), np.zeros(rig.n), p)
             for column, side in enumerate(("left", "right")):
                 def expected(name):
-                    v = ds[name].values[:, column]
+                    v = ds[f"zone_{name}"].sel(zone="tread").values[:, column]
                     return (1 - weight) * v[k] + weight * v[k + 1]
                 assert out[f"rolling_radius_{side}"] - r_w == pytest.approx(expected("rolling_radius") - r0,
                                                                            abs=1e-12)
@@ -99,7 +99,8 @@ def _free_wheelset_wavelength(rig, params, conicity: float, speed: float) -> tup
     ch = entry["channels"]
     factors = tuple(centre[ch.index(f"{k}_creep_factor_left")] for k in ("longitudinal", "lateral", "spin"))
     b = params["rail_lateral_half_distance"]
-    rig.use_lookup(contact_lookup.conical(entry, conicity, b, centre[ch.index("hertz_constant_left")], factors))
+    rig.use_lookup(contact_lookup.conical(entry, conicity, b, centre[ch.index("hertz_constant_left")], factors,
+                                          rolling_radius=params["wheel_radius"]))
     try:
         free = params.replace(primary_lateral_stiffness=0.0, primary_longitudinal_stiffness=0.0,
                               primary_longitudinal_damping=0.0, running_speed=speed)
@@ -154,8 +155,12 @@ def test_the_creep_forces_are_kalkers_on_hertzs_ellipse_and_saturate_at_mu_n(rig
         args = [1.0, delta_z, gamma, g, slip[0] * speed, slip[1] * speed, slip[2] * speed, yaw_rate, spin_rate,
                 speed, table[centre, ch.index("longitudinal_creep_factor_left")],
                 table[centre, ch.index("lateral_creep_factor_left")], table[centre, ch.index("spin_creep_factor_left")],
-                mu, 1.0]
+                0.0, mu, 1.0]
         out = dict(zip(law.name_out(), (float(x) for x in law(*args))))
+        # on a track plane rolled by theta the same forces, turned by theta into the track frame
+        turned = dict(zip(law.name_out(), (float(x) for x in law(*args[:13], 0.01, *args[14:]))))
+        assert turned["force_y"] == pytest.approx(out["force_y"] - 0.01 * out["force_z"], rel=1e-12)
+        assert turned["force_z"] == pytest.approx(out["force_z"] + 0.01 * out["force_y"], rel=1e-12)
         n = (delta_z * math.cos(gamma) / g) ** 1.5
         scale = (n / reference) ** (1 / 3)
         a = ds["contact_semi_axis_longitudinal"].values[k, 0] * scale

@@ -33,35 +33,37 @@
  *     2   1 derailment_quotient_left [1]
  *     3   1 wheel_unloading_ratio_left [1]
  *     4   1 normal_force_left [N]
- *     5   1 creepage_longitudinal_left [1]
- *     6   1 creepage_lateral_left [1]
- *     7   1 creepage_spin_left [1/m]
- *     8   1 contact_angle_left [rad]
- *     9   1 contact_lateral_position_left [m]
- *    10   1 rolling_radius_left [m]
- *    11   1 wheel_load_right [N]
- *    12   1 wheel_lateral_force_right [N]
- *    13   1 derailment_quotient_right [1]
- *    14   1 wheel_unloading_ratio_right [1]
- *    15   1 normal_force_right [N]
- *    16   1 creepage_longitudinal_right [1]
- *    17   1 creepage_lateral_right [1]
- *    18   1 creepage_spin_right [1/m]
- *    19   1 contact_angle_right [rad]
- *    20   1 contact_lateral_position_right [m]
- *    21   1 rolling_radius_right [m]
- *    22   1 axle_lateral_force [N]
- *    23   1 wheelset_lateral_displacement [m]
+ *     5   1 flange_normal_force_left [N]
+ *     6   1 creepage_longitudinal_left [1]
+ *     7   1 creepage_lateral_left [1]
+ *     8   1 creepage_spin_left [1/m]
+ *     9   1 contact_angle_left [rad]
+ *    10   1 contact_lateral_position_left [m]
+ *    11   1 rolling_radius_left [m]
+ *    12   1 wheel_load_right [N]
+ *    13   1 wheel_lateral_force_right [N]
+ *    14   1 derailment_quotient_right [1]
+ *    15   1 wheel_unloading_ratio_right [1]
+ *    16   1 normal_force_right [N]
+ *    17   1 flange_normal_force_right [N]
+ *    18   1 creepage_longitudinal_right [1]
+ *    19   1 creepage_lateral_right [1]
+ *    20   1 creepage_spin_right [1/m]
+ *    21   1 contact_angle_right [rad]
+ *    22   1 contact_lateral_position_right [m]
+ *    23   1 rolling_radius_right [m]
+ *    24   1 axle_lateral_force [N]
+ *    25   1 wheelset_lateral_displacement [m]
  * functions:
- *   wheel_rail_spatial_contact(side_sign[1, 1], vertical_interference[1, 1], contact_angle[1, 1], hertz_constant[1, 1], slip_velocity_x[1, 1], slip_velocity_y[1, 1], slip_velocity_z[1, 1], yaw_rate[1, 1], spin_rate[1, 1], running_speed[1, 1], longitudinal_creep_factor[1, 1], lateral_creep_factor[1, 1], spin_creep_factor[1, 1], wheel_rail_friction_coefficient[1, 1], creep_reduction_factor[1, 1]) -> (normal_force[1, 1], force_x[1, 1], force_y[1, 1], force_z[1, 1], creepage_longitudinal[1, 1], creepage_lateral[1, 1], creepage_spin[1, 1], creep_force_longitudinal[1, 1], creep_force_lateral[1, 1], compression[1, 1], potential_energy[1, 1])
- *   acceleration(q[5, 1], q_dot[5, 1], time[1, 1], parameters[3874, 1]) -> (q_ddot[5, 1])
- *   outputs(q[5, 1], q_dot[5, 1], time[1, 1], parameters[3874, 1]) -> (y[24, 1])
- *   step_zhai(carry[16, 1], dt[1, 1], parameters[3874, 1]) -> (carry_next[16, 1])
- *   sample_zhai(carry[16, 1], dt[1, 1], parameters[3874, 1]) -> (carry_next[16, 1], row[35, 1])
- *   step_rk4(carry[16, 1], dt[1, 1], parameters[3874, 1]) -> (carry_next[16, 1])
- *   sample_rk4(carry[16, 1], dt[1, 1], parameters[3874, 1]) -> (carry_next[16, 1], row[35, 1])
- *   chunk_zhai_1(carry[16, 1], dt[1, 1], parameters[3874, 1]) -> (carry_end[16, 1], samples[35, 50])
- *   chunk_rk4_1(carry[16, 1], dt[1, 1], parameters[3874, 1]) -> (carry_end[16, 1], samples[35, 50])
+ *   wheel_rail_spatial_contact(side_sign[1, 1], vertical_interference[1, 1], contact_angle[1, 1], hertz_constant[1, 1], slip_velocity_x[1, 1], slip_velocity_y[1, 1], slip_velocity_z[1, 1], yaw_rate[1, 1], spin_rate[1, 1], running_speed[1, 1], longitudinal_creep_factor[1, 1], lateral_creep_factor[1, 1], spin_creep_factor[1, 1], track_roll[1, 1], wheel_rail_friction_coefficient[1, 1], creep_reduction_factor[1, 1]) -> (normal_force[1, 1], force_x[1, 1], force_y[1, 1], force_z[1, 1], creepage_longitudinal[1, 1], creepage_lateral[1, 1], creepage_spin[1, 1], creep_force_longitudinal[1, 1], creep_force_lateral[1, 1], compression[1, 1], potential_energy[1, 1])
+ *   acceleration(q[5, 1], q_dot[5, 1], time[1, 1], parameters[8212, 1]) -> (q_ddot[5, 1])
+ *   outputs(q[5, 1], q_dot[5, 1], time[1, 1], parameters[8212, 1]) -> (y[26, 1])
+ *   step_zhai(carry[16, 1], dt[1, 1], parameters[8212, 1]) -> (carry_next[16, 1])
+ *   sample_zhai(carry[16, 1], dt[1, 1], parameters[8212, 1]) -> (carry_next[16, 1], row[37, 1])
+ *   step_rk4(carry[16, 1], dt[1, 1], parameters[8212, 1]) -> (carry_next[16, 1])
+ *   sample_rk4(carry[16, 1], dt[1, 1], parameters[8212, 1]) -> (carry_next[16, 1], row[37, 1])
+ *   chunk_zhai_1(carry[16, 1], dt[1, 1], parameters[8212, 1]) -> (carry_end[16, 1], samples[37, 50])
+ *   chunk_rk4_1(carry[16, 1], dt[1, 1], parameters[8212, 1]) -> (carry_end[16, 1], samples[37, 50])
  *   chunk_<method>_<d> for every d in the manifest: same signature as chunk_<method>_1
  *   not compiled (serialized only): mechanical_energy, steady_velocity, excitation_positions; derived at load time: acceleration_jacobian
  */
@@ -299,16 +301,16 @@ CASADI_SYMBOL_EXPORT int wheelset_rig_casadi_real_size(void) { return (int) size
 
 static const casadi_int casadi_s0[3] = {1, 1, 1};
 static const casadi_int casadi_s1[3] = {5, 1, 1};
-static const casadi_int casadi_s2[3] = {3874, 1, 1};
-static const casadi_int casadi_s3[3] = {24, 1, 1};
+static const casadi_int casadi_s2[3] = {8212, 1, 1};
+static const casadi_int casadi_s3[3] = {26, 1, 1};
 static const casadi_int casadi_s4[3] = {16, 1, 1};
-static const casadi_int casadi_s5[3] = {35, 1, 1};
-static const casadi_int casadi_s6[3] = {35, 50, 1};
+static const casadi_int casadi_s5[3] = {37, 1, 1};
+static const casadi_int casadi_s6[3] = {37, 50, 1};
 
-static const casadi_real casadi_zeros[3874] = 
+static const casadi_real casadi_zeros[8212] = 
   {0.};
 
-/* wheel_rail_spatial_contact:(side_sign,vertical_interference,contact_angle,hertz_constant,slip_velocity_x,slip_velocity_y,slip_velocity_z,yaw_rate,spin_rate,running_speed,longitudinal_creep_factor,lateral_creep_factor,spin_creep_factor,wheel_rail_friction_coefficient,creep_reduction_factor)->(normal_force,force_x,force_y,force_z,creepage_longitudinal,creepage_lateral,creepage_spin,creep_force_longitudinal,creep_force_lateral,compression,potential_energy) */
+/* wheel_rail_spatial_contact:(side_sign,vertical_interference,contact_angle,hertz_constant,slip_velocity_x,slip_velocity_y,slip_velocity_z,yaw_rate,spin_rate,running_speed,longitudinal_creep_factor,lateral_creep_factor,spin_creep_factor,track_roll,wheel_rail_friction_coefficient,creep_reduction_factor)->(normal_force,force_x,force_y,force_z,creepage_longitudinal,creepage_lateral,creepage_spin,creep_force_longitudinal,creep_force_lateral,compression,potential_energy) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
@@ -325,7 +327,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a02=pow(a03,a02);
   a07=(a01*a02);
   if (res[0]!=0) res[0][0]=a07;
-  a08=arg[14]? arg[14][0] : 0;
+  a08=arg[15]? arg[15][0] : 0;
   a09=arg[10]? arg[10][0] : 0;
   a10=(a08*a09);
   a11=arg[4]? arg[4][0] : 0;
@@ -374,7 +376,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a13=(a13/a09);
   a19=(a19+a13);
   a13=sqrt(a19);
-  a09=arg[13]? arg[13][0] : 0;
+  a09=arg[14]? arg[14][0] : 0;
   a09=(a09*a01);
   a09=(a09*a02);
   a12=(a12+a09);
@@ -400,21 +402,28 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a10=(a10/a18);
   a10=(-a10);
   if (res[1]!=0) res[1][0]=a10;
-  a18=(a08*a14);
-  a18=(a18*a21);
-  a09=(a18*a06);
-  a01=(a16*a01);
-  a01=(a01*a02);
-  a01=(a01*a05);
-  a09=(a09+a01);
-  a09=(-a09);
-  if (res[2]!=0) res[2][0]=a09;
+  a18=arg[13]? arg[13][0] : 0;
   a07=(a07*a06);
-  a08=(a08*a16);
+  a09=(a08*a16);
+  a09=(a09*a14);
+  a09=(a09*a21);
+  a09=(a09*a05);
+  a12=(a07-a09);
+  a12=(a18*a12);
   a08=(a08*a14);
   a08=(a08*a21);
-  a08=(a08*a05);
-  a07=(a07-a08);
+  a06=(a08*a06);
+  a12=(a12+a06);
+  a16=(a16*a01);
+  a16=(a16*a02);
+  a16=(a16*a05);
+  a12=(a12+a16);
+  a12=(-a12);
+  if (res[2]!=0) res[2][0]=a12;
+  a06=(a06+a16);
+  a18=(a18*a06);
+  a07=(a07-a18);
+  a07=(a07-a09);
   if (res[3]!=0) res[3][0]=a07;
   a11=(a11/a17);
   if (res[4]!=0) res[4][0]=a11;
@@ -423,12 +432,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=(a20/a17);
   if (res[6]!=0) res[6][0]=a20;
   if (res[7]!=0) res[7][0]=a10;
-  a18=(-a18);
-  if (res[8]!=0) res[8][0]=a18;
+  a08=(-a08);
+  if (res[8]!=0) res[8][0]=a08;
   if (res[9]!=0) res[9][0]=a04;
   a04=4.0000000000000002e-01;
-  a18=-1.5000000000000000e+00;
-  a00=pow(a00,a18);
+  a08=-1.5000000000000000e+00;
+  a00=pow(a00,a08);
   a04=(a04*a00);
   a00=2.5000000000000000e+00;
   a03=pow(a03,a00);
@@ -454,7 +463,7 @@ CASADI_SYMBOL_EXPORT void wheel_rail_spatial_contact_incref(void) {
 CASADI_SYMBOL_EXPORT void wheel_rail_spatial_contact_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int wheel_rail_spatial_contact_n_in(void) { return 15;}
+CASADI_SYMBOL_EXPORT casadi_int wheel_rail_spatial_contact_n_in(void) { return 16;}
 
 CASADI_SYMBOL_EXPORT casadi_int wheel_rail_spatial_contact_n_out(void) { return 11;}
 
@@ -479,8 +488,9 @@ CASADI_SYMBOL_EXPORT const char* wheel_rail_spatial_contact_name_in(casadi_int i
     case 10: return "longitudinal_creep_factor";
     case 11: return "lateral_creep_factor";
     case 12: return "spin_creep_factor";
-    case 13: return "wheel_rail_friction_coefficient";
-    case 14: return "creep_reduction_factor";
+    case 13: return "track_roll";
+    case 14: return "wheel_rail_friction_coefficient";
+    case 15: return "creep_reduction_factor";
     default: return 0;
   }
 }
@@ -519,6 +529,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* wheel_rail_spatial_contact_sparsity_in(ca
     case 12: return casadi_s0;
     case 13: return casadi_s0;
     case 14: return casadi_s0;
+    case 15: return casadi_s0;
     default: return 0;
   }
 }
@@ -541,7 +552,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* wheel_rail_spatial_contact_sparsity_out(c
 }
 
 CASADI_SYMBOL_EXPORT int wheel_rail_spatial_contact_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 15;
+  if (sz_arg) *sz_arg = 16;
   if (sz_res) *sz_res = 11;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -549,18 +560,18 @@ CASADI_SYMBOL_EXPORT int wheel_rail_spatial_contact_work(casadi_int *sz_arg, cas
 }
 
 CASADI_SYMBOL_EXPORT int wheel_rail_spatial_contact_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 15*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 11*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* wheel_rail_spatial_contact_motion:(side_sign,vertical_interference,contact_angle,hertz_constant,slip_velocity_x,slip_velocity_y,slip_velocity_z,yaw_rate,spin_rate,running_speed,longitudinal_creep_factor,lateral_creep_factor,spin_creep_factor,wheel_rail_friction_coefficient,creep_reduction_factor)->(force_x,force_y,force_z) */
+/* wheel_rail_spatial_contact_motion:(side_sign,vertical_interference,contact_angle,hertz_constant,slip_velocity_x,slip_velocity_y,slip_velocity_z,yaw_rate,spin_rate,running_speed,longitudinal_creep_factor,lateral_creep_factor,spin_creep_factor,track_roll,wheel_rail_friction_coefficient,creep_reduction_factor)->(force_x,force_y,force_z) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18;
-  a00=arg[14]? arg[14][0] : 0;
+  a00=arg[15]? arg[15][0] : 0;
   a01=arg[10]? arg[10][0] : 0;
   a02=(a00*a01);
   a03=arg[4]? arg[4][0] : 0;
@@ -620,7 +631,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08/a10);
   a14=(a14+a08);
   a08=sqrt(a14);
-  a10=arg[13]? arg[13][0] : 0;
+  a10=arg[14]? arg[14][0] : 0;
   a10=(a10*a15);
   a10=(a10*a16);
   a05=(a05+a10);
@@ -646,23 +657,30 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a02=(a02/a13);
   a02=(-a02);
   if (res[0]!=0) res[0][0]=a02;
-  a02=(a00*a09);
-  a02=(a02*a12);
-  a02=(a02*a07);
-  a13=(a11*a15);
-  a13=(a13*a16);
-  a13=(a13*a06);
-  a02=(a02+a13);
-  a02=(-a02);
-  if (res[1]!=0) res[1][0]=a02;
-  a15=(a15*a16);
-  a15=(a15*a07);
-  a00=(a00*a11);
+  a02=arg[13]? arg[13][0] : 0;
+  a13=(a15*a16);
+  a13=(a13*a07);
+  a10=(a00*a11);
+  a10=(a10*a09);
+  a10=(a10*a12);
+  a10=(a10*a06);
+  a05=(a13-a10);
+  a05=(a02*a05);
   a00=(a00*a09);
   a00=(a00*a12);
-  a00=(a00*a06);
-  a15=(a15-a00);
-  if (res[2]!=0) res[2][0]=a15;
+  a00=(a00*a07);
+  a05=(a05+a00);
+  a11=(a11*a15);
+  a11=(a11*a16);
+  a11=(a11*a06);
+  a05=(a05+a11);
+  a05=(-a05);
+  if (res[1]!=0) res[1][0]=a05;
+  a00=(a00+a11);
+  a02=(a02*a00);
+  a13=(a13-a02);
+  a13=(a13-a10);
+  if (res[2]!=0) res[2][0]=a13;
   return 0;
 }
 
@@ -727,24 +745,25 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* acceleration:(q[5],q_dot[5],time,parameters[3874])->(q_ddot[5]) */
+/* acceleration:(q[5],q_dot[5],time,parameters[8212])->(q_ddot[5]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+1, *rr, w00, w03, w04, w05, w06, *w07=w+19, w08, w09, w10, w11;
-  casadi_real w12, w13, w14, w15, w16, w17, w18, *w19=w+24, w20, w21, w22, w23;
-  casadi_real w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, *w35=w+29;
-  casadi_real *w36=w+34, *w37=w+42;
+  casadi_real w12, w13, w14, w15, w16, w17, w18, w19, w20, *w21=w+24, w22, w23;
+  casadi_real w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, w35;
+  casadi_real w36, w37, w38, w39, w40, w41, w42, w43, w44, w45, w46, w47;
+  casadi_real *w48=w+29, *w49=w+34, *w50=w+42;
   const casadi_real **arg1=arg+4, *cr, *cs, *wr01, *wr02;
   /* #0: @0 = 1 */
   w00 = 1.;
   /* #1: @1 = input[3][0] */
   wr01 = arg[3] ? arg[3] : casadi_zeros;
-  /* #2: @2 = @1[17:3873] */
+  /* #2: @2 = @1[17:8211] */
   wr02 = wr01+17;
-  /* #3: @3 = 15 */
-  w03 = 15.;
-  /* #4: @4 = 16 */
-  w04 = 16.;
+  /* #3: @3 = 33 */
+  w03 = 33.;
+  /* #4: @4 = 34 */
+  w04 = 34.;
   /* #5: @5 = 239 */
   w05 = 239.;
   /* #6: @6 = 0 */
@@ -772,13 +791,13 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #17: @3 = (@3+@4) */
   w03 += w04;
   /* #18: @4 = @2[@3] */
-  for (rr=(&w04), cr=(&w03); rr!=(&w04)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
+  for (rr=(&w04), cr=(&w03); rr!=(&w04)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
   /* #19: @9 = (@9-@5) */
   w09 -= w05;
-  /* #20: @3 = 15 */
-  w03 = 15.;
-  /* #21: @6 = 16 */
-  w06 = 16.;
+  /* #20: @3 = 33 */
+  w03 = 33.;
+  /* #21: @6 = 34 */
+  w06 = 34.;
   /* #22: @10 = 1 */
   w10 = 1.;
   /* #23: @10 = (@10+@5) */
@@ -788,779 +807,1543 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #25: @3 = (@3+@6) */
   w03 += w06;
   /* #26: @6 = @2[@3] */
-  for (rr=(&w06), cr=(&w03); rr!=(&w06)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
+  for (rr=(&w06), cr=(&w03); rr!=(&w06)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
   /* #27: @6 = (@6-@4) */
   w06 -= w04;
   /* #28: @6 = (@9*@6) */
   w06  = (w09*w06);
   /* #29: @4 = (@4+@6) */
   w04 += w06;
-  /* #30: @6 = @7[1] */
-  for (rr=(&w06), cs=w07+1; cs!=w07+2; cs+=1) *rr++ = *cs;
-  /* #31: @4 = (@4-@6) */
-  w04 -= w06;
-  /* #32: @3 = 2 */
-  w03 = 2.;
-  /* #33: @10 = 16 */
-  w10 = 16.;
-  /* #34: @10 = (@10*@5) */
-  w10 *= w05;
-  /* #35: @3 = (@3+@10) */
+  /* #30: @6 = 34 */
+  w06 = 34.;
+  /* #31: @6 = (@6*@5) */
+  w06 *= w05;
+  /* #32: @3 = @2[@6] */
+  for (rr=(&w03), cr=(&w06); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #33: @6 = 34 */
+  w06 = 34.;
+  /* #34: @10 = 1 */
+  w10 = 1.;
+  /* #35: @10 = (@10+@5) */
+  w10 += w05;
+  /* #36: @6 = (@6*@10) */
+  w06 *= w10;
+  /* #37: @10 = @2[@6] */
+  for (rr=(&w10), cr=(&w06); rr!=(&w10)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #38: @10 = (@10-@3) */
+  w10 -= w03;
+  /* #39: @10 = (@9*@10) */
+  w10  = (w09*w10);
+  /* #40: @3 = (@3+@10) */
   w03 += w10;
-  /* #36: @10 = @2[@3] */
-  for (rr=(&w10), cr=(&w03); rr!=(&w10)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #37: @3 = 2 */
-  w03 = 2.;
-  /* #38: @11 = 16 */
-  w11 = 16.;
-  /* #39: @12 = 1 */
-  w12 = 1.;
-  /* #40: @12 = (@12+@5) */
-  w12 += w05;
-  /* #41: @11 = (@11*@12) */
-  w11 *= w12;
-  /* #42: @3 = (@3+@11) */
-  w03 += w11;
-  /* #43: @11 = @2[@3] */
-  for (rr=(&w11), cr=(&w03); rr!=(&w11)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #44: @11 = (@11-@10) */
-  w11 -= w10;
-  /* #45: @11 = (@9*@11) */
-  w11  = (w09*w11);
-  /* #46: @10 = (@10+@11) */
-  w10 += w11;
-  /* #47: @10 = (@10-@8) */
-  w10 -= w08;
-  /* #48: @11 = @7[2] */
-  for (rr=(&w11), cs=w07+2; cs!=w07+3; cs+=1) *rr++ = *cs;
-  /* #49: @3 = 14 */
-  w03 = 14.;
-  /* #50: @12 = 16 */
-  w12 = 16.;
-  /* #51: @12 = (@12*@5) */
+  /* #41: @3 = (@4-@3) */
+  w03  = (w04-w03);
+  /* #42: @10 = @7[1] */
+  for (rr=(&w10), cs=w07+1; cs!=w07+2; cs+=1) *rr++ = *cs;
+  /* #43: @3 = (@3-@10) */
+  w03 -= w10;
+  /* #44: @6 = @7[2] */
+  for (rr=(&w06), cs=w07+2; cs!=w07+3; cs+=1) *rr++ = *cs;
+  /* #45: @11 = 32 */
+  w11 = 32.;
+  /* #46: @12 = 34 */
+  w12 = 34.;
+  /* #47: @12 = (@12*@5) */
   w12 *= w05;
-  /* #52: @3 = (@3+@12) */
-  w03 += w12;
-  /* #53: @12 = @2[@3] */
-  for (rr=(&w12), cr=(&w03); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #54: @3 = 14 */
-  w03 = 14.;
-  /* #55: @13 = 16 */
-  w13 = 16.;
-  /* #56: @14 = 1 */
+  /* #48: @11 = (@11+@12) */
+  w11 += w12;
+  /* #49: @12 = @2[@11] */
+  for (rr=(&w12), cr=(&w11); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #50: @11 = 32 */
+  w11 = 32.;
+  /* #51: @13 = 34 */
+  w13 = 34.;
+  /* #52: @14 = 1 */
   w14 = 1.;
-  /* #57: @14 = (@14+@5) */
+  /* #53: @14 = (@14+@5) */
   w14 += w05;
-  /* #58: @13 = (@13*@14) */
+  /* #54: @13 = (@13*@14) */
   w13 *= w14;
-  /* #59: @3 = (@3+@13) */
-  w03 += w13;
-  /* #60: @13 = @2[@3] */
-  for (rr=(&w13), cr=(&w03); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #61: @13 = (@13-@12) */
+  /* #55: @11 = (@11+@13) */
+  w11 += w13;
+  /* #56: @13 = @2[@11] */
+  for (rr=(&w13), cr=(&w11); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #57: @13 = (@13-@12) */
   w13 -= w12;
-  /* #62: @13 = (@9*@13) */
+  /* #58: @13 = (@9*@13) */
   w13  = (w09*w13);
-  /* #63: @12 = (@12+@13) */
+  /* #59: @12 = (@12+@13) */
   w12 += w13;
-  /* #64: @12 = (@11-@12) */
-  w12  = (w11-w12);
-  /* #65: @12 = (@10*@12) */
-  w12  = (w10*w12);
-  /* #66: @4 = (@4-@12) */
-  w04 -= w12;
-  /* #67: @12 = 1 */
-  w12 = 1.;
-  /* #68: @13 = 16 */
-  w13 = 16.;
-  /* #69: @13 = (@13*@5) */
-  w13 *= w05;
-  /* #70: @12 = (@12+@13) */
-  w12 += w13;
-  /* #71: @13 = @2[@12] */
-  for (rr=(&w13), cr=(&w12); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #72: @12 = 1 */
-  w12 = 1.;
-  /* #73: @3 = 16 */
-  w03 = 16.;
-  /* #74: @14 = 1 */
-  w14 = 1.;
-  /* #75: @14 = (@14+@5) */
-  w14 += w05;
-  /* #76: @3 = (@3*@14) */
-  w03 *= w14;
-  /* #77: @12 = (@12+@3) */
-  w12 += w03;
-  /* #78: @3 = @2[@12] */
-  for (rr=(&w03), cr=(&w12); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #79: @3 = (@3-@13) */
-  w03 -= w13;
-  /* #80: @3 = (@9*@3) */
-  w03  = (w09*w03);
-  /* #81: @13 = (@13+@3) */
-  w13 += w03;
-  /* #82: @3 = 3 */
-  w03 = 3.;
-  /* #83: @12 = 16 */
-  w12 = 16.;
-  /* #84: @12 = (@12*@5) */
-  w12 *= w05;
-  /* #85: @3 = (@3+@12) */
-  w03 += w12;
-  /* #86: @12 = @2[@3] */
-  for (rr=(&w12), cr=(&w03); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #87: @3 = 3 */
-  w03 = 3.;
-  /* #88: @14 = 16 */
-  w14 = 16.;
-  /* #89: @15 = 1 */
+  /* #60: @12 = (@6-@12) */
+  w12  = (w06-w12);
+  /* #61: @13 = 3 */
+  w13 = 3.;
+  /* #62: @11 = 34 */
+  w11 = 34.;
+  /* #63: @11 = (@11*@5) */
+  w11 *= w05;
+  /* #64: @13 = (@13+@11) */
+  w13 += w11;
+  /* #65: @11 = @2[@13] */
+  for (rr=(&w11), cr=(&w13); rr!=(&w11)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #66: @13 = 3 */
+  w13 = 3.;
+  /* #67: @14 = 34 */
+  w14 = 34.;
+  /* #68: @15 = 1 */
   w15 = 1.;
-  /* #90: @15 = (@15+@5) */
+  /* #69: @15 = (@15+@5) */
   w15 += w05;
-  /* #91: @14 = (@14*@15) */
+  /* #70: @14 = (@14*@15) */
   w14 *= w15;
-  /* #92: @3 = (@3+@14) */
-  w03 += w14;
-  /* #93: @14 = @2[@3] */
-  for (rr=(&w14), cr=(&w03); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #94: @14 = (@14-@12) */
-  w14 -= w12;
-  /* #95: @14 = (@9*@14) */
+  /* #71: @13 = (@13+@14) */
+  w13 += w14;
+  /* #72: @14 = @2[@13] */
+  for (rr=(&w14), cr=(&w13); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #73: @14 = (@14-@11) */
+  w14 -= w11;
+  /* #74: @14 = (@9*@14) */
   w14  = (w09*w14);
-  /* #96: @12 = (@12+@14) */
-  w12 += w14;
-  /* #97: @14 = @1[5] */
-  w14 = wr01[5];
-  /* #98: @3 = 1 */
-  w03 = 1.;
-  /* #99: @15 = 16 */
-  w15 = 16.;
-  /* #100: @15 = (@15*@5) */
+  /* #75: @11 = (@11+@14) */
+  w11 += w14;
+  /* #76: @14 = (@11-@8) */
+  w14  = (w11-w08);
+  /* #77: @13 = 1 */
+  w13 = 1.;
+  /* #78: @15 = 34 */
+  w15 = 34.;
+  /* #79: @15 = (@15*@5) */
   w15 *= w05;
-  /* #101: @16 = @2[@15] */
-  for (rr=(&w16), cr=(&w15); rr!=(&w16)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #102: @15 = 16 */
-  w15 = 16.;
-  /* #103: @17 = 1 */
+  /* #80: @13 = (@13+@15) */
+  w13 += w15;
+  /* #81: @15 = @2[@13] */
+  for (rr=(&w15), cr=(&w13); rr!=(&w15)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #82: @13 = 1 */
+  w13 = 1.;
+  /* #83: @16 = 34 */
+  w16 = 34.;
+  /* #84: @17 = 1 */
   w17 = 1.;
-  /* #104: @17 = (@17+@5) */
+  /* #85: @17 = (@17+@5) */
   w17 += w05;
-  /* #105: @15 = (@15*@17) */
-  w15 *= w17;
-  /* #106: @17 = @2[@15] */
-  for (rr=(&w17), cr=(&w15); rr!=(&w17)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #107: @17 = (@17-@16) */
-  w17 -= w16;
-  /* #108: @17 = (@9*@17) */
+  /* #86: @16 = (@16*@17) */
+  w16 *= w17;
+  /* #87: @13 = (@13+@16) */
+  w13 += w16;
+  /* #88: @16 = @2[@13] */
+  for (rr=(&w16), cr=(&w13); rr!=(&w16)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #89: @16 = (@16-@15) */
+  w16 -= w15;
+  /* #90: @16 = (@9*@16) */
+  w16  = (w09*w16);
+  /* #91: @15 = (@15+@16) */
+  w15 += w16;
+  /* #92: @16 = @1[4] */
+  w16 = wr01[4];
+  /* #93: @13 = (@15+@16) */
+  w13  = (w15+w16);
+  /* #94: @17 = 2 */
+  w17 = 2.;
+  /* #95: @18 = 34 */
+  w18 = 34.;
+  /* #96: @18 = (@18*@5) */
+  w18 *= w05;
+  /* #97: @17 = (@17+@18) */
+  w17 += w18;
+  /* #98: @18 = @2[@17] */
+  for (rr=(&w18), cr=(&w17); rr!=(&w18)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #99: @17 = 2 */
+  w17 = 2.;
+  /* #100: @19 = 34 */
+  w19 = 34.;
+  /* #101: @20 = 1 */
+  w20 = 1.;
+  /* #102: @20 = (@20+@5) */
+  w20 += w05;
+  /* #103: @19 = (@19*@20) */
+  w19 *= w20;
+  /* #104: @17 = (@17+@19) */
+  w17 += w19;
+  /* #105: @19 = @2[@17] */
+  for (rr=(&w19), cr=(&w17); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #106: @19 = (@19-@18) */
+  w19 -= w18;
+  /* #107: @19 = (@9*@19) */
+  w19  = (w09*w19);
+  /* #108: @18 = (@18+@19) */
+  w18 += w19;
+  /* #109: @19 = tan(@18) */
+  w19 = tan( w18 );
+  /* #110: @19 = (@13*@19) */
+  w19  = (w13*w19);
+  /* #111: @14 = (@14-@19) */
+  w14 -= w19;
+  /* #112: @14 = (@12*@14) */
+  w14  = (w12*w14);
+  /* #113: @3 = (@3-@14) */
+  w03 -= w14;
+  /* #114: @14 = 4 */
+  w14 = 4.;
+  /* #115: @19 = 34 */
+  w19 = 34.;
+  /* #116: @19 = (@19*@5) */
+  w19 *= w05;
+  /* #117: @14 = (@14+@19) */
+  w14 += w19;
+  /* #118: @19 = @2[@14] */
+  for (rr=(&w19), cr=(&w14); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #119: @14 = 4 */
+  w14 = 4.;
+  /* #120: @17 = 34 */
+  w17 = 34.;
+  /* #121: @20 = 1 */
+  w20 = 1.;
+  /* #122: @20 = (@20+@5) */
+  w20 += w05;
+  /* #123: @17 = (@17*@20) */
+  w17 *= w20;
+  /* #124: @14 = (@14+@17) */
+  w14 += w17;
+  /* #125: @17 = @2[@14] */
+  for (rr=(&w17), cr=(&w14); rr!=(&w17)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #126: @17 = (@17-@19) */
+  w17 -= w19;
+  /* #127: @17 = (@9*@17) */
   w17  = (w09*w17);
-  /* #109: @16 = (@16+@17) */
-  w16 += w17;
-  /* #110: @17 = @1[4] */
-  w17 = wr01[4];
-  /* #111: @15 = (@16+@17) */
-  w15  = (w16+w17);
-  /* #112: @18 = (@15/@17) */
-  w18  = (w15/w17);
-  /* #113: @3 = (@3-@18) */
-  w03 -= w18;
-  /* #114: @3 = (@14*@3) */
-  w03  = (w14*w03);
-  /* #115: @19 = input[1][0] */
-  casadi_copy(arg[1], 5, w19);
-  /* #116: @18 = @19[3] */
-  for (rr=(&w18), cs=w19+3; cs!=w19+4; cs+=1) *rr++ = *cs;
-  /* #117: @16 = (@17+@16) */
-  w16  = (w17+w16);
-  /* #118: @20 = (@18*@16) */
-  w20  = (w18*w16);
-  /* #119: @3 = (@3-@20) */
-  w03 -= w20;
-  /* #120: @20 = @19[4] */
-  for (rr=(&w20), cs=w19+4; cs!=w19+5; cs+=1) *rr++ = *cs;
-  /* #121: @21 = (@20*@10) */
-  w21  = (w20*w10);
-  /* #122: @3 = (@3-@21) */
-  w03 -= w21;
-  /* #123: @21 = @19[0] */
-  for (rr=(&w21), cs=w19+0; cs!=w19+1; cs+=1) *rr++ = *cs;
-  /* #124: @22 = @19[2] */
-  for (rr=(&w22), cs=w19+2; cs!=w19+3; cs+=1) *rr++ = *cs;
-  /* #125: @23 = (@22*@16) */
-  w23  = (w22*w16);
-  /* #126: @23 = (@21+@23) */
-  w23  = (w21+w23);
-  /* #127: @24 = @7[4] */
-  for (rr=(&w24), cs=w07+4; cs!=w07+5; cs+=1) *rr++ = *cs;
-  /* #128: @25 = (@14*@24) */
-  w25  = (w14*w24);
-  /* #129: @25 = (@25*@15) */
-  w25 *= w15;
-  /* #130: @25 = (@25/@17) */
-  w25 /= w17;
-  /* #131: @23 = (@23-@25) */
-  w23 -= w25;
-  /* #132: @25 = @19[1] */
-  for (rr=(&w25), cs=w19+1; cs!=w19+2; cs+=1) *rr++ = *cs;
-  /* #133: @15 = (@22*@10) */
-  w15  = (w22*w10);
-  /* #134: @15 = (@25+@15) */
-  w15  = (w25+w15);
-  /* #135: @26 = (@14/@17) */
-  w26  = (w14/w17);
-  /* #136: @26 = (@18+@26) */
-  w26  = (w18+w26);
-  /* #137: @27 = 4 */
-  w27 = 4.;
-  /* #138: @28 = 16 */
-  w28 = 16.;
-  /* #139: @28 = (@28*@5) */
-  w28 *= w05;
-  /* #140: @27 = (@27+@28) */
-  w27 += w28;
-  /* #141: @28 = @2[@27] */
-  for (rr=(&w28), cr=(&w27); rr!=(&w28)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #142: @27 = 4 */
-  w27 = 4.;
-  /* #143: @29 = 16 */
-  w29 = 16.;
-  /* #144: @30 = 1 */
-  w30 = 1.;
-  /* #145: @30 = (@30+@5) */
-  w30 += w05;
-  /* #146: @29 = (@29*@30) */
-  w29 *= w30;
-  /* #147: @27 = (@27+@29) */
-  w27 += w29;
-  /* #148: @29 = @2[@27] */
-  for (rr=(&w29), cr=(&w27); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #149: @29 = (@29-@28) */
-  w29 -= w28;
-  /* #150: @29 = (@9*@29) */
-  w29  = (w09*w29);
-  /* #151: @28 = (@28+@29) */
-  w28 += w29;
-  /* #152: @29 = 5 */
-  w29 = 5.;
-  /* #153: @27 = 16 */
-  w27 = 16.;
-  /* #154: @27 = (@27*@5) */
-  w27 *= w05;
-  /* #155: @29 = (@29+@27) */
-  w29 += w27;
-  /* #156: @27 = @2[@29] */
-  for (rr=(&w27), cr=(&w29); rr!=(&w27)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
+  /* #128: @19 = (@19+@17) */
+  w19 += w17;
+  /* #129: @17 = @1[5] */
+  w17 = wr01[5];
+  /* #130: @14 = 1 */
+  w14 = 1.;
+  /* #131: @20 = (@13/@16) */
+  w20  = (w13/w16);
+  /* #132: @14 = (@14-@20) */
+  w14 -= w20;
+  /* #133: @14 = (@17*@14) */
+  w14  = (w17*w14);
+  /* #134: @21 = input[1][0] */
+  casadi_copy(arg[1], 5, w21);
+  /* #135: @20 = @21[3] */
+  for (rr=(&w20), cs=w21+3; cs!=w21+4; cs+=1) *rr++ = *cs;
+  /* #136: @15 = (@16+@15) */
+  w15  = (w16+w15);
+  /* #137: @22 = (@20*@15) */
+  w22  = (w20*w15);
+  /* #138: @14 = (@14-@22) */
+  w14 -= w22;
+  /* #139: @22 = @21[4] */
+  for (rr=(&w22), cs=w21+4; cs!=w21+5; cs+=1) *rr++ = *cs;
+  /* #140: @11 = (@11-@8) */
+  w11 -= w08;
+  /* #141: @23 = (@22*@11) */
+  w23  = (w22*w11);
+  /* #142: @14 = (@14-@23) */
+  w14 -= w23;
+  /* #143: @23 = @21[0] */
+  for (rr=(&w23), cs=w21+0; cs!=w21+1; cs+=1) *rr++ = *cs;
+  /* #144: @24 = @21[2] */
+  for (rr=(&w24), cs=w21+2; cs!=w21+3; cs+=1) *rr++ = *cs;
+  /* #145: @25 = (@24*@15) */
+  w25  = (w24*w15);
+  /* #146: @25 = (@23+@25) */
+  w25  = (w23+w25);
+  /* #147: @26 = @7[4] */
+  for (rr=(&w26), cs=w07+4; cs!=w07+5; cs+=1) *rr++ = *cs;
+  /* #148: @27 = (@17*@26) */
+  w27  = (w17*w26);
+  /* #149: @27 = (@27*@13) */
+  w27 *= w13;
+  /* #150: @27 = (@27/@16) */
+  w27 /= w16;
+  /* #151: @25 = (@25-@27) */
+  w25 -= w27;
+  /* #152: @27 = @21[1] */
+  for (rr=(&w27), cs=w21+1; cs!=w21+2; cs+=1) *rr++ = *cs;
+  /* #153: @13 = (@24*@11) */
+  w13  = (w24*w11);
+  /* #154: @13 = (@27+@13) */
+  w13  = (w27+w13);
+  /* #155: @28 = (@17/@16) */
+  w28  = (w17/w16);
+  /* #156: @28 = (@20+@28) */
+  w28  = (w20+w28);
   /* #157: @29 = 5 */
   w29 = 5.;
-  /* #158: @30 = 16 */
-  w30 = 16.;
-  /* #159: @31 = 1 */
-  w31 = 1.;
-  /* #160: @31 = (@31+@5) */
-  w31 += w05;
-  /* #161: @30 = (@30*@31) */
-  w30 *= w31;
-  /* #162: @29 = (@29+@30) */
+  /* #158: @30 = 34 */
+  w30 = 34.;
+  /* #159: @30 = (@30*@5) */
+  w30 *= w05;
+  /* #160: @29 = (@29+@30) */
   w29 += w30;
-  /* #163: @30 = @2[@29] */
-  for (rr=(&w30), cr=(&w29); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #164: @30 = (@30-@27) */
-  w30 -= w27;
-  /* #165: @30 = (@9*@30) */
-  w30  = (w09*w30);
-  /* #166: @27 = (@27+@30) */
-  w27 += w30;
-  /* #167: @30 = 6 */
-  w30 = 6.;
-  /* #168: @29 = 16 */
-  w29 = 16.;
-  /* #169: @29 = (@29*@5) */
-  w29 *= w05;
-  /* #170: @30 = (@30+@29) */
-  w30 += w29;
-  /* #171: @29 = @2[@30] */
-  for (rr=(&w29), cr=(&w30); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #172: @30 = 6 */
-  w30 = 6.;
-  /* #173: @31 = 16 */
-  w31 = 16.;
-  /* #174: @32 = 1 */
+  /* #161: @30 = @2[@29] */
+  for (rr=(&w30), cr=(&w29); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #162: @29 = 5 */
+  w29 = 5.;
+  /* #163: @31 = 34 */
+  w31 = 34.;
+  /* #164: @32 = 1 */
   w32 = 1.;
-  /* #175: @32 = (@32+@5) */
+  /* #165: @32 = (@32+@5) */
   w32 += w05;
-  /* #176: @31 = (@31*@32) */
+  /* #166: @31 = (@31*@32) */
   w31 *= w32;
-  /* #177: @30 = (@30+@31) */
-  w30 += w31;
-  /* #178: @31 = @2[@30] */
-  for (rr=(&w31), cr=(&w30); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #179: @31 = (@31-@29) */
-  w31 -= w29;
-  /* #180: @31 = (@9*@31) */
-  w31  = (w09*w31);
-  /* #181: @29 = (@29+@31) */
+  /* #167: @29 = (@29+@31) */
   w29 += w31;
-  /* #182: @31 = @1[14] */
-  w31 = wr01[14];
-  /* #183: @30 = @1[15] */
-  w30 = wr01[15];
-  /* #184: {@32, @33, @34} = wheel_rail_spatial_contact_motion(@0, @4, @13, @12, @3, @23, @15, @20, @26, @14, @28, @27, @29, @31, @30) */
+  /* #168: @31 = @2[@29] */
+  for (rr=(&w31), cr=(&w29); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #169: @31 = (@31-@30) */
+  w31 -= w30;
+  /* #170: @31 = (@9*@31) */
+  w31  = (w09*w31);
+  /* #171: @30 = (@30+@31) */
+  w30 += w31;
+  /* #172: @31 = 6 */
+  w31 = 6.;
+  /* #173: @29 = 34 */
+  w29 = 34.;
+  /* #174: @29 = (@29*@5) */
+  w29 *= w05;
+  /* #175: @31 = (@31+@29) */
+  w31 += w29;
+  /* #176: @29 = @2[@31] */
+  for (rr=(&w29), cr=(&w31); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #177: @31 = 6 */
+  w31 = 6.;
+  /* #178: @32 = 34 */
+  w32 = 34.;
+  /* #179: @33 = 1 */
+  w33 = 1.;
+  /* #180: @33 = (@33+@5) */
+  w33 += w05;
+  /* #181: @32 = (@32*@33) */
+  w32 *= w33;
+  /* #182: @31 = (@31+@32) */
+  w31 += w32;
+  /* #183: @32 = @2[@31] */
+  for (rr=(&w32), cr=(&w31); rr!=(&w32)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #184: @32 = (@32-@29) */
+  w32 -= w29;
+  /* #185: @32 = (@9*@32) */
+  w32  = (w09*w32);
+  /* #186: @29 = (@29+@32) */
+  w29 += w32;
+  /* #187: @32 = 7 */
+  w32 = 7.;
+  /* #188: @31 = 34 */
+  w31 = 34.;
+  /* #189: @31 = (@31*@5) */
+  w31 *= w05;
+  /* #190: @32 = (@32+@31) */
+  w32 += w31;
+  /* #191: @31 = @2[@32] */
+  for (rr=(&w31), cr=(&w32); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #192: @32 = 7 */
+  w32 = 7.;
+  /* #193: @33 = 34 */
+  w33 = 34.;
+  /* #194: @34 = 1 */
+  w34 = 1.;
+  /* #195: @34 = (@34+@5) */
+  w34 += w05;
+  /* #196: @33 = (@33*@34) */
+  w33 *= w34;
+  /* #197: @32 = (@32+@33) */
+  w32 += w33;
+  /* #198: @33 = @2[@32] */
+  for (rr=(&w33), cr=(&w32); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #199: @33 = (@33-@31) */
+  w33 -= w31;
+  /* #200: @33 = (@9*@33) */
+  w33  = (w09*w33);
+  /* #201: @31 = (@31+@33) */
+  w31 += w33;
+  /* #202: @33 = 0 */
+  w33 = 0.;
+  /* #203: @32 = @1[14] */
+  w32 = wr01[14];
+  /* #204: @34 = @1[15] */
+  w34 = wr01[15];
+  /* #205: {@35, @36, @37} = wheel_rail_spatial_contact_motion(@0, @3, @18, @19, @14, @25, @13, @22, @28, @17, @30, @29, @31, @33, @32, @34) */
+  arg1[0]=(&w00);
+  arg1[1]=(&w03);
+  arg1[2]=(&w18);
+  arg1[3]=(&w19);
+  arg1[4]=(&w14);
+  arg1[5]=(&w25);
+  arg1[6]=(&w13);
+  arg1[7]=(&w22);
+  arg1[8]=(&w28);
+  arg1[9]=(&w17);
+  arg1[10]=(&w30);
+  arg1[11]=(&w29);
+  arg1[12]=(&w31);
+  arg1[13]=(&w33);
+  arg1[14]=(&w32);
+  arg1[15]=(&w34);
+  res1[0]=(&w35);
+  res1[1]=(&w36);
+  res1[2]=(&w37);
+  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  /* #206: @0 = 1 */
+  w00 = 1.;
+  /* #207: @3 = 8 */
+  w03 = 8.;
+  /* #208: @18 = 34 */
+  w18 = 34.;
+  /* #209: @18 = (@18*@5) */
+  w18 *= w05;
+  /* #210: @3 = (@3+@18) */
+  w03 += w18;
+  /* #211: @18 = @2[@3] */
+  for (rr=(&w18), cr=(&w03); rr!=(&w18)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #212: @3 = 8 */
+  w03 = 8.;
+  /* #213: @19 = 34 */
+  w19 = 34.;
+  /* #214: @14 = 1 */
+  w14 = 1.;
+  /* #215: @14 = (@14+@5) */
+  w14 += w05;
+  /* #216: @19 = (@19*@14) */
+  w19 *= w14;
+  /* #217: @3 = (@3+@19) */
+  w03 += w19;
+  /* #218: @19 = @2[@3] */
+  for (rr=(&w19), cr=(&w03); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #219: @19 = (@19-@18) */
+  w19 -= w18;
+  /* #220: @19 = (@9*@19) */
+  w19  = (w09*w19);
+  /* #221: @18 = (@18+@19) */
+  w18 += w19;
+  /* #222: @4 = (@4-@18) */
+  w04 -= w18;
+  /* #223: @4 = (@4-@10) */
+  w04 -= w10;
+  /* #224: @18 = 11 */
+  w18 = 11.;
+  /* #225: @19 = 34 */
+  w19 = 34.;
+  /* #226: @19 = (@19*@5) */
+  w19 *= w05;
+  /* #227: @18 = (@18+@19) */
+  w18 += w19;
+  /* #228: @19 = @2[@18] */
+  for (rr=(&w19), cr=(&w18); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #229: @18 = 11 */
+  w18 = 11.;
+  /* #230: @3 = 34 */
+  w03 = 34.;
+  /* #231: @14 = 1 */
+  w14 = 1.;
+  /* #232: @14 = (@14+@5) */
+  w14 += w05;
+  /* #233: @3 = (@3*@14) */
+  w03 *= w14;
+  /* #234: @18 = (@18+@3) */
+  w18 += w03;
+  /* #235: @3 = @2[@18] */
+  for (rr=(&w03), cr=(&w18); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #236: @3 = (@3-@19) */
+  w03 -= w19;
+  /* #237: @3 = (@9*@3) */
+  w03  = (w09*w03);
+  /* #238: @19 = (@19+@3) */
+  w19 += w03;
+  /* #239: @3 = (@19-@8) */
+  w03  = (w19-w08);
+  /* #240: @18 = 9 */
+  w18 = 9.;
+  /* #241: @14 = 34 */
+  w14 = 34.;
+  /* #242: @14 = (@14*@5) */
+  w14 *= w05;
+  /* #243: @18 = (@18+@14) */
+  w18 += w14;
+  /* #244: @14 = @2[@18] */
+  for (rr=(&w14), cr=(&w18); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #245: @18 = 9 */
+  w18 = 9.;
+  /* #246: @25 = 34 */
+  w25 = 34.;
+  /* #247: @13 = 1 */
+  w13 = 1.;
+  /* #248: @13 = (@13+@5) */
+  w13 += w05;
+  /* #249: @25 = (@25*@13) */
+  w25 *= w13;
+  /* #250: @18 = (@18+@25) */
+  w18 += w25;
+  /* #251: @25 = @2[@18] */
+  for (rr=(&w25), cr=(&w18); rr!=(&w25)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #252: @25 = (@25-@14) */
+  w25 -= w14;
+  /* #253: @25 = (@9*@25) */
+  w25  = (w09*w25);
+  /* #254: @14 = (@14+@25) */
+  w14 += w25;
+  /* #255: @25 = (@14+@16) */
+  w25  = (w14+w16);
+  /* #256: @18 = 10 */
+  w18 = 10.;
+  /* #257: @13 = 34 */
+  w13 = 34.;
+  /* #258: @13 = (@13*@5) */
+  w13 *= w05;
+  /* #259: @18 = (@18+@13) */
+  w18 += w13;
+  /* #260: @13 = @2[@18] */
+  for (rr=(&w13), cr=(&w18); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #261: @18 = 10 */
+  w18 = 10.;
+  /* #262: @30 = 34 */
+  w30 = 34.;
+  /* #263: @29 = 1 */
+  w29 = 1.;
+  /* #264: @29 = (@29+@5) */
+  w29 += w05;
+  /* #265: @30 = (@30*@29) */
+  w30 *= w29;
+  /* #266: @18 = (@18+@30) */
+  w18 += w30;
+  /* #267: @30 = @2[@18] */
+  for (rr=(&w30), cr=(&w18); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #268: @30 = (@30-@13) */
+  w30 -= w13;
+  /* #269: @30 = (@9*@30) */
+  w30  = (w09*w30);
+  /* #270: @13 = (@13+@30) */
+  w13 += w30;
+  /* #271: @30 = tan(@13) */
+  w30 = tan( w13 );
+  /* #272: @30 = (@25*@30) */
+  w30  = (w25*w30);
+  /* #273: @3 = (@3-@30) */
+  w03 -= w30;
+  /* #274: @12 = (@12*@3) */
+  w12 *= w03;
+  /* #275: @4 = (@4-@12) */
+  w04 -= w12;
+  /* #276: @12 = 12 */
+  w12 = 12.;
+  /* #277: @3 = 34 */
+  w03 = 34.;
+  /* #278: @3 = (@3*@5) */
+  w03 *= w05;
+  /* #279: @12 = (@12+@3) */
+  w12 += w03;
+  /* #280: @3 = @2[@12] */
+  for (rr=(&w03), cr=(&w12); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #281: @12 = 12 */
+  w12 = 12.;
+  /* #282: @30 = 34 */
+  w30 = 34.;
+  /* #283: @18 = 1 */
+  w18 = 1.;
+  /* #284: @18 = (@18+@5) */
+  w18 += w05;
+  /* #285: @30 = (@30*@18) */
+  w30 *= w18;
+  /* #286: @12 = (@12+@30) */
+  w12 += w30;
+  /* #287: @30 = @2[@12] */
+  for (rr=(&w30), cr=(&w12); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #288: @30 = (@30-@3) */
+  w30 -= w03;
+  /* #289: @30 = (@9*@30) */
+  w30  = (w09*w30);
+  /* #290: @3 = (@3+@30) */
+  w03 += w30;
+  /* #291: @30 = 1 */
+  w30 = 1.;
+  /* #292: @12 = (@25/@16) */
+  w12  = (w25/w16);
+  /* #293: @30 = (@30-@12) */
+  w30 -= w12;
+  /* #294: @30 = (@17*@30) */
+  w30  = (w17*w30);
+  /* #295: @14 = (@16+@14) */
+  w14  = (w16+w14);
+  /* #296: @12 = (@20*@14) */
+  w12  = (w20*w14);
+  /* #297: @30 = (@30-@12) */
+  w30 -= w12;
+  /* #298: @19 = (@19-@8) */
+  w19 -= w08;
+  /* #299: @12 = (@22*@19) */
+  w12  = (w22*w19);
+  /* #300: @30 = (@30-@12) */
+  w30 -= w12;
+  /* #301: @12 = (@24*@14) */
+  w12  = (w24*w14);
+  /* #302: @12 = (@23+@12) */
+  w12  = (w23+w12);
+  /* #303: @18 = (@17*@26) */
+  w18  = (w17*w26);
+  /* #304: @18 = (@18*@25) */
+  w18 *= w25;
+  /* #305: @18 = (@18/@16) */
+  w18 /= w16;
+  /* #306: @12 = (@12-@18) */
+  w12 -= w18;
+  /* #307: @18 = (@24*@19) */
+  w18  = (w24*w19);
+  /* #308: @18 = (@27+@18) */
+  w18  = (w27+w18);
+  /* #309: @25 = 13 */
+  w25 = 13.;
+  /* #310: @29 = 34 */
+  w29 = 34.;
+  /* #311: @29 = (@29*@5) */
+  w29 *= w05;
+  /* #312: @25 = (@25+@29) */
+  w25 += w29;
+  /* #313: @29 = @2[@25] */
+  for (rr=(&w29), cr=(&w25); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #314: @25 = 13 */
+  w25 = 13.;
+  /* #315: @31 = 34 */
+  w31 = 34.;
+  /* #316: @33 = 1 */
+  w33 = 1.;
+  /* #317: @33 = (@33+@5) */
+  w33 += w05;
+  /* #318: @31 = (@31*@33) */
+  w31 *= w33;
+  /* #319: @25 = (@25+@31) */
+  w25 += w31;
+  /* #320: @31 = @2[@25] */
+  for (rr=(&w31), cr=(&w25); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #321: @31 = (@31-@29) */
+  w31 -= w29;
+  /* #322: @31 = (@9*@31) */
+  w31  = (w09*w31);
+  /* #323: @29 = (@29+@31) */
+  w29 += w31;
+  /* #324: @31 = 14 */
+  w31 = 14.;
+  /* #325: @25 = 34 */
+  w25 = 34.;
+  /* #326: @25 = (@25*@5) */
+  w25 *= w05;
+  /* #327: @31 = (@31+@25) */
+  w31 += w25;
+  /* #328: @25 = @2[@31] */
+  for (rr=(&w25), cr=(&w31); rr!=(&w25)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #329: @31 = 14 */
+  w31 = 14.;
+  /* #330: @33 = 34 */
+  w33 = 34.;
+  /* #331: @38 = 1 */
+  w38 = 1.;
+  /* #332: @38 = (@38+@5) */
+  w38 += w05;
+  /* #333: @33 = (@33*@38) */
+  w33 *= w38;
+  /* #334: @31 = (@31+@33) */
+  w31 += w33;
+  /* #335: @33 = @2[@31] */
+  for (rr=(&w33), cr=(&w31); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #336: @33 = (@33-@25) */
+  w33 -= w25;
+  /* #337: @33 = (@9*@33) */
+  w33  = (w09*w33);
+  /* #338: @25 = (@25+@33) */
+  w25 += w33;
+  /* #339: @33 = 15 */
+  w33 = 15.;
+  /* #340: @31 = 34 */
+  w31 = 34.;
+  /* #341: @31 = (@31*@5) */
+  w31 *= w05;
+  /* #342: @33 = (@33+@31) */
+  w33 += w31;
+  /* #343: @31 = @2[@33] */
+  for (rr=(&w31), cr=(&w33); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #344: @33 = 15 */
+  w33 = 15.;
+  /* #345: @38 = 34 */
+  w38 = 34.;
+  /* #346: @39 = 1 */
+  w39 = 1.;
+  /* #347: @39 = (@39+@5) */
+  w39 += w05;
+  /* #348: @38 = (@38*@39) */
+  w38 *= w39;
+  /* #349: @33 = (@33+@38) */
+  w33 += w38;
+  /* #350: @38 = @2[@33] */
+  for (rr=(&w38), cr=(&w33); rr!=(&w38)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #351: @38 = (@38-@31) */
+  w38 -= w31;
+  /* #352: @38 = (@9*@38) */
+  w38  = (w09*w38);
+  /* #353: @31 = (@31+@38) */
+  w31 += w38;
+  /* #354: @38 = 0 */
+  w38 = 0.;
+  /* #355: {@33, @39, @40} = wheel_rail_spatial_contact_motion(@0, @4, @13, @3, @30, @12, @18, @22, @28, @17, @29, @25, @31, @38, @32, @34) */
   arg1[0]=(&w00);
   arg1[1]=(&w04);
   arg1[2]=(&w13);
-  arg1[3]=(&w12);
-  arg1[4]=(&w03);
-  arg1[5]=(&w23);
-  arg1[6]=(&w15);
-  arg1[7]=(&w20);
-  arg1[8]=(&w26);
-  arg1[9]=(&w14);
-  arg1[10]=(&w28);
-  arg1[11]=(&w27);
-  arg1[12]=(&w29);
-  arg1[13]=(&w31);
-  arg1[14]=(&w30);
-  res1[0]=(&w32);
-  res1[1]=(&w33);
-  res1[2]=(&w34);
+  arg1[3]=(&w03);
+  arg1[4]=(&w30);
+  arg1[5]=(&w12);
+  arg1[6]=(&w18);
+  arg1[7]=(&w22);
+  arg1[8]=(&w28);
+  arg1[9]=(&w17);
+  arg1[10]=(&w29);
+  arg1[11]=(&w25);
+  arg1[12]=(&w31);
+  arg1[13]=(&w38);
+  arg1[14]=(&w32);
+  arg1[15]=(&w34);
+  res1[0]=(&w33);
+  res1[1]=(&w39);
+  res1[2]=(&w40);
   if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #185: @0 = -1 */
-  w00 = -1.;
-  /* #186: @4 = 15 */
-  w04 = 15.;
-  /* #187: @13 = 16 */
-  w13 = 16.;
-  /* #188: @13 = (@13*@5) */
-  w13 *= w05;
-  /* #189: @4 = (@4+@13) */
-  w04 += w13;
-  /* #190: @13 = @2[@4] */
-  for (rr=(&w13), cr=(&w04); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #191: @4 = 15 */
-  w04 = 15.;
-  /* #192: @12 = 16 */
-  w12 = 16.;
-  /* #193: @3 = 1 */
-  w03 = 1.;
-  /* #194: @3 = (@3+@5) */
-  w03 += w05;
-  /* #195: @12 = (@12*@3) */
-  w12 *= w03;
-  /* #196: @4 = (@4+@12) */
-  w04 += w12;
-  /* #197: @12 = @2[@4] */
-  for (rr=(&w12), cr=(&w04); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #198: @12 = (@12-@13) */
-  w12 -= w13;
-  /* #199: @12 = (@9*@12) */
-  w12  = (w09*w12);
-  /* #200: @13 = (@13+@12) */
-  w13 += w12;
-  /* #201: @13 = (@13-@6) */
-  w13 -= w06;
-  /* #202: @6 = 9 */
-  w06 = 9.;
-  /* #203: @12 = 16 */
-  w12 = 16.;
-  /* #204: @12 = (@12*@5) */
-  w12 *= w05;
-  /* #205: @6 = (@6+@12) */
-  w06 += w12;
-  /* #206: @12 = @2[@6] */
-  for (rr=(&w12), cr=(&w06); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #207: @6 = 9 */
-  w06 = 9.;
-  /* #208: @4 = 16 */
-  w04 = 16.;
-  /* #209: @3 = 1 */
-  w03 = 1.;
-  /* #210: @3 = (@3+@5) */
-  w03 += w05;
-  /* #211: @4 = (@4*@3) */
-  w04 *= w03;
-  /* #212: @6 = (@6+@4) */
-  w06 += w04;
-  /* #213: @4 = @2[@6] */
-  for (rr=(&w04), cr=(&w06); rr!=(&w04)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #214: @4 = (@4-@12) */
-  w04 -= w12;
-  /* #215: @4 = (@9*@4) */
-  w04  = (w09*w04);
-  /* #216: @12 = (@12+@4) */
-  w12 += w04;
-  /* #217: @12 = (@12-@8) */
-  w12 -= w08;
-  /* #218: @8 = 14 */
-  w08 = 14.;
-  /* #219: @4 = 16 */
-  w04 = 16.;
-  /* #220: @4 = (@4*@5) */
-  w04 *= w05;
-  /* #221: @8 = (@8+@4) */
-  w08 += w04;
-  /* #222: @4 = @2[@8] */
-  for (rr=(&w04), cr=(&w08); rr!=(&w04)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #223: @8 = 14 */
-  w08 = 14.;
-  /* #224: @6 = 16 */
-  w06 = 16.;
-  /* #225: @3 = 1 */
-  w03 = 1.;
-  /* #226: @3 = (@3+@5) */
-  w03 += w05;
-  /* #227: @6 = (@6*@3) */
-  w06 *= w03;
-  /* #228: @8 = (@8+@6) */
-  w08 += w06;
-  /* #229: @6 = @2[@8] */
-  for (rr=(&w06), cr=(&w08); rr!=(&w06)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #230: @6 = (@6-@4) */
-  w06 -= w04;
-  /* #231: @6 = (@9*@6) */
-  w06  = (w09*w06);
-  /* #232: @4 = (@4+@6) */
-  w04 += w06;
-  /* #233: @11 = (@11-@4) */
-  w11 -= w04;
-  /* #234: @11 = (@12*@11) */
-  w11  = (w12*w11);
-  /* #235: @13 = (@13-@11) */
-  w13 -= w11;
-  /* #236: @11 = 8 */
-  w11 = 8.;
-  /* #237: @4 = 16 */
-  w04 = 16.;
-  /* #238: @4 = (@4*@5) */
-  w04 *= w05;
-  /* #239: @11 = (@11+@4) */
-  w11 += w04;
-  /* #240: @4 = @2[@11] */
-  for (rr=(&w04), cr=(&w11); rr!=(&w04)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #241: @11 = 8 */
-  w11 = 8.;
-  /* #242: @6 = 16 */
-  w06 = 16.;
-  /* #243: @8 = 1 */
-  w08 = 1.;
-  /* #244: @8 = (@8+@5) */
-  w08 += w05;
-  /* #245: @6 = (@6*@8) */
-  w06 *= w08;
-  /* #246: @11 = (@11+@6) */
-  w11 += w06;
-  /* #247: @6 = @2[@11] */
-  for (rr=(&w06), cr=(&w11); rr!=(&w06)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #248: @6 = (@6-@4) */
-  w06 -= w04;
-  /* #249: @6 = (@9*@6) */
-  w06  = (w09*w06);
-  /* #250: @4 = (@4+@6) */
-  w04 += w06;
-  /* #251: @6 = 10 */
-  w06 = 10.;
-  /* #252: @11 = 16 */
-  w11 = 16.;
-  /* #253: @11 = (@11*@5) */
-  w11 *= w05;
-  /* #254: @6 = (@6+@11) */
-  w06 += w11;
-  /* #255: @11 = @2[@6] */
-  for (rr=(&w11), cr=(&w06); rr!=(&w11)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #256: @6 = 10 */
-  w06 = 10.;
-  /* #257: @8 = 16 */
-  w08 = 16.;
-  /* #258: @3 = 1 */
-  w03 = 1.;
-  /* #259: @3 = (@3+@5) */
-  w03 += w05;
-  /* #260: @8 = (@8*@3) */
-  w08 *= w03;
-  /* #261: @6 = (@6+@8) */
-  w06 += w08;
-  /* #262: @8 = @2[@6] */
-  for (rr=(&w08), cr=(&w06); rr!=(&w08)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #263: @8 = (@8-@11) */
-  w08 -= w11;
-  /* #264: @8 = (@9*@8) */
-  w08  = (w09*w08);
-  /* #265: @11 = (@11+@8) */
-  w11 += w08;
-  /* #266: @8 = 1 */
-  w08 = 1.;
-  /* #267: @6 = 7 */
-  w06 = 7.;
-  /* #268: @3 = 16 */
-  w03 = 16.;
-  /* #269: @3 = (@3*@5) */
+  /* #356: @0 = (@36+@39) */
+  w00  = (w36+w39);
+  /* #357: @4 = -1 */
+  w04 = -1.;
+  /* #358: @13 = 33 */
+  w13 = 33.;
+  /* #359: @3 = 34 */
+  w03 = 34.;
+  /* #360: @3 = (@3*@5) */
   w03 *= w05;
-  /* #270: @6 = (@6+@3) */
-  w06 += w03;
-  /* #271: @3 = @2[@6] */
-  for (rr=(&w03), cr=(&w06); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #272: @6 = 7 */
-  w06 = 7.;
-  /* #273: @23 = 16 */
-  w23 = 16.;
-  /* #274: @15 = 1 */
-  w15 = 1.;
-  /* #275: @15 = (@15+@5) */
-  w15 += w05;
-  /* #276: @23 = (@23*@15) */
-  w23 *= w15;
-  /* #277: @6 = (@6+@23) */
-  w06 += w23;
-  /* #278: @23 = @2[@6] */
-  for (rr=(&w23), cr=(&w06); rr!=(&w23)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #279: @23 = (@23-@3) */
-  w23 -= w03;
-  /* #280: @23 = (@9*@23) */
-  w23  = (w09*w23);
-  /* #281: @3 = (@3+@23) */
-  w03 += w23;
-  /* #282: @23 = (@3+@17) */
-  w23  = (w03+w17);
-  /* #283: @6 = (@23/@17) */
-  w06  = (w23/w17);
-  /* #284: @8 = (@8-@6) */
-  w08 -= w06;
-  /* #285: @8 = (@14*@8) */
-  w08  = (w14*w08);
-  /* #286: @3 = (@17+@3) */
-  w03  = (w17+w03);
-  /* #287: @18 = (@18*@3) */
-  w18 *= w03;
-  /* #288: @8 = (@8-@18) */
-  w08 -= w18;
-  /* #289: @18 = (@20*@12) */
-  w18  = (w20*w12);
-  /* #290: @8 = (@8-@18) */
-  w08 -= w18;
-  /* #291: @18 = (@22*@3) */
-  w18  = (w22*w03);
-  /* #292: @21 = (@21+@18) */
-  w21 += w18;
-  /* #293: @24 = (@14*@24) */
-  w24  = (w14*w24);
-  /* #294: @24 = (@24*@23) */
-  w24 *= w23;
-  /* #295: @24 = (@24/@17) */
-  w24 /= w17;
-  /* #296: @21 = (@21-@24) */
-  w21 -= w24;
-  /* #297: @22 = (@22*@12) */
-  w22 *= w12;
-  /* #298: @25 = (@25+@22) */
-  w25 += w22;
-  /* #299: @22 = 11 */
-  w22 = 11.;
-  /* #300: @24 = 16 */
-  w24 = 16.;
-  /* #301: @24 = (@24*@5) */
-  w24 *= w05;
-  /* #302: @22 = (@22+@24) */
-  w22 += w24;
-  /* #303: @24 = @2[@22] */
-  for (rr=(&w24), cr=(&w22); rr!=(&w24)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #304: @22 = 11 */
-  w22 = 11.;
-  /* #305: @17 = 16 */
-  w17 = 16.;
-  /* #306: @23 = 1 */
-  w23 = 1.;
-  /* #307: @23 = (@23+@5) */
-  w23 += w05;
-  /* #308: @17 = (@17*@23) */
-  w17 *= w23;
-  /* #309: @22 = (@22+@17) */
-  w22 += w17;
-  /* #310: @17 = @2[@22] */
-  for (rr=(&w17), cr=(&w22); rr!=(&w17)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #311: @17 = (@17-@24) */
-  w17 -= w24;
-  /* #312: @17 = (@9*@17) */
-  w17  = (w09*w17);
-  /* #313: @24 = (@24+@17) */
-  w24 += w17;
-  /* #314: @17 = 12 */
-  w17 = 12.;
-  /* #315: @22 = 16 */
-  w22 = 16.;
-  /* #316: @22 = (@22*@5) */
-  w22 *= w05;
-  /* #317: @17 = (@17+@22) */
-  w17 += w22;
-  /* #318: @22 = @2[@17] */
-  for (rr=(&w22), cr=(&w17); rr!=(&w22)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #319: @17 = 12 */
-  w17 = 12.;
-  /* #320: @23 = 16 */
-  w23 = 16.;
-  /* #321: @18 = 1 */
+  /* #361: @13 = (@13+@3) */
+  w13 += w03;
+  /* #362: @3 = @2[@13] */
+  for (rr=(&w03), cr=(&w13); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #363: @13 = 33 */
+  w13 = 33.;
+  /* #364: @30 = 34 */
+  w30 = 34.;
+  /* #365: @12 = 1 */
+  w12 = 1.;
+  /* #366: @12 = (@12+@5) */
+  w12 += w05;
+  /* #367: @30 = (@30*@12) */
+  w30 *= w12;
+  /* #368: @13 = (@13+@30) */
+  w13 += w30;
+  /* #369: @30 = @2[@13] */
+  for (rr=(&w30), cr=(&w13); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #370: @30 = (@30-@3) */
+  w30 -= w03;
+  /* #371: @30 = (@9*@30) */
+  w30  = (w09*w30);
+  /* #372: @3 = (@3+@30) */
+  w03 += w30;
+  /* #373: @30 = 16 */
+  w30 = 16.;
+  /* #374: @13 = 34 */
+  w13 = 34.;
+  /* #375: @13 = (@13*@5) */
+  w13 *= w05;
+  /* #376: @30 = (@30+@13) */
+  w30 += w13;
+  /* #377: @13 = @2[@30] */
+  for (rr=(&w13), cr=(&w30); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #378: @30 = 16 */
+  w30 = 16.;
+  /* #379: @12 = 34 */
+  w12 = 34.;
+  /* #380: @18 = 1 */
   w18 = 1.;
-  /* #322: @18 = (@18+@5) */
+  /* #381: @18 = (@18+@5) */
   w18 += w05;
-  /* #323: @23 = (@23*@18) */
-  w23 *= w18;
-  /* #324: @17 = (@17+@23) */
-  w17 += w23;
-  /* #325: @23 = @2[@17] */
-  for (rr=(&w23), cr=(&w17); rr!=(&w23)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #326: @23 = (@23-@22) */
-  w23 -= w22;
-  /* #327: @23 = (@9*@23) */
-  w23  = (w09*w23);
-  /* #328: @22 = (@22+@23) */
-  w22 += w23;
-  /* #329: @23 = 13 */
-  w23 = 13.;
-  /* #330: @17 = 16 */
-  w17 = 16.;
-  /* #331: @17 = (@17*@5) */
-  w17 *= w05;
-  /* #332: @23 = (@23+@17) */
-  w23 += w17;
-  /* #333: @17 = @2[@23] */
-  for (rr=(&w17), cr=(&w23); rr!=(&w17)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #334: @23 = 13 */
-  w23 = 13.;
-  /* #335: @18 = 16 */
-  w18 = 16.;
-  /* #336: @6 = 1 */
-  w06 = 1.;
-  /* #337: @6 = (@6+@5) */
-  w06 += w05;
-  /* #338: @18 = (@18*@6) */
-  w18 *= w06;
-  /* #339: @23 = (@23+@18) */
-  w23 += w18;
-  /* #340: @18 = @2[@23] */
-  for (rr=(&w18), cr=(&w23); rr!=(&w18)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #341: @18 = (@18-@17) */
-  w18 -= w17;
-  /* #342: @9 = (@9*@18) */
-  w09 *= w18;
-  /* #343: @17 = (@17+@9) */
-  w17 += w09;
-  /* #344: {@9, @18, @23} = wheel_rail_spatial_contact_motion(@0, @13, @4, @11, @8, @21, @25, @20, @26, @14, @24, @22, @17, @31, @30) */
-  arg1[0]=(&w00);
+  /* #382: @12 = (@12*@18) */
+  w12 *= w18;
+  /* #383: @30 = (@30+@12) */
+  w30 += w12;
+  /* #384: @12 = @2[@30] */
+  for (rr=(&w12), cr=(&w30); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #385: @12 = (@12-@13) */
+  w12 -= w13;
+  /* #386: @12 = (@9*@12) */
+  w12  = (w09*w12);
+  /* #387: @13 = (@13+@12) */
+  w13 += w12;
+  /* #388: @13 = (@3-@13) */
+  w13  = (w03-w13);
+  /* #389: @13 = (@13-@10) */
+  w13 -= w10;
+  /* #390: @12 = 32 */
+  w12 = 32.;
+  /* #391: @30 = 34 */
+  w30 = 34.;
+  /* #392: @30 = (@30*@5) */
+  w30 *= w05;
+  /* #393: @12 = (@12+@30) */
+  w12 += w30;
+  /* #394: @30 = @2[@12] */
+  for (rr=(&w30), cr=(&w12); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #395: @12 = 32 */
+  w12 = 32.;
+  /* #396: @18 = 34 */
+  w18 = 34.;
+  /* #397: @29 = 1 */
+  w29 = 1.;
+  /* #398: @29 = (@29+@5) */
+  w29 += w05;
+  /* #399: @18 = (@18*@29) */
+  w18 *= w29;
+  /* #400: @12 = (@12+@18) */
+  w12 += w18;
+  /* #401: @18 = @2[@12] */
+  for (rr=(&w18), cr=(&w12); rr!=(&w18)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #402: @18 = (@18-@30) */
+  w18 -= w30;
+  /* #403: @18 = (@9*@18) */
+  w18  = (w09*w18);
+  /* #404: @30 = (@30+@18) */
+  w30 += w18;
+  /* #405: @6 = (@6-@30) */
+  w06 -= w30;
+  /* #406: @30 = 19 */
+  w30 = 19.;
+  /* #407: @18 = 34 */
+  w18 = 34.;
+  /* #408: @18 = (@18*@5) */
+  w18 *= w05;
+  /* #409: @30 = (@30+@18) */
+  w30 += w18;
+  /* #410: @18 = @2[@30] */
+  for (rr=(&w18), cr=(&w30); rr!=(&w18)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #411: @30 = 19 */
+  w30 = 19.;
+  /* #412: @12 = 34 */
+  w12 = 34.;
+  /* #413: @29 = 1 */
+  w29 = 1.;
+  /* #414: @29 = (@29+@5) */
+  w29 += w05;
+  /* #415: @12 = (@12*@29) */
+  w12 *= w29;
+  /* #416: @30 = (@30+@12) */
+  w30 += w12;
+  /* #417: @12 = @2[@30] */
+  for (rr=(&w12), cr=(&w30); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #418: @12 = (@12-@18) */
+  w12 -= w18;
+  /* #419: @12 = (@9*@12) */
+  w12  = (w09*w12);
+  /* #420: @18 = (@18+@12) */
+  w18 += w12;
+  /* #421: @12 = (@18-@8) */
+  w12  = (w18-w08);
+  /* #422: @30 = 17 */
+  w30 = 17.;
+  /* #423: @29 = 34 */
+  w29 = 34.;
+  /* #424: @29 = (@29*@5) */
+  w29 *= w05;
+  /* #425: @30 = (@30+@29) */
+  w30 += w29;
+  /* #426: @29 = @2[@30] */
+  for (rr=(&w29), cr=(&w30); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #427: @30 = 17 */
+  w30 = 17.;
+  /* #428: @25 = 34 */
+  w25 = 34.;
+  /* #429: @31 = 1 */
+  w31 = 1.;
+  /* #430: @31 = (@31+@5) */
+  w31 += w05;
+  /* #431: @25 = (@25*@31) */
+  w25 *= w31;
+  /* #432: @30 = (@30+@25) */
+  w30 += w25;
+  /* #433: @25 = @2[@30] */
+  for (rr=(&w25), cr=(&w30); rr!=(&w25)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #434: @25 = (@25-@29) */
+  w25 -= w29;
+  /* #435: @25 = (@9*@25) */
+  w25  = (w09*w25);
+  /* #436: @29 = (@29+@25) */
+  w29 += w25;
+  /* #437: @25 = (@16+@29) */
+  w25  = (w16+w29);
+  /* #438: @30 = 18 */
+  w30 = 18.;
+  /* #439: @31 = 34 */
+  w31 = 34.;
+  /* #440: @31 = (@31*@5) */
+  w31 *= w05;
+  /* #441: @30 = (@30+@31) */
+  w30 += w31;
+  /* #442: @31 = @2[@30] */
+  for (rr=(&w31), cr=(&w30); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #443: @30 = 18 */
+  w30 = 18.;
+  /* #444: @38 = 34 */
+  w38 = 34.;
+  /* #445: @41 = 1 */
+  w41 = 1.;
+  /* #446: @41 = (@41+@5) */
+  w41 += w05;
+  /* #447: @38 = (@38*@41) */
+  w38 *= w41;
+  /* #448: @30 = (@30+@38) */
+  w30 += w38;
+  /* #449: @38 = @2[@30] */
+  for (rr=(&w38), cr=(&w30); rr!=(&w38)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #450: @38 = (@38-@31) */
+  w38 -= w31;
+  /* #451: @38 = (@9*@38) */
+  w38  = (w09*w38);
+  /* #452: @31 = (@31+@38) */
+  w31 += w38;
+  /* #453: @38 = tan(@31) */
+  w38 = tan( w31 );
+  /* #454: @38 = (@25*@38) */
+  w38  = (w25*w38);
+  /* #455: @12 = (@12+@38) */
+  w12 += w38;
+  /* #456: @12 = (@6*@12) */
+  w12  = (w06*w12);
+  /* #457: @13 = (@13-@12) */
+  w13 -= w12;
+  /* #458: @12 = 20 */
+  w12 = 20.;
+  /* #459: @38 = 34 */
+  w38 = 34.;
+  /* #460: @38 = (@38*@5) */
+  w38 *= w05;
+  /* #461: @12 = (@12+@38) */
+  w12 += w38;
+  /* #462: @38 = @2[@12] */
+  for (rr=(&w38), cr=(&w12); rr!=(&w38)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #463: @12 = 20 */
+  w12 = 20.;
+  /* #464: @30 = 34 */
+  w30 = 34.;
+  /* #465: @41 = 1 */
+  w41 = 1.;
+  /* #466: @41 = (@41+@5) */
+  w41 += w05;
+  /* #467: @30 = (@30*@41) */
+  w30 *= w41;
+  /* #468: @12 = (@12+@30) */
+  w12 += w30;
+  /* #469: @30 = @2[@12] */
+  for (rr=(&w30), cr=(&w12); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #470: @30 = (@30-@38) */
+  w30 -= w38;
+  /* #471: @30 = (@9*@30) */
+  w30  = (w09*w30);
+  /* #472: @38 = (@38+@30) */
+  w38 += w30;
+  /* #473: @30 = 1 */
+  w30 = 1.;
+  /* #474: @29 = (@29+@16) */
+  w29 += w16;
+  /* #475: @12 = (@29/@16) */
+  w12  = (w29/w16);
+  /* #476: @30 = (@30-@12) */
+  w30 -= w12;
+  /* #477: @30 = (@17*@30) */
+  w30  = (w17*w30);
+  /* #478: @12 = (@20*@25) */
+  w12  = (w20*w25);
+  /* #479: @30 = (@30-@12) */
+  w30 -= w12;
+  /* #480: @18 = (@18-@8) */
+  w18 -= w08;
+  /* #481: @12 = (@22*@18) */
+  w12  = (w22*w18);
+  /* #482: @30 = (@30-@12) */
+  w30 -= w12;
+  /* #483: @12 = (@24*@25) */
+  w12  = (w24*w25);
+  /* #484: @12 = (@23+@12) */
+  w12  = (w23+w12);
+  /* #485: @41 = (@17*@26) */
+  w41  = (w17*w26);
+  /* #486: @41 = (@41*@29) */
+  w41 *= w29;
+  /* #487: @41 = (@41/@16) */
+  w41 /= w16;
+  /* #488: @12 = (@12-@41) */
+  w12 -= w41;
+  /* #489: @41 = (@24*@18) */
+  w41  = (w24*w18);
+  /* #490: @41 = (@27+@41) */
+  w41  = (w27+w41);
+  /* #491: @29 = 21 */
+  w29 = 21.;
+  /* #492: @42 = 34 */
+  w42 = 34.;
+  /* #493: @42 = (@42*@5) */
+  w42 *= w05;
+  /* #494: @29 = (@29+@42) */
+  w29 += w42;
+  /* #495: @42 = @2[@29] */
+  for (rr=(&w42), cr=(&w29); rr!=(&w42)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #496: @29 = 21 */
+  w29 = 21.;
+  /* #497: @43 = 34 */
+  w43 = 34.;
+  /* #498: @44 = 1 */
+  w44 = 1.;
+  /* #499: @44 = (@44+@5) */
+  w44 += w05;
+  /* #500: @43 = (@43*@44) */
+  w43 *= w44;
+  /* #501: @29 = (@29+@43) */
+  w29 += w43;
+  /* #502: @43 = @2[@29] */
+  for (rr=(&w43), cr=(&w29); rr!=(&w43)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #503: @43 = (@43-@42) */
+  w43 -= w42;
+  /* #504: @43 = (@9*@43) */
+  w43  = (w09*w43);
+  /* #505: @42 = (@42+@43) */
+  w42 += w43;
+  /* #506: @43 = 22 */
+  w43 = 22.;
+  /* #507: @29 = 34 */
+  w29 = 34.;
+  /* #508: @29 = (@29*@5) */
+  w29 *= w05;
+  /* #509: @43 = (@43+@29) */
+  w43 += w29;
+  /* #510: @29 = @2[@43] */
+  for (rr=(&w29), cr=(&w43); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #511: @43 = 22 */
+  w43 = 22.;
+  /* #512: @44 = 34 */
+  w44 = 34.;
+  /* #513: @45 = 1 */
+  w45 = 1.;
+  /* #514: @45 = (@45+@5) */
+  w45 += w05;
+  /* #515: @44 = (@44*@45) */
+  w44 *= w45;
+  /* #516: @43 = (@43+@44) */
+  w43 += w44;
+  /* #517: @44 = @2[@43] */
+  for (rr=(&w44), cr=(&w43); rr!=(&w44)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #518: @44 = (@44-@29) */
+  w44 -= w29;
+  /* #519: @44 = (@9*@44) */
+  w44  = (w09*w44);
+  /* #520: @29 = (@29+@44) */
+  w29 += w44;
+  /* #521: @44 = 23 */
+  w44 = 23.;
+  /* #522: @43 = 34 */
+  w43 = 34.;
+  /* #523: @43 = (@43*@5) */
+  w43 *= w05;
+  /* #524: @44 = (@44+@43) */
+  w44 += w43;
+  /* #525: @43 = @2[@44] */
+  for (rr=(&w43), cr=(&w44); rr!=(&w43)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #526: @44 = 23 */
+  w44 = 23.;
+  /* #527: @45 = 34 */
+  w45 = 34.;
+  /* #528: @46 = 1 */
+  w46 = 1.;
+  /* #529: @46 = (@46+@5) */
+  w46 += w05;
+  /* #530: @45 = (@45*@46) */
+  w45 *= w46;
+  /* #531: @44 = (@44+@45) */
+  w44 += w45;
+  /* #532: @45 = @2[@44] */
+  for (rr=(&w45), cr=(&w44); rr!=(&w45)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #533: @45 = (@45-@43) */
+  w45 -= w43;
+  /* #534: @45 = (@9*@45) */
+  w45  = (w09*w45);
+  /* #535: @43 = (@43+@45) */
+  w43 += w45;
+  /* #536: @45 = 0 */
+  w45 = 0.;
+  /* #537: {@44, @46, @47} = wheel_rail_spatial_contact_motion(@4, @13, @31, @38, @30, @12, @41, @22, @28, @17, @42, @29, @43, @45, @32, @34) */
+  arg1[0]=(&w04);
   arg1[1]=(&w13);
-  arg1[2]=(&w04);
-  arg1[3]=(&w11);
-  arg1[4]=(&w08);
-  arg1[5]=(&w21);
-  arg1[6]=(&w25);
-  arg1[7]=(&w20);
-  arg1[8]=(&w26);
-  arg1[9]=(&w14);
-  arg1[10]=(&w24);
-  arg1[11]=(&w22);
-  arg1[12]=(&w17);
-  arg1[13]=(&w31);
-  arg1[14]=(&w30);
-  res1[0]=(&w09);
-  res1[1]=(&w18);
-  res1[2]=(&w23);
+  arg1[2]=(&w31);
+  arg1[3]=(&w38);
+  arg1[4]=(&w30);
+  arg1[5]=(&w12);
+  arg1[6]=(&w41);
+  arg1[7]=(&w22);
+  arg1[8]=(&w28);
+  arg1[9]=(&w17);
+  arg1[10]=(&w42);
+  arg1[11]=(&w29);
+  arg1[12]=(&w43);
+  arg1[13]=(&w45);
+  arg1[14]=(&w32);
+  arg1[15]=(&w34);
+  res1[0]=(&w44);
+  res1[1]=(&w46);
+  res1[2]=(&w47);
   if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #345: @0 = (@33+@18) */
-  w00  = (w33+w18);
-  /* #346: @13 = (@34+@23) */
-  w13  = (w34+w23);
-  /* #347: @4 = @1[16] */
-  w04 = wr01[16];
-  /* #348: @11 = @1[0] */
-  w11 = wr01[0];
-  /* #349: @4 = (@4*@11) */
-  w04 *= w11;
-  /* #350: @13 = (@13-@4) */
-  w13 -= w04;
-  /* #351: @34 = (@34*@10) */
-  w34 *= w10;
-  /* #352: @23 = (@23*@12) */
-  w23 *= w12;
-  /* #353: @34 = (@34+@23) */
-  w34 += w23;
-  /* #354: @33 = (@33*@16) */
-  w33 *= w16;
-  /* #355: @34 = (@34+@33) */
-  w34 += w33;
-  /* #356: @18 = (@18*@3) */
-  w18 *= w03;
-  /* #357: @34 = (@34+@18) */
-  w34 += w18;
-  /* #358: @3 = (@9*@3) */
-  w03  = (w09*w03);
-  /* #359: @16 = (@32*@16) */
-  w16  = (w32*w16);
-  /* #360: @3 = (@3+@16) */
-  w03 += w16;
-  /* #361: @3 = (-@3) */
-  w03 = (- w03 );
-  /* #362: @9 = (@9*@12) */
-  w09 *= w12;
-  /* #363: @32 = (@32*@10) */
-  w32 *= w10;
-  /* #364: @9 = (@9+@32) */
-  w09 += w32;
-  /* #365: @9 = (-@9) */
-  w09 = (- w09 );
-  /* #366: @35 = vertcat(@0, @13, @34, @3, @9) */
-  rr=w35;
+  /* #538: @0 = (@0+@46) */
+  w00 += w46;
+  /* #539: @4 = -1 */
+  w04 = -1.;
+  /* #540: @13 = 24 */
+  w13 = 24.;
+  /* #541: @31 = 34 */
+  w31 = 34.;
+  /* #542: @31 = (@31*@5) */
+  w31 *= w05;
+  /* #543: @13 = (@13+@31) */
+  w13 += w31;
+  /* #544: @31 = @2[@13] */
+  for (rr=(&w31), cr=(&w13); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #545: @13 = 24 */
+  w13 = 24.;
+  /* #546: @38 = 34 */
+  w38 = 34.;
+  /* #547: @30 = 1 */
+  w30 = 1.;
+  /* #548: @30 = (@30+@5) */
+  w30 += w05;
+  /* #549: @38 = (@38*@30) */
+  w38 *= w30;
+  /* #550: @13 = (@13+@38) */
+  w13 += w38;
+  /* #551: @38 = @2[@13] */
+  for (rr=(&w38), cr=(&w13); rr!=(&w38)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #552: @38 = (@38-@31) */
+  w38 -= w31;
+  /* #553: @38 = (@9*@38) */
+  w38  = (w09*w38);
+  /* #554: @31 = (@31+@38) */
+  w31 += w38;
+  /* #555: @3 = (@3-@31) */
+  w03 -= w31;
+  /* #556: @3 = (@3-@10) */
+  w03 -= w10;
+  /* #557: @10 = 27 */
+  w10 = 27.;
+  /* #558: @31 = 34 */
+  w31 = 34.;
+  /* #559: @31 = (@31*@5) */
+  w31 *= w05;
+  /* #560: @10 = (@10+@31) */
+  w10 += w31;
+  /* #561: @31 = @2[@10] */
+  for (rr=(&w31), cr=(&w10); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #562: @10 = 27 */
+  w10 = 27.;
+  /* #563: @38 = 34 */
+  w38 = 34.;
+  /* #564: @13 = 1 */
+  w13 = 1.;
+  /* #565: @13 = (@13+@5) */
+  w13 += w05;
+  /* #566: @38 = (@38*@13) */
+  w38 *= w13;
+  /* #567: @10 = (@10+@38) */
+  w10 += w38;
+  /* #568: @38 = @2[@10] */
+  for (rr=(&w38), cr=(&w10); rr!=(&w38)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #569: @38 = (@38-@31) */
+  w38 -= w31;
+  /* #570: @38 = (@9*@38) */
+  w38  = (w09*w38);
+  /* #571: @31 = (@31+@38) */
+  w31 += w38;
+  /* #572: @38 = (@31-@8) */
+  w38  = (w31-w08);
+  /* #573: @10 = 25 */
+  w10 = 25.;
+  /* #574: @13 = 34 */
+  w13 = 34.;
+  /* #575: @13 = (@13*@5) */
+  w13 *= w05;
+  /* #576: @10 = (@10+@13) */
+  w10 += w13;
+  /* #577: @13 = @2[@10] */
+  for (rr=(&w13), cr=(&w10); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #578: @10 = 25 */
+  w10 = 25.;
+  /* #579: @30 = 34 */
+  w30 = 34.;
+  /* #580: @12 = 1 */
+  w12 = 1.;
+  /* #581: @12 = (@12+@5) */
+  w12 += w05;
+  /* #582: @30 = (@30*@12) */
+  w30 *= w12;
+  /* #583: @10 = (@10+@30) */
+  w10 += w30;
+  /* #584: @30 = @2[@10] */
+  for (rr=(&w30), cr=(&w10); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #585: @30 = (@30-@13) */
+  w30 -= w13;
+  /* #586: @30 = (@9*@30) */
+  w30  = (w09*w30);
+  /* #587: @13 = (@13+@30) */
+  w13 += w30;
+  /* #588: @30 = (@16+@13) */
+  w30  = (w16+w13);
+  /* #589: @10 = 26 */
+  w10 = 26.;
+  /* #590: @12 = 34 */
+  w12 = 34.;
+  /* #591: @12 = (@12*@5) */
+  w12 *= w05;
+  /* #592: @10 = (@10+@12) */
+  w10 += w12;
+  /* #593: @12 = @2[@10] */
+  for (rr=(&w12), cr=(&w10); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #594: @10 = 26 */
+  w10 = 26.;
+  /* #595: @41 = 34 */
+  w41 = 34.;
+  /* #596: @42 = 1 */
+  w42 = 1.;
+  /* #597: @42 = (@42+@5) */
+  w42 += w05;
+  /* #598: @41 = (@41*@42) */
+  w41 *= w42;
+  /* #599: @10 = (@10+@41) */
+  w10 += w41;
+  /* #600: @41 = @2[@10] */
+  for (rr=(&w41), cr=(&w10); rr!=(&w41)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #601: @41 = (@41-@12) */
+  w41 -= w12;
+  /* #602: @41 = (@9*@41) */
+  w41  = (w09*w41);
+  /* #603: @12 = (@12+@41) */
+  w12 += w41;
+  /* #604: @41 = tan(@12) */
+  w41 = tan( w12 );
+  /* #605: @41 = (@30*@41) */
+  w41  = (w30*w41);
+  /* #606: @38 = (@38+@41) */
+  w38 += w41;
+  /* #607: @6 = (@6*@38) */
+  w06 *= w38;
+  /* #608: @3 = (@3-@6) */
+  w03 -= w06;
+  /* #609: @6 = 28 */
+  w06 = 28.;
+  /* #610: @38 = 34 */
+  w38 = 34.;
+  /* #611: @38 = (@38*@5) */
+  w38 *= w05;
+  /* #612: @6 = (@6+@38) */
+  w06 += w38;
+  /* #613: @38 = @2[@6] */
+  for (rr=(&w38), cr=(&w06); rr!=(&w38)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #614: @6 = 28 */
+  w06 = 28.;
+  /* #615: @41 = 34 */
+  w41 = 34.;
+  /* #616: @10 = 1 */
+  w10 = 1.;
+  /* #617: @10 = (@10+@5) */
+  w10 += w05;
+  /* #618: @41 = (@41*@10) */
+  w41 *= w10;
+  /* #619: @6 = (@6+@41) */
+  w06 += w41;
+  /* #620: @41 = @2[@6] */
+  for (rr=(&w41), cr=(&w06); rr!=(&w41)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #621: @41 = (@41-@38) */
+  w41 -= w38;
+  /* #622: @41 = (@9*@41) */
+  w41  = (w09*w41);
+  /* #623: @38 = (@38+@41) */
+  w38 += w41;
+  /* #624: @41 = 1 */
+  w41 = 1.;
+  /* #625: @13 = (@13+@16) */
+  w13 += w16;
+  /* #626: @6 = (@13/@16) */
+  w06  = (w13/w16);
+  /* #627: @41 = (@41-@6) */
+  w41 -= w06;
+  /* #628: @41 = (@17*@41) */
+  w41  = (w17*w41);
+  /* #629: @20 = (@20*@30) */
+  w20 *= w30;
+  /* #630: @41 = (@41-@20) */
+  w41 -= w20;
+  /* #631: @31 = (@31-@8) */
+  w31 -= w08;
+  /* #632: @8 = (@22*@31) */
+  w08  = (w22*w31);
+  /* #633: @41 = (@41-@8) */
+  w41 -= w08;
+  /* #634: @8 = (@24*@30) */
+  w08  = (w24*w30);
+  /* #635: @23 = (@23+@8) */
+  w23 += w08;
+  /* #636: @26 = (@17*@26) */
+  w26  = (w17*w26);
+  /* #637: @26 = (@26*@13) */
+  w26 *= w13;
+  /* #638: @26 = (@26/@16) */
+  w26 /= w16;
+  /* #639: @23 = (@23-@26) */
+  w23 -= w26;
+  /* #640: @24 = (@24*@31) */
+  w24 *= w31;
+  /* #641: @27 = (@27+@24) */
+  w27 += w24;
+  /* #642: @24 = 29 */
+  w24 = 29.;
+  /* #643: @26 = 34 */
+  w26 = 34.;
+  /* #644: @26 = (@26*@5) */
+  w26 *= w05;
+  /* #645: @24 = (@24+@26) */
+  w24 += w26;
+  /* #646: @26 = @2[@24] */
+  for (rr=(&w26), cr=(&w24); rr!=(&w26)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #647: @24 = 29 */
+  w24 = 29.;
+  /* #648: @16 = 34 */
+  w16 = 34.;
+  /* #649: @13 = 1 */
+  w13 = 1.;
+  /* #650: @13 = (@13+@5) */
+  w13 += w05;
+  /* #651: @16 = (@16*@13) */
+  w16 *= w13;
+  /* #652: @24 = (@24+@16) */
+  w24 += w16;
+  /* #653: @16 = @2[@24] */
+  for (rr=(&w16), cr=(&w24); rr!=(&w16)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #654: @16 = (@16-@26) */
+  w16 -= w26;
+  /* #655: @16 = (@9*@16) */
+  w16  = (w09*w16);
+  /* #656: @26 = (@26+@16) */
+  w26 += w16;
+  /* #657: @16 = 30 */
+  w16 = 30.;
+  /* #658: @24 = 34 */
+  w24 = 34.;
+  /* #659: @24 = (@24*@5) */
+  w24 *= w05;
+  /* #660: @16 = (@16+@24) */
+  w16 += w24;
+  /* #661: @24 = @2[@16] */
+  for (rr=(&w24), cr=(&w16); rr!=(&w24)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #662: @16 = 30 */
+  w16 = 30.;
+  /* #663: @13 = 34 */
+  w13 = 34.;
+  /* #664: @8 = 1 */
+  w08 = 1.;
+  /* #665: @8 = (@8+@5) */
+  w08 += w05;
+  /* #666: @13 = (@13*@8) */
+  w13 *= w08;
+  /* #667: @16 = (@16+@13) */
+  w16 += w13;
+  /* #668: @13 = @2[@16] */
+  for (rr=(&w13), cr=(&w16); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #669: @13 = (@13-@24) */
+  w13 -= w24;
+  /* #670: @13 = (@9*@13) */
+  w13  = (w09*w13);
+  /* #671: @24 = (@24+@13) */
+  w24 += w13;
+  /* #672: @13 = 31 */
+  w13 = 31.;
+  /* #673: @16 = 34 */
+  w16 = 34.;
+  /* #674: @16 = (@16*@5) */
+  w16 *= w05;
+  /* #675: @13 = (@13+@16) */
+  w13 += w16;
+  /* #676: @16 = @2[@13] */
+  for (rr=(&w16), cr=(&w13); rr!=(&w16)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #677: @13 = 31 */
+  w13 = 31.;
+  /* #678: @8 = 34 */
+  w08 = 34.;
+  /* #679: @20 = 1 */
+  w20 = 1.;
+  /* #680: @20 = (@20+@5) */
+  w20 += w05;
+  /* #681: @8 = (@8*@20) */
+  w08 *= w20;
+  /* #682: @13 = (@13+@8) */
+  w13 += w08;
+  /* #683: @8 = @2[@13] */
+  for (rr=(&w08), cr=(&w13); rr!=(&w08)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #684: @8 = (@8-@16) */
+  w08 -= w16;
+  /* #685: @9 = (@9*@8) */
+  w09 *= w08;
+  /* #686: @16 = (@16+@9) */
+  w16 += w09;
+  /* #687: @9 = 0 */
+  w09 = 0.;
+  /* #688: {@8, @13, @20} = wheel_rail_spatial_contact_motion(@4, @3, @12, @38, @41, @23, @27, @22, @28, @17, @26, @24, @16, @9, @32, @34) */
+  arg1[0]=(&w04);
+  arg1[1]=(&w03);
+  arg1[2]=(&w12);
+  arg1[3]=(&w38);
+  arg1[4]=(&w41);
+  arg1[5]=(&w23);
+  arg1[6]=(&w27);
+  arg1[7]=(&w22);
+  arg1[8]=(&w28);
+  arg1[9]=(&w17);
+  arg1[10]=(&w26);
+  arg1[11]=(&w24);
+  arg1[12]=(&w16);
+  arg1[13]=(&w09);
+  arg1[14]=(&w32);
+  arg1[15]=(&w34);
+  res1[0]=(&w08);
+  res1[1]=(&w13);
+  res1[2]=(&w20);
+  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  /* #689: @0 = (@0+@13) */
+  w00 += w13;
+  /* #690: @4 = (@37+@40) */
+  w04  = (w37+w40);
+  /* #691: @4 = (@4+@47) */
+  w04 += w47;
+  /* #692: @4 = (@4+@20) */
+  w04 += w20;
+  /* #693: @3 = @1[16] */
+  w03 = wr01[16];
+  /* #694: @12 = @1[0] */
+  w12 = wr01[0];
+  /* #695: @3 = (@3*@12) */
+  w03 *= w12;
+  /* #696: @4 = (@4-@3) */
+  w04 -= w03;
+  /* #697: @37 = (@37*@11) */
+  w37 *= w11;
+  /* #698: @40 = (@40*@19) */
+  w40 *= w19;
+  /* #699: @37 = (@37+@40) */
+  w37 += w40;
+  /* #700: @47 = (@47*@18) */
+  w47 *= w18;
+  /* #701: @37 = (@37+@47) */
+  w37 += w47;
+  /* #702: @20 = (@20*@31) */
+  w20 *= w31;
+  /* #703: @37 = (@37+@20) */
+  w37 += w20;
+  /* #704: @36 = (@36*@15) */
+  w36 *= w15;
+  /* #705: @37 = (@37+@36) */
+  w37 += w36;
+  /* #706: @39 = (@39*@14) */
+  w39 *= w14;
+  /* #707: @37 = (@37+@39) */
+  w37 += w39;
+  /* #708: @46 = (@46*@25) */
+  w46 *= w25;
+  /* #709: @37 = (@37+@46) */
+  w37 += w46;
+  /* #710: @13 = (@13*@30) */
+  w13 *= w30;
+  /* #711: @37 = (@37+@13) */
+  w37 += w13;
+  /* #712: @30 = (@8*@30) */
+  w30  = (w08*w30);
+  /* #713: @25 = (@44*@25) */
+  w25  = (w44*w25);
+  /* #714: @14 = (@33*@14) */
+  w14  = (w33*w14);
+  /* #715: @15 = (@35*@15) */
+  w15  = (w35*w15);
+  /* #716: @14 = (@14+@15) */
+  w14 += w15;
+  /* #717: @25 = (@25+@14) */
+  w25 += w14;
+  /* #718: @30 = (@30+@25) */
+  w30 += w25;
+  /* #719: @30 = (-@30) */
+  w30 = (- w30 );
+  /* #720: @8 = (@8*@31) */
+  w08 *= w31;
+  /* #721: @44 = (@44*@18) */
+  w44 *= w18;
+  /* #722: @33 = (@33*@19) */
+  w33 *= w19;
+  /* #723: @35 = (@35*@11) */
+  w35 *= w11;
+  /* #724: @33 = (@33+@35) */
+  w33 += w35;
+  /* #725: @44 = (@44+@33) */
+  w44 += w33;
+  /* #726: @8 = (@8+@44) */
+  w08 += w44;
+  /* #727: @8 = (-@8) */
+  w08 = (- w08 );
+  /* #728: @48 = vertcat(@0, @4, @37, @30, @8) */
+  rr=w48;
   *rr++ = w00;
-  *rr++ = w13;
-  *rr++ = w34;
-  *rr++ = w03;
-  *rr++ = w09;
-  /* #367: @0 = @1[6] */
+  *rr++ = w04;
+  *rr++ = w37;
+  *rr++ = w30;
+  *rr++ = w08;
+  /* #729: @0 = @1[6] */
   w00 = wr01[6];
-  /* #368: @13 = @1[7] */
-  w13 = wr01[7];
-  /* #369: @34 = @1[8] */
-  w34 = wr01[8];
-  /* #370: @3 = @1[9] */
-  w03 = wr01[9];
-  /* #371: @9 = @1[10] */
-  w09 = wr01[10];
-  /* #372: @32 = @1[11] */
-  w32 = wr01[11];
-  /* #373: @10 = @1[12] */
-  w10 = wr01[12];
-  /* #374: @12 = @1[13] */
-  w12 = wr01[13];
-  /* #375: @36 = vertcat(@0, @13, @34, @3, @9, @32, @10, @12) */
-  rr=w36;
+  /* #730: @4 = @1[7] */
+  w04 = wr01[7];
+  /* #731: @37 = @1[8] */
+  w37 = wr01[8];
+  /* #732: @30 = @1[9] */
+  w30 = wr01[9];
+  /* #733: @8 = @1[10] */
+  w08 = wr01[10];
+  /* #734: @44 = @1[11] */
+  w44 = wr01[11];
+  /* #735: @33 = @1[12] */
+  w33 = wr01[12];
+  /* #736: @35 = @1[13] */
+  w35 = wr01[13];
+  /* #737: @49 = vertcat(@0, @4, @37, @30, @8, @44, @33, @35) */
+  rr=w49;
   *rr++ = w00;
-  *rr++ = w13;
-  *rr++ = w34;
-  *rr++ = w03;
-  *rr++ = w09;
-  *rr++ = w32;
-  *rr++ = w10;
-  *rr++ = w12;
-  /* #376: @37 = linear_element_forces(@7, @19, @36) */
+  *rr++ = w04;
+  *rr++ = w37;
+  *rr++ = w30;
+  *rr++ = w08;
+  *rr++ = w44;
+  *rr++ = w33;
+  *rr++ = w35;
+  /* #738: @50 = linear_element_forces(@7, @21, @49) */
   arg1[0]=w07;
-  arg1[1]=w19;
-  arg1[2]=w36;
-  res1[0]=w37;
+  arg1[1]=w21;
+  arg1[2]=w49;
+  res1[0]=w50;
   if (casadi_f3(arg1, res1, iw, w, 0)) return 1;
-  /* #377: @35 = (@35+@37) */
-  for (i=0, rr=w35, cs=w37; i<5; ++i) (*rr++) += (*cs++);
-  /* #378: @0 = @1[2] */
+  /* #739: @48 = (@48+@50) */
+  for (i=0, rr=w48, cs=w50; i<5; ++i) (*rr++) += (*cs++);
+  /* #740: @0 = @1[2] */
   w00 = wr01[2];
-  /* #379: @13 = @1[1] */
-  w13 = wr01[1];
-  /* #380: @34 = @1[3] */
-  w34 = wr01[3];
-  /* #381: @37 = vertcat(@11, @11, @0, @13, @34) */
-  rr=w37;
-  *rr++ = w11;
-  *rr++ = w11;
+  /* #741: @4 = @1[1] */
+  w04 = wr01[1];
+  /* #742: @37 = @1[3] */
+  w37 = wr01[3];
+  /* #743: @50 = vertcat(@12, @12, @0, @4, @37) */
+  rr=w50;
+  *rr++ = w12;
+  *rr++ = w12;
   *rr++ = w00;
-  *rr++ = w13;
-  *rr++ = w34;
-  /* #382: @35 = (@35/@37) */
-  for (i=0, rr=w35, cs=w37; i<5; ++i) (*rr++) /= (*cs++);
-  /* #383: output[0][0] = @35 */
-  casadi_copy(w35, 5, res[0]);
+  *rr++ = w04;
+  *rr++ = w37;
+  /* #744: @48 = (@48/@50) */
+  for (i=0, rr=w48, cs=w50; i<5; ++i) (*rr++) /= (*cs++);
+  /* #745: output[0][0] = @48 */
+  casadi_copy(w48, 5, res[0]);
   return 0;
 }
 
@@ -1626,7 +2409,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* acceleration_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int acceleration_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 19;
+  if (sz_arg) *sz_arg = 20;
   if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 47;
@@ -1634,14 +2417,14 @@ CASADI_SYMBOL_EXPORT int acceleration_work(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 CASADI_SYMBOL_EXPORT int acceleration_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 19*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 20*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 47*sizeof(casadi_real);
   return 0;
 }
 
-/* wheel_rail_spatial_contact_outputs:(side_sign,vertical_interference,contact_angle,hertz_constant,slip_velocity_x,slip_velocity_y,slip_velocity_z,yaw_rate,spin_rate,running_speed,longitudinal_creep_factor,lateral_creep_factor,spin_creep_factor,wheel_rail_friction_coefficient,creep_reduction_factor)->(normal_force,force_x,force_y,force_z,creepage_longitudinal,creepage_lateral,creepage_spin) */
+/* wheel_rail_spatial_contact_outputs:(side_sign,vertical_interference,contact_angle,hertz_constant,slip_velocity_x,slip_velocity_y,slip_velocity_z,yaw_rate,spin_rate,running_speed,longitudinal_creep_factor,lateral_creep_factor,spin_creep_factor,track_roll,wheel_rail_friction_coefficient,creep_reduction_factor)->(normal_force,force_x,force_y,force_z,creepage_longitudinal,creepage_lateral,creepage_spin) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
@@ -1658,7 +2441,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a02=pow(a03,a02);
   a04=(a01*a02);
   if (res[0]!=0) res[0][0]=a04;
-  a07=arg[14]? arg[14][0] : 0;
+  a07=arg[15]? arg[15][0] : 0;
   a08=arg[10]? arg[10][0] : 0;
   a09=(a07*a08);
   a10=arg[4]? arg[4][0] : 0;
@@ -1707,7 +2490,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a12=(a12/a00);
   a18=(a18+a12);
   a12=sqrt(a18);
-  a00=arg[13]? arg[13][0] : 0;
+  a00=arg[14]? arg[14][0] : 0;
   a00=(a00*a01);
   a00=(a00*a02);
   a11=(a11+a00);
@@ -1733,21 +2516,28 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a09=(a09/a17);
   a09=(-a09);
   if (res[1]!=0) res[1][0]=a09;
-  a09=(a07*a13);
-  a09=(a09*a03);
-  a09=(a09*a06);
-  a01=(a15*a01);
-  a01=(a01*a02);
-  a01=(a01*a05);
-  a09=(a09+a01);
-  a09=(-a09);
-  if (res[2]!=0) res[2][0]=a09;
+  a09=arg[13]? arg[13][0] : 0;
   a04=(a04*a06);
-  a07=(a07*a15);
+  a17=(a07*a15);
+  a17=(a17*a13);
+  a17=(a17*a03);
+  a17=(a17*a05);
+  a00=(a04-a17);
+  a00=(a09*a00);
   a07=(a07*a13);
   a07=(a07*a03);
-  a07=(a07*a05);
-  a04=(a04-a07);
+  a07=(a07*a06);
+  a00=(a00+a07);
+  a15=(a15*a01);
+  a15=(a15*a02);
+  a15=(a15*a05);
+  a00=(a00+a15);
+  a00=(-a00);
+  if (res[2]!=0) res[2][0]=a00;
+  a07=(a07+a15);
+  a09=(a09*a07);
+  a04=(a04-a09);
+  a04=(a04-a17);
   if (res[3]!=0) res[3][0]=a04;
   a10=(a10/a16);
   if (res[4]!=0) res[4][0]=a10;
@@ -1758,24 +2548,25 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* outputs:(q[5],q_dot[5],time,parameters[3874])->(y[24]) */
+/* outputs:(q[5],q_dot[5],time,parameters[8212])->(y[26]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+1, *rr, w00, w03, w04, w05, w06, *w07=w+21, w08, w09, w10, w11;
-  casadi_real w12, w13, w14, w15, w16, w17, w18, w19, *w20=w+26, w21, w22, w23;
+  casadi_real w12, w13, w14, w15, w16, w17, w18, w19, w20, *w21=w+26, w22, w23;
   casadi_real w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, w35;
-  casadi_real w36, w37, w38;
+  casadi_real w36, w37, w38, w39, w40, w41, w42, w43, w44, w45, w46, w47;
+  casadi_real w48, w49, w50, w51, w52;
   const casadi_real **arg1=arg+4, *cr, *cs, *wr01, *wr02;
   /* #0: @0 = 1 */
   w00 = 1.;
   /* #1: @1 = input[3][0] */
   wr01 = arg[3] ? arg[3] : casadi_zeros;
-  /* #2: @2 = @1[17:3873] */
+  /* #2: @2 = @1[17:8211] */
   wr02 = wr01+17;
-  /* #3: @3 = 15 */
-  w03 = 15.;
-  /* #4: @4 = 16 */
-  w04 = 16.;
+  /* #3: @3 = 33 */
+  w03 = 33.;
+  /* #4: @4 = 34 */
+  w04 = 34.;
   /* #5: @5 = 239 */
   w05 = 239.;
   /* #6: @6 = 0 */
@@ -1803,13 +2594,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #17: @3 = (@3+@4) */
   w03 += w04;
   /* #18: @4 = @2[@3] */
-  for (rr=(&w04), cr=(&w03); rr!=(&w04)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
+  for (rr=(&w04), cr=(&w03); rr!=(&w04)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
   /* #19: @9 = (@9-@5) */
   w09 -= w05;
-  /* #20: @3 = 15 */
-  w03 = 15.;
-  /* #21: @6 = 16 */
-  w06 = 16.;
+  /* #20: @3 = 33 */
+  w03 = 33.;
+  /* #21: @6 = 34 */
+  w06 = 34.;
   /* #22: @10 = 1 */
   w10 = 1.;
   /* #23: @10 = (@10+@5) */
@@ -1819,781 +2610,1563 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #25: @3 = (@3+@6) */
   w03 += w06;
   /* #26: @6 = @2[@3] */
-  for (rr=(&w06), cr=(&w03); rr!=(&w06)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
+  for (rr=(&w06), cr=(&w03); rr!=(&w06)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
   /* #27: @6 = (@6-@4) */
   w06 -= w04;
   /* #28: @6 = (@9*@6) */
   w06  = (w09*w06);
   /* #29: @4 = (@4+@6) */
   w04 += w06;
-  /* #30: @6 = @7[1] */
-  for (rr=(&w06), cs=w07+1; cs!=w07+2; cs+=1) *rr++ = *cs;
-  /* #31: @4 = (@4-@6) */
-  w04 -= w06;
-  /* #32: @3 = 2 */
-  w03 = 2.;
-  /* #33: @10 = 16 */
-  w10 = 16.;
-  /* #34: @10 = (@10*@5) */
-  w10 *= w05;
-  /* #35: @3 = (@3+@10) */
+  /* #30: @6 = 34 */
+  w06 = 34.;
+  /* #31: @6 = (@6*@5) */
+  w06 *= w05;
+  /* #32: @3 = @2[@6] */
+  for (rr=(&w03), cr=(&w06); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #33: @6 = 34 */
+  w06 = 34.;
+  /* #34: @10 = 1 */
+  w10 = 1.;
+  /* #35: @10 = (@10+@5) */
+  w10 += w05;
+  /* #36: @6 = (@6*@10) */
+  w06 *= w10;
+  /* #37: @10 = @2[@6] */
+  for (rr=(&w10), cr=(&w06); rr!=(&w10)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #38: @10 = (@10-@3) */
+  w10 -= w03;
+  /* #39: @10 = (@9*@10) */
+  w10  = (w09*w10);
+  /* #40: @3 = (@3+@10) */
   w03 += w10;
-  /* #36: @10 = @2[@3] */
-  for (rr=(&w10), cr=(&w03); rr!=(&w10)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #37: @3 = 2 */
-  w03 = 2.;
-  /* #38: @11 = 16 */
-  w11 = 16.;
-  /* #39: @12 = 1 */
-  w12 = 1.;
-  /* #40: @12 = (@12+@5) */
-  w12 += w05;
-  /* #41: @11 = (@11*@12) */
-  w11 *= w12;
-  /* #42: @3 = (@3+@11) */
-  w03 += w11;
-  /* #43: @11 = @2[@3] */
-  for (rr=(&w11), cr=(&w03); rr!=(&w11)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #44: @11 = (@11-@10) */
-  w11 -= w10;
-  /* #45: @11 = (@9*@11) */
-  w11  = (w09*w11);
-  /* #46: @10 = (@10+@11) */
-  w10 += w11;
-  /* #47: @11 = (@10-@8) */
-  w11  = (w10-w08);
-  /* #48: @3 = @7[2] */
-  for (rr=(&w03), cs=w07+2; cs!=w07+3; cs+=1) *rr++ = *cs;
-  /* #49: @12 = 14 */
-  w12 = 14.;
-  /* #50: @13 = 16 */
-  w13 = 16.;
-  /* #51: @13 = (@13*@5) */
-  w13 *= w05;
-  /* #52: @12 = (@12+@13) */
+  /* #41: @3 = (@4-@3) */
+  w03  = (w04-w03);
+  /* #42: @10 = @7[1] */
+  for (rr=(&w10), cs=w07+1; cs!=w07+2; cs+=1) *rr++ = *cs;
+  /* #43: @3 = (@3-@10) */
+  w03 -= w10;
+  /* #44: @6 = @7[2] */
+  for (rr=(&w06), cs=w07+2; cs!=w07+3; cs+=1) *rr++ = *cs;
+  /* #45: @11 = 32 */
+  w11 = 32.;
+  /* #46: @12 = 34 */
+  w12 = 34.;
+  /* #47: @12 = (@12*@5) */
+  w12 *= w05;
+  /* #48: @11 = (@11+@12) */
+  w11 += w12;
+  /* #49: @12 = @2[@11] */
+  for (rr=(&w12), cr=(&w11); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #50: @11 = 32 */
+  w11 = 32.;
+  /* #51: @13 = 34 */
+  w13 = 34.;
+  /* #52: @14 = 1 */
+  w14 = 1.;
+  /* #53: @14 = (@14+@5) */
+  w14 += w05;
+  /* #54: @13 = (@13*@14) */
+  w13 *= w14;
+  /* #55: @11 = (@11+@13) */
+  w11 += w13;
+  /* #56: @13 = @2[@11] */
+  for (rr=(&w13), cr=(&w11); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #57: @13 = (@13-@12) */
+  w13 -= w12;
+  /* #58: @13 = (@9*@13) */
+  w13  = (w09*w13);
+  /* #59: @12 = (@12+@13) */
   w12 += w13;
-  /* #53: @13 = @2[@12] */
-  for (rr=(&w13), cr=(&w12); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #54: @12 = 14 */
-  w12 = 14.;
-  /* #55: @14 = 16 */
-  w14 = 16.;
-  /* #56: @15 = 1 */
+  /* #60: @12 = (@6-@12) */
+  w12  = (w06-w12);
+  /* #61: @13 = 3 */
+  w13 = 3.;
+  /* #62: @11 = 34 */
+  w11 = 34.;
+  /* #63: @11 = (@11*@5) */
+  w11 *= w05;
+  /* #64: @13 = (@13+@11) */
+  w13 += w11;
+  /* #65: @11 = @2[@13] */
+  for (rr=(&w11), cr=(&w13); rr!=(&w11)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #66: @13 = 3 */
+  w13 = 3.;
+  /* #67: @14 = 34 */
+  w14 = 34.;
+  /* #68: @15 = 1 */
   w15 = 1.;
-  /* #57: @15 = (@15+@5) */
+  /* #69: @15 = (@15+@5) */
   w15 += w05;
-  /* #58: @14 = (@14*@15) */
+  /* #70: @14 = (@14*@15) */
   w14 *= w15;
-  /* #59: @12 = (@12+@14) */
-  w12 += w14;
-  /* #60: @14 = @2[@12] */
-  for (rr=(&w14), cr=(&w12); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #61: @14 = (@14-@13) */
-  w14 -= w13;
-  /* #62: @14 = (@9*@14) */
+  /* #71: @13 = (@13+@14) */
+  w13 += w14;
+  /* #72: @14 = @2[@13] */
+  for (rr=(&w14), cr=(&w13); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #73: @14 = (@14-@11) */
+  w14 -= w11;
+  /* #74: @14 = (@9*@14) */
   w14  = (w09*w14);
-  /* #63: @13 = (@13+@14) */
-  w13 += w14;
-  /* #64: @13 = (@3-@13) */
-  w13  = (w03-w13);
-  /* #65: @13 = (@11*@13) */
-  w13  = (w11*w13);
-  /* #66: @4 = (@4-@13) */
-  w04 -= w13;
-  /* #67: @13 = 1 */
+  /* #75: @11 = (@11+@14) */
+  w11 += w14;
+  /* #76: @14 = (@11-@8) */
+  w14  = (w11-w08);
+  /* #77: @13 = 1 */
   w13 = 1.;
-  /* #68: @14 = 16 */
-  w14 = 16.;
-  /* #69: @14 = (@14*@5) */
-  w14 *= w05;
-  /* #70: @13 = (@13+@14) */
-  w13 += w14;
-  /* #71: @14 = @2[@13] */
-  for (rr=(&w14), cr=(&w13); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #72: @13 = 1 */
-  w13 = 1.;
-  /* #73: @12 = 16 */
-  w12 = 16.;
-  /* #74: @15 = 1 */
-  w15 = 1.;
-  /* #75: @15 = (@15+@5) */
-  w15 += w05;
-  /* #76: @12 = (@12*@15) */
-  w12 *= w15;
-  /* #77: @13 = (@13+@12) */
-  w13 += w12;
-  /* #78: @12 = @2[@13] */
-  for (rr=(&w12), cr=(&w13); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #79: @12 = (@12-@14) */
-  w12 -= w14;
-  /* #80: @12 = (@9*@12) */
-  w12  = (w09*w12);
-  /* #81: @14 = (@14+@12) */
-  w14 += w12;
-  /* #82: @12 = 3 */
-  w12 = 3.;
-  /* #83: @13 = 16 */
-  w13 = 16.;
-  /* #84: @13 = (@13*@5) */
-  w13 *= w05;
-  /* #85: @12 = (@12+@13) */
-  w12 += w13;
-  /* #86: @13 = @2[@12] */
-  for (rr=(&w13), cr=(&w12); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #87: @12 = 3 */
-  w12 = 3.;
-  /* #88: @15 = 16 */
-  w15 = 16.;
-  /* #89: @16 = 1 */
-  w16 = 1.;
-  /* #90: @16 = (@16+@5) */
-  w16 += w05;
-  /* #91: @15 = (@15*@16) */
-  w15 *= w16;
-  /* #92: @12 = (@12+@15) */
-  w12 += w15;
-  /* #93: @15 = @2[@12] */
-  for (rr=(&w15), cr=(&w12); rr!=(&w15)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #94: @15 = (@15-@13) */
-  w15 -= w13;
-  /* #95: @15 = (@9*@15) */
-  w15  = (w09*w15);
-  /* #96: @13 = (@13+@15) */
+  /* #78: @15 = 34 */
+  w15 = 34.;
+  /* #79: @15 = (@15*@5) */
+  w15 *= w05;
+  /* #80: @13 = (@13+@15) */
   w13 += w15;
-  /* #97: @15 = @1[5] */
-  w15 = wr01[5];
-  /* #98: @12 = 1 */
-  w12 = 1.;
-  /* #99: @16 = 16 */
-  w16 = 16.;
-  /* #100: @16 = (@16*@5) */
-  w16 *= w05;
-  /* #101: @17 = @2[@16] */
-  for (rr=(&w17), cr=(&w16); rr!=(&w17)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #102: @16 = 16 */
-  w16 = 16.;
-  /* #103: @18 = 1 */
-  w18 = 1.;
-  /* #104: @18 = (@18+@5) */
-  w18 += w05;
-  /* #105: @16 = (@16*@18) */
-  w16 *= w18;
-  /* #106: @18 = @2[@16] */
-  for (rr=(&w18), cr=(&w16); rr!=(&w18)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #107: @18 = (@18-@17) */
-  w18 -= w17;
-  /* #108: @18 = (@9*@18) */
-  w18  = (w09*w18);
-  /* #109: @17 = (@17+@18) */
+  /* #81: @15 = @2[@13] */
+  for (rr=(&w15), cr=(&w13); rr!=(&w15)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #82: @13 = 1 */
+  w13 = 1.;
+  /* #83: @16 = 34 */
+  w16 = 34.;
+  /* #84: @17 = 1 */
+  w17 = 1.;
+  /* #85: @17 = (@17+@5) */
+  w17 += w05;
+  /* #86: @16 = (@16*@17) */
+  w16 *= w17;
+  /* #87: @13 = (@13+@16) */
+  w13 += w16;
+  /* #88: @16 = @2[@13] */
+  for (rr=(&w16), cr=(&w13); rr!=(&w16)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #89: @16 = (@16-@15) */
+  w16 -= w15;
+  /* #90: @16 = (@9*@16) */
+  w16  = (w09*w16);
+  /* #91: @15 = (@15+@16) */
+  w15 += w16;
+  /* #92: @16 = @1[4] */
+  w16 = wr01[4];
+  /* #93: @13 = (@15+@16) */
+  w13  = (w15+w16);
+  /* #94: @17 = 2 */
+  w17 = 2.;
+  /* #95: @18 = 34 */
+  w18 = 34.;
+  /* #96: @18 = (@18*@5) */
+  w18 *= w05;
+  /* #97: @17 = (@17+@18) */
   w17 += w18;
-  /* #110: @18 = @1[4] */
-  w18 = wr01[4];
-  /* #111: @16 = (@17+@18) */
-  w16  = (w17+w18);
-  /* #112: @19 = (@16/@18) */
-  w19  = (w16/w18);
-  /* #113: @12 = (@12-@19) */
-  w12 -= w19;
-  /* #114: @12 = (@15*@12) */
-  w12  = (w15*w12);
-  /* #115: @20 = input[1][0] */
-  casadi_copy(arg[1], 5, w20);
-  /* #116: @19 = @20[3] */
-  for (rr=(&w19), cs=w20+3; cs!=w20+4; cs+=1) *rr++ = *cs;
-  /* #117: @17 = (@18+@17) */
-  w17  = (w18+w17);
-  /* #118: @21 = (@19*@17) */
-  w21  = (w19*w17);
-  /* #119: @12 = (@12-@21) */
-  w12 -= w21;
-  /* #120: @21 = @20[4] */
-  for (rr=(&w21), cs=w20+4; cs!=w20+5; cs+=1) *rr++ = *cs;
-  /* #121: @22 = (@21*@11) */
-  w22  = (w21*w11);
-  /* #122: @12 = (@12-@22) */
-  w12 -= w22;
-  /* #123: @22 = @20[0] */
-  for (rr=(&w22), cs=w20+0; cs!=w20+1; cs+=1) *rr++ = *cs;
-  /* #124: @23 = @20[2] */
-  for (rr=(&w23), cs=w20+2; cs!=w20+3; cs+=1) *rr++ = *cs;
-  /* #125: @17 = (@23*@17) */
-  w17  = (w23*w17);
-  /* #126: @17 = (@22+@17) */
-  w17  = (w22+w17);
-  /* #127: @24 = @7[4] */
-  for (rr=(&w24), cs=w07+4; cs!=w07+5; cs+=1) *rr++ = *cs;
-  /* #128: @25 = (@15*@24) */
-  w25  = (w15*w24);
-  /* #129: @25 = (@25*@16) */
-  w25 *= w16;
-  /* #130: @25 = (@25/@18) */
-  w25 /= w18;
-  /* #131: @17 = (@17-@25) */
-  w17 -= w25;
-  /* #132: @25 = @20[1] */
-  for (rr=(&w25), cs=w20+1; cs!=w20+2; cs+=1) *rr++ = *cs;
-  /* #133: @11 = (@23*@11) */
-  w11  = (w23*w11);
-  /* #134: @11 = (@25+@11) */
-  w11  = (w25+w11);
-  /* #135: @26 = (@15/@18) */
-  w26  = (w15/w18);
-  /* #136: @26 = (@19+@26) */
-  w26  = (w19+w26);
-  /* #137: @27 = 4 */
-  w27 = 4.;
-  /* #138: @28 = 16 */
-  w28 = 16.;
-  /* #139: @28 = (@28*@5) */
-  w28 *= w05;
-  /* #140: @27 = (@27+@28) */
-  w27 += w28;
-  /* #141: @28 = @2[@27] */
-  for (rr=(&w28), cr=(&w27); rr!=(&w28)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #142: @27 = 4 */
-  w27 = 4.;
-  /* #143: @29 = 16 */
-  w29 = 16.;
-  /* #144: @30 = 1 */
-  w30 = 1.;
-  /* #145: @30 = (@30+@5) */
-  w30 += w05;
-  /* #146: @29 = (@29*@30) */
-  w29 *= w30;
-  /* #147: @27 = (@27+@29) */
-  w27 += w29;
-  /* #148: @29 = @2[@27] */
-  for (rr=(&w29), cr=(&w27); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #149: @29 = (@29-@28) */
-  w29 -= w28;
-  /* #150: @29 = (@9*@29) */
-  w29  = (w09*w29);
-  /* #151: @28 = (@28+@29) */
-  w28 += w29;
-  /* #152: @29 = 5 */
-  w29 = 5.;
-  /* #153: @27 = 16 */
-  w27 = 16.;
-  /* #154: @27 = (@27*@5) */
-  w27 *= w05;
-  /* #155: @29 = (@29+@27) */
-  w29 += w27;
-  /* #156: @27 = @2[@29] */
-  for (rr=(&w27), cr=(&w29); rr!=(&w27)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
+  /* #98: @18 = @2[@17] */
+  for (rr=(&w18), cr=(&w17); rr!=(&w18)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #99: @17 = 2 */
+  w17 = 2.;
+  /* #100: @19 = 34 */
+  w19 = 34.;
+  /* #101: @20 = 1 */
+  w20 = 1.;
+  /* #102: @20 = (@20+@5) */
+  w20 += w05;
+  /* #103: @19 = (@19*@20) */
+  w19 *= w20;
+  /* #104: @17 = (@17+@19) */
+  w17 += w19;
+  /* #105: @19 = @2[@17] */
+  for (rr=(&w19), cr=(&w17); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #106: @19 = (@19-@18) */
+  w19 -= w18;
+  /* #107: @19 = (@9*@19) */
+  w19  = (w09*w19);
+  /* #108: @18 = (@18+@19) */
+  w18 += w19;
+  /* #109: @19 = tan(@18) */
+  w19 = tan( w18 );
+  /* #110: @19 = (@13*@19) */
+  w19  = (w13*w19);
+  /* #111: @14 = (@14-@19) */
+  w14 -= w19;
+  /* #112: @14 = (@12*@14) */
+  w14  = (w12*w14);
+  /* #113: @3 = (@3-@14) */
+  w03 -= w14;
+  /* #114: @14 = 4 */
+  w14 = 4.;
+  /* #115: @19 = 34 */
+  w19 = 34.;
+  /* #116: @19 = (@19*@5) */
+  w19 *= w05;
+  /* #117: @14 = (@14+@19) */
+  w14 += w19;
+  /* #118: @19 = @2[@14] */
+  for (rr=(&w19), cr=(&w14); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #119: @14 = 4 */
+  w14 = 4.;
+  /* #120: @17 = 34 */
+  w17 = 34.;
+  /* #121: @20 = 1 */
+  w20 = 1.;
+  /* #122: @20 = (@20+@5) */
+  w20 += w05;
+  /* #123: @17 = (@17*@20) */
+  w17 *= w20;
+  /* #124: @14 = (@14+@17) */
+  w14 += w17;
+  /* #125: @17 = @2[@14] */
+  for (rr=(&w17), cr=(&w14); rr!=(&w17)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #126: @17 = (@17-@19) */
+  w17 -= w19;
+  /* #127: @17 = (@9*@17) */
+  w17  = (w09*w17);
+  /* #128: @19 = (@19+@17) */
+  w19 += w17;
+  /* #129: @17 = @1[5] */
+  w17 = wr01[5];
+  /* #130: @14 = 1 */
+  w14 = 1.;
+  /* #131: @20 = (@13/@16) */
+  w20  = (w13/w16);
+  /* #132: @14 = (@14-@20) */
+  w14 -= w20;
+  /* #133: @14 = (@17*@14) */
+  w14  = (w17*w14);
+  /* #134: @21 = input[1][0] */
+  casadi_copy(arg[1], 5, w21);
+  /* #135: @20 = @21[3] */
+  for (rr=(&w20), cs=w21+3; cs!=w21+4; cs+=1) *rr++ = *cs;
+  /* #136: @15 = (@16+@15) */
+  w15  = (w16+w15);
+  /* #137: @22 = (@20*@15) */
+  w22  = (w20*w15);
+  /* #138: @14 = (@14-@22) */
+  w14 -= w22;
+  /* #139: @22 = @21[4] */
+  for (rr=(&w22), cs=w21+4; cs!=w21+5; cs+=1) *rr++ = *cs;
+  /* #140: @23 = (@11-@8) */
+  w23  = (w11-w08);
+  /* #141: @24 = (@22*@23) */
+  w24  = (w22*w23);
+  /* #142: @14 = (@14-@24) */
+  w14 -= w24;
+  /* #143: @24 = @21[0] */
+  for (rr=(&w24), cs=w21+0; cs!=w21+1; cs+=1) *rr++ = *cs;
+  /* #144: @25 = @21[2] */
+  for (rr=(&w25), cs=w21+2; cs!=w21+3; cs+=1) *rr++ = *cs;
+  /* #145: @15 = (@25*@15) */
+  w15  = (w25*w15);
+  /* #146: @15 = (@24+@15) */
+  w15  = (w24+w15);
+  /* #147: @26 = @7[4] */
+  for (rr=(&w26), cs=w07+4; cs!=w07+5; cs+=1) *rr++ = *cs;
+  /* #148: @27 = (@17*@26) */
+  w27  = (w17*w26);
+  /* #149: @27 = (@27*@13) */
+  w27 *= w13;
+  /* #150: @27 = (@27/@16) */
+  w27 /= w16;
+  /* #151: @15 = (@15-@27) */
+  w15 -= w27;
+  /* #152: @27 = @21[1] */
+  for (rr=(&w27), cs=w21+1; cs!=w21+2; cs+=1) *rr++ = *cs;
+  /* #153: @23 = (@25*@23) */
+  w23  = (w25*w23);
+  /* #154: @23 = (@27+@23) */
+  w23  = (w27+w23);
+  /* #155: @28 = (@17/@16) */
+  w28  = (w17/w16);
+  /* #156: @28 = (@20+@28) */
+  w28  = (w20+w28);
   /* #157: @29 = 5 */
   w29 = 5.;
-  /* #158: @30 = 16 */
-  w30 = 16.;
-  /* #159: @31 = 1 */
-  w31 = 1.;
-  /* #160: @31 = (@31+@5) */
-  w31 += w05;
-  /* #161: @30 = (@30*@31) */
-  w30 *= w31;
-  /* #162: @29 = (@29+@30) */
+  /* #158: @30 = 34 */
+  w30 = 34.;
+  /* #159: @30 = (@30*@5) */
+  w30 *= w05;
+  /* #160: @29 = (@29+@30) */
   w29 += w30;
-  /* #163: @30 = @2[@29] */
-  for (rr=(&w30), cr=(&w29); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #164: @30 = (@30-@27) */
-  w30 -= w27;
-  /* #165: @30 = (@9*@30) */
-  w30  = (w09*w30);
-  /* #166: @27 = (@27+@30) */
-  w27 += w30;
-  /* #167: @30 = 6 */
-  w30 = 6.;
-  /* #168: @29 = 16 */
-  w29 = 16.;
-  /* #169: @29 = (@29*@5) */
-  w29 *= w05;
-  /* #170: @30 = (@30+@29) */
-  w30 += w29;
-  /* #171: @29 = @2[@30] */
-  for (rr=(&w29), cr=(&w30); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #172: @30 = 6 */
-  w30 = 6.;
-  /* #173: @31 = 16 */
-  w31 = 16.;
-  /* #174: @32 = 1 */
+  /* #161: @30 = @2[@29] */
+  for (rr=(&w30), cr=(&w29); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #162: @29 = 5 */
+  w29 = 5.;
+  /* #163: @31 = 34 */
+  w31 = 34.;
+  /* #164: @32 = 1 */
   w32 = 1.;
-  /* #175: @32 = (@32+@5) */
+  /* #165: @32 = (@32+@5) */
   w32 += w05;
-  /* #176: @31 = (@31*@32) */
+  /* #166: @31 = (@31*@32) */
   w31 *= w32;
-  /* #177: @30 = (@30+@31) */
-  w30 += w31;
-  /* #178: @31 = @2[@30] */
-  for (rr=(&w31), cr=(&w30); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #179: @31 = (@31-@29) */
-  w31 -= w29;
-  /* #180: @31 = (@9*@31) */
-  w31  = (w09*w31);
-  /* #181: @29 = (@29+@31) */
+  /* #167: @29 = (@29+@31) */
   w29 += w31;
-  /* #182: @31 = @1[14] */
-  w31 = wr01[14];
-  /* #183: @30 = @1[15] */
-  w30 = wr01[15];
-  /* #184: {@32, NULL, @33, @34, @35, @36, @37} = wheel_rail_spatial_contact_outputs(@0, @4, @14, @13, @12, @17, @11, @21, @26, @15, @28, @27, @29, @31, @30) */
+  /* #168: @31 = @2[@29] */
+  for (rr=(&w31), cr=(&w29); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #169: @31 = (@31-@30) */
+  w31 -= w30;
+  /* #170: @31 = (@9*@31) */
+  w31  = (w09*w31);
+  /* #171: @30 = (@30+@31) */
+  w30 += w31;
+  /* #172: @31 = 6 */
+  w31 = 6.;
+  /* #173: @29 = 34 */
+  w29 = 34.;
+  /* #174: @29 = (@29*@5) */
+  w29 *= w05;
+  /* #175: @31 = (@31+@29) */
+  w31 += w29;
+  /* #176: @29 = @2[@31] */
+  for (rr=(&w29), cr=(&w31); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #177: @31 = 6 */
+  w31 = 6.;
+  /* #178: @32 = 34 */
+  w32 = 34.;
+  /* #179: @33 = 1 */
+  w33 = 1.;
+  /* #180: @33 = (@33+@5) */
+  w33 += w05;
+  /* #181: @32 = (@32*@33) */
+  w32 *= w33;
+  /* #182: @31 = (@31+@32) */
+  w31 += w32;
+  /* #183: @32 = @2[@31] */
+  for (rr=(&w32), cr=(&w31); rr!=(&w32)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #184: @32 = (@32-@29) */
+  w32 -= w29;
+  /* #185: @32 = (@9*@32) */
+  w32  = (w09*w32);
+  /* #186: @29 = (@29+@32) */
+  w29 += w32;
+  /* #187: @32 = 7 */
+  w32 = 7.;
+  /* #188: @31 = 34 */
+  w31 = 34.;
+  /* #189: @31 = (@31*@5) */
+  w31 *= w05;
+  /* #190: @32 = (@32+@31) */
+  w32 += w31;
+  /* #191: @31 = @2[@32] */
+  for (rr=(&w31), cr=(&w32); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #192: @32 = 7 */
+  w32 = 7.;
+  /* #193: @33 = 34 */
+  w33 = 34.;
+  /* #194: @34 = 1 */
+  w34 = 1.;
+  /* #195: @34 = (@34+@5) */
+  w34 += w05;
+  /* #196: @33 = (@33*@34) */
+  w33 *= w34;
+  /* #197: @32 = (@32+@33) */
+  w32 += w33;
+  /* #198: @33 = @2[@32] */
+  for (rr=(&w33), cr=(&w32); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #199: @33 = (@33-@31) */
+  w33 -= w31;
+  /* #200: @33 = (@9*@33) */
+  w33  = (w09*w33);
+  /* #201: @31 = (@31+@33) */
+  w31 += w33;
+  /* #202: @33 = 0 */
+  w33 = 0.;
+  /* #203: @32 = @1[14] */
+  w32 = wr01[14];
+  /* #204: @34 = @1[15] */
+  w34 = wr01[15];
+  /* #205: {@35, NULL, @36, @37, @38, @39, @40} = wheel_rail_spatial_contact_outputs(@0, @3, @18, @19, @14, @15, @23, @22, @28, @17, @30, @29, @31, @33, @32, @34) */
+  arg1[0]=(&w00);
+  arg1[1]=(&w03);
+  arg1[2]=(&w18);
+  arg1[3]=(&w19);
+  arg1[4]=(&w14);
+  arg1[5]=(&w15);
+  arg1[6]=(&w23);
+  arg1[7]=(&w22);
+  arg1[8]=(&w28);
+  arg1[9]=(&w17);
+  arg1[10]=(&w30);
+  arg1[11]=(&w29);
+  arg1[12]=(&w31);
+  arg1[13]=(&w33);
+  arg1[14]=(&w32);
+  arg1[15]=(&w34);
+  res1[0]=(&w35);
+  res1[1]=0;
+  res1[2]=(&w36);
+  res1[3]=(&w37);
+  res1[4]=(&w38);
+  res1[5]=(&w39);
+  res1[6]=(&w40);
+  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  /* #206: @0 = 1 */
+  w00 = 1.;
+  /* #207: @3 = 8 */
+  w03 = 8.;
+  /* #208: @19 = 34 */
+  w19 = 34.;
+  /* #209: @19 = (@19*@5) */
+  w19 *= w05;
+  /* #210: @3 = (@3+@19) */
+  w03 += w19;
+  /* #211: @19 = @2[@3] */
+  for (rr=(&w19), cr=(&w03); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #212: @3 = 8 */
+  w03 = 8.;
+  /* #213: @14 = 34 */
+  w14 = 34.;
+  /* #214: @15 = 1 */
+  w15 = 1.;
+  /* #215: @15 = (@15+@5) */
+  w15 += w05;
+  /* #216: @14 = (@14*@15) */
+  w14 *= w15;
+  /* #217: @3 = (@3+@14) */
+  w03 += w14;
+  /* #218: @14 = @2[@3] */
+  for (rr=(&w14), cr=(&w03); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #219: @14 = (@14-@19) */
+  w14 -= w19;
+  /* #220: @14 = (@9*@14) */
+  w14  = (w09*w14);
+  /* #221: @19 = (@19+@14) */
+  w19 += w14;
+  /* #222: @4 = (@4-@19) */
+  w04 -= w19;
+  /* #223: @4 = (@4-@10) */
+  w04 -= w10;
+  /* #224: @19 = 11 */
+  w19 = 11.;
+  /* #225: @14 = 34 */
+  w14 = 34.;
+  /* #226: @14 = (@14*@5) */
+  w14 *= w05;
+  /* #227: @19 = (@19+@14) */
+  w19 += w14;
+  /* #228: @14 = @2[@19] */
+  for (rr=(&w14), cr=(&w19); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #229: @19 = 11 */
+  w19 = 11.;
+  /* #230: @3 = 34 */
+  w03 = 34.;
+  /* #231: @15 = 1 */
+  w15 = 1.;
+  /* #232: @15 = (@15+@5) */
+  w15 += w05;
+  /* #233: @3 = (@3*@15) */
+  w03 *= w15;
+  /* #234: @19 = (@19+@3) */
+  w19 += w03;
+  /* #235: @3 = @2[@19] */
+  for (rr=(&w03), cr=(&w19); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #236: @3 = (@3-@14) */
+  w03 -= w14;
+  /* #237: @3 = (@9*@3) */
+  w03  = (w09*w03);
+  /* #238: @14 = (@14+@3) */
+  w14 += w03;
+  /* #239: @3 = (@14-@8) */
+  w03  = (w14-w08);
+  /* #240: @19 = 9 */
+  w19 = 9.;
+  /* #241: @15 = 34 */
+  w15 = 34.;
+  /* #242: @15 = (@15*@5) */
+  w15 *= w05;
+  /* #243: @19 = (@19+@15) */
+  w19 += w15;
+  /* #244: @15 = @2[@19] */
+  for (rr=(&w15), cr=(&w19); rr!=(&w15)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #245: @19 = 9 */
+  w19 = 9.;
+  /* #246: @23 = 34 */
+  w23 = 34.;
+  /* #247: @30 = 1 */
+  w30 = 1.;
+  /* #248: @30 = (@30+@5) */
+  w30 += w05;
+  /* #249: @23 = (@23*@30) */
+  w23 *= w30;
+  /* #250: @19 = (@19+@23) */
+  w19 += w23;
+  /* #251: @23 = @2[@19] */
+  for (rr=(&w23), cr=(&w19); rr!=(&w23)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #252: @23 = (@23-@15) */
+  w23 -= w15;
+  /* #253: @23 = (@9*@23) */
+  w23  = (w09*w23);
+  /* #254: @15 = (@15+@23) */
+  w15 += w23;
+  /* #255: @23 = (@15+@16) */
+  w23  = (w15+w16);
+  /* #256: @19 = 10 */
+  w19 = 10.;
+  /* #257: @30 = 34 */
+  w30 = 34.;
+  /* #258: @30 = (@30*@5) */
+  w30 *= w05;
+  /* #259: @19 = (@19+@30) */
+  w19 += w30;
+  /* #260: @30 = @2[@19] */
+  for (rr=(&w30), cr=(&w19); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #261: @19 = 10 */
+  w19 = 10.;
+  /* #262: @29 = 34 */
+  w29 = 34.;
+  /* #263: @31 = 1 */
+  w31 = 1.;
+  /* #264: @31 = (@31+@5) */
+  w31 += w05;
+  /* #265: @29 = (@29*@31) */
+  w29 *= w31;
+  /* #266: @19 = (@19+@29) */
+  w19 += w29;
+  /* #267: @29 = @2[@19] */
+  for (rr=(&w29), cr=(&w19); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #268: @29 = (@29-@30) */
+  w29 -= w30;
+  /* #269: @29 = (@9*@29) */
+  w29  = (w09*w29);
+  /* #270: @30 = (@30+@29) */
+  w30 += w29;
+  /* #271: @29 = tan(@30) */
+  w29 = tan( w30 );
+  /* #272: @29 = (@23*@29) */
+  w29  = (w23*w29);
+  /* #273: @3 = (@3-@29) */
+  w03 -= w29;
+  /* #274: @12 = (@12*@3) */
+  w12 *= w03;
+  /* #275: @4 = (@4-@12) */
+  w04 -= w12;
+  /* #276: @12 = 12 */
+  w12 = 12.;
+  /* #277: @3 = 34 */
+  w03 = 34.;
+  /* #278: @3 = (@3*@5) */
+  w03 *= w05;
+  /* #279: @12 = (@12+@3) */
+  w12 += w03;
+  /* #280: @3 = @2[@12] */
+  for (rr=(&w03), cr=(&w12); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #281: @12 = 12 */
+  w12 = 12.;
+  /* #282: @29 = 34 */
+  w29 = 34.;
+  /* #283: @19 = 1 */
+  w19 = 1.;
+  /* #284: @19 = (@19+@5) */
+  w19 += w05;
+  /* #285: @29 = (@29*@19) */
+  w29 *= w19;
+  /* #286: @12 = (@12+@29) */
+  w12 += w29;
+  /* #287: @29 = @2[@12] */
+  for (rr=(&w29), cr=(&w12); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #288: @29 = (@29-@3) */
+  w29 -= w03;
+  /* #289: @29 = (@9*@29) */
+  w29  = (w09*w29);
+  /* #290: @3 = (@3+@29) */
+  w03 += w29;
+  /* #291: @29 = 1 */
+  w29 = 1.;
+  /* #292: @12 = (@23/@16) */
+  w12  = (w23/w16);
+  /* #293: @29 = (@29-@12) */
+  w29 -= w12;
+  /* #294: @29 = (@17*@29) */
+  w29  = (w17*w29);
+  /* #295: @15 = (@16+@15) */
+  w15  = (w16+w15);
+  /* #296: @12 = (@20*@15) */
+  w12  = (w20*w15);
+  /* #297: @29 = (@29-@12) */
+  w29 -= w12;
+  /* #298: @14 = (@14-@8) */
+  w14 -= w08;
+  /* #299: @12 = (@22*@14) */
+  w12  = (w22*w14);
+  /* #300: @29 = (@29-@12) */
+  w29 -= w12;
+  /* #301: @15 = (@25*@15) */
+  w15  = (w25*w15);
+  /* #302: @15 = (@24+@15) */
+  w15  = (w24+w15);
+  /* #303: @12 = (@17*@26) */
+  w12  = (w17*w26);
+  /* #304: @12 = (@12*@23) */
+  w12 *= w23;
+  /* #305: @12 = (@12/@16) */
+  w12 /= w16;
+  /* #306: @15 = (@15-@12) */
+  w15 -= w12;
+  /* #307: @14 = (@25*@14) */
+  w14  = (w25*w14);
+  /* #308: @14 = (@27+@14) */
+  w14  = (w27+w14);
+  /* #309: @12 = 13 */
+  w12 = 13.;
+  /* #310: @23 = 34 */
+  w23 = 34.;
+  /* #311: @23 = (@23*@5) */
+  w23 *= w05;
+  /* #312: @12 = (@12+@23) */
+  w12 += w23;
+  /* #313: @23 = @2[@12] */
+  for (rr=(&w23), cr=(&w12); rr!=(&w23)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #314: @12 = 13 */
+  w12 = 13.;
+  /* #315: @19 = 34 */
+  w19 = 34.;
+  /* #316: @31 = 1 */
+  w31 = 1.;
+  /* #317: @31 = (@31+@5) */
+  w31 += w05;
+  /* #318: @19 = (@19*@31) */
+  w19 *= w31;
+  /* #319: @12 = (@12+@19) */
+  w12 += w19;
+  /* #320: @19 = @2[@12] */
+  for (rr=(&w19), cr=(&w12); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #321: @19 = (@19-@23) */
+  w19 -= w23;
+  /* #322: @19 = (@9*@19) */
+  w19  = (w09*w19);
+  /* #323: @23 = (@23+@19) */
+  w23 += w19;
+  /* #324: @19 = 14 */
+  w19 = 14.;
+  /* #325: @12 = 34 */
+  w12 = 34.;
+  /* #326: @12 = (@12*@5) */
+  w12 *= w05;
+  /* #327: @19 = (@19+@12) */
+  w19 += w12;
+  /* #328: @12 = @2[@19] */
+  for (rr=(&w12), cr=(&w19); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #329: @19 = 14 */
+  w19 = 14.;
+  /* #330: @31 = 34 */
+  w31 = 34.;
+  /* #331: @33 = 1 */
+  w33 = 1.;
+  /* #332: @33 = (@33+@5) */
+  w33 += w05;
+  /* #333: @31 = (@31*@33) */
+  w31 *= w33;
+  /* #334: @19 = (@19+@31) */
+  w19 += w31;
+  /* #335: @31 = @2[@19] */
+  for (rr=(&w31), cr=(&w19); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #336: @31 = (@31-@12) */
+  w31 -= w12;
+  /* #337: @31 = (@9*@31) */
+  w31  = (w09*w31);
+  /* #338: @12 = (@12+@31) */
+  w12 += w31;
+  /* #339: @31 = 15 */
+  w31 = 15.;
+  /* #340: @19 = 34 */
+  w19 = 34.;
+  /* #341: @19 = (@19*@5) */
+  w19 *= w05;
+  /* #342: @31 = (@31+@19) */
+  w31 += w19;
+  /* #343: @19 = @2[@31] */
+  for (rr=(&w19), cr=(&w31); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #344: @31 = 15 */
+  w31 = 15.;
+  /* #345: @33 = 34 */
+  w33 = 34.;
+  /* #346: @41 = 1 */
+  w41 = 1.;
+  /* #347: @41 = (@41+@5) */
+  w41 += w05;
+  /* #348: @33 = (@33*@41) */
+  w33 *= w41;
+  /* #349: @31 = (@31+@33) */
+  w31 += w33;
+  /* #350: @33 = @2[@31] */
+  for (rr=(&w33), cr=(&w31); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #351: @33 = (@33-@19) */
+  w33 -= w19;
+  /* #352: @33 = (@9*@33) */
+  w33  = (w09*w33);
+  /* #353: @19 = (@19+@33) */
+  w19 += w33;
+  /* #354: @33 = 0 */
+  w33 = 0.;
+  /* #355: {@31, NULL, @41, @42, NULL, NULL, NULL} = wheel_rail_spatial_contact_outputs(@0, @4, @30, @3, @29, @15, @14, @22, @28, @17, @23, @12, @19, @33, @32, @34) */
   arg1[0]=(&w00);
   arg1[1]=(&w04);
-  arg1[2]=(&w14);
-  arg1[3]=(&w13);
-  arg1[4]=(&w12);
-  arg1[5]=(&w17);
-  arg1[6]=(&w11);
-  arg1[7]=(&w21);
-  arg1[8]=(&w26);
-  arg1[9]=(&w15);
-  arg1[10]=(&w28);
-  arg1[11]=(&w27);
-  arg1[12]=(&w29);
-  arg1[13]=(&w31);
-  arg1[14]=(&w30);
-  res1[0]=(&w32);
-  res1[1]=0;
-  res1[2]=(&w33);
-  res1[3]=(&w34);
-  res1[4]=(&w35);
-  res1[5]=(&w36);
-  res1[6]=(&w37);
-  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
-  /* #185: output[0][0] = @34 */
-  if (res[0]) res[0][0] = w34;
-  /* #186: output[0][1] = @33 */
-  if (res[0]) res[0][1] = w33;
-  /* #187: @0 = 1e-06 */
-  w00 = 9.9999999999999995e-07;
-  /* #188: @0 = (@0+@34) */
-  w00 += w34;
-  /* #189: @0 = (@33/@0) */
-  w00  = (w33/w00);
-  /* #190: @0 = (-@0) */
-  w00 = (- w00 );
-  /* #191: output[0][2] = @0 */
-  if (res[0]) res[0][2] = w00;
-  /* #192: @0 = 0.5 */
-  w00 = 5.0000000000000000e-01;
-  /* #193: @4 = -1 */
-  w04 = -1.;
-  /* #194: @13 = 15 */
-  w13 = 15.;
-  /* #195: @12 = 16 */
-  w12 = 16.;
-  /* #196: @12 = (@12*@5) */
-  w12 *= w05;
-  /* #197: @13 = (@13+@12) */
-  w13 += w12;
-  /* #198: @12 = @2[@13] */
-  for (rr=(&w12), cr=(&w13); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #199: @13 = 15 */
-  w13 = 15.;
-  /* #200: @17 = 16 */
-  w17 = 16.;
-  /* #201: @11 = 1 */
-  w11 = 1.;
-  /* #202: @11 = (@11+@5) */
-  w11 += w05;
-  /* #203: @17 = (@17*@11) */
-  w17 *= w11;
-  /* #204: @13 = (@13+@17) */
-  w13 += w17;
-  /* #205: @17 = @2[@13] */
-  for (rr=(&w17), cr=(&w13); rr!=(&w17)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #206: @17 = (@17-@12) */
-  w17 -= w12;
-  /* #207: @17 = (@9*@17) */
-  w17  = (w09*w17);
-  /* #208: @12 = (@12+@17) */
-  w12 += w17;
-  /* #209: @12 = (@12-@6) */
-  w12 -= w06;
-  /* #210: @6 = 9 */
-  w06 = 9.;
-  /* #211: @17 = 16 */
-  w17 = 16.;
-  /* #212: @17 = (@17*@5) */
-  w17 *= w05;
-  /* #213: @6 = (@6+@17) */
-  w06 += w17;
-  /* #214: @17 = @2[@6] */
-  for (rr=(&w17), cr=(&w06); rr!=(&w17)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #215: @6 = 9 */
-  w06 = 9.;
-  /* #216: @13 = 16 */
-  w13 = 16.;
-  /* #217: @11 = 1 */
-  w11 = 1.;
-  /* #218: @11 = (@11+@5) */
-  w11 += w05;
-  /* #219: @13 = (@13*@11) */
-  w13 *= w11;
-  /* #220: @6 = (@6+@13) */
-  w06 += w13;
-  /* #221: @13 = @2[@6] */
-  for (rr=(&w13), cr=(&w06); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #222: @13 = (@13-@17) */
-  w13 -= w17;
-  /* #223: @13 = (@9*@13) */
-  w13  = (w09*w13);
-  /* #224: @17 = (@17+@13) */
-  w17 += w13;
-  /* #225: @13 = (@17-@8) */
-  w13  = (w17-w08);
-  /* #226: @6 = 14 */
-  w06 = 14.;
-  /* #227: @11 = 16 */
-  w11 = 16.;
-  /* #228: @11 = (@11*@5) */
-  w11 *= w05;
-  /* #229: @6 = (@6+@11) */
-  w06 += w11;
-  /* #230: @11 = @2[@6] */
-  for (rr=(&w11), cr=(&w06); rr!=(&w11)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #231: @6 = 14 */
-  w06 = 14.;
-  /* #232: @28 = 16 */
-  w28 = 16.;
-  /* #233: @27 = 1 */
-  w27 = 1.;
-  /* #234: @27 = (@27+@5) */
-  w27 += w05;
-  /* #235: @28 = (@28*@27) */
-  w28 *= w27;
-  /* #236: @6 = (@6+@28) */
-  w06 += w28;
-  /* #237: @28 = @2[@6] */
-  for (rr=(&w28), cr=(&w06); rr!=(&w28)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #238: @28 = (@28-@11) */
-  w28 -= w11;
-  /* #239: @28 = (@9*@28) */
-  w28  = (w09*w28);
-  /* #240: @11 = (@11+@28) */
-  w11 += w28;
-  /* #241: @3 = (@3-@11) */
-  w03 -= w11;
-  /* #242: @3 = (@13*@3) */
-  w03  = (w13*w03);
-  /* #243: @12 = (@12-@3) */
-  w12 -= w03;
-  /* #244: @3 = 8 */
-  w03 = 8.;
-  /* #245: @11 = 16 */
-  w11 = 16.;
-  /* #246: @11 = (@11*@5) */
-  w11 *= w05;
-  /* #247: @3 = (@3+@11) */
-  w03 += w11;
-  /* #248: @11 = @2[@3] */
-  for (rr=(&w11), cr=(&w03); rr!=(&w11)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #249: @3 = 8 */
-  w03 = 8.;
-  /* #250: @28 = 16 */
-  w28 = 16.;
-  /* #251: @6 = 1 */
-  w06 = 1.;
-  /* #252: @6 = (@6+@5) */
-  w06 += w05;
-  /* #253: @28 = (@28*@6) */
-  w28 *= w06;
-  /* #254: @3 = (@3+@28) */
-  w03 += w28;
-  /* #255: @28 = @2[@3] */
-  for (rr=(&w28), cr=(&w03); rr!=(&w28)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #256: @28 = (@28-@11) */
-  w28 -= w11;
-  /* #257: @28 = (@9*@28) */
-  w28  = (w09*w28);
-  /* #258: @11 = (@11+@28) */
-  w11 += w28;
-  /* #259: @28 = 10 */
-  w28 = 10.;
-  /* #260: @3 = 16 */
-  w03 = 16.;
-  /* #261: @3 = (@3*@5) */
-  w03 *= w05;
-  /* #262: @28 = (@28+@3) */
-  w28 += w03;
-  /* #263: @3 = @2[@28] */
-  for (rr=(&w03), cr=(&w28); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #264: @28 = 10 */
-  w28 = 10.;
-  /* #265: @6 = 16 */
-  w06 = 16.;
-  /* #266: @27 = 1 */
-  w27 = 1.;
-  /* #267: @27 = (@27+@5) */
-  w27 += w05;
-  /* #268: @6 = (@6*@27) */
-  w06 *= w27;
-  /* #269: @28 = (@28+@6) */
-  w28 += w06;
-  /* #270: @6 = @2[@28] */
-  for (rr=(&w06), cr=(&w28); rr!=(&w06)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #271: @6 = (@6-@3) */
-  w06 -= w03;
-  /* #272: @6 = (@9*@6) */
-  w06  = (w09*w06);
-  /* #273: @3 = (@3+@6) */
-  w03 += w06;
-  /* #274: @6 = 1 */
-  w06 = 1.;
-  /* #275: @28 = 7 */
-  w28 = 7.;
-  /* #276: @27 = 16 */
-  w27 = 16.;
-  /* #277: @27 = (@27*@5) */
-  w27 *= w05;
-  /* #278: @28 = (@28+@27) */
-  w28 += w27;
-  /* #279: @27 = @2[@28] */
-  for (rr=(&w27), cr=(&w28); rr!=(&w27)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #280: @28 = 7 */
-  w28 = 7.;
-  /* #281: @29 = 16 */
-  w29 = 16.;
-  /* #282: @38 = 1 */
-  w38 = 1.;
-  /* #283: @38 = (@38+@5) */
-  w38 += w05;
-  /* #284: @29 = (@29*@38) */
-  w29 *= w38;
-  /* #285: @28 = (@28+@29) */
-  w28 += w29;
-  /* #286: @29 = @2[@28] */
-  for (rr=(&w29), cr=(&w28); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #287: @29 = (@29-@27) */
-  w29 -= w27;
-  /* #288: @29 = (@9*@29) */
-  w29  = (w09*w29);
-  /* #289: @27 = (@27+@29) */
-  w27 += w29;
-  /* #290: @29 = (@27+@18) */
-  w29  = (w27+w18);
-  /* #291: @28 = (@29/@18) */
-  w28  = (w29/w18);
-  /* #292: @6 = (@6-@28) */
-  w06 -= w28;
-  /* #293: @6 = (@15*@6) */
-  w06  = (w15*w06);
-  /* #294: @27 = (@18+@27) */
-  w27  = (w18+w27);
-  /* #295: @19 = (@19*@27) */
-  w19 *= w27;
-  /* #296: @6 = (@6-@19) */
-  w06 -= w19;
-  /* #297: @19 = (@21*@13) */
-  w19  = (w21*w13);
-  /* #298: @6 = (@6-@19) */
-  w06 -= w19;
-  /* #299: @27 = (@23*@27) */
-  w27  = (w23*w27);
-  /* #300: @22 = (@22+@27) */
-  w22 += w27;
-  /* #301: @24 = (@15*@24) */
-  w24  = (w15*w24);
-  /* #302: @24 = (@24*@29) */
-  w24 *= w29;
-  /* #303: @24 = (@24/@18) */
-  w24 /= w18;
-  /* #304: @22 = (@22-@24) */
-  w22 -= w24;
-  /* #305: @23 = (@23*@13) */
-  w23 *= w13;
-  /* #306: @25 = (@25+@23) */
-  w25 += w23;
-  /* #307: @23 = 11 */
-  w23 = 11.;
-  /* #308: @13 = 16 */
-  w13 = 16.;
-  /* #309: @13 = (@13*@5) */
-  w13 *= w05;
-  /* #310: @23 = (@23+@13) */
-  w23 += w13;
-  /* #311: @13 = @2[@23] */
-  for (rr=(&w13), cr=(&w23); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #312: @23 = 11 */
-  w23 = 11.;
-  /* #313: @24 = 16 */
-  w24 = 16.;
-  /* #314: @18 = 1 */
-  w18 = 1.;
-  /* #315: @18 = (@18+@5) */
-  w18 += w05;
-  /* #316: @24 = (@24*@18) */
-  w24 *= w18;
-  /* #317: @23 = (@23+@24) */
-  w23 += w24;
-  /* #318: @24 = @2[@23] */
-  for (rr=(&w24), cr=(&w23); rr!=(&w24)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #319: @24 = (@24-@13) */
-  w24 -= w13;
-  /* #320: @24 = (@9*@24) */
-  w24  = (w09*w24);
-  /* #321: @13 = (@13+@24) */
-  w13 += w24;
-  /* #322: @24 = 12 */
-  w24 = 12.;
-  /* #323: @23 = 16 */
-  w23 = 16.;
-  /* #324: @23 = (@23*@5) */
-  w23 *= w05;
-  /* #325: @24 = (@24+@23) */
-  w24 += w23;
-  /* #326: @23 = @2[@24] */
-  for (rr=(&w23), cr=(&w24); rr!=(&w23)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #327: @24 = 12 */
-  w24 = 12.;
-  /* #328: @18 = 16 */
-  w18 = 16.;
-  /* #329: @27 = 1 */
-  w27 = 1.;
-  /* #330: @27 = (@27+@5) */
-  w27 += w05;
-  /* #331: @18 = (@18*@27) */
-  w18 *= w27;
-  /* #332: @24 = (@24+@18) */
-  w24 += w18;
-  /* #333: @18 = @2[@24] */
-  for (rr=(&w18), cr=(&w24); rr!=(&w18)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #334: @18 = (@18-@23) */
-  w18 -= w23;
-  /* #335: @18 = (@9*@18) */
-  w18  = (w09*w18);
-  /* #336: @23 = (@23+@18) */
-  w23 += w18;
-  /* #337: @18 = 13 */
-  w18 = 13.;
-  /* #338: @24 = 16 */
-  w24 = 16.;
-  /* #339: @24 = (@24*@5) */
-  w24 *= w05;
-  /* #340: @18 = (@18+@24) */
-  w18 += w24;
-  /* #341: @24 = @2[@18] */
-  for (rr=(&w24), cr=(&w18); rr!=(&w24)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #342: @18 = 13 */
-  w18 = 13.;
-  /* #343: @27 = 16 */
-  w27 = 16.;
-  /* #344: @19 = 1 */
-  w19 = 1.;
-  /* #345: @19 = (@19+@5) */
-  w19 += w05;
-  /* #346: @27 = (@27*@19) */
-  w27 *= w19;
-  /* #347: @18 = (@18+@27) */
-  w18 += w27;
-  /* #348: @27 = @2[@18] */
-  for (rr=(&w27), cr=(&w18); rr!=(&w27)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #349: @27 = (@27-@24) */
-  w27 -= w24;
-  /* #350: @9 = (@9*@27) */
-  w09 *= w27;
-  /* #351: @24 = (@24+@9) */
-  w24 += w09;
-  /* #352: {@9, NULL, @27, @18, @19, @5, @28} = wheel_rail_spatial_contact_outputs(@4, @12, @11, @3, @6, @22, @25, @21, @26, @15, @13, @23, @24, @31, @30) */
-  arg1[0]=(&w04);
-  arg1[1]=(&w12);
-  arg1[2]=(&w11);
+  arg1[2]=(&w30);
   arg1[3]=(&w03);
-  arg1[4]=(&w06);
-  arg1[5]=(&w22);
-  arg1[6]=(&w25);
-  arg1[7]=(&w21);
-  arg1[8]=(&w26);
-  arg1[9]=(&w15);
-  arg1[10]=(&w13);
-  arg1[11]=(&w23);
-  arg1[12]=(&w24);
-  arg1[13]=(&w31);
-  arg1[14]=(&w30);
-  res1[0]=(&w09);
+  arg1[4]=(&w29);
+  arg1[5]=(&w15);
+  arg1[6]=(&w14);
+  arg1[7]=(&w22);
+  arg1[8]=(&w28);
+  arg1[9]=(&w17);
+  arg1[10]=(&w23);
+  arg1[11]=(&w12);
+  arg1[12]=(&w19);
+  arg1[13]=(&w33);
+  arg1[14]=(&w32);
+  arg1[15]=(&w34);
+  res1[0]=(&w31);
   res1[1]=0;
-  res1[2]=(&w27);
-  res1[3]=(&w18);
-  res1[4]=(&w19);
-  res1[5]=(&w05);
-  res1[6]=(&w28);
+  res1[2]=(&w41);
+  res1[3]=(&w42);
+  res1[4]=0;
+  res1[5]=0;
+  res1[6]=0;
   if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
-  /* #353: @0 = (@0*@18) */
-  w00 *= w18;
-  /* #354: @4 = -0.5 */
-  w04 = -5.0000000000000000e-01;
-  /* #355: @4 = (@4*@34) */
-  w04 *= w34;
-  /* #356: @4 = (@0+@4) */
-  w04  = (w00+w04);
-  /* #357: @12 = 1e-06 */
-  w12 = 9.9999999999999995e-07;
-  /* #358: @3 = 0.5 */
-  w03 = 5.0000000000000000e-01;
-  /* #359: @3 = (@3*@34) */
-  w03 *= w34;
-  /* #360: @12 = (@12+@3) */
-  w12 += w03;
-  /* #361: @12 = (@12+@0) */
-  w12 += w00;
-  /* #362: @4 = (@4/@12) */
-  w04 /= w12;
-  /* #363: output[0][3] = @4 */
-  if (res[0]) res[0][3] = w04;
-  /* #364: output[0][4] = @32 */
-  if (res[0]) res[0][4] = w32;
-  /* #365: output[0][5] = @35 */
-  if (res[0]) res[0][5] = w35;
-  /* #366: output[0][6] = @36 */
-  if (res[0]) res[0][6] = w36;
-  /* #367: output[0][7] = @37 */
-  if (res[0]) res[0][7] = w37;
-  /* #368: output[0][8] = @14 */
-  if (res[0]) res[0][8] = w14;
-  /* #369: output[0][9] = @10 */
-  if (res[0]) res[0][9] = w10;
-  /* #370: output[0][10] = @16 */
-  if (res[0]) res[0][10] = w16;
-  /* #371: output[0][11] = @18 */
-  if (res[0]) res[0][11] = w18;
-  /* #372: output[0][12] = @27 */
-  if (res[0]) res[0][12] = w27;
-  /* #373: @16 = 1e-06 */
-  w16 = 9.9999999999999995e-07;
-  /* #374: @16 = (@16+@18) */
-  w16 += w18;
-  /* #375: @16 = (@27/@16) */
-  w16  = (w27/w16);
-  /* #376: output[0][13] = @16 */
-  if (res[0]) res[0][13] = w16;
-  /* #377: @16 = -0.5 */
-  w16 = -5.0000000000000000e-01;
-  /* #378: @16 = (@16*@18) */
-  w16 *= w18;
-  /* #379: @3 = (@3+@16) */
-  w03 += w16;
-  /* #380: @3 = (@3/@12) */
-  w03 /= w12;
-  /* #381: output[0][14] = @3 */
-  if (res[0]) res[0][14] = w03;
-  /* #382: output[0][15] = @9 */
-  if (res[0]) res[0][15] = w09;
-  /* #383: output[0][16] = @19 */
-  if (res[0]) res[0][16] = w19;
-  /* #384: output[0][17] = @5 */
-  if (res[0]) res[0][17] = w05;
-  /* #385: output[0][18] = @28 */
-  if (res[0]) res[0][18] = w28;
-  /* #386: output[0][19] = @11 */
-  if (res[0]) res[0][19] = w11;
-  /* #387: output[0][20] = @17 */
-  if (res[0]) res[0][20] = w17;
-  /* #388: output[0][21] = @29 */
-  if (res[0]) res[0][21] = w29;
-  /* #389: @33 = (@33+@27) */
-  w33 += w27;
-  /* #390: output[0][22] = @33 */
-  if (res[0]) res[0][22] = w33;
-  /* #391: output[0][23] = @8 */
-  if (res[0]) res[0][23] = w08;
+  /* #356: @0 = (@37+@42) */
+  w00  = (w37+w42);
+  /* #357: output[0][0] = @0 */
+  if (res[0]) res[0][0] = w00;
+  /* #358: @0 = (@36+@41) */
+  w00  = (w36+w41);
+  /* #359: output[0][1] = @0 */
+  if (res[0]) res[0][1] = w00;
+  /* #360: @0 = (@41+@36) */
+  w00  = (w41+w36);
+  /* #361: @4 = 1e-06 */
+  w04 = 9.9999999999999995e-07;
+  /* #362: @4 = (@4+@37) */
+  w04 += w37;
+  /* #363: @4 = (@4+@42) */
+  w04 += w42;
+  /* #364: @0 = (@0/@4) */
+  w00 /= w04;
+  /* #365: @0 = (-@0) */
+  w00 = (- w00 );
+  /* #366: output[0][2] = @0 */
+  if (res[0]) res[0][2] = w00;
+  /* #367: @0 = 0.5 */
+  w00 = 5.0000000000000000e-01;
+  /* #368: @4 = -1 */
+  w04 = -1.;
+  /* #369: @30 = 33 */
+  w30 = 33.;
+  /* #370: @3 = 34 */
+  w03 = 34.;
+  /* #371: @3 = (@3*@5) */
+  w03 *= w05;
+  /* #372: @30 = (@30+@3) */
+  w30 += w03;
+  /* #373: @3 = @2[@30] */
+  for (rr=(&w03), cr=(&w30); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #374: @30 = 33 */
+  w30 = 33.;
+  /* #375: @29 = 34 */
+  w29 = 34.;
+  /* #376: @15 = 1 */
+  w15 = 1.;
+  /* #377: @15 = (@15+@5) */
+  w15 += w05;
+  /* #378: @29 = (@29*@15) */
+  w29 *= w15;
+  /* #379: @30 = (@30+@29) */
+  w30 += w29;
+  /* #380: @29 = @2[@30] */
+  for (rr=(&w29), cr=(&w30); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #381: @29 = (@29-@3) */
+  w29 -= w03;
+  /* #382: @29 = (@9*@29) */
+  w29  = (w09*w29);
+  /* #383: @3 = (@3+@29) */
+  w03 += w29;
+  /* #384: @29 = 16 */
+  w29 = 16.;
+  /* #385: @30 = 34 */
+  w30 = 34.;
+  /* #386: @30 = (@30*@5) */
+  w30 *= w05;
+  /* #387: @29 = (@29+@30) */
+  w29 += w30;
+  /* #388: @30 = @2[@29] */
+  for (rr=(&w30), cr=(&w29); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #389: @29 = 16 */
+  w29 = 16.;
+  /* #390: @15 = 34 */
+  w15 = 34.;
+  /* #391: @14 = 1 */
+  w14 = 1.;
+  /* #392: @14 = (@14+@5) */
+  w14 += w05;
+  /* #393: @15 = (@15*@14) */
+  w15 *= w14;
+  /* #394: @29 = (@29+@15) */
+  w29 += w15;
+  /* #395: @15 = @2[@29] */
+  for (rr=(&w15), cr=(&w29); rr!=(&w15)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #396: @15 = (@15-@30) */
+  w15 -= w30;
+  /* #397: @15 = (@9*@15) */
+  w15  = (w09*w15);
+  /* #398: @30 = (@30+@15) */
+  w30 += w15;
+  /* #399: @30 = (@3-@30) */
+  w30  = (w03-w30);
+  /* #400: @30 = (@30-@10) */
+  w30 -= w10;
+  /* #401: @15 = 32 */
+  w15 = 32.;
+  /* #402: @29 = 34 */
+  w29 = 34.;
+  /* #403: @29 = (@29*@5) */
+  w29 *= w05;
+  /* #404: @15 = (@15+@29) */
+  w15 += w29;
+  /* #405: @29 = @2[@15] */
+  for (rr=(&w29), cr=(&w15); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #406: @15 = 32 */
+  w15 = 32.;
+  /* #407: @14 = 34 */
+  w14 = 34.;
+  /* #408: @23 = 1 */
+  w23 = 1.;
+  /* #409: @23 = (@23+@5) */
+  w23 += w05;
+  /* #410: @14 = (@14*@23) */
+  w14 *= w23;
+  /* #411: @15 = (@15+@14) */
+  w15 += w14;
+  /* #412: @14 = @2[@15] */
+  for (rr=(&w14), cr=(&w15); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #413: @14 = (@14-@29) */
+  w14 -= w29;
+  /* #414: @14 = (@9*@14) */
+  w14  = (w09*w14);
+  /* #415: @29 = (@29+@14) */
+  w29 += w14;
+  /* #416: @6 = (@6-@29) */
+  w06 -= w29;
+  /* #417: @29 = 19 */
+  w29 = 19.;
+  /* #418: @14 = 34 */
+  w14 = 34.;
+  /* #419: @14 = (@14*@5) */
+  w14 *= w05;
+  /* #420: @29 = (@29+@14) */
+  w29 += w14;
+  /* #421: @14 = @2[@29] */
+  for (rr=(&w14), cr=(&w29); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #422: @29 = 19 */
+  w29 = 19.;
+  /* #423: @15 = 34 */
+  w15 = 34.;
+  /* #424: @23 = 1 */
+  w23 = 1.;
+  /* #425: @23 = (@23+@5) */
+  w23 += w05;
+  /* #426: @15 = (@15*@23) */
+  w15 *= w23;
+  /* #427: @29 = (@29+@15) */
+  w29 += w15;
+  /* #428: @15 = @2[@29] */
+  for (rr=(&w15), cr=(&w29); rr!=(&w15)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #429: @15 = (@15-@14) */
+  w15 -= w14;
+  /* #430: @15 = (@9*@15) */
+  w15  = (w09*w15);
+  /* #431: @14 = (@14+@15) */
+  w14 += w15;
+  /* #432: @15 = (@14-@8) */
+  w15  = (w14-w08);
+  /* #433: @29 = 17 */
+  w29 = 17.;
+  /* #434: @23 = 34 */
+  w23 = 34.;
+  /* #435: @23 = (@23*@5) */
+  w23 *= w05;
+  /* #436: @29 = (@29+@23) */
+  w29 += w23;
+  /* #437: @23 = @2[@29] */
+  for (rr=(&w23), cr=(&w29); rr!=(&w23)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #438: @29 = 17 */
+  w29 = 17.;
+  /* #439: @12 = 34 */
+  w12 = 34.;
+  /* #440: @19 = 1 */
+  w19 = 1.;
+  /* #441: @19 = (@19+@5) */
+  w19 += w05;
+  /* #442: @12 = (@12*@19) */
+  w12 *= w19;
+  /* #443: @29 = (@29+@12) */
+  w29 += w12;
+  /* #444: @12 = @2[@29] */
+  for (rr=(&w12), cr=(&w29); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #445: @12 = (@12-@23) */
+  w12 -= w23;
+  /* #446: @12 = (@9*@12) */
+  w12  = (w09*w12);
+  /* #447: @23 = (@23+@12) */
+  w23 += w12;
+  /* #448: @12 = (@16+@23) */
+  w12  = (w16+w23);
+  /* #449: @29 = 18 */
+  w29 = 18.;
+  /* #450: @19 = 34 */
+  w19 = 34.;
+  /* #451: @19 = (@19*@5) */
+  w19 *= w05;
+  /* #452: @29 = (@29+@19) */
+  w29 += w19;
+  /* #453: @19 = @2[@29] */
+  for (rr=(&w19), cr=(&w29); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #454: @29 = 18 */
+  w29 = 18.;
+  /* #455: @33 = 34 */
+  w33 = 34.;
+  /* #456: @43 = 1 */
+  w43 = 1.;
+  /* #457: @43 = (@43+@5) */
+  w43 += w05;
+  /* #458: @33 = (@33*@43) */
+  w33 *= w43;
+  /* #459: @29 = (@29+@33) */
+  w29 += w33;
+  /* #460: @33 = @2[@29] */
+  for (rr=(&w33), cr=(&w29); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #461: @33 = (@33-@19) */
+  w33 -= w19;
+  /* #462: @33 = (@9*@33) */
+  w33  = (w09*w33);
+  /* #463: @19 = (@19+@33) */
+  w19 += w33;
+  /* #464: @33 = tan(@19) */
+  w33 = tan( w19 );
+  /* #465: @33 = (@12*@33) */
+  w33  = (w12*w33);
+  /* #466: @15 = (@15+@33) */
+  w15 += w33;
+  /* #467: @15 = (@6*@15) */
+  w15  = (w06*w15);
+  /* #468: @30 = (@30-@15) */
+  w30 -= w15;
+  /* #469: @15 = 20 */
+  w15 = 20.;
+  /* #470: @33 = 34 */
+  w33 = 34.;
+  /* #471: @33 = (@33*@5) */
+  w33 *= w05;
+  /* #472: @15 = (@15+@33) */
+  w15 += w33;
+  /* #473: @33 = @2[@15] */
+  for (rr=(&w33), cr=(&w15); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #474: @15 = 20 */
+  w15 = 20.;
+  /* #475: @29 = 34 */
+  w29 = 34.;
+  /* #476: @43 = 1 */
+  w43 = 1.;
+  /* #477: @43 = (@43+@5) */
+  w43 += w05;
+  /* #478: @29 = (@29*@43) */
+  w29 *= w43;
+  /* #479: @15 = (@15+@29) */
+  w15 += w29;
+  /* #480: @29 = @2[@15] */
+  for (rr=(&w29), cr=(&w15); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #481: @29 = (@29-@33) */
+  w29 -= w33;
+  /* #482: @29 = (@9*@29) */
+  w29  = (w09*w29);
+  /* #483: @33 = (@33+@29) */
+  w33 += w29;
+  /* #484: @29 = 1 */
+  w29 = 1.;
+  /* #485: @23 = (@23+@16) */
+  w23 += w16;
+  /* #486: @15 = (@23/@16) */
+  w15  = (w23/w16);
+  /* #487: @29 = (@29-@15) */
+  w29 -= w15;
+  /* #488: @29 = (@17*@29) */
+  w29  = (w17*w29);
+  /* #489: @15 = (@20*@12) */
+  w15  = (w20*w12);
+  /* #490: @29 = (@29-@15) */
+  w29 -= w15;
+  /* #491: @15 = (@14-@8) */
+  w15  = (w14-w08);
+  /* #492: @43 = (@22*@15) */
+  w43  = (w22*w15);
+  /* #493: @29 = (@29-@43) */
+  w29 -= w43;
+  /* #494: @12 = (@25*@12) */
+  w12  = (w25*w12);
+  /* #495: @12 = (@24+@12) */
+  w12  = (w24+w12);
+  /* #496: @43 = (@17*@26) */
+  w43  = (w17*w26);
+  /* #497: @43 = (@43*@23) */
+  w43 *= w23;
+  /* #498: @43 = (@43/@16) */
+  w43 /= w16;
+  /* #499: @12 = (@12-@43) */
+  w12 -= w43;
+  /* #500: @15 = (@25*@15) */
+  w15  = (w25*w15);
+  /* #501: @15 = (@27+@15) */
+  w15  = (w27+w15);
+  /* #502: @43 = 21 */
+  w43 = 21.;
+  /* #503: @44 = 34 */
+  w44 = 34.;
+  /* #504: @44 = (@44*@5) */
+  w44 *= w05;
+  /* #505: @43 = (@43+@44) */
+  w43 += w44;
+  /* #506: @44 = @2[@43] */
+  for (rr=(&w44), cr=(&w43); rr!=(&w44)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #507: @43 = 21 */
+  w43 = 21.;
+  /* #508: @45 = 34 */
+  w45 = 34.;
+  /* #509: @46 = 1 */
+  w46 = 1.;
+  /* #510: @46 = (@46+@5) */
+  w46 += w05;
+  /* #511: @45 = (@45*@46) */
+  w45 *= w46;
+  /* #512: @43 = (@43+@45) */
+  w43 += w45;
+  /* #513: @45 = @2[@43] */
+  for (rr=(&w45), cr=(&w43); rr!=(&w45)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #514: @45 = (@45-@44) */
+  w45 -= w44;
+  /* #515: @45 = (@9*@45) */
+  w45  = (w09*w45);
+  /* #516: @44 = (@44+@45) */
+  w44 += w45;
+  /* #517: @45 = 22 */
+  w45 = 22.;
+  /* #518: @43 = 34 */
+  w43 = 34.;
+  /* #519: @43 = (@43*@5) */
+  w43 *= w05;
+  /* #520: @45 = (@45+@43) */
+  w45 += w43;
+  /* #521: @43 = @2[@45] */
+  for (rr=(&w43), cr=(&w45); rr!=(&w43)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #522: @45 = 22 */
+  w45 = 22.;
+  /* #523: @46 = 34 */
+  w46 = 34.;
+  /* #524: @47 = 1 */
+  w47 = 1.;
+  /* #525: @47 = (@47+@5) */
+  w47 += w05;
+  /* #526: @46 = (@46*@47) */
+  w46 *= w47;
+  /* #527: @45 = (@45+@46) */
+  w45 += w46;
+  /* #528: @46 = @2[@45] */
+  for (rr=(&w46), cr=(&w45); rr!=(&w46)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #529: @46 = (@46-@43) */
+  w46 -= w43;
+  /* #530: @46 = (@9*@46) */
+  w46  = (w09*w46);
+  /* #531: @43 = (@43+@46) */
+  w43 += w46;
+  /* #532: @46 = 23 */
+  w46 = 23.;
+  /* #533: @45 = 34 */
+  w45 = 34.;
+  /* #534: @45 = (@45*@5) */
+  w45 *= w05;
+  /* #535: @46 = (@46+@45) */
+  w46 += w45;
+  /* #536: @45 = @2[@46] */
+  for (rr=(&w45), cr=(&w46); rr!=(&w45)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #537: @46 = 23 */
+  w46 = 23.;
+  /* #538: @47 = 34 */
+  w47 = 34.;
+  /* #539: @48 = 1 */
+  w48 = 1.;
+  /* #540: @48 = (@48+@5) */
+  w48 += w05;
+  /* #541: @47 = (@47*@48) */
+  w47 *= w48;
+  /* #542: @46 = (@46+@47) */
+  w46 += w47;
+  /* #543: @47 = @2[@46] */
+  for (rr=(&w47), cr=(&w46); rr!=(&w47)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #544: @47 = (@47-@45) */
+  w47 -= w45;
+  /* #545: @47 = (@9*@47) */
+  w47  = (w09*w47);
+  /* #546: @45 = (@45+@47) */
+  w45 += w47;
+  /* #547: @47 = 0 */
+  w47 = 0.;
+  /* #548: {@46, NULL, @48, @49, @50, @51, @52} = wheel_rail_spatial_contact_outputs(@4, @30, @19, @33, @29, @12, @15, @22, @28, @17, @44, @43, @45, @47, @32, @34) */
+  arg1[0]=(&w04);
+  arg1[1]=(&w30);
+  arg1[2]=(&w19);
+  arg1[3]=(&w33);
+  arg1[4]=(&w29);
+  arg1[5]=(&w12);
+  arg1[6]=(&w15);
+  arg1[7]=(&w22);
+  arg1[8]=(&w28);
+  arg1[9]=(&w17);
+  arg1[10]=(&w44);
+  arg1[11]=(&w43);
+  arg1[12]=(&w45);
+  arg1[13]=(&w47);
+  arg1[14]=(&w32);
+  arg1[15]=(&w34);
+  res1[0]=(&w46);
+  res1[1]=0;
+  res1[2]=(&w48);
+  res1[3]=(&w49);
+  res1[4]=(&w50);
+  res1[5]=(&w51);
+  res1[6]=(&w52);
+  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  /* #549: @0 = (@0*@49) */
+  w00 *= w49;
+  /* #550: @4 = 0.5 */
+  w04 = 5.0000000000000000e-01;
+  /* #551: @30 = -1 */
+  w30 = -1.;
+  /* #552: @33 = 24 */
+  w33 = 24.;
+  /* #553: @29 = 34 */
+  w29 = 34.;
+  /* #554: @29 = (@29*@5) */
+  w29 *= w05;
+  /* #555: @33 = (@33+@29) */
+  w33 += w29;
+  /* #556: @29 = @2[@33] */
+  for (rr=(&w29), cr=(&w33); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #557: @33 = 24 */
+  w33 = 24.;
+  /* #558: @12 = 34 */
+  w12 = 34.;
+  /* #559: @15 = 1 */
+  w15 = 1.;
+  /* #560: @15 = (@15+@5) */
+  w15 += w05;
+  /* #561: @12 = (@12*@15) */
+  w12 *= w15;
+  /* #562: @33 = (@33+@12) */
+  w33 += w12;
+  /* #563: @12 = @2[@33] */
+  for (rr=(&w12), cr=(&w33); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #564: @12 = (@12-@29) */
+  w12 -= w29;
+  /* #565: @12 = (@9*@12) */
+  w12  = (w09*w12);
+  /* #566: @29 = (@29+@12) */
+  w29 += w12;
+  /* #567: @3 = (@3-@29) */
+  w03 -= w29;
+  /* #568: @3 = (@3-@10) */
+  w03 -= w10;
+  /* #569: @10 = 27 */
+  w10 = 27.;
+  /* #570: @29 = 34 */
+  w29 = 34.;
+  /* #571: @29 = (@29*@5) */
+  w29 *= w05;
+  /* #572: @10 = (@10+@29) */
+  w10 += w29;
+  /* #573: @29 = @2[@10] */
+  for (rr=(&w29), cr=(&w10); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #574: @10 = 27 */
+  w10 = 27.;
+  /* #575: @12 = 34 */
+  w12 = 34.;
+  /* #576: @33 = 1 */
+  w33 = 1.;
+  /* #577: @33 = (@33+@5) */
+  w33 += w05;
+  /* #578: @12 = (@12*@33) */
+  w12 *= w33;
+  /* #579: @10 = (@10+@12) */
+  w10 += w12;
+  /* #580: @12 = @2[@10] */
+  for (rr=(&w12), cr=(&w10); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #581: @12 = (@12-@29) */
+  w12 -= w29;
+  /* #582: @12 = (@9*@12) */
+  w12  = (w09*w12);
+  /* #583: @29 = (@29+@12) */
+  w29 += w12;
+  /* #584: @12 = (@29-@8) */
+  w12  = (w29-w08);
+  /* #585: @10 = 25 */
+  w10 = 25.;
+  /* #586: @33 = 34 */
+  w33 = 34.;
+  /* #587: @33 = (@33*@5) */
+  w33 *= w05;
+  /* #588: @10 = (@10+@33) */
+  w10 += w33;
+  /* #589: @33 = @2[@10] */
+  for (rr=(&w33), cr=(&w10); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #590: @10 = 25 */
+  w10 = 25.;
+  /* #591: @15 = 34 */
+  w15 = 34.;
+  /* #592: @44 = 1 */
+  w44 = 1.;
+  /* #593: @44 = (@44+@5) */
+  w44 += w05;
+  /* #594: @15 = (@15*@44) */
+  w15 *= w44;
+  /* #595: @10 = (@10+@15) */
+  w10 += w15;
+  /* #596: @15 = @2[@10] */
+  for (rr=(&w15), cr=(&w10); rr!=(&w15)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #597: @15 = (@15-@33) */
+  w15 -= w33;
+  /* #598: @15 = (@9*@15) */
+  w15  = (w09*w15);
+  /* #599: @33 = (@33+@15) */
+  w33 += w15;
+  /* #600: @15 = (@16+@33) */
+  w15  = (w16+w33);
+  /* #601: @10 = 26 */
+  w10 = 26.;
+  /* #602: @44 = 34 */
+  w44 = 34.;
+  /* #603: @44 = (@44*@5) */
+  w44 *= w05;
+  /* #604: @10 = (@10+@44) */
+  w10 += w44;
+  /* #605: @44 = @2[@10] */
+  for (rr=(&w44), cr=(&w10); rr!=(&w44)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #606: @10 = 26 */
+  w10 = 26.;
+  /* #607: @43 = 34 */
+  w43 = 34.;
+  /* #608: @45 = 1 */
+  w45 = 1.;
+  /* #609: @45 = (@45+@5) */
+  w45 += w05;
+  /* #610: @43 = (@43*@45) */
+  w43 *= w45;
+  /* #611: @10 = (@10+@43) */
+  w10 += w43;
+  /* #612: @43 = @2[@10] */
+  for (rr=(&w43), cr=(&w10); rr!=(&w43)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #613: @43 = (@43-@44) */
+  w43 -= w44;
+  /* #614: @43 = (@9*@43) */
+  w43  = (w09*w43);
+  /* #615: @44 = (@44+@43) */
+  w44 += w43;
+  /* #616: @43 = tan(@44) */
+  w43 = tan( w44 );
+  /* #617: @43 = (@15*@43) */
+  w43  = (w15*w43);
+  /* #618: @12 = (@12+@43) */
+  w12 += w43;
+  /* #619: @6 = (@6*@12) */
+  w06 *= w12;
+  /* #620: @3 = (@3-@6) */
+  w03 -= w06;
+  /* #621: @6 = 28 */
+  w06 = 28.;
+  /* #622: @12 = 34 */
+  w12 = 34.;
+  /* #623: @12 = (@12*@5) */
+  w12 *= w05;
+  /* #624: @6 = (@6+@12) */
+  w06 += w12;
+  /* #625: @12 = @2[@6] */
+  for (rr=(&w12), cr=(&w06); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #626: @6 = 28 */
+  w06 = 28.;
+  /* #627: @43 = 34 */
+  w43 = 34.;
+  /* #628: @10 = 1 */
+  w10 = 1.;
+  /* #629: @10 = (@10+@5) */
+  w10 += w05;
+  /* #630: @43 = (@43*@10) */
+  w43 *= w10;
+  /* #631: @6 = (@6+@43) */
+  w06 += w43;
+  /* #632: @43 = @2[@6] */
+  for (rr=(&w43), cr=(&w06); rr!=(&w43)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #633: @43 = (@43-@12) */
+  w43 -= w12;
+  /* #634: @43 = (@9*@43) */
+  w43  = (w09*w43);
+  /* #635: @12 = (@12+@43) */
+  w12 += w43;
+  /* #636: @43 = 1 */
+  w43 = 1.;
+  /* #637: @33 = (@33+@16) */
+  w33 += w16;
+  /* #638: @6 = (@33/@16) */
+  w06  = (w33/w16);
+  /* #639: @43 = (@43-@6) */
+  w43 -= w06;
+  /* #640: @43 = (@17*@43) */
+  w43  = (w17*w43);
+  /* #641: @20 = (@20*@15) */
+  w20 *= w15;
+  /* #642: @43 = (@43-@20) */
+  w43 -= w20;
+  /* #643: @29 = (@29-@8) */
+  w29 -= w08;
+  /* #644: @20 = (@22*@29) */
+  w20  = (w22*w29);
+  /* #645: @43 = (@43-@20) */
+  w43 -= w20;
+  /* #646: @15 = (@25*@15) */
+  w15  = (w25*w15);
+  /* #647: @24 = (@24+@15) */
+  w24 += w15;
+  /* #648: @26 = (@17*@26) */
+  w26  = (w17*w26);
+  /* #649: @26 = (@26*@33) */
+  w26 *= w33;
+  /* #650: @26 = (@26/@16) */
+  w26 /= w16;
+  /* #651: @24 = (@24-@26) */
+  w24 -= w26;
+  /* #652: @25 = (@25*@29) */
+  w25 *= w29;
+  /* #653: @27 = (@27+@25) */
+  w27 += w25;
+  /* #654: @25 = 29 */
+  w25 = 29.;
+  /* #655: @29 = 34 */
+  w29 = 34.;
+  /* #656: @29 = (@29*@5) */
+  w29 *= w05;
+  /* #657: @25 = (@25+@29) */
+  w25 += w29;
+  /* #658: @29 = @2[@25] */
+  for (rr=(&w29), cr=(&w25); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #659: @25 = 29 */
+  w25 = 29.;
+  /* #660: @26 = 34 */
+  w26 = 34.;
+  /* #661: @16 = 1 */
+  w16 = 1.;
+  /* #662: @16 = (@16+@5) */
+  w16 += w05;
+  /* #663: @26 = (@26*@16) */
+  w26 *= w16;
+  /* #664: @25 = (@25+@26) */
+  w25 += w26;
+  /* #665: @26 = @2[@25] */
+  for (rr=(&w26), cr=(&w25); rr!=(&w26)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #666: @26 = (@26-@29) */
+  w26 -= w29;
+  /* #667: @26 = (@9*@26) */
+  w26  = (w09*w26);
+  /* #668: @29 = (@29+@26) */
+  w29 += w26;
+  /* #669: @26 = 30 */
+  w26 = 30.;
+  /* #670: @25 = 34 */
+  w25 = 34.;
+  /* #671: @25 = (@25*@5) */
+  w25 *= w05;
+  /* #672: @26 = (@26+@25) */
+  w26 += w25;
+  /* #673: @25 = @2[@26] */
+  for (rr=(&w25), cr=(&w26); rr!=(&w25)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #674: @26 = 30 */
+  w26 = 30.;
+  /* #675: @16 = 34 */
+  w16 = 34.;
+  /* #676: @33 = 1 */
+  w33 = 1.;
+  /* #677: @33 = (@33+@5) */
+  w33 += w05;
+  /* #678: @16 = (@16*@33) */
+  w16 *= w33;
+  /* #679: @26 = (@26+@16) */
+  w26 += w16;
+  /* #680: @16 = @2[@26] */
+  for (rr=(&w16), cr=(&w26); rr!=(&w16)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #681: @16 = (@16-@25) */
+  w16 -= w25;
+  /* #682: @16 = (@9*@16) */
+  w16  = (w09*w16);
+  /* #683: @25 = (@25+@16) */
+  w25 += w16;
+  /* #684: @16 = 31 */
+  w16 = 31.;
+  /* #685: @26 = 34 */
+  w26 = 34.;
+  /* #686: @26 = (@26*@5) */
+  w26 *= w05;
+  /* #687: @16 = (@16+@26) */
+  w16 += w26;
+  /* #688: @26 = @2[@16] */
+  for (rr=(&w26), cr=(&w16); rr!=(&w26)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #689: @16 = 31 */
+  w16 = 31.;
+  /* #690: @33 = 34 */
+  w33 = 34.;
+  /* #691: @15 = 1 */
+  w15 = 1.;
+  /* #692: @15 = (@15+@5) */
+  w15 += w05;
+  /* #693: @33 = (@33*@15) */
+  w33 *= w15;
+  /* #694: @16 = (@16+@33) */
+  w16 += w33;
+  /* #695: @33 = @2[@16] */
+  for (rr=(&w33), cr=(&w16); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #696: @33 = (@33-@26) */
+  w33 -= w26;
+  /* #697: @9 = (@9*@33) */
+  w09 *= w33;
+  /* #698: @26 = (@26+@9) */
+  w26 += w09;
+  /* #699: @9 = 0 */
+  w09 = 0.;
+  /* #700: {@33, NULL, @16, @15, NULL, NULL, NULL} = wheel_rail_spatial_contact_outputs(@30, @3, @44, @12, @43, @24, @27, @22, @28, @17, @29, @25, @26, @9, @32, @34) */
+  arg1[0]=(&w30);
+  arg1[1]=(&w03);
+  arg1[2]=(&w44);
+  arg1[3]=(&w12);
+  arg1[4]=(&w43);
+  arg1[5]=(&w24);
+  arg1[6]=(&w27);
+  arg1[7]=(&w22);
+  arg1[8]=(&w28);
+  arg1[9]=(&w17);
+  arg1[10]=(&w29);
+  arg1[11]=(&w25);
+  arg1[12]=(&w26);
+  arg1[13]=(&w09);
+  arg1[14]=(&w32);
+  arg1[15]=(&w34);
+  res1[0]=(&w33);
+  res1[1]=0;
+  res1[2]=(&w16);
+  res1[3]=(&w15);
+  res1[4]=0;
+  res1[5]=0;
+  res1[6]=0;
+  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  /* #701: @4 = (@4*@15) */
+  w04 *= w15;
+  /* #702: @30 = (@0+@4) */
+  w30  = (w00+w04);
+  /* #703: @3 = -0.5 */
+  w03 = -5.0000000000000000e-01;
+  /* #704: @3 = (@3*@37) */
+  w03 *= w37;
+  /* #705: @30 = (@30+@3) */
+  w30 += w03;
+  /* #706: @3 = -0.5 */
+  w03 = -5.0000000000000000e-01;
+  /* #707: @3 = (@3*@42) */
+  w03 *= w42;
+  /* #708: @30 = (@30+@3) */
+  w30 += w03;
+  /* #709: @3 = 1e-06 */
+  w03 = 9.9999999999999995e-07;
+  /* #710: @44 = 0.5 */
+  w44 = 5.0000000000000000e-01;
+  /* #711: @44 = (@44*@37) */
+  w44 *= w37;
+  /* #712: @3 = (@3+@44) */
+  w03 += w44;
+  /* #713: @37 = 0.5 */
+  w37 = 5.0000000000000000e-01;
+  /* #714: @37 = (@37*@42) */
+  w37 *= w42;
+  /* #715: @3 = (@3+@37) */
+  w03 += w37;
+  /* #716: @3 = (@3+@0) */
+  w03 += w00;
+  /* #717: @3 = (@3+@4) */
+  w03 += w04;
+  /* #718: @30 = (@30/@3) */
+  w30 /= w03;
+  /* #719: output[0][3] = @30 */
+  if (res[0]) res[0][3] = w30;
+  /* #720: output[0][4] = @35 */
+  if (res[0]) res[0][4] = w35;
+  /* #721: output[0][5] = @31 */
+  if (res[0]) res[0][5] = w31;
+  /* #722: output[0][6] = @38 */
+  if (res[0]) res[0][6] = w38;
+  /* #723: output[0][7] = @39 */
+  if (res[0]) res[0][7] = w39;
+  /* #724: output[0][8] = @40 */
+  if (res[0]) res[0][8] = w40;
+  /* #725: output[0][9] = @18 */
+  if (res[0]) res[0][9] = w18;
+  /* #726: output[0][10] = @11 */
+  if (res[0]) res[0][10] = w11;
+  /* #727: output[0][11] = @13 */
+  if (res[0]) res[0][11] = w13;
+  /* #728: @13 = (@49+@15) */
+  w13  = (w49+w15);
+  /* #729: output[0][12] = @13 */
+  if (res[0]) res[0][12] = w13;
+  /* #730: @13 = (@48+@16) */
+  w13  = (w48+w16);
+  /* #731: output[0][13] = @13 */
+  if (res[0]) res[0][13] = w13;
+  /* #732: @11 = 1e-06 */
+  w11 = 9.9999999999999995e-07;
+  /* #733: @11 = (@11+@49) */
+  w11 += w49;
+  /* #734: @11 = (@11+@15) */
+  w11 += w15;
+  /* #735: @13 = (@13/@11) */
+  w13 /= w11;
+  /* #736: output[0][14] = @13 */
+  if (res[0]) res[0][14] = w13;
+  /* #737: @44 = (@44+@37) */
+  w44 += w37;
+  /* #738: @37 = -0.5 */
+  w37 = -5.0000000000000000e-01;
+  /* #739: @37 = (@37*@49) */
+  w37 *= w49;
+  /* #740: @44 = (@44+@37) */
+  w44 += w37;
+  /* #741: @37 = -0.5 */
+  w37 = -5.0000000000000000e-01;
+  /* #742: @37 = (@37*@15) */
+  w37 *= w15;
+  /* #743: @44 = (@44+@37) */
+  w44 += w37;
+  /* #744: @44 = (@44/@3) */
+  w44 /= w03;
+  /* #745: output[0][15] = @44 */
+  if (res[0]) res[0][15] = w44;
+  /* #746: output[0][16] = @46 */
+  if (res[0]) res[0][16] = w46;
+  /* #747: output[0][17] = @33 */
+  if (res[0]) res[0][17] = w33;
+  /* #748: output[0][18] = @50 */
+  if (res[0]) res[0][18] = w50;
+  /* #749: output[0][19] = @51 */
+  if (res[0]) res[0][19] = w51;
+  /* #750: output[0][20] = @52 */
+  if (res[0]) res[0][20] = w52;
+  /* #751: output[0][21] = @19 */
+  if (res[0]) res[0][21] = w19;
+  /* #752: output[0][22] = @14 */
+  if (res[0]) res[0][22] = w14;
+  /* #753: output[0][23] = @23 */
+  if (res[0]) res[0][23] = w23;
+  /* #754: @36 = (@36+@41) */
+  w36 += w41;
+  /* #755: @36 = (@36+@48) */
+  w36 += w48;
+  /* #756: @36 = (@36+@16) */
+  w36 += w16;
+  /* #757: output[0][24] = @36 */
+  if (res[0]) res[0][24] = w36;
+  /* #758: output[0][25] = @8 */
+  if (res[0]) res[0][25] = w08;
   return 0;
 }
 
@@ -2659,7 +4232,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* outputs_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 19;
+  if (sz_arg) *sz_arg = 20;
   if (sz_res) *sz_res = 8;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 31;
@@ -2667,17 +4240,17 @@ CASADI_SYMBOL_EXPORT int outputs_work(casadi_int *sz_arg, casadi_int* sz_res, ca
 }
 
 CASADI_SYMBOL_EXPORT int outputs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 19*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 20*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 8*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 31*sizeof(casadi_real);
   return 0;
 }
 
-/* step_zhai:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* step_zhai:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *rr, *w1=w+7808, *w2=w+7813, w3, *w4=w+7818, *w5=w+7823, w6, *w8=w+7828;
+  casadi_real **res1=res+1, *rr, *w1=w+16497, *w2=w+16502, w3, *w4=w+16507, *w5=w+16512, w6, *w8=w+16517;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr0, *wr1, *wr2, *wr4, *wr5, *wr7;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -2819,39 +4392,41 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_zhai_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int step_zhai_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 22;
+  if (sz_arg) *sz_arg = 23;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7833;
+  if (sz_w) *sz_w = 16522;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_zhai_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 22*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 23*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 5*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7833*sizeof(casadi_real);
+  if (sz_w) *sz_w = 16522*sizeof(casadi_real);
   return 0;
 }
 
-/* acceleration_outputs:(q[5],q_dot[5],time,parameters[3874])->(q_ddot[5],y[24]) */
+/* acceleration_outputs:(q[5],q_dot[5],time,parameters[8212])->(q_ddot[5],y[26]) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *rr, w00, w03, w04, w05, w06, *w07=w+21, w08, w09, w10, w11;
-  casadi_real w12, w13, w14, w15, w16, w17, w18, w19, *w20=w+26, w21, w22, w23;
+  casadi_real w12, w13, w14, w15, w16, w17, w18, w19, w20, *w21=w+26, w22, w23;
   casadi_real w24, w25, w26, w27, w28, w29, w30, w31, w32, w33, w34, w35;
-  casadi_real w36, w37, w38, w39, w40, w41, w42, *w43=w+31, *w44=w+36, *w45=w+44;
+  casadi_real w36, w37, w38, w39, w40, w41, w42, w43, w44, w45, w46, w47;
+  casadi_real w48, w49, w50, w51, w52, w53, w54, w55, w56, w57, w58, w59;
+  casadi_real w60, w61, *w62=w+31, *w63=w+36, *w64=w+44;
   const casadi_real **arg1=arg+4, *cr, *cs, *wr01, *wr02;
   /* #0: @0 = 1 */
   w00 = 1.;
   /* #1: @1 = input[3][0] */
   wr01 = arg[3] ? arg[3] : casadi_zeros;
-  /* #2: @2 = @1[17:3873] */
+  /* #2: @2 = @1[17:8211] */
   wr02 = wr01+17;
-  /* #3: @3 = 15 */
-  w03 = 15.;
-  /* #4: @4 = 16 */
-  w04 = 16.;
+  /* #3: @3 = 33 */
+  w03 = 33.;
+  /* #4: @4 = 34 */
+  w04 = 34.;
   /* #5: @5 = 239 */
   w05 = 239.;
   /* #6: @6 = 0 */
@@ -2879,13 +4454,13 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #17: @3 = (@3+@4) */
   w03 += w04;
   /* #18: @4 = @2[@3] */
-  for (rr=(&w04), cr=(&w03); rr!=(&w04)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
+  for (rr=(&w04), cr=(&w03); rr!=(&w04)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
   /* #19: @9 = (@9-@5) */
   w09 -= w05;
-  /* #20: @3 = 15 */
-  w03 = 15.;
-  /* #21: @6 = 16 */
-  w06 = 16.;
+  /* #20: @3 = 33 */
+  w03 = 33.;
+  /* #21: @6 = 34 */
+  w06 = 34.;
   /* #22: @10 = 1 */
   w10 = 1.;
   /* #23: @10 = (@10+@5) */
@@ -2895,886 +4470,1704 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #25: @3 = (@3+@6) */
   w03 += w06;
   /* #26: @6 = @2[@3] */
-  for (rr=(&w06), cr=(&w03); rr!=(&w06)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
+  for (rr=(&w06), cr=(&w03); rr!=(&w06)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
   /* #27: @6 = (@6-@4) */
   w06 -= w04;
   /* #28: @6 = (@9*@6) */
   w06  = (w09*w06);
   /* #29: @4 = (@4+@6) */
   w04 += w06;
-  /* #30: @6 = @7[1] */
-  for (rr=(&w06), cs=w07+1; cs!=w07+2; cs+=1) *rr++ = *cs;
-  /* #31: @4 = (@4-@6) */
-  w04 -= w06;
-  /* #32: @3 = 2 */
-  w03 = 2.;
-  /* #33: @10 = 16 */
-  w10 = 16.;
-  /* #34: @10 = (@10*@5) */
-  w10 *= w05;
-  /* #35: @3 = (@3+@10) */
+  /* #30: @6 = 34 */
+  w06 = 34.;
+  /* #31: @6 = (@6*@5) */
+  w06 *= w05;
+  /* #32: @3 = @2[@6] */
+  for (rr=(&w03), cr=(&w06); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #33: @6 = 34 */
+  w06 = 34.;
+  /* #34: @10 = 1 */
+  w10 = 1.;
+  /* #35: @10 = (@10+@5) */
+  w10 += w05;
+  /* #36: @6 = (@6*@10) */
+  w06 *= w10;
+  /* #37: @10 = @2[@6] */
+  for (rr=(&w10), cr=(&w06); rr!=(&w10)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #38: @10 = (@10-@3) */
+  w10 -= w03;
+  /* #39: @10 = (@9*@10) */
+  w10  = (w09*w10);
+  /* #40: @3 = (@3+@10) */
   w03 += w10;
-  /* #36: @10 = @2[@3] */
-  for (rr=(&w10), cr=(&w03); rr!=(&w10)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #37: @3 = 2 */
-  w03 = 2.;
-  /* #38: @11 = 16 */
-  w11 = 16.;
-  /* #39: @12 = 1 */
-  w12 = 1.;
-  /* #40: @12 = (@12+@5) */
-  w12 += w05;
-  /* #41: @11 = (@11*@12) */
-  w11 *= w12;
-  /* #42: @3 = (@3+@11) */
-  w03 += w11;
-  /* #43: @11 = @2[@3] */
-  for (rr=(&w11), cr=(&w03); rr!=(&w11)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #44: @11 = (@11-@10) */
-  w11 -= w10;
-  /* #45: @11 = (@9*@11) */
-  w11  = (w09*w11);
-  /* #46: @10 = (@10+@11) */
-  w10 += w11;
-  /* #47: @11 = (@10-@8) */
-  w11  = (w10-w08);
-  /* #48: @3 = @7[2] */
-  for (rr=(&w03), cs=w07+2; cs!=w07+3; cs+=1) *rr++ = *cs;
-  /* #49: @12 = 14 */
-  w12 = 14.;
-  /* #50: @13 = 16 */
-  w13 = 16.;
-  /* #51: @13 = (@13*@5) */
-  w13 *= w05;
-  /* #52: @12 = (@12+@13) */
+  /* #41: @3 = (@4-@3) */
+  w03  = (w04-w03);
+  /* #42: @10 = @7[1] */
+  for (rr=(&w10), cs=w07+1; cs!=w07+2; cs+=1) *rr++ = *cs;
+  /* #43: @3 = (@3-@10) */
+  w03 -= w10;
+  /* #44: @6 = @7[2] */
+  for (rr=(&w06), cs=w07+2; cs!=w07+3; cs+=1) *rr++ = *cs;
+  /* #45: @11 = 32 */
+  w11 = 32.;
+  /* #46: @12 = 34 */
+  w12 = 34.;
+  /* #47: @12 = (@12*@5) */
+  w12 *= w05;
+  /* #48: @11 = (@11+@12) */
+  w11 += w12;
+  /* #49: @12 = @2[@11] */
+  for (rr=(&w12), cr=(&w11); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #50: @11 = 32 */
+  w11 = 32.;
+  /* #51: @13 = 34 */
+  w13 = 34.;
+  /* #52: @14 = 1 */
+  w14 = 1.;
+  /* #53: @14 = (@14+@5) */
+  w14 += w05;
+  /* #54: @13 = (@13*@14) */
+  w13 *= w14;
+  /* #55: @11 = (@11+@13) */
+  w11 += w13;
+  /* #56: @13 = @2[@11] */
+  for (rr=(&w13), cr=(&w11); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #57: @13 = (@13-@12) */
+  w13 -= w12;
+  /* #58: @13 = (@9*@13) */
+  w13  = (w09*w13);
+  /* #59: @12 = (@12+@13) */
   w12 += w13;
-  /* #53: @13 = @2[@12] */
-  for (rr=(&w13), cr=(&w12); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #54: @12 = 14 */
-  w12 = 14.;
-  /* #55: @14 = 16 */
-  w14 = 16.;
-  /* #56: @15 = 1 */
+  /* #60: @12 = (@6-@12) */
+  w12  = (w06-w12);
+  /* #61: @13 = 3 */
+  w13 = 3.;
+  /* #62: @11 = 34 */
+  w11 = 34.;
+  /* #63: @11 = (@11*@5) */
+  w11 *= w05;
+  /* #64: @13 = (@13+@11) */
+  w13 += w11;
+  /* #65: @11 = @2[@13] */
+  for (rr=(&w11), cr=(&w13); rr!=(&w11)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #66: @13 = 3 */
+  w13 = 3.;
+  /* #67: @14 = 34 */
+  w14 = 34.;
+  /* #68: @15 = 1 */
   w15 = 1.;
-  /* #57: @15 = (@15+@5) */
+  /* #69: @15 = (@15+@5) */
   w15 += w05;
-  /* #58: @14 = (@14*@15) */
+  /* #70: @14 = (@14*@15) */
   w14 *= w15;
-  /* #59: @12 = (@12+@14) */
-  w12 += w14;
-  /* #60: @14 = @2[@12] */
-  for (rr=(&w14), cr=(&w12); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #61: @14 = (@14-@13) */
-  w14 -= w13;
-  /* #62: @14 = (@9*@14) */
+  /* #71: @13 = (@13+@14) */
+  w13 += w14;
+  /* #72: @14 = @2[@13] */
+  for (rr=(&w14), cr=(&w13); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #73: @14 = (@14-@11) */
+  w14 -= w11;
+  /* #74: @14 = (@9*@14) */
   w14  = (w09*w14);
-  /* #63: @13 = (@13+@14) */
-  w13 += w14;
-  /* #64: @13 = (@3-@13) */
-  w13  = (w03-w13);
-  /* #65: @13 = (@11*@13) */
-  w13  = (w11*w13);
-  /* #66: @4 = (@4-@13) */
-  w04 -= w13;
-  /* #67: @13 = 1 */
+  /* #75: @11 = (@11+@14) */
+  w11 += w14;
+  /* #76: @14 = (@11-@8) */
+  w14  = (w11-w08);
+  /* #77: @13 = 1 */
   w13 = 1.;
-  /* #68: @14 = 16 */
-  w14 = 16.;
-  /* #69: @14 = (@14*@5) */
-  w14 *= w05;
-  /* #70: @13 = (@13+@14) */
-  w13 += w14;
-  /* #71: @14 = @2[@13] */
-  for (rr=(&w14), cr=(&w13); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #72: @13 = 1 */
-  w13 = 1.;
-  /* #73: @12 = 16 */
-  w12 = 16.;
-  /* #74: @15 = 1 */
-  w15 = 1.;
-  /* #75: @15 = (@15+@5) */
-  w15 += w05;
-  /* #76: @12 = (@12*@15) */
-  w12 *= w15;
-  /* #77: @13 = (@13+@12) */
-  w13 += w12;
-  /* #78: @12 = @2[@13] */
-  for (rr=(&w12), cr=(&w13); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #79: @12 = (@12-@14) */
-  w12 -= w14;
-  /* #80: @12 = (@9*@12) */
-  w12  = (w09*w12);
-  /* #81: @14 = (@14+@12) */
-  w14 += w12;
-  /* #82: @12 = 3 */
-  w12 = 3.;
-  /* #83: @13 = 16 */
-  w13 = 16.;
-  /* #84: @13 = (@13*@5) */
-  w13 *= w05;
-  /* #85: @12 = (@12+@13) */
-  w12 += w13;
-  /* #86: @13 = @2[@12] */
-  for (rr=(&w13), cr=(&w12); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #87: @12 = 3 */
-  w12 = 3.;
-  /* #88: @15 = 16 */
-  w15 = 16.;
-  /* #89: @16 = 1 */
-  w16 = 1.;
-  /* #90: @16 = (@16+@5) */
-  w16 += w05;
-  /* #91: @15 = (@15*@16) */
-  w15 *= w16;
-  /* #92: @12 = (@12+@15) */
-  w12 += w15;
-  /* #93: @15 = @2[@12] */
-  for (rr=(&w15), cr=(&w12); rr!=(&w15)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #94: @15 = (@15-@13) */
-  w15 -= w13;
-  /* #95: @15 = (@9*@15) */
-  w15  = (w09*w15);
-  /* #96: @13 = (@13+@15) */
+  /* #78: @15 = 34 */
+  w15 = 34.;
+  /* #79: @15 = (@15*@5) */
+  w15 *= w05;
+  /* #80: @13 = (@13+@15) */
   w13 += w15;
-  /* #97: @15 = @1[5] */
-  w15 = wr01[5];
-  /* #98: @12 = 1 */
-  w12 = 1.;
-  /* #99: @16 = 16 */
-  w16 = 16.;
-  /* #100: @16 = (@16*@5) */
-  w16 *= w05;
-  /* #101: @17 = @2[@16] */
-  for (rr=(&w17), cr=(&w16); rr!=(&w17)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #102: @16 = 16 */
-  w16 = 16.;
-  /* #103: @18 = 1 */
-  w18 = 1.;
-  /* #104: @18 = (@18+@5) */
-  w18 += w05;
-  /* #105: @16 = (@16*@18) */
-  w16 *= w18;
-  /* #106: @18 = @2[@16] */
-  for (rr=(&w18), cr=(&w16); rr!=(&w18)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #107: @18 = (@18-@17) */
-  w18 -= w17;
-  /* #108: @18 = (@9*@18) */
-  w18  = (w09*w18);
-  /* #109: @17 = (@17+@18) */
+  /* #81: @15 = @2[@13] */
+  for (rr=(&w15), cr=(&w13); rr!=(&w15)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #82: @13 = 1 */
+  w13 = 1.;
+  /* #83: @16 = 34 */
+  w16 = 34.;
+  /* #84: @17 = 1 */
+  w17 = 1.;
+  /* #85: @17 = (@17+@5) */
+  w17 += w05;
+  /* #86: @16 = (@16*@17) */
+  w16 *= w17;
+  /* #87: @13 = (@13+@16) */
+  w13 += w16;
+  /* #88: @16 = @2[@13] */
+  for (rr=(&w16), cr=(&w13); rr!=(&w16)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #89: @16 = (@16-@15) */
+  w16 -= w15;
+  /* #90: @16 = (@9*@16) */
+  w16  = (w09*w16);
+  /* #91: @15 = (@15+@16) */
+  w15 += w16;
+  /* #92: @16 = @1[4] */
+  w16 = wr01[4];
+  /* #93: @13 = (@15+@16) */
+  w13  = (w15+w16);
+  /* #94: @17 = 2 */
+  w17 = 2.;
+  /* #95: @18 = 34 */
+  w18 = 34.;
+  /* #96: @18 = (@18*@5) */
+  w18 *= w05;
+  /* #97: @17 = (@17+@18) */
   w17 += w18;
-  /* #110: @18 = @1[4] */
-  w18 = wr01[4];
-  /* #111: @16 = (@17+@18) */
-  w16  = (w17+w18);
-  /* #112: @19 = (@16/@18) */
-  w19  = (w16/w18);
-  /* #113: @12 = (@12-@19) */
-  w12 -= w19;
-  /* #114: @12 = (@15*@12) */
-  w12  = (w15*w12);
-  /* #115: @20 = input[1][0] */
-  casadi_copy(arg[1], 5, w20);
-  /* #116: @19 = @20[3] */
-  for (rr=(&w19), cs=w20+3; cs!=w20+4; cs+=1) *rr++ = *cs;
-  /* #117: @17 = (@18+@17) */
-  w17  = (w18+w17);
-  /* #118: @21 = (@19*@17) */
-  w21  = (w19*w17);
-  /* #119: @12 = (@12-@21) */
-  w12 -= w21;
-  /* #120: @21 = @20[4] */
-  for (rr=(&w21), cs=w20+4; cs!=w20+5; cs+=1) *rr++ = *cs;
-  /* #121: @22 = (@21*@11) */
-  w22  = (w21*w11);
-  /* #122: @12 = (@12-@22) */
-  w12 -= w22;
-  /* #123: @22 = @20[0] */
-  for (rr=(&w22), cs=w20+0; cs!=w20+1; cs+=1) *rr++ = *cs;
-  /* #124: @23 = @20[2] */
-  for (rr=(&w23), cs=w20+2; cs!=w20+3; cs+=1) *rr++ = *cs;
-  /* #125: @24 = (@23*@17) */
-  w24  = (w23*w17);
-  /* #126: @24 = (@22+@24) */
-  w24  = (w22+w24);
-  /* #127: @25 = @7[4] */
-  for (rr=(&w25), cs=w07+4; cs!=w07+5; cs+=1) *rr++ = *cs;
-  /* #128: @26 = (@15*@25) */
-  w26  = (w15*w25);
-  /* #129: @26 = (@26*@16) */
-  w26 *= w16;
-  /* #130: @26 = (@26/@18) */
-  w26 /= w18;
-  /* #131: @24 = (@24-@26) */
-  w24 -= w26;
-  /* #132: @26 = @20[1] */
-  for (rr=(&w26), cs=w20+1; cs!=w20+2; cs+=1) *rr++ = *cs;
-  /* #133: @27 = (@23*@11) */
-  w27  = (w23*w11);
-  /* #134: @27 = (@26+@27) */
-  w27  = (w26+w27);
-  /* #135: @28 = (@15/@18) */
-  w28  = (w15/w18);
-  /* #136: @28 = (@19+@28) */
-  w28  = (w19+w28);
-  /* #137: @29 = 4 */
-  w29 = 4.;
-  /* #138: @30 = 16 */
-  w30 = 16.;
-  /* #139: @30 = (@30*@5) */
-  w30 *= w05;
-  /* #140: @29 = (@29+@30) */
-  w29 += w30;
-  /* #141: @30 = @2[@29] */
-  for (rr=(&w30), cr=(&w29); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #142: @29 = 4 */
-  w29 = 4.;
-  /* #143: @31 = 16 */
-  w31 = 16.;
-  /* #144: @32 = 1 */
-  w32 = 1.;
-  /* #145: @32 = (@32+@5) */
-  w32 += w05;
-  /* #146: @31 = (@31*@32) */
-  w31 *= w32;
-  /* #147: @29 = (@29+@31) */
-  w29 += w31;
-  /* #148: @31 = @2[@29] */
-  for (rr=(&w31), cr=(&w29); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #149: @31 = (@31-@30) */
-  w31 -= w30;
-  /* #150: @31 = (@9*@31) */
-  w31  = (w09*w31);
-  /* #151: @30 = (@30+@31) */
-  w30 += w31;
-  /* #152: @31 = 5 */
-  w31 = 5.;
-  /* #153: @29 = 16 */
-  w29 = 16.;
-  /* #154: @29 = (@29*@5) */
-  w29 *= w05;
-  /* #155: @31 = (@31+@29) */
-  w31 += w29;
-  /* #156: @29 = @2[@31] */
-  for (rr=(&w29), cr=(&w31); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
+  /* #98: @18 = @2[@17] */
+  for (rr=(&w18), cr=(&w17); rr!=(&w18)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #99: @17 = 2 */
+  w17 = 2.;
+  /* #100: @19 = 34 */
+  w19 = 34.;
+  /* #101: @20 = 1 */
+  w20 = 1.;
+  /* #102: @20 = (@20+@5) */
+  w20 += w05;
+  /* #103: @19 = (@19*@20) */
+  w19 *= w20;
+  /* #104: @17 = (@17+@19) */
+  w17 += w19;
+  /* #105: @19 = @2[@17] */
+  for (rr=(&w19), cr=(&w17); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #106: @19 = (@19-@18) */
+  w19 -= w18;
+  /* #107: @19 = (@9*@19) */
+  w19  = (w09*w19);
+  /* #108: @18 = (@18+@19) */
+  w18 += w19;
+  /* #109: @19 = tan(@18) */
+  w19 = tan( w18 );
+  /* #110: @19 = (@13*@19) */
+  w19  = (w13*w19);
+  /* #111: @14 = (@14-@19) */
+  w14 -= w19;
+  /* #112: @14 = (@12*@14) */
+  w14  = (w12*w14);
+  /* #113: @3 = (@3-@14) */
+  w03 -= w14;
+  /* #114: @14 = 4 */
+  w14 = 4.;
+  /* #115: @19 = 34 */
+  w19 = 34.;
+  /* #116: @19 = (@19*@5) */
+  w19 *= w05;
+  /* #117: @14 = (@14+@19) */
+  w14 += w19;
+  /* #118: @19 = @2[@14] */
+  for (rr=(&w19), cr=(&w14); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #119: @14 = 4 */
+  w14 = 4.;
+  /* #120: @17 = 34 */
+  w17 = 34.;
+  /* #121: @20 = 1 */
+  w20 = 1.;
+  /* #122: @20 = (@20+@5) */
+  w20 += w05;
+  /* #123: @17 = (@17*@20) */
+  w17 *= w20;
+  /* #124: @14 = (@14+@17) */
+  w14 += w17;
+  /* #125: @17 = @2[@14] */
+  for (rr=(&w17), cr=(&w14); rr!=(&w17)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #126: @17 = (@17-@19) */
+  w17 -= w19;
+  /* #127: @17 = (@9*@17) */
+  w17  = (w09*w17);
+  /* #128: @19 = (@19+@17) */
+  w19 += w17;
+  /* #129: @17 = @1[5] */
+  w17 = wr01[5];
+  /* #130: @14 = 1 */
+  w14 = 1.;
+  /* #131: @20 = (@13/@16) */
+  w20  = (w13/w16);
+  /* #132: @14 = (@14-@20) */
+  w14 -= w20;
+  /* #133: @14 = (@17*@14) */
+  w14  = (w17*w14);
+  /* #134: @21 = input[1][0] */
+  casadi_copy(arg[1], 5, w21);
+  /* #135: @20 = @21[3] */
+  for (rr=(&w20), cs=w21+3; cs!=w21+4; cs+=1) *rr++ = *cs;
+  /* #136: @15 = (@16+@15) */
+  w15  = (w16+w15);
+  /* #137: @22 = (@20*@15) */
+  w22  = (w20*w15);
+  /* #138: @14 = (@14-@22) */
+  w14 -= w22;
+  /* #139: @22 = @21[4] */
+  for (rr=(&w22), cs=w21+4; cs!=w21+5; cs+=1) *rr++ = *cs;
+  /* #140: @23 = (@11-@8) */
+  w23  = (w11-w08);
+  /* #141: @24 = (@22*@23) */
+  w24  = (w22*w23);
+  /* #142: @14 = (@14-@24) */
+  w14 -= w24;
+  /* #143: @24 = @21[0] */
+  for (rr=(&w24), cs=w21+0; cs!=w21+1; cs+=1) *rr++ = *cs;
+  /* #144: @25 = @21[2] */
+  for (rr=(&w25), cs=w21+2; cs!=w21+3; cs+=1) *rr++ = *cs;
+  /* #145: @26 = (@25*@15) */
+  w26  = (w25*w15);
+  /* #146: @26 = (@24+@26) */
+  w26  = (w24+w26);
+  /* #147: @27 = @7[4] */
+  for (rr=(&w27), cs=w07+4; cs!=w07+5; cs+=1) *rr++ = *cs;
+  /* #148: @28 = (@17*@27) */
+  w28  = (w17*w27);
+  /* #149: @28 = (@28*@13) */
+  w28 *= w13;
+  /* #150: @28 = (@28/@16) */
+  w28 /= w16;
+  /* #151: @26 = (@26-@28) */
+  w26 -= w28;
+  /* #152: @28 = @21[1] */
+  for (rr=(&w28), cs=w21+1; cs!=w21+2; cs+=1) *rr++ = *cs;
+  /* #153: @29 = (@25*@23) */
+  w29  = (w25*w23);
+  /* #154: @29 = (@28+@29) */
+  w29  = (w28+w29);
+  /* #155: @30 = (@17/@16) */
+  w30  = (w17/w16);
+  /* #156: @30 = (@20+@30) */
+  w30  = (w20+w30);
   /* #157: @31 = 5 */
   w31 = 5.;
-  /* #158: @32 = 16 */
-  w32 = 16.;
-  /* #159: @33 = 1 */
-  w33 = 1.;
-  /* #160: @33 = (@33+@5) */
-  w33 += w05;
-  /* #161: @32 = (@32*@33) */
-  w32 *= w33;
-  /* #162: @31 = (@31+@32) */
+  /* #158: @32 = 34 */
+  w32 = 34.;
+  /* #159: @32 = (@32*@5) */
+  w32 *= w05;
+  /* #160: @31 = (@31+@32) */
   w31 += w32;
-  /* #163: @32 = @2[@31] */
-  for (rr=(&w32), cr=(&w31); rr!=(&w32)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #164: @32 = (@32-@29) */
-  w32 -= w29;
-  /* #165: @32 = (@9*@32) */
-  w32  = (w09*w32);
-  /* #166: @29 = (@29+@32) */
-  w29 += w32;
-  /* #167: @32 = 6 */
-  w32 = 6.;
-  /* #168: @31 = 16 */
-  w31 = 16.;
-  /* #169: @31 = (@31*@5) */
-  w31 *= w05;
-  /* #170: @32 = (@32+@31) */
-  w32 += w31;
-  /* #171: @31 = @2[@32] */
-  for (rr=(&w31), cr=(&w32); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #172: @32 = 6 */
-  w32 = 6.;
-  /* #173: @33 = 16 */
-  w33 = 16.;
-  /* #174: @34 = 1 */
+  /* #161: @32 = @2[@31] */
+  for (rr=(&w32), cr=(&w31); rr!=(&w32)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #162: @31 = 5 */
+  w31 = 5.;
+  /* #163: @33 = 34 */
+  w33 = 34.;
+  /* #164: @34 = 1 */
   w34 = 1.;
-  /* #175: @34 = (@34+@5) */
+  /* #165: @34 = (@34+@5) */
   w34 += w05;
-  /* #176: @33 = (@33*@34) */
+  /* #166: @33 = (@33*@34) */
   w33 *= w34;
-  /* #177: @32 = (@32+@33) */
-  w32 += w33;
-  /* #178: @33 = @2[@32] */
-  for (rr=(&w33), cr=(&w32); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #179: @33 = (@33-@31) */
-  w33 -= w31;
-  /* #180: @33 = (@9*@33) */
-  w33  = (w09*w33);
-  /* #181: @31 = (@31+@33) */
+  /* #167: @31 = (@31+@33) */
   w31 += w33;
-  /* #182: @33 = @1[14] */
-  w33 = wr01[14];
-  /* #183: @32 = @1[15] */
-  w32 = wr01[15];
-  /* #184: {@34, @35, @36, @37, @38, @39, @40} = wheel_rail_spatial_contact_outputs(@0, @4, @14, @13, @12, @24, @27, @21, @28, @15, @30, @29, @31, @33, @32) */
+  /* #168: @33 = @2[@31] */
+  for (rr=(&w33), cr=(&w31); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #169: @33 = (@33-@32) */
+  w33 -= w32;
+  /* #170: @33 = (@9*@33) */
+  w33  = (w09*w33);
+  /* #171: @32 = (@32+@33) */
+  w32 += w33;
+  /* #172: @33 = 6 */
+  w33 = 6.;
+  /* #173: @31 = 34 */
+  w31 = 34.;
+  /* #174: @31 = (@31*@5) */
+  w31 *= w05;
+  /* #175: @33 = (@33+@31) */
+  w33 += w31;
+  /* #176: @31 = @2[@33] */
+  for (rr=(&w31), cr=(&w33); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #177: @33 = 6 */
+  w33 = 6.;
+  /* #178: @34 = 34 */
+  w34 = 34.;
+  /* #179: @35 = 1 */
+  w35 = 1.;
+  /* #180: @35 = (@35+@5) */
+  w35 += w05;
+  /* #181: @34 = (@34*@35) */
+  w34 *= w35;
+  /* #182: @33 = (@33+@34) */
+  w33 += w34;
+  /* #183: @34 = @2[@33] */
+  for (rr=(&w34), cr=(&w33); rr!=(&w34)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #184: @34 = (@34-@31) */
+  w34 -= w31;
+  /* #185: @34 = (@9*@34) */
+  w34  = (w09*w34);
+  /* #186: @31 = (@31+@34) */
+  w31 += w34;
+  /* #187: @34 = 7 */
+  w34 = 7.;
+  /* #188: @33 = 34 */
+  w33 = 34.;
+  /* #189: @33 = (@33*@5) */
+  w33 *= w05;
+  /* #190: @34 = (@34+@33) */
+  w34 += w33;
+  /* #191: @33 = @2[@34] */
+  for (rr=(&w33), cr=(&w34); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #192: @34 = 7 */
+  w34 = 7.;
+  /* #193: @35 = 34 */
+  w35 = 34.;
+  /* #194: @36 = 1 */
+  w36 = 1.;
+  /* #195: @36 = (@36+@5) */
+  w36 += w05;
+  /* #196: @35 = (@35*@36) */
+  w35 *= w36;
+  /* #197: @34 = (@34+@35) */
+  w34 += w35;
+  /* #198: @35 = @2[@34] */
+  for (rr=(&w35), cr=(&w34); rr!=(&w35)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #199: @35 = (@35-@33) */
+  w35 -= w33;
+  /* #200: @35 = (@9*@35) */
+  w35  = (w09*w35);
+  /* #201: @33 = (@33+@35) */
+  w33 += w35;
+  /* #202: @35 = 0 */
+  w35 = 0.;
+  /* #203: @34 = @1[14] */
+  w34 = wr01[14];
+  /* #204: @36 = @1[15] */
+  w36 = wr01[15];
+  /* #205: {@37, @38, @39, @40, @41, @42, @43} = wheel_rail_spatial_contact_outputs(@0, @3, @18, @19, @14, @26, @29, @22, @30, @17, @32, @31, @33, @35, @34, @36) */
+  arg1[0]=(&w00);
+  arg1[1]=(&w03);
+  arg1[2]=(&w18);
+  arg1[3]=(&w19);
+  arg1[4]=(&w14);
+  arg1[5]=(&w26);
+  arg1[6]=(&w29);
+  arg1[7]=(&w22);
+  arg1[8]=(&w30);
+  arg1[9]=(&w17);
+  arg1[10]=(&w32);
+  arg1[11]=(&w31);
+  arg1[12]=(&w33);
+  arg1[13]=(&w35);
+  arg1[14]=(&w34);
+  arg1[15]=(&w36);
+  res1[0]=(&w37);
+  res1[1]=(&w38);
+  res1[2]=(&w39);
+  res1[3]=(&w40);
+  res1[4]=(&w41);
+  res1[5]=(&w42);
+  res1[6]=(&w43);
+  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  /* #206: @0 = 1 */
+  w00 = 1.;
+  /* #207: @3 = 8 */
+  w03 = 8.;
+  /* #208: @19 = 34 */
+  w19 = 34.;
+  /* #209: @19 = (@19*@5) */
+  w19 *= w05;
+  /* #210: @3 = (@3+@19) */
+  w03 += w19;
+  /* #211: @19 = @2[@3] */
+  for (rr=(&w19), cr=(&w03); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #212: @3 = 8 */
+  w03 = 8.;
+  /* #213: @14 = 34 */
+  w14 = 34.;
+  /* #214: @26 = 1 */
+  w26 = 1.;
+  /* #215: @26 = (@26+@5) */
+  w26 += w05;
+  /* #216: @14 = (@14*@26) */
+  w14 *= w26;
+  /* #217: @3 = (@3+@14) */
+  w03 += w14;
+  /* #218: @14 = @2[@3] */
+  for (rr=(&w14), cr=(&w03); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #219: @14 = (@14-@19) */
+  w14 -= w19;
+  /* #220: @14 = (@9*@14) */
+  w14  = (w09*w14);
+  /* #221: @19 = (@19+@14) */
+  w19 += w14;
+  /* #222: @4 = (@4-@19) */
+  w04 -= w19;
+  /* #223: @4 = (@4-@10) */
+  w04 -= w10;
+  /* #224: @19 = 11 */
+  w19 = 11.;
+  /* #225: @14 = 34 */
+  w14 = 34.;
+  /* #226: @14 = (@14*@5) */
+  w14 *= w05;
+  /* #227: @19 = (@19+@14) */
+  w19 += w14;
+  /* #228: @14 = @2[@19] */
+  for (rr=(&w14), cr=(&w19); rr!=(&w14)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #229: @19 = 11 */
+  w19 = 11.;
+  /* #230: @3 = 34 */
+  w03 = 34.;
+  /* #231: @26 = 1 */
+  w26 = 1.;
+  /* #232: @26 = (@26+@5) */
+  w26 += w05;
+  /* #233: @3 = (@3*@26) */
+  w03 *= w26;
+  /* #234: @19 = (@19+@3) */
+  w19 += w03;
+  /* #235: @3 = @2[@19] */
+  for (rr=(&w03), cr=(&w19); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #236: @3 = (@3-@14) */
+  w03 -= w14;
+  /* #237: @3 = (@9*@3) */
+  w03  = (w09*w03);
+  /* #238: @14 = (@14+@3) */
+  w14 += w03;
+  /* #239: @3 = (@14-@8) */
+  w03  = (w14-w08);
+  /* #240: @19 = 9 */
+  w19 = 9.;
+  /* #241: @26 = 34 */
+  w26 = 34.;
+  /* #242: @26 = (@26*@5) */
+  w26 *= w05;
+  /* #243: @19 = (@19+@26) */
+  w19 += w26;
+  /* #244: @26 = @2[@19] */
+  for (rr=(&w26), cr=(&w19); rr!=(&w26)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #245: @19 = 9 */
+  w19 = 9.;
+  /* #246: @29 = 34 */
+  w29 = 34.;
+  /* #247: @32 = 1 */
+  w32 = 1.;
+  /* #248: @32 = (@32+@5) */
+  w32 += w05;
+  /* #249: @29 = (@29*@32) */
+  w29 *= w32;
+  /* #250: @19 = (@19+@29) */
+  w19 += w29;
+  /* #251: @29 = @2[@19] */
+  for (rr=(&w29), cr=(&w19); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #252: @29 = (@29-@26) */
+  w29 -= w26;
+  /* #253: @29 = (@9*@29) */
+  w29  = (w09*w29);
+  /* #254: @26 = (@26+@29) */
+  w26 += w29;
+  /* #255: @29 = (@26+@16) */
+  w29  = (w26+w16);
+  /* #256: @19 = 10 */
+  w19 = 10.;
+  /* #257: @32 = 34 */
+  w32 = 34.;
+  /* #258: @32 = (@32*@5) */
+  w32 *= w05;
+  /* #259: @19 = (@19+@32) */
+  w19 += w32;
+  /* #260: @32 = @2[@19] */
+  for (rr=(&w32), cr=(&w19); rr!=(&w32)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #261: @19 = 10 */
+  w19 = 10.;
+  /* #262: @31 = 34 */
+  w31 = 34.;
+  /* #263: @33 = 1 */
+  w33 = 1.;
+  /* #264: @33 = (@33+@5) */
+  w33 += w05;
+  /* #265: @31 = (@31*@33) */
+  w31 *= w33;
+  /* #266: @19 = (@19+@31) */
+  w19 += w31;
+  /* #267: @31 = @2[@19] */
+  for (rr=(&w31), cr=(&w19); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #268: @31 = (@31-@32) */
+  w31 -= w32;
+  /* #269: @31 = (@9*@31) */
+  w31  = (w09*w31);
+  /* #270: @32 = (@32+@31) */
+  w32 += w31;
+  /* #271: @31 = tan(@32) */
+  w31 = tan( w32 );
+  /* #272: @31 = (@29*@31) */
+  w31  = (w29*w31);
+  /* #273: @3 = (@3-@31) */
+  w03 -= w31;
+  /* #274: @12 = (@12*@3) */
+  w12 *= w03;
+  /* #275: @4 = (@4-@12) */
+  w04 -= w12;
+  /* #276: @12 = 12 */
+  w12 = 12.;
+  /* #277: @3 = 34 */
+  w03 = 34.;
+  /* #278: @3 = (@3*@5) */
+  w03 *= w05;
+  /* #279: @12 = (@12+@3) */
+  w12 += w03;
+  /* #280: @3 = @2[@12] */
+  for (rr=(&w03), cr=(&w12); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #281: @12 = 12 */
+  w12 = 12.;
+  /* #282: @31 = 34 */
+  w31 = 34.;
+  /* #283: @19 = 1 */
+  w19 = 1.;
+  /* #284: @19 = (@19+@5) */
+  w19 += w05;
+  /* #285: @31 = (@31*@19) */
+  w31 *= w19;
+  /* #286: @12 = (@12+@31) */
+  w12 += w31;
+  /* #287: @31 = @2[@12] */
+  for (rr=(&w31), cr=(&w12); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #288: @31 = (@31-@3) */
+  w31 -= w03;
+  /* #289: @31 = (@9*@31) */
+  w31  = (w09*w31);
+  /* #290: @3 = (@3+@31) */
+  w03 += w31;
+  /* #291: @31 = 1 */
+  w31 = 1.;
+  /* #292: @12 = (@29/@16) */
+  w12  = (w29/w16);
+  /* #293: @31 = (@31-@12) */
+  w31 -= w12;
+  /* #294: @31 = (@17*@31) */
+  w31  = (w17*w31);
+  /* #295: @26 = (@16+@26) */
+  w26  = (w16+w26);
+  /* #296: @12 = (@20*@26) */
+  w12  = (w20*w26);
+  /* #297: @31 = (@31-@12) */
+  w31 -= w12;
+  /* #298: @14 = (@14-@8) */
+  w14 -= w08;
+  /* #299: @12 = (@22*@14) */
+  w12  = (w22*w14);
+  /* #300: @31 = (@31-@12) */
+  w31 -= w12;
+  /* #301: @12 = (@25*@26) */
+  w12  = (w25*w26);
+  /* #302: @12 = (@24+@12) */
+  w12  = (w24+w12);
+  /* #303: @19 = (@17*@27) */
+  w19  = (w17*w27);
+  /* #304: @19 = (@19*@29) */
+  w19 *= w29;
+  /* #305: @19 = (@19/@16) */
+  w19 /= w16;
+  /* #306: @12 = (@12-@19) */
+  w12 -= w19;
+  /* #307: @19 = (@25*@14) */
+  w19  = (w25*w14);
+  /* #308: @19 = (@28+@19) */
+  w19  = (w28+w19);
+  /* #309: @29 = 13 */
+  w29 = 13.;
+  /* #310: @33 = 34 */
+  w33 = 34.;
+  /* #311: @33 = (@33*@5) */
+  w33 *= w05;
+  /* #312: @29 = (@29+@33) */
+  w29 += w33;
+  /* #313: @33 = @2[@29] */
+  for (rr=(&w33), cr=(&w29); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #314: @29 = 13 */
+  w29 = 13.;
+  /* #315: @35 = 34 */
+  w35 = 34.;
+  /* #316: @44 = 1 */
+  w44 = 1.;
+  /* #317: @44 = (@44+@5) */
+  w44 += w05;
+  /* #318: @35 = (@35*@44) */
+  w35 *= w44;
+  /* #319: @29 = (@29+@35) */
+  w29 += w35;
+  /* #320: @35 = @2[@29] */
+  for (rr=(&w35), cr=(&w29); rr!=(&w35)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #321: @35 = (@35-@33) */
+  w35 -= w33;
+  /* #322: @35 = (@9*@35) */
+  w35  = (w09*w35);
+  /* #323: @33 = (@33+@35) */
+  w33 += w35;
+  /* #324: @35 = 14 */
+  w35 = 14.;
+  /* #325: @29 = 34 */
+  w29 = 34.;
+  /* #326: @29 = (@29*@5) */
+  w29 *= w05;
+  /* #327: @35 = (@35+@29) */
+  w35 += w29;
+  /* #328: @29 = @2[@35] */
+  for (rr=(&w29), cr=(&w35); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #329: @35 = 14 */
+  w35 = 14.;
+  /* #330: @44 = 34 */
+  w44 = 34.;
+  /* #331: @45 = 1 */
+  w45 = 1.;
+  /* #332: @45 = (@45+@5) */
+  w45 += w05;
+  /* #333: @44 = (@44*@45) */
+  w44 *= w45;
+  /* #334: @35 = (@35+@44) */
+  w35 += w44;
+  /* #335: @44 = @2[@35] */
+  for (rr=(&w44), cr=(&w35); rr!=(&w44)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #336: @44 = (@44-@29) */
+  w44 -= w29;
+  /* #337: @44 = (@9*@44) */
+  w44  = (w09*w44);
+  /* #338: @29 = (@29+@44) */
+  w29 += w44;
+  /* #339: @44 = 15 */
+  w44 = 15.;
+  /* #340: @35 = 34 */
+  w35 = 34.;
+  /* #341: @35 = (@35*@5) */
+  w35 *= w05;
+  /* #342: @44 = (@44+@35) */
+  w44 += w35;
+  /* #343: @35 = @2[@44] */
+  for (rr=(&w35), cr=(&w44); rr!=(&w35)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #344: @44 = 15 */
+  w44 = 15.;
+  /* #345: @45 = 34 */
+  w45 = 34.;
+  /* #346: @46 = 1 */
+  w46 = 1.;
+  /* #347: @46 = (@46+@5) */
+  w46 += w05;
+  /* #348: @45 = (@45*@46) */
+  w45 *= w46;
+  /* #349: @44 = (@44+@45) */
+  w44 += w45;
+  /* #350: @45 = @2[@44] */
+  for (rr=(&w45), cr=(&w44); rr!=(&w45)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #351: @45 = (@45-@35) */
+  w45 -= w35;
+  /* #352: @45 = (@9*@45) */
+  w45  = (w09*w45);
+  /* #353: @35 = (@35+@45) */
+  w35 += w45;
+  /* #354: @45 = 0 */
+  w45 = 0.;
+  /* #355: {@44, @46, @47, @48, NULL, NULL, NULL} = wheel_rail_spatial_contact_outputs(@0, @4, @32, @3, @31, @12, @19, @22, @30, @17, @33, @29, @35, @45, @34, @36) */
   arg1[0]=(&w00);
   arg1[1]=(&w04);
-  arg1[2]=(&w14);
-  arg1[3]=(&w13);
-  arg1[4]=(&w12);
-  arg1[5]=(&w24);
-  arg1[6]=(&w27);
-  arg1[7]=(&w21);
-  arg1[8]=(&w28);
-  arg1[9]=(&w15);
-  arg1[10]=(&w30);
-  arg1[11]=(&w29);
-  arg1[12]=(&w31);
-  arg1[13]=(&w33);
-  arg1[14]=(&w32);
-  res1[0]=(&w34);
-  res1[1]=(&w35);
-  res1[2]=(&w36);
-  res1[3]=(&w37);
-  res1[4]=(&w38);
-  res1[5]=(&w39);
-  res1[6]=(&w40);
-  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
-  /* #185: @0 = -1 */
-  w00 = -1.;
-  /* #186: @4 = 15 */
-  w04 = 15.;
-  /* #187: @13 = 16 */
-  w13 = 16.;
-  /* #188: @13 = (@13*@5) */
-  w13 *= w05;
-  /* #189: @4 = (@4+@13) */
-  w04 += w13;
-  /* #190: @13 = @2[@4] */
-  for (rr=(&w13), cr=(&w04); rr!=(&w13)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #191: @4 = 15 */
-  w04 = 15.;
-  /* #192: @12 = 16 */
-  w12 = 16.;
-  /* #193: @24 = 1 */
-  w24 = 1.;
-  /* #194: @24 = (@24+@5) */
-  w24 += w05;
-  /* #195: @12 = (@12*@24) */
-  w12 *= w24;
-  /* #196: @4 = (@4+@12) */
-  w04 += w12;
-  /* #197: @12 = @2[@4] */
-  for (rr=(&w12), cr=(&w04); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #198: @12 = (@12-@13) */
-  w12 -= w13;
-  /* #199: @12 = (@9*@12) */
-  w12  = (w09*w12);
-  /* #200: @13 = (@13+@12) */
-  w13 += w12;
-  /* #201: @13 = (@13-@6) */
-  w13 -= w06;
-  /* #202: @6 = 9 */
-  w06 = 9.;
-  /* #203: @12 = 16 */
-  w12 = 16.;
-  /* #204: @12 = (@12*@5) */
-  w12 *= w05;
-  /* #205: @6 = (@6+@12) */
-  w06 += w12;
-  /* #206: @12 = @2[@6] */
-  for (rr=(&w12), cr=(&w06); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #207: @6 = 9 */
-  w06 = 9.;
-  /* #208: @4 = 16 */
-  w04 = 16.;
-  /* #209: @24 = 1 */
-  w24 = 1.;
-  /* #210: @24 = (@24+@5) */
-  w24 += w05;
-  /* #211: @4 = (@4*@24) */
-  w04 *= w24;
-  /* #212: @6 = (@6+@4) */
-  w06 += w04;
-  /* #213: @4 = @2[@6] */
-  for (rr=(&w04), cr=(&w06); rr!=(&w04)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #214: @4 = (@4-@12) */
-  w04 -= w12;
-  /* #215: @4 = (@9*@4) */
-  w04  = (w09*w04);
-  /* #216: @12 = (@12+@4) */
-  w12 += w04;
-  /* #217: @4 = (@12-@8) */
-  w04  = (w12-w08);
-  /* #218: @6 = 14 */
-  w06 = 14.;
-  /* #219: @24 = 16 */
-  w24 = 16.;
-  /* #220: @24 = (@24*@5) */
-  w24 *= w05;
-  /* #221: @6 = (@6+@24) */
-  w06 += w24;
-  /* #222: @24 = @2[@6] */
-  for (rr=(&w24), cr=(&w06); rr!=(&w24)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #223: @6 = 14 */
-  w06 = 14.;
-  /* #224: @27 = 16 */
-  w27 = 16.;
-  /* #225: @30 = 1 */
-  w30 = 1.;
-  /* #226: @30 = (@30+@5) */
-  w30 += w05;
-  /* #227: @27 = (@27*@30) */
-  w27 *= w30;
-  /* #228: @6 = (@6+@27) */
-  w06 += w27;
-  /* #229: @27 = @2[@6] */
-  for (rr=(&w27), cr=(&w06); rr!=(&w27)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #230: @27 = (@27-@24) */
-  w27 -= w24;
-  /* #231: @27 = (@9*@27) */
-  w27  = (w09*w27);
-  /* #232: @24 = (@24+@27) */
-  w24 += w27;
-  /* #233: @3 = (@3-@24) */
-  w03 -= w24;
-  /* #234: @3 = (@4*@3) */
-  w03  = (w04*w03);
-  /* #235: @13 = (@13-@3) */
-  w13 -= w03;
-  /* #236: @3 = 8 */
-  w03 = 8.;
-  /* #237: @24 = 16 */
-  w24 = 16.;
-  /* #238: @24 = (@24*@5) */
-  w24 *= w05;
-  /* #239: @3 = (@3+@24) */
-  w03 += w24;
-  /* #240: @24 = @2[@3] */
-  for (rr=(&w24), cr=(&w03); rr!=(&w24)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #241: @3 = 8 */
-  w03 = 8.;
-  /* #242: @27 = 16 */
-  w27 = 16.;
-  /* #243: @6 = 1 */
-  w06 = 1.;
-  /* #244: @6 = (@6+@5) */
-  w06 += w05;
-  /* #245: @27 = (@27*@6) */
-  w27 *= w06;
-  /* #246: @3 = (@3+@27) */
-  w03 += w27;
-  /* #247: @27 = @2[@3] */
-  for (rr=(&w27), cr=(&w03); rr!=(&w27)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #248: @27 = (@27-@24) */
-  w27 -= w24;
-  /* #249: @27 = (@9*@27) */
-  w27  = (w09*w27);
-  /* #250: @24 = (@24+@27) */
-  w24 += w27;
-  /* #251: @27 = 10 */
-  w27 = 10.;
-  /* #252: @3 = 16 */
-  w03 = 16.;
-  /* #253: @3 = (@3*@5) */
-  w03 *= w05;
-  /* #254: @27 = (@27+@3) */
-  w27 += w03;
-  /* #255: @3 = @2[@27] */
-  for (rr=(&w03), cr=(&w27); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #256: @27 = 10 */
-  w27 = 10.;
-  /* #257: @6 = 16 */
-  w06 = 16.;
-  /* #258: @30 = 1 */
-  w30 = 1.;
-  /* #259: @30 = (@30+@5) */
-  w30 += w05;
-  /* #260: @6 = (@6*@30) */
-  w06 *= w30;
-  /* #261: @27 = (@27+@6) */
-  w27 += w06;
-  /* #262: @6 = @2[@27] */
-  for (rr=(&w06), cr=(&w27); rr!=(&w06)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #263: @6 = (@6-@3) */
-  w06 -= w03;
-  /* #264: @6 = (@9*@6) */
-  w06  = (w09*w06);
-  /* #265: @3 = (@3+@6) */
-  w03 += w06;
-  /* #266: @6 = 1 */
-  w06 = 1.;
-  /* #267: @27 = 7 */
-  w27 = 7.;
-  /* #268: @30 = 16 */
-  w30 = 16.;
-  /* #269: @30 = (@30*@5) */
-  w30 *= w05;
-  /* #270: @27 = (@27+@30) */
-  w27 += w30;
-  /* #271: @30 = @2[@27] */
-  for (rr=(&w30), cr=(&w27); rr!=(&w30)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #272: @27 = 7 */
-  w27 = 7.;
-  /* #273: @29 = 16 */
-  w29 = 16.;
-  /* #274: @31 = 1 */
-  w31 = 1.;
-  /* #275: @31 = (@31+@5) */
-  w31 += w05;
-  /* #276: @29 = (@29*@31) */
-  w29 *= w31;
-  /* #277: @27 = (@27+@29) */
-  w27 += w29;
-  /* #278: @29 = @2[@27] */
-  for (rr=(&w29), cr=(&w27); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #279: @29 = (@29-@30) */
-  w29 -= w30;
-  /* #280: @29 = (@9*@29) */
-  w29  = (w09*w29);
-  /* #281: @30 = (@30+@29) */
-  w30 += w29;
-  /* #282: @29 = (@30+@18) */
-  w29  = (w30+w18);
-  /* #283: @27 = (@29/@18) */
-  w27  = (w29/w18);
-  /* #284: @6 = (@6-@27) */
-  w06 -= w27;
-  /* #285: @6 = (@15*@6) */
-  w06  = (w15*w06);
-  /* #286: @30 = (@18+@30) */
-  w30  = (w18+w30);
-  /* #287: @19 = (@19*@30) */
-  w19 *= w30;
-  /* #288: @6 = (@6-@19) */
-  w06 -= w19;
-  /* #289: @19 = (@21*@4) */
-  w19  = (w21*w04);
-  /* #290: @6 = (@6-@19) */
-  w06 -= w19;
-  /* #291: @19 = (@23*@30) */
-  w19  = (w23*w30);
-  /* #292: @22 = (@22+@19) */
-  w22 += w19;
-  /* #293: @25 = (@15*@25) */
-  w25  = (w15*w25);
-  /* #294: @25 = (@25*@29) */
-  w25 *= w29;
-  /* #295: @25 = (@25/@18) */
-  w25 /= w18;
-  /* #296: @22 = (@22-@25) */
-  w22 -= w25;
-  /* #297: @23 = (@23*@4) */
-  w23 *= w04;
-  /* #298: @26 = (@26+@23) */
-  w26 += w23;
-  /* #299: @23 = 11 */
-  w23 = 11.;
-  /* #300: @25 = 16 */
-  w25 = 16.;
-  /* #301: @25 = (@25*@5) */
-  w25 *= w05;
-  /* #302: @23 = (@23+@25) */
-  w23 += w25;
-  /* #303: @25 = @2[@23] */
-  for (rr=(&w25), cr=(&w23); rr!=(&w25)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #304: @23 = 11 */
-  w23 = 11.;
-  /* #305: @18 = 16 */
-  w18 = 16.;
-  /* #306: @19 = 1 */
-  w19 = 1.;
-  /* #307: @19 = (@19+@5) */
-  w19 += w05;
-  /* #308: @18 = (@18*@19) */
-  w18 *= w19;
-  /* #309: @23 = (@23+@18) */
-  w23 += w18;
-  /* #310: @18 = @2[@23] */
-  for (rr=(&w18), cr=(&w23); rr!=(&w18)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #311: @18 = (@18-@25) */
-  w18 -= w25;
-  /* #312: @18 = (@9*@18) */
-  w18  = (w09*w18);
-  /* #313: @25 = (@25+@18) */
-  w25 += w18;
-  /* #314: @18 = 12 */
-  w18 = 12.;
-  /* #315: @23 = 16 */
-  w23 = 16.;
-  /* #316: @23 = (@23*@5) */
-  w23 *= w05;
-  /* #317: @18 = (@18+@23) */
-  w18 += w23;
-  /* #318: @23 = @2[@18] */
-  for (rr=(&w23), cr=(&w18); rr!=(&w23)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #319: @18 = 12 */
-  w18 = 12.;
-  /* #320: @19 = 16 */
-  w19 = 16.;
-  /* #321: @27 = 1 */
-  w27 = 1.;
-  /* #322: @27 = (@27+@5) */
-  w27 += w05;
-  /* #323: @19 = (@19*@27) */
-  w19 *= w27;
-  /* #324: @18 = (@18+@19) */
-  w18 += w19;
-  /* #325: @19 = @2[@18] */
-  for (rr=(&w19), cr=(&w18); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #326: @19 = (@19-@23) */
-  w19 -= w23;
-  /* #327: @19 = (@9*@19) */
-  w19  = (w09*w19);
-  /* #328: @23 = (@23+@19) */
-  w23 += w19;
-  /* #329: @19 = 13 */
-  w19 = 13.;
-  /* #330: @18 = 16 */
-  w18 = 16.;
-  /* #331: @18 = (@18*@5) */
-  w18 *= w05;
-  /* #332: @19 = (@19+@18) */
-  w19 += w18;
-  /* #333: @18 = @2[@19] */
-  for (rr=(&w18), cr=(&w19); rr!=(&w18)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #334: @19 = 13 */
-  w19 = 13.;
-  /* #335: @27 = 16 */
-  w27 = 16.;
-  /* #336: @31 = 1 */
-  w31 = 1.;
-  /* #337: @31 = (@31+@5) */
-  w31 += w05;
-  /* #338: @27 = (@27*@31) */
-  w27 *= w31;
-  /* #339: @19 = (@19+@27) */
-  w19 += w27;
-  /* #340: @27 = @2[@19] */
-  for (rr=(&w27), cr=(&w19); rr!=(&w27)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<3856 ? wr02[i] : casadi_nan; }
-  /* #341: @27 = (@27-@18) */
-  w27 -= w18;
-  /* #342: @9 = (@9*@27) */
-  w09 *= w27;
-  /* #343: @18 = (@18+@9) */
-  w18 += w09;
-  /* #344: {@9, @27, @19, @31, @5, @41, @42} = wheel_rail_spatial_contact_outputs(@0, @13, @24, @3, @6, @22, @26, @21, @28, @15, @25, @23, @18, @33, @32) */
-  arg1[0]=(&w00);
-  arg1[1]=(&w13);
-  arg1[2]=(&w24);
+  arg1[2]=(&w32);
   arg1[3]=(&w03);
-  arg1[4]=(&w06);
-  arg1[5]=(&w22);
-  arg1[6]=(&w26);
-  arg1[7]=(&w21);
-  arg1[8]=(&w28);
-  arg1[9]=(&w15);
-  arg1[10]=(&w25);
-  arg1[11]=(&w23);
-  arg1[12]=(&w18);
-  arg1[13]=(&w33);
-  arg1[14]=(&w32);
-  res1[0]=(&w09);
-  res1[1]=(&w27);
-  res1[2]=(&w19);
-  res1[3]=(&w31);
-  res1[4]=(&w05);
-  res1[5]=(&w41);
-  res1[6]=(&w42);
+  arg1[4]=(&w31);
+  arg1[5]=(&w12);
+  arg1[6]=(&w19);
+  arg1[7]=(&w22);
+  arg1[8]=(&w30);
+  arg1[9]=(&w17);
+  arg1[10]=(&w33);
+  arg1[11]=(&w29);
+  arg1[12]=(&w35);
+  arg1[13]=(&w45);
+  arg1[14]=(&w34);
+  arg1[15]=(&w36);
+  res1[0]=(&w44);
+  res1[1]=(&w46);
+  res1[2]=(&w47);
+  res1[3]=(&w48);
+  res1[4]=0;
+  res1[5]=0;
+  res1[6]=0;
   if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
-  /* #345: @0 = (@36+@19) */
-  w00  = (w36+w19);
-  /* #346: @13 = (@37+@31) */
-  w13  = (w37+w31);
-  /* #347: @3 = @1[16] */
+  /* #356: @0 = (@39+@47) */
+  w00  = (w39+w47);
+  /* #357: @4 = -1 */
+  w04 = -1.;
+  /* #358: @32 = 33 */
+  w32 = 33.;
+  /* #359: @3 = 34 */
+  w03 = 34.;
+  /* #360: @3 = (@3*@5) */
+  w03 *= w05;
+  /* #361: @32 = (@32+@3) */
+  w32 += w03;
+  /* #362: @3 = @2[@32] */
+  for (rr=(&w03), cr=(&w32); rr!=(&w03)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #363: @32 = 33 */
+  w32 = 33.;
+  /* #364: @31 = 34 */
+  w31 = 34.;
+  /* #365: @12 = 1 */
+  w12 = 1.;
+  /* #366: @12 = (@12+@5) */
+  w12 += w05;
+  /* #367: @31 = (@31*@12) */
+  w31 *= w12;
+  /* #368: @32 = (@32+@31) */
+  w32 += w31;
+  /* #369: @31 = @2[@32] */
+  for (rr=(&w31), cr=(&w32); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #370: @31 = (@31-@3) */
+  w31 -= w03;
+  /* #371: @31 = (@9*@31) */
+  w31  = (w09*w31);
+  /* #372: @3 = (@3+@31) */
+  w03 += w31;
+  /* #373: @31 = 16 */
+  w31 = 16.;
+  /* #374: @32 = 34 */
+  w32 = 34.;
+  /* #375: @32 = (@32*@5) */
+  w32 *= w05;
+  /* #376: @31 = (@31+@32) */
+  w31 += w32;
+  /* #377: @32 = @2[@31] */
+  for (rr=(&w32), cr=(&w31); rr!=(&w32)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #378: @31 = 16 */
+  w31 = 16.;
+  /* #379: @12 = 34 */
+  w12 = 34.;
+  /* #380: @19 = 1 */
+  w19 = 1.;
+  /* #381: @19 = (@19+@5) */
+  w19 += w05;
+  /* #382: @12 = (@12*@19) */
+  w12 *= w19;
+  /* #383: @31 = (@31+@12) */
+  w31 += w12;
+  /* #384: @12 = @2[@31] */
+  for (rr=(&w12), cr=(&w31); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #385: @12 = (@12-@32) */
+  w12 -= w32;
+  /* #386: @12 = (@9*@12) */
+  w12  = (w09*w12);
+  /* #387: @32 = (@32+@12) */
+  w32 += w12;
+  /* #388: @32 = (@3-@32) */
+  w32  = (w03-w32);
+  /* #389: @32 = (@32-@10) */
+  w32 -= w10;
+  /* #390: @12 = 32 */
+  w12 = 32.;
+  /* #391: @31 = 34 */
+  w31 = 34.;
+  /* #392: @31 = (@31*@5) */
+  w31 *= w05;
+  /* #393: @12 = (@12+@31) */
+  w12 += w31;
+  /* #394: @31 = @2[@12] */
+  for (rr=(&w31), cr=(&w12); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #395: @12 = 32 */
+  w12 = 32.;
+  /* #396: @19 = 34 */
+  w19 = 34.;
+  /* #397: @33 = 1 */
+  w33 = 1.;
+  /* #398: @33 = (@33+@5) */
+  w33 += w05;
+  /* #399: @19 = (@19*@33) */
+  w19 *= w33;
+  /* #400: @12 = (@12+@19) */
+  w12 += w19;
+  /* #401: @19 = @2[@12] */
+  for (rr=(&w19), cr=(&w12); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #402: @19 = (@19-@31) */
+  w19 -= w31;
+  /* #403: @19 = (@9*@19) */
+  w19  = (w09*w19);
+  /* #404: @31 = (@31+@19) */
+  w31 += w19;
+  /* #405: @6 = (@6-@31) */
+  w06 -= w31;
+  /* #406: @31 = 19 */
+  w31 = 19.;
+  /* #407: @19 = 34 */
+  w19 = 34.;
+  /* #408: @19 = (@19*@5) */
+  w19 *= w05;
+  /* #409: @31 = (@31+@19) */
+  w31 += w19;
+  /* #410: @19 = @2[@31] */
+  for (rr=(&w19), cr=(&w31); rr!=(&w19)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #411: @31 = 19 */
+  w31 = 19.;
+  /* #412: @12 = 34 */
+  w12 = 34.;
+  /* #413: @33 = 1 */
+  w33 = 1.;
+  /* #414: @33 = (@33+@5) */
+  w33 += w05;
+  /* #415: @12 = (@12*@33) */
+  w12 *= w33;
+  /* #416: @31 = (@31+@12) */
+  w31 += w12;
+  /* #417: @12 = @2[@31] */
+  for (rr=(&w12), cr=(&w31); rr!=(&w12)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #418: @12 = (@12-@19) */
+  w12 -= w19;
+  /* #419: @12 = (@9*@12) */
+  w12  = (w09*w12);
+  /* #420: @19 = (@19+@12) */
+  w19 += w12;
+  /* #421: @12 = (@19-@8) */
+  w12  = (w19-w08);
+  /* #422: @31 = 17 */
+  w31 = 17.;
+  /* #423: @33 = 34 */
+  w33 = 34.;
+  /* #424: @33 = (@33*@5) */
+  w33 *= w05;
+  /* #425: @31 = (@31+@33) */
+  w31 += w33;
+  /* #426: @33 = @2[@31] */
+  for (rr=(&w33), cr=(&w31); rr!=(&w33)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #427: @31 = 17 */
+  w31 = 17.;
+  /* #428: @29 = 34 */
+  w29 = 34.;
+  /* #429: @35 = 1 */
+  w35 = 1.;
+  /* #430: @35 = (@35+@5) */
+  w35 += w05;
+  /* #431: @29 = (@29*@35) */
+  w29 *= w35;
+  /* #432: @31 = (@31+@29) */
+  w31 += w29;
+  /* #433: @29 = @2[@31] */
+  for (rr=(&w29), cr=(&w31); rr!=(&w29)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #434: @29 = (@29-@33) */
+  w29 -= w33;
+  /* #435: @29 = (@9*@29) */
+  w29  = (w09*w29);
+  /* #436: @33 = (@33+@29) */
+  w33 += w29;
+  /* #437: @29 = (@16+@33) */
+  w29  = (w16+w33);
+  /* #438: @31 = 18 */
+  w31 = 18.;
+  /* #439: @35 = 34 */
+  w35 = 34.;
+  /* #440: @35 = (@35*@5) */
+  w35 *= w05;
+  /* #441: @31 = (@31+@35) */
+  w31 += w35;
+  /* #442: @35 = @2[@31] */
+  for (rr=(&w35), cr=(&w31); rr!=(&w35)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #443: @31 = 18 */
+  w31 = 18.;
+  /* #444: @45 = 34 */
+  w45 = 34.;
+  /* #445: @49 = 1 */
+  w49 = 1.;
+  /* #446: @49 = (@49+@5) */
+  w49 += w05;
+  /* #447: @45 = (@45*@49) */
+  w45 *= w49;
+  /* #448: @31 = (@31+@45) */
+  w31 += w45;
+  /* #449: @45 = @2[@31] */
+  for (rr=(&w45), cr=(&w31); rr!=(&w45)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #450: @45 = (@45-@35) */
+  w45 -= w35;
+  /* #451: @45 = (@9*@45) */
+  w45  = (w09*w45);
+  /* #452: @35 = (@35+@45) */
+  w35 += w45;
+  /* #453: @45 = tan(@35) */
+  w45 = tan( w35 );
+  /* #454: @45 = (@29*@45) */
+  w45  = (w29*w45);
+  /* #455: @12 = (@12+@45) */
+  w12 += w45;
+  /* #456: @12 = (@6*@12) */
+  w12  = (w06*w12);
+  /* #457: @32 = (@32-@12) */
+  w32 -= w12;
+  /* #458: @12 = 20 */
+  w12 = 20.;
+  /* #459: @45 = 34 */
+  w45 = 34.;
+  /* #460: @45 = (@45*@5) */
+  w45 *= w05;
+  /* #461: @12 = (@12+@45) */
+  w12 += w45;
+  /* #462: @45 = @2[@12] */
+  for (rr=(&w45), cr=(&w12); rr!=(&w45)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #463: @12 = 20 */
+  w12 = 20.;
+  /* #464: @31 = 34 */
+  w31 = 34.;
+  /* #465: @49 = 1 */
+  w49 = 1.;
+  /* #466: @49 = (@49+@5) */
+  w49 += w05;
+  /* #467: @31 = (@31*@49) */
+  w31 *= w49;
+  /* #468: @12 = (@12+@31) */
+  w12 += w31;
+  /* #469: @31 = @2[@12] */
+  for (rr=(&w31), cr=(&w12); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #470: @31 = (@31-@45) */
+  w31 -= w45;
+  /* #471: @31 = (@9*@31) */
+  w31  = (w09*w31);
+  /* #472: @45 = (@45+@31) */
+  w45 += w31;
+  /* #473: @31 = 1 */
+  w31 = 1.;
+  /* #474: @33 = (@33+@16) */
+  w33 += w16;
+  /* #475: @12 = (@33/@16) */
+  w12  = (w33/w16);
+  /* #476: @31 = (@31-@12) */
+  w31 -= w12;
+  /* #477: @31 = (@17*@31) */
+  w31  = (w17*w31);
+  /* #478: @12 = (@20*@29) */
+  w12  = (w20*w29);
+  /* #479: @31 = (@31-@12) */
+  w31 -= w12;
+  /* #480: @12 = (@19-@8) */
+  w12  = (w19-w08);
+  /* #481: @49 = (@22*@12) */
+  w49  = (w22*w12);
+  /* #482: @31 = (@31-@49) */
+  w31 -= w49;
+  /* #483: @49 = (@25*@29) */
+  w49  = (w25*w29);
+  /* #484: @49 = (@24+@49) */
+  w49  = (w24+w49);
+  /* #485: @50 = (@17*@27) */
+  w50  = (w17*w27);
+  /* #486: @50 = (@50*@33) */
+  w50 *= w33;
+  /* #487: @50 = (@50/@16) */
+  w50 /= w16;
+  /* #488: @49 = (@49-@50) */
+  w49 -= w50;
+  /* #489: @50 = (@25*@12) */
+  w50  = (w25*w12);
+  /* #490: @50 = (@28+@50) */
+  w50  = (w28+w50);
+  /* #491: @51 = 21 */
+  w51 = 21.;
+  /* #492: @52 = 34 */
+  w52 = 34.;
+  /* #493: @52 = (@52*@5) */
+  w52 *= w05;
+  /* #494: @51 = (@51+@52) */
+  w51 += w52;
+  /* #495: @52 = @2[@51] */
+  for (rr=(&w52), cr=(&w51); rr!=(&w52)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #496: @51 = 21 */
+  w51 = 21.;
+  /* #497: @53 = 34 */
+  w53 = 34.;
+  /* #498: @54 = 1 */
+  w54 = 1.;
+  /* #499: @54 = (@54+@5) */
+  w54 += w05;
+  /* #500: @53 = (@53*@54) */
+  w53 *= w54;
+  /* #501: @51 = (@51+@53) */
+  w51 += w53;
+  /* #502: @53 = @2[@51] */
+  for (rr=(&w53), cr=(&w51); rr!=(&w53)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #503: @53 = (@53-@52) */
+  w53 -= w52;
+  /* #504: @53 = (@9*@53) */
+  w53  = (w09*w53);
+  /* #505: @52 = (@52+@53) */
+  w52 += w53;
+  /* #506: @53 = 22 */
+  w53 = 22.;
+  /* #507: @51 = 34 */
+  w51 = 34.;
+  /* #508: @51 = (@51*@5) */
+  w51 *= w05;
+  /* #509: @53 = (@53+@51) */
+  w53 += w51;
+  /* #510: @51 = @2[@53] */
+  for (rr=(&w51), cr=(&w53); rr!=(&w51)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #511: @53 = 22 */
+  w53 = 22.;
+  /* #512: @54 = 34 */
+  w54 = 34.;
+  /* #513: @55 = 1 */
+  w55 = 1.;
+  /* #514: @55 = (@55+@5) */
+  w55 += w05;
+  /* #515: @54 = (@54*@55) */
+  w54 *= w55;
+  /* #516: @53 = (@53+@54) */
+  w53 += w54;
+  /* #517: @54 = @2[@53] */
+  for (rr=(&w54), cr=(&w53); rr!=(&w54)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #518: @54 = (@54-@51) */
+  w54 -= w51;
+  /* #519: @54 = (@9*@54) */
+  w54  = (w09*w54);
+  /* #520: @51 = (@51+@54) */
+  w51 += w54;
+  /* #521: @54 = 23 */
+  w54 = 23.;
+  /* #522: @53 = 34 */
+  w53 = 34.;
+  /* #523: @53 = (@53*@5) */
+  w53 *= w05;
+  /* #524: @54 = (@54+@53) */
+  w54 += w53;
+  /* #525: @53 = @2[@54] */
+  for (rr=(&w53), cr=(&w54); rr!=(&w53)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #526: @54 = 23 */
+  w54 = 23.;
+  /* #527: @55 = 34 */
+  w55 = 34.;
+  /* #528: @56 = 1 */
+  w56 = 1.;
+  /* #529: @56 = (@56+@5) */
+  w56 += w05;
+  /* #530: @55 = (@55*@56) */
+  w55 *= w56;
+  /* #531: @54 = (@54+@55) */
+  w54 += w55;
+  /* #532: @55 = @2[@54] */
+  for (rr=(&w55), cr=(&w54); rr!=(&w55)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #533: @55 = (@55-@53) */
+  w55 -= w53;
+  /* #534: @55 = (@9*@55) */
+  w55  = (w09*w55);
+  /* #535: @53 = (@53+@55) */
+  w53 += w55;
+  /* #536: @55 = 0 */
+  w55 = 0.;
+  /* #537: {@54, @56, @57, @58, @59, @60, @61} = wheel_rail_spatial_contact_outputs(@4, @32, @35, @45, @31, @49, @50, @22, @30, @17, @52, @51, @53, @55, @34, @36) */
+  arg1[0]=(&w04);
+  arg1[1]=(&w32);
+  arg1[2]=(&w35);
+  arg1[3]=(&w45);
+  arg1[4]=(&w31);
+  arg1[5]=(&w49);
+  arg1[6]=(&w50);
+  arg1[7]=(&w22);
+  arg1[8]=(&w30);
+  arg1[9]=(&w17);
+  arg1[10]=(&w52);
+  arg1[11]=(&w51);
+  arg1[12]=(&w53);
+  arg1[13]=(&w55);
+  arg1[14]=(&w34);
+  arg1[15]=(&w36);
+  res1[0]=(&w54);
+  res1[1]=(&w56);
+  res1[2]=(&w57);
+  res1[3]=(&w58);
+  res1[4]=(&w59);
+  res1[5]=(&w60);
+  res1[6]=(&w61);
+  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  /* #538: @0 = (@0+@57) */
+  w00 += w57;
+  /* #539: @4 = -1 */
+  w04 = -1.;
+  /* #540: @32 = 24 */
+  w32 = 24.;
+  /* #541: @45 = 34 */
+  w45 = 34.;
+  /* #542: @45 = (@45*@5) */
+  w45 *= w05;
+  /* #543: @32 = (@32+@45) */
+  w32 += w45;
+  /* #544: @45 = @2[@32] */
+  for (rr=(&w45), cr=(&w32); rr!=(&w45)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #545: @32 = 24 */
+  w32 = 24.;
+  /* #546: @31 = 34 */
+  w31 = 34.;
+  /* #547: @49 = 1 */
+  w49 = 1.;
+  /* #548: @49 = (@49+@5) */
+  w49 += w05;
+  /* #549: @31 = (@31*@49) */
+  w31 *= w49;
+  /* #550: @32 = (@32+@31) */
+  w32 += w31;
+  /* #551: @31 = @2[@32] */
+  for (rr=(&w31), cr=(&w32); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #552: @31 = (@31-@45) */
+  w31 -= w45;
+  /* #553: @31 = (@9*@31) */
+  w31  = (w09*w31);
+  /* #554: @45 = (@45+@31) */
+  w45 += w31;
+  /* #555: @3 = (@3-@45) */
+  w03 -= w45;
+  /* #556: @3 = (@3-@10) */
+  w03 -= w10;
+  /* #557: @10 = 27 */
+  w10 = 27.;
+  /* #558: @45 = 34 */
+  w45 = 34.;
+  /* #559: @45 = (@45*@5) */
+  w45 *= w05;
+  /* #560: @10 = (@10+@45) */
+  w10 += w45;
+  /* #561: @45 = @2[@10] */
+  for (rr=(&w45), cr=(&w10); rr!=(&w45)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #562: @10 = 27 */
+  w10 = 27.;
+  /* #563: @31 = 34 */
+  w31 = 34.;
+  /* #564: @32 = 1 */
+  w32 = 1.;
+  /* #565: @32 = (@32+@5) */
+  w32 += w05;
+  /* #566: @31 = (@31*@32) */
+  w31 *= w32;
+  /* #567: @10 = (@10+@31) */
+  w10 += w31;
+  /* #568: @31 = @2[@10] */
+  for (rr=(&w31), cr=(&w10); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #569: @31 = (@31-@45) */
+  w31 -= w45;
+  /* #570: @31 = (@9*@31) */
+  w31  = (w09*w31);
+  /* #571: @45 = (@45+@31) */
+  w45 += w31;
+  /* #572: @31 = (@45-@8) */
+  w31  = (w45-w08);
+  /* #573: @10 = 25 */
+  w10 = 25.;
+  /* #574: @32 = 34 */
+  w32 = 34.;
+  /* #575: @32 = (@32*@5) */
+  w32 *= w05;
+  /* #576: @10 = (@10+@32) */
+  w10 += w32;
+  /* #577: @32 = @2[@10] */
+  for (rr=(&w32), cr=(&w10); rr!=(&w32)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #578: @10 = 25 */
+  w10 = 25.;
+  /* #579: @49 = 34 */
+  w49 = 34.;
+  /* #580: @50 = 1 */
+  w50 = 1.;
+  /* #581: @50 = (@50+@5) */
+  w50 += w05;
+  /* #582: @49 = (@49*@50) */
+  w49 *= w50;
+  /* #583: @10 = (@10+@49) */
+  w10 += w49;
+  /* #584: @49 = @2[@10] */
+  for (rr=(&w49), cr=(&w10); rr!=(&w49)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #585: @49 = (@49-@32) */
+  w49 -= w32;
+  /* #586: @49 = (@9*@49) */
+  w49  = (w09*w49);
+  /* #587: @32 = (@32+@49) */
+  w32 += w49;
+  /* #588: @49 = (@16+@32) */
+  w49  = (w16+w32);
+  /* #589: @10 = 26 */
+  w10 = 26.;
+  /* #590: @50 = 34 */
+  w50 = 34.;
+  /* #591: @50 = (@50*@5) */
+  w50 *= w05;
+  /* #592: @10 = (@10+@50) */
+  w10 += w50;
+  /* #593: @50 = @2[@10] */
+  for (rr=(&w50), cr=(&w10); rr!=(&w50)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #594: @10 = 26 */
+  w10 = 26.;
+  /* #595: @52 = 34 */
+  w52 = 34.;
+  /* #596: @51 = 1 */
+  w51 = 1.;
+  /* #597: @51 = (@51+@5) */
+  w51 += w05;
+  /* #598: @52 = (@52*@51) */
+  w52 *= w51;
+  /* #599: @10 = (@10+@52) */
+  w10 += w52;
+  /* #600: @52 = @2[@10] */
+  for (rr=(&w52), cr=(&w10); rr!=(&w52)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #601: @52 = (@52-@50) */
+  w52 -= w50;
+  /* #602: @52 = (@9*@52) */
+  w52  = (w09*w52);
+  /* #603: @50 = (@50+@52) */
+  w50 += w52;
+  /* #604: @52 = tan(@50) */
+  w52 = tan( w50 );
+  /* #605: @52 = (@49*@52) */
+  w52  = (w49*w52);
+  /* #606: @31 = (@31+@52) */
+  w31 += w52;
+  /* #607: @6 = (@6*@31) */
+  w06 *= w31;
+  /* #608: @3 = (@3-@6) */
+  w03 -= w06;
+  /* #609: @6 = 28 */
+  w06 = 28.;
+  /* #610: @31 = 34 */
+  w31 = 34.;
+  /* #611: @31 = (@31*@5) */
+  w31 *= w05;
+  /* #612: @6 = (@6+@31) */
+  w06 += w31;
+  /* #613: @31 = @2[@6] */
+  for (rr=(&w31), cr=(&w06); rr!=(&w31)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #614: @6 = 28 */
+  w06 = 28.;
+  /* #615: @52 = 34 */
+  w52 = 34.;
+  /* #616: @10 = 1 */
+  w10 = 1.;
+  /* #617: @10 = (@10+@5) */
+  w10 += w05;
+  /* #618: @52 = (@52*@10) */
+  w52 *= w10;
+  /* #619: @6 = (@6+@52) */
+  w06 += w52;
+  /* #620: @52 = @2[@6] */
+  for (rr=(&w52), cr=(&w06); rr!=(&w52)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #621: @52 = (@52-@31) */
+  w52 -= w31;
+  /* #622: @52 = (@9*@52) */
+  w52  = (w09*w52);
+  /* #623: @31 = (@31+@52) */
+  w31 += w52;
+  /* #624: @52 = 1 */
+  w52 = 1.;
+  /* #625: @32 = (@32+@16) */
+  w32 += w16;
+  /* #626: @6 = (@32/@16) */
+  w06  = (w32/w16);
+  /* #627: @52 = (@52-@6) */
+  w52 -= w06;
+  /* #628: @52 = (@17*@52) */
+  w52  = (w17*w52);
+  /* #629: @20 = (@20*@49) */
+  w20 *= w49;
+  /* #630: @52 = (@52-@20) */
+  w52 -= w20;
+  /* #631: @45 = (@45-@8) */
+  w45 -= w08;
+  /* #632: @20 = (@22*@45) */
+  w20  = (w22*w45);
+  /* #633: @52 = (@52-@20) */
+  w52 -= w20;
+  /* #634: @20 = (@25*@49) */
+  w20  = (w25*w49);
+  /* #635: @24 = (@24+@20) */
+  w24 += w20;
+  /* #636: @27 = (@17*@27) */
+  w27  = (w17*w27);
+  /* #637: @27 = (@27*@32) */
+  w27 *= w32;
+  /* #638: @27 = (@27/@16) */
+  w27 /= w16;
+  /* #639: @24 = (@24-@27) */
+  w24 -= w27;
+  /* #640: @25 = (@25*@45) */
+  w25 *= w45;
+  /* #641: @28 = (@28+@25) */
+  w28 += w25;
+  /* #642: @25 = 29 */
+  w25 = 29.;
+  /* #643: @27 = 34 */
+  w27 = 34.;
+  /* #644: @27 = (@27*@5) */
+  w27 *= w05;
+  /* #645: @25 = (@25+@27) */
+  w25 += w27;
+  /* #646: @27 = @2[@25] */
+  for (rr=(&w27), cr=(&w25); rr!=(&w27)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #647: @25 = 29 */
+  w25 = 29.;
+  /* #648: @16 = 34 */
+  w16 = 34.;
+  /* #649: @32 = 1 */
+  w32 = 1.;
+  /* #650: @32 = (@32+@5) */
+  w32 += w05;
+  /* #651: @16 = (@16*@32) */
+  w16 *= w32;
+  /* #652: @25 = (@25+@16) */
+  w25 += w16;
+  /* #653: @16 = @2[@25] */
+  for (rr=(&w16), cr=(&w25); rr!=(&w16)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #654: @16 = (@16-@27) */
+  w16 -= w27;
+  /* #655: @16 = (@9*@16) */
+  w16  = (w09*w16);
+  /* #656: @27 = (@27+@16) */
+  w27 += w16;
+  /* #657: @16 = 30 */
+  w16 = 30.;
+  /* #658: @25 = 34 */
+  w25 = 34.;
+  /* #659: @25 = (@25*@5) */
+  w25 *= w05;
+  /* #660: @16 = (@16+@25) */
+  w16 += w25;
+  /* #661: @25 = @2[@16] */
+  for (rr=(&w25), cr=(&w16); rr!=(&w25)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #662: @16 = 30 */
+  w16 = 30.;
+  /* #663: @32 = 34 */
+  w32 = 34.;
+  /* #664: @20 = 1 */
+  w20 = 1.;
+  /* #665: @20 = (@20+@5) */
+  w20 += w05;
+  /* #666: @32 = (@32*@20) */
+  w32 *= w20;
+  /* #667: @16 = (@16+@32) */
+  w16 += w32;
+  /* #668: @32 = @2[@16] */
+  for (rr=(&w32), cr=(&w16); rr!=(&w32)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #669: @32 = (@32-@25) */
+  w32 -= w25;
+  /* #670: @32 = (@9*@32) */
+  w32  = (w09*w32);
+  /* #671: @25 = (@25+@32) */
+  w25 += w32;
+  /* #672: @32 = 31 */
+  w32 = 31.;
+  /* #673: @16 = 34 */
+  w16 = 34.;
+  /* #674: @16 = (@16*@5) */
+  w16 *= w05;
+  /* #675: @32 = (@32+@16) */
+  w32 += w16;
+  /* #676: @16 = @2[@32] */
+  for (rr=(&w16), cr=(&w32); rr!=(&w16)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #677: @32 = 31 */
+  w32 = 31.;
+  /* #678: @20 = 34 */
+  w20 = 34.;
+  /* #679: @6 = 1 */
+  w06 = 1.;
+  /* #680: @6 = (@6+@5) */
+  w06 += w05;
+  /* #681: @20 = (@20*@6) */
+  w20 *= w06;
+  /* #682: @32 = (@32+@20) */
+  w32 += w20;
+  /* #683: @20 = @2[@32] */
+  for (rr=(&w20), cr=(&w32); rr!=(&w20)+1; ++rr) { i=(int) *cr++; *rr = i>=0 && i<8194 ? wr02[i] : casadi_nan; }
+  /* #684: @20 = (@20-@16) */
+  w20 -= w16;
+  /* #685: @9 = (@9*@20) */
+  w09 *= w20;
+  /* #686: @16 = (@16+@9) */
+  w16 += w09;
+  /* #687: @9 = 0 */
+  w09 = 0.;
+  /* #688: {@20, @32, @6, @5, NULL, NULL, NULL} = wheel_rail_spatial_contact_outputs(@4, @3, @50, @31, @52, @24, @28, @22, @30, @17, @27, @25, @16, @9, @34, @36) */
+  arg1[0]=(&w04);
+  arg1[1]=(&w03);
+  arg1[2]=(&w50);
+  arg1[3]=(&w31);
+  arg1[4]=(&w52);
+  arg1[5]=(&w24);
+  arg1[6]=(&w28);
+  arg1[7]=(&w22);
+  arg1[8]=(&w30);
+  arg1[9]=(&w17);
+  arg1[10]=(&w27);
+  arg1[11]=(&w25);
+  arg1[12]=(&w16);
+  arg1[13]=(&w09);
+  arg1[14]=(&w34);
+  arg1[15]=(&w36);
+  res1[0]=(&w20);
+  res1[1]=(&w32);
+  res1[2]=(&w06);
+  res1[3]=(&w05);
+  res1[4]=0;
+  res1[5]=0;
+  res1[6]=0;
+  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  /* #689: @0 = (@0+@6) */
+  w00 += w06;
+  /* #690: @4 = (@40+@48) */
+  w04  = (w40+w48);
+  /* #691: @4 = (@4+@58) */
+  w04 += w58;
+  /* #692: @4 = (@4+@5) */
+  w04 += w05;
+  /* #693: @3 = @1[16] */
   w03 = wr01[16];
-  /* #348: @6 = @1[0] */
-  w06 = wr01[0];
-  /* #349: @3 = (@3*@6) */
-  w03 *= w06;
-  /* #350: @13 = (@13-@3) */
-  w13 -= w03;
-  /* #351: @3 = (@37*@11) */
-  w03  = (w37*w11);
-  /* #352: @22 = (@31*@4) */
-  w22  = (w31*w04);
-  /* #353: @3 = (@3+@22) */
-  w03 += w22;
-  /* #354: @22 = (@36*@17) */
-  w22  = (w36*w17);
-  /* #355: @3 = (@3+@22) */
-  w03 += w22;
-  /* #356: @22 = (@19*@30) */
-  w22  = (w19*w30);
-  /* #357: @3 = (@3+@22) */
-  w03 += w22;
-  /* #358: @30 = (@27*@30) */
-  w30  = (w27*w30);
-  /* #359: @17 = (@35*@17) */
-  w17  = (w35*w17);
-  /* #360: @30 = (@30+@17) */
-  w30 += w17;
-  /* #361: @30 = (-@30) */
-  w30 = (- w30 );
-  /* #362: @27 = (@27*@4) */
-  w27 *= w04;
-  /* #363: @35 = (@35*@11) */
-  w35 *= w11;
-  /* #364: @27 = (@27+@35) */
-  w27 += w35;
-  /* #365: @27 = (-@27) */
-  w27 = (- w27 );
-  /* #366: @43 = vertcat(@0, @13, @3, @30, @27) */
-  rr=w43;
+  /* #694: @50 = @1[0] */
+  w50 = wr01[0];
+  /* #695: @3 = (@3*@50) */
+  w03 *= w50;
+  /* #696: @4 = (@4-@3) */
+  w04 -= w03;
+  /* #697: @3 = (@40*@23) */
+  w03  = (w40*w23);
+  /* #698: @31 = (@48*@14) */
+  w31  = (w48*w14);
+  /* #699: @3 = (@3+@31) */
+  w03 += w31;
+  /* #700: @31 = (@58*@12) */
+  w31  = (w58*w12);
+  /* #701: @3 = (@3+@31) */
+  w03 += w31;
+  /* #702: @31 = (@5*@45) */
+  w31  = (w05*w45);
+  /* #703: @3 = (@3+@31) */
+  w03 += w31;
+  /* #704: @31 = (@39*@15) */
+  w31  = (w39*w15);
+  /* #705: @3 = (@3+@31) */
+  w03 += w31;
+  /* #706: @31 = (@47*@26) */
+  w31  = (w47*w26);
+  /* #707: @3 = (@3+@31) */
+  w03 += w31;
+  /* #708: @31 = (@57*@29) */
+  w31  = (w57*w29);
+  /* #709: @3 = (@3+@31) */
+  w03 += w31;
+  /* #710: @31 = (@6*@49) */
+  w31  = (w06*w49);
+  /* #711: @3 = (@3+@31) */
+  w03 += w31;
+  /* #712: @49 = (@32*@49) */
+  w49  = (w32*w49);
+  /* #713: @29 = (@56*@29) */
+  w29  = (w56*w29);
+  /* #714: @26 = (@46*@26) */
+  w26  = (w46*w26);
+  /* #715: @15 = (@38*@15) */
+  w15  = (w38*w15);
+  /* #716: @26 = (@26+@15) */
+  w26 += w15;
+  /* #717: @29 = (@29+@26) */
+  w29 += w26;
+  /* #718: @49 = (@49+@29) */
+  w49 += w29;
+  /* #719: @49 = (-@49) */
+  w49 = (- w49 );
+  /* #720: @32 = (@32*@45) */
+  w32 *= w45;
+  /* #721: @56 = (@56*@12) */
+  w56 *= w12;
+  /* #722: @46 = (@46*@14) */
+  w46 *= w14;
+  /* #723: @38 = (@38*@23) */
+  w38 *= w23;
+  /* #724: @46 = (@46+@38) */
+  w46 += w38;
+  /* #725: @56 = (@56+@46) */
+  w56 += w46;
+  /* #726: @32 = (@32+@56) */
+  w32 += w56;
+  /* #727: @32 = (-@32) */
+  w32 = (- w32 );
+  /* #728: @62 = vertcat(@0, @4, @3, @49, @32) */
+  rr=w62;
   *rr++ = w00;
-  *rr++ = w13;
-  *rr++ = w03;
-  *rr++ = w30;
-  *rr++ = w27;
-  /* #367: @13 = @1[6] */
-  w13 = wr01[6];
-  /* #368: @3 = @1[7] */
-  w03 = wr01[7];
-  /* #369: @30 = @1[8] */
-  w30 = wr01[8];
-  /* #370: @27 = @1[9] */
-  w27 = wr01[9];
-  /* #371: @35 = @1[10] */
-  w35 = wr01[10];
-  /* #372: @11 = @1[11] */
-  w11 = wr01[11];
-  /* #373: @4 = @1[12] */
-  w04 = wr01[12];
-  /* #374: @17 = @1[13] */
-  w17 = wr01[13];
-  /* #375: @44 = vertcat(@13, @3, @30, @27, @35, @11, @4, @17) */
-  rr=w44;
-  *rr++ = w13;
-  *rr++ = w03;
-  *rr++ = w30;
-  *rr++ = w27;
-  *rr++ = w35;
-  *rr++ = w11;
   *rr++ = w04;
-  *rr++ = w17;
-  /* #376: @45 = linear_element_forces(@7, @20, @44) */
-  arg1[0]=w07;
-  arg1[1]=w20;
-  arg1[2]=w44;
-  res1[0]=w45;
-  if (casadi_f3(arg1, res1, iw, w, 0)) return 1;
-  /* #377: @43 = (@43+@45) */
-  for (i=0, rr=w43, cs=w45; i<5; ++i) (*rr++) += (*cs++);
-  /* #378: @13 = @1[2] */
-  w13 = wr01[2];
-  /* #379: @3 = @1[1] */
-  w03 = wr01[1];
-  /* #380: @30 = @1[3] */
-  w30 = wr01[3];
-  /* #381: @45 = vertcat(@6, @6, @13, @3, @30) */
-  rr=w45;
-  *rr++ = w06;
-  *rr++ = w06;
-  *rr++ = w13;
   *rr++ = w03;
-  *rr++ = w30;
-  /* #382: @43 = (@43/@45) */
-  for (i=0, rr=w43, cs=w45; i<5; ++i) (*rr++) /= (*cs++);
-  /* #383: output[0][0] = @43 */
-  casadi_copy(w43, 5, res[0]);
-  /* #384: output[1][0] = @37 */
-  if (res[1]) res[1][0] = w37;
-  /* #385: output[1][1] = @36 */
-  if (res[1]) res[1][1] = w36;
-  /* #386: @6 = 1e-06 */
-  w06 = 9.9999999999999995e-07;
-  /* #387: @6 = (@6+@37) */
-  w06 += w37;
-  /* #388: @36 = (@36/@6) */
-  w36 /= w06;
-  /* #389: @36 = (-@36) */
-  w36 = (- w36 );
-  /* #390: output[1][2] = @36 */
-  if (res[1]) res[1][2] = w36;
-  /* #391: @36 = 0.5 */
-  w36 = 5.0000000000000000e-01;
-  /* #392: @36 = (@36*@31) */
-  w36 *= w31;
-  /* #393: @6 = -0.5 */
-  w06 = -5.0000000000000000e-01;
-  /* #394: @6 = (@6*@37) */
-  w06 *= w37;
-  /* #395: @6 = (@36+@6) */
-  w06  = (w36+w06);
-  /* #396: @13 = 1e-06 */
-  w13 = 9.9999999999999995e-07;
-  /* #397: @3 = 0.5 */
+  *rr++ = w49;
+  *rr++ = w32;
+  /* #729: @4 = @1[6] */
+  w04 = wr01[6];
+  /* #730: @3 = @1[7] */
+  w03 = wr01[7];
+  /* #731: @49 = @1[8] */
+  w49 = wr01[8];
+  /* #732: @32 = @1[9] */
+  w32 = wr01[9];
+  /* #733: @56 = @1[10] */
+  w56 = wr01[10];
+  /* #734: @46 = @1[11] */
+  w46 = wr01[11];
+  /* #735: @38 = @1[12] */
+  w38 = wr01[12];
+  /* #736: @23 = @1[13] */
+  w23 = wr01[13];
+  /* #737: @63 = vertcat(@4, @3, @49, @32, @56, @46, @38, @23) */
+  rr=w63;
+  *rr++ = w04;
+  *rr++ = w03;
+  *rr++ = w49;
+  *rr++ = w32;
+  *rr++ = w56;
+  *rr++ = w46;
+  *rr++ = w38;
+  *rr++ = w23;
+  /* #738: @64 = linear_element_forces(@7, @21, @63) */
+  arg1[0]=w07;
+  arg1[1]=w21;
+  arg1[2]=w63;
+  res1[0]=w64;
+  if (casadi_f3(arg1, res1, iw, w, 0)) return 1;
+  /* #739: @62 = (@62+@64) */
+  for (i=0, rr=w62, cs=w64; i<5; ++i) (*rr++) += (*cs++);
+  /* #740: @4 = @1[2] */
+  w04 = wr01[2];
+  /* #741: @3 = @1[1] */
+  w03 = wr01[1];
+  /* #742: @49 = @1[3] */
+  w49 = wr01[3];
+  /* #743: @64 = vertcat(@50, @50, @4, @3, @49) */
+  rr=w64;
+  *rr++ = w50;
+  *rr++ = w50;
+  *rr++ = w04;
+  *rr++ = w03;
+  *rr++ = w49;
+  /* #744: @62 = (@62/@64) */
+  for (i=0, rr=w62, cs=w64; i<5; ++i) (*rr++) /= (*cs++);
+  /* #745: output[0][0] = @62 */
+  casadi_copy(w62, 5, res[0]);
+  /* #746: @50 = (@40+@48) */
+  w50  = (w40+w48);
+  /* #747: output[1][0] = @50 */
+  if (res[1]) res[1][0] = w50;
+  /* #748: @50 = (@39+@47) */
+  w50  = (w39+w47);
+  /* #749: output[1][1] = @50 */
+  if (res[1]) res[1][1] = w50;
+  /* #750: @47 = (@47+@39) */
+  w47 += w39;
+  /* #751: @39 = 1e-06 */
+  w39 = 9.9999999999999995e-07;
+  /* #752: @39 = (@39+@40) */
+  w39 += w40;
+  /* #753: @39 = (@39+@48) */
+  w39 += w48;
+  /* #754: @47 = (@47/@39) */
+  w47 /= w39;
+  /* #755: @47 = (-@47) */
+  w47 = (- w47 );
+  /* #756: output[1][2] = @47 */
+  if (res[1]) res[1][2] = w47;
+  /* #757: @47 = 0.5 */
+  w47 = 5.0000000000000000e-01;
+  /* #758: @47 = (@47*@58) */
+  w47 *= w58;
+  /* #759: @39 = 0.5 */
+  w39 = 5.0000000000000000e-01;
+  /* #760: @39 = (@39*@5) */
+  w39 *= w05;
+  /* #761: @50 = (@47+@39) */
+  w50  = (w47+w39);
+  /* #762: @4 = -0.5 */
+  w04 = -5.0000000000000000e-01;
+  /* #763: @4 = (@4*@40) */
+  w04 *= w40;
+  /* #764: @50 = (@50+@4) */
+  w50 += w04;
+  /* #765: @4 = -0.5 */
+  w04 = -5.0000000000000000e-01;
+  /* #766: @4 = (@4*@48) */
+  w04 *= w48;
+  /* #767: @50 = (@50+@4) */
+  w50 += w04;
+  /* #768: @4 = 1e-06 */
+  w04 = 9.9999999999999995e-07;
+  /* #769: @3 = 0.5 */
   w03 = 5.0000000000000000e-01;
-  /* #398: @3 = (@3*@37) */
-  w03 *= w37;
-  /* #399: @13 = (@13+@3) */
-  w13 += w03;
-  /* #400: @13 = (@13+@36) */
-  w13 += w36;
-  /* #401: @6 = (@6/@13) */
-  w06 /= w13;
-  /* #402: output[1][3] = @6 */
-  if (res[1]) res[1][3] = w06;
-  /* #403: output[1][4] = @34 */
-  if (res[1]) res[1][4] = w34;
-  /* #404: output[1][5] = @38 */
-  if (res[1]) res[1][5] = w38;
-  /* #405: output[1][6] = @39 */
-  if (res[1]) res[1][6] = w39;
-  /* #406: output[1][7] = @40 */
-  if (res[1]) res[1][7] = w40;
-  /* #407: output[1][8] = @14 */
-  if (res[1]) res[1][8] = w14;
-  /* #408: output[1][9] = @10 */
-  if (res[1]) res[1][9] = w10;
-  /* #409: output[1][10] = @16 */
-  if (res[1]) res[1][10] = w16;
-  /* #410: output[1][11] = @31 */
-  if (res[1]) res[1][11] = w31;
-  /* #411: output[1][12] = @19 */
-  if (res[1]) res[1][12] = w19;
-  /* #412: @16 = 1e-06 */
-  w16 = 9.9999999999999995e-07;
-  /* #413: @16 = (@16+@31) */
-  w16 += w31;
-  /* #414: @19 = (@19/@16) */
-  w19 /= w16;
-  /* #415: output[1][13] = @19 */
-  if (res[1]) res[1][13] = w19;
-  /* #416: @19 = -0.5 */
-  w19 = -5.0000000000000000e-01;
-  /* #417: @19 = (@19*@31) */
-  w19 *= w31;
-  /* #418: @3 = (@3+@19) */
-  w03 += w19;
-  /* #419: @3 = (@3/@13) */
-  w03 /= w13;
-  /* #420: output[1][14] = @3 */
-  if (res[1]) res[1][14] = w03;
-  /* #421: output[1][15] = @9 */
-  if (res[1]) res[1][15] = w09;
-  /* #422: output[1][16] = @5 */
-  if (res[1]) res[1][16] = w05;
-  /* #423: output[1][17] = @41 */
-  if (res[1]) res[1][17] = w41;
-  /* #424: output[1][18] = @42 */
-  if (res[1]) res[1][18] = w42;
-  /* #425: output[1][19] = @24 */
-  if (res[1]) res[1][19] = w24;
-  /* #426: output[1][20] = @12 */
-  if (res[1]) res[1][20] = w12;
-  /* #427: output[1][21] = @29 */
-  if (res[1]) res[1][21] = w29;
-  /* #428: output[1][22] = @0 */
-  if (res[1]) res[1][22] = w00;
-  /* #429: output[1][23] = @8 */
-  if (res[1]) res[1][23] = w08;
+  /* #770: @3 = (@3*@40) */
+  w03 *= w40;
+  /* #771: @4 = (@4+@3) */
+  w04 += w03;
+  /* #772: @40 = 0.5 */
+  w40 = 5.0000000000000000e-01;
+  /* #773: @40 = (@40*@48) */
+  w40 *= w48;
+  /* #774: @4 = (@4+@40) */
+  w04 += w40;
+  /* #775: @4 = (@4+@47) */
+  w04 += w47;
+  /* #776: @4 = (@4+@39) */
+  w04 += w39;
+  /* #777: @50 = (@50/@4) */
+  w50 /= w04;
+  /* #778: output[1][3] = @50 */
+  if (res[1]) res[1][3] = w50;
+  /* #779: output[1][4] = @37 */
+  if (res[1]) res[1][4] = w37;
+  /* #780: output[1][5] = @44 */
+  if (res[1]) res[1][5] = w44;
+  /* #781: output[1][6] = @41 */
+  if (res[1]) res[1][6] = w41;
+  /* #782: output[1][7] = @42 */
+  if (res[1]) res[1][7] = w42;
+  /* #783: output[1][8] = @43 */
+  if (res[1]) res[1][8] = w43;
+  /* #784: output[1][9] = @18 */
+  if (res[1]) res[1][9] = w18;
+  /* #785: output[1][10] = @11 */
+  if (res[1]) res[1][10] = w11;
+  /* #786: output[1][11] = @13 */
+  if (res[1]) res[1][11] = w13;
+  /* #787: @13 = (@58+@5) */
+  w13  = (w58+w05);
+  /* #788: output[1][12] = @13 */
+  if (res[1]) res[1][12] = w13;
+  /* #789: @57 = (@57+@6) */
+  w57 += w06;
+  /* #790: output[1][13] = @57 */
+  if (res[1]) res[1][13] = w57;
+  /* #791: @6 = 1e-06 */
+  w06 = 9.9999999999999995e-07;
+  /* #792: @6 = (@6+@58) */
+  w06 += w58;
+  /* #793: @6 = (@6+@5) */
+  w06 += w05;
+  /* #794: @57 = (@57/@6) */
+  w57 /= w06;
+  /* #795: output[1][14] = @57 */
+  if (res[1]) res[1][14] = w57;
+  /* #796: @3 = (@3+@40) */
+  w03 += w40;
+  /* #797: @40 = -0.5 */
+  w40 = -5.0000000000000000e-01;
+  /* #798: @40 = (@40*@58) */
+  w40 *= w58;
+  /* #799: @3 = (@3+@40) */
+  w03 += w40;
+  /* #800: @40 = -0.5 */
+  w40 = -5.0000000000000000e-01;
+  /* #801: @40 = (@40*@5) */
+  w40 *= w05;
+  /* #802: @3 = (@3+@40) */
+  w03 += w40;
+  /* #803: @3 = (@3/@4) */
+  w03 /= w04;
+  /* #804: output[1][15] = @3 */
+  if (res[1]) res[1][15] = w03;
+  /* #805: output[1][16] = @54 */
+  if (res[1]) res[1][16] = w54;
+  /* #806: output[1][17] = @20 */
+  if (res[1]) res[1][17] = w20;
+  /* #807: output[1][18] = @59 */
+  if (res[1]) res[1][18] = w59;
+  /* #808: output[1][19] = @60 */
+  if (res[1]) res[1][19] = w60;
+  /* #809: output[1][20] = @61 */
+  if (res[1]) res[1][20] = w61;
+  /* #810: output[1][21] = @35 */
+  if (res[1]) res[1][21] = w35;
+  /* #811: output[1][22] = @19 */
+  if (res[1]) res[1][22] = w19;
+  /* #812: output[1][23] = @33 */
+  if (res[1]) res[1][23] = w33;
+  /* #813: output[1][24] = @0 */
+  if (res[1]) res[1][24] = w00;
+  /* #814: output[1][25] = @8 */
+  if (res[1]) res[1][25] = w08;
   return 0;
 }
 
-/* sample_zhai:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_zhai:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w01=w+7818, *w02=w+7823, w03, *w04=w+7828, w06, *w08=w+7833, *w09=w+7838, w10, *w11=w+7862, *w12=w+7867;
+  casadi_real **res1=res+2, *rr, *w01=w+16513, *w02=w+16518, w03, *w04=w+16523, w06, *w08=w+16528, *w09=w+16533, w10, *w11=w+16559, *w12=w+16564;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr02, *wr04, *wr05, *wr07, *wr11;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -3861,7 +6254,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #38: output[1][2] = @5 */
   if (res[1]) casadi_copy(wr05, 5, res[1]+6);
   /* #39: output[1][3] = @9 */
-  if (res[1]) casadi_copy(w09, 24, res[1]+11);
+  if (res[1]) casadi_copy(w09, 26, res[1]+11);
   return 0;
 }
 
@@ -3927,26 +6320,26 @@ CASADI_SYMBOL_EXPORT const casadi_int* sample_zhai_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int sample_zhai_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 22;
+  if (sz_arg) *sz_arg = 23;
   if (sz_res) *sz_res = 11;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7872;
+  if (sz_w) *sz_w = 16569;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int sample_zhai_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 22*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 23*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 11*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7872*sizeof(casadi_real);
+  if (sz_w) *sz_w = 16569*sizeof(casadi_real);
   return 0;
 }
 
-/* step_rk4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* step_rk4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *rr, *w01=w+7808, w02, w03, *w04=w+7813, w05, *w06=w+7818, *w07=w+7823, w08, *w10=w+7828, *w11=w+7833;
-  casadi_real w12, w13, *w14=w+7838, *w15=w+7843;
+  casadi_real **res1=res+1, *rr, *w01=w+16497, w02, w03, *w04=w+16502, w05, *w06=w+16507, *w07=w+16512, w08, *w10=w+16517, *w11=w+16522;
+  casadi_real w12, w13, *w14=w+16527, *w15=w+16532;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -4163,26 +6556,26 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_rk4_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int step_rk4_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 22;
+  if (sz_arg) *sz_arg = 23;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7848;
+  if (sz_w) *sz_w = 16537;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rk4_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 22*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 23*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 5*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7848*sizeof(casadi_real);
+  if (sz_w) *sz_w = 16537*sizeof(casadi_real);
   return 0;
 }
 
-/* sample_rk4:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_rk4:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w01=w+7818, w02, w03, *w04=w+7823, w05, w08, *w10=w+7828, *w11=w+7833, *w12=w+7857, *w13=w+7862;
-  casadi_real w14, *w15=w+7867, w16, w17, *w18=w+7872, *w19=w+7877;
+  casadi_real **res1=res+2, *rr, *w01=w+16513, w02, w03, *w04=w+16518, w05, w08, *w10=w+16523, *w11=w+16528, *w12=w+16554, *w13=w+16559;
+  casadi_real w14, *w15=w+16564, w16, w17, *w18=w+16569, *w19=w+16574;
   const casadi_real **arg1=arg+3, *cr, *cs, *wr00, *wr01, *wr04, *wr06, *wr07, *wr09;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -4344,7 +6737,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #68: output[1][2] = @7 */
   if (res[1]) casadi_copy(wr07, 5, res[1]+6);
   /* #69: output[1][3] = @11 */
-  if (res[1]) casadi_copy(w11, 24, res[1]+11);
+  if (res[1]) casadi_copy(w11, 26, res[1]+11);
   return 0;
 }
 
@@ -4410,24 +6803,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* sample_rk4_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int sample_rk4_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 22;
+  if (sz_arg) *sz_arg = 23;
   if (sz_res) *sz_res = 11;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7882;
+  if (sz_w) *sz_w = 16579;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int sample_rk4_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 22*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 23*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 11*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7882*sizeof(casadi_real);
+  if (sz_w) *sz_w = 16579*sizeof(casadi_real);
   return 0;
 }
 
-/* sample_zhai_1:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_zhai_1:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, w1, *w3=w+11770, *w4=w+11786;
+  casadi_real **res1=res+2, w1, *w3=w+24805, *w4=w+24821;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -4445,17 +6838,17 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #4: output[0][0] = @3 */
   casadi_copy(w3, 16, res[0]);
   /* #5: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_zhai_1:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_zhai_1:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+15712, w01, *w03=w+15728, *w04=w+15744, *w05=w+15779, *w06=w+15814, *w07=w+15849, *w08=w+15884, *w09=w+15919, *w10=w+15954, *w11=w+15989;
-  casadi_real *w12=w+16024, *w13=w+16059, *w14=w+16094, *w15=w+16129, *w16=w+16164, *w17=w+16199, *w18=w+16234, *w19=w+16269, *w20=w+16304, *w21=w+16339, *w22=w+16374, *w23=w+16409;
-  casadi_real *w24=w+16444, *w25=w+16479, *w26=w+16514, *w27=w+16549, *w28=w+16584, *w29=w+16619, *w30=w+16654, *w31=w+16689, *w32=w+16724, *w33=w+16759, *w34=w+16794, *w35=w+16829;
-  casadi_real *w36=w+16864, *w37=w+16899, *w38=w+16934, *w39=w+16969, *w40=w+17004, *w41=w+17039, *w42=w+17074, *w43=w+17109, *w44=w+17144, *w45=w+17179, *w46=w+17214, *w47=w+17249;
-  casadi_real *w48=w+17284, *w49=w+17319, *w50=w+17354, *w51=w+17389, *w52=w+17424, *w53=w+17459;
+  casadi_real **res1=res+2, *w00=w+33087, w01, *w03=w+33103, *w04=w+33119, *w05=w+33156, *w06=w+33193, *w07=w+33230, *w08=w+33267, *w09=w+33304, *w10=w+33341, *w11=w+33378;
+  casadi_real *w12=w+33415, *w13=w+33452, *w14=w+33489, *w15=w+33526, *w16=w+33563, *w17=w+33600, *w18=w+33637, *w19=w+33674, *w20=w+33711, *w21=w+33748, *w22=w+33785, *w23=w+33822;
+  casadi_real *w24=w+33859, *w25=w+33896, *w26=w+33933, *w27=w+33970, *w28=w+34007, *w29=w+34044, *w30=w+34081, *w31=w+34118, *w32=w+34155, *w33=w+34192, *w34=w+34229, *w35=w+34266;
+  casadi_real *w36=w+34303, *w37=w+34340, *w38=w+34377, *w39=w+34414, *w40=w+34451, *w41=w+34488, *w42=w+34525, *w43=w+34562, *w44=w+34599, *w45=w+34636, *w46=w+34673, *w47=w+34710;
+  casadi_real *w48=w+34747, *w49=w+34784, *w50=w+34821, *w51=w+34858, *w52=w+34895, *w53=w+34932;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -4816,105 +7209,105 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #53: output[0][0] = @0 */
   casadi_copy(w00, 16, res[0]);
   /* #54: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #55: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #56: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #57: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #58: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #59: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #60: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #61: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #62: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #63: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #64: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #65: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #66: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #67: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #68: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #69: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #70: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #71: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #72: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #73: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #74: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #75: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #76: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #77: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #78: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #79: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #80: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #81: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #82: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #83: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #84: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #85: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #86: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #87: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #88: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #89: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #90: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #91: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #92: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #93: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #94: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #95: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #96: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #97: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #98: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #99: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #100: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #101: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #102: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #103: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -4980,24 +7373,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_1_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_1_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 28;
+  if (sz_arg) *sz_arg = 29;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 17494;
+  if (sz_w) *sz_w = 34969;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_1_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 28*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 29*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 17494*sizeof(casadi_real);
+  if (sz_w) *sz_w = 34969*sizeof(casadi_real);
   return 0;
 }
 
-/* sample_zhai_2:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_zhai_2:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+11770, w1, *w3=w+11786, *w4=w+11802;
+  casadi_real **res1=res+2, *w0=w+24805, w1, *w3=w+24821, *w4=w+24837;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -5021,17 +7414,17 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_zhai_2:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_zhai_2:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+15712, w01, *w03=w+15728, *w04=w+15744, *w05=w+15779, *w06=w+15814, *w07=w+15849, *w08=w+15884, *w09=w+15919, *w10=w+15954, *w11=w+15989;
-  casadi_real *w12=w+16024, *w13=w+16059, *w14=w+16094, *w15=w+16129, *w16=w+16164, *w17=w+16199, *w18=w+16234, *w19=w+16269, *w20=w+16304, *w21=w+16339, *w22=w+16374, *w23=w+16409;
-  casadi_real *w24=w+16444, *w25=w+16479, *w26=w+16514, *w27=w+16549, *w28=w+16584, *w29=w+16619, *w30=w+16654, *w31=w+16689, *w32=w+16724, *w33=w+16759, *w34=w+16794, *w35=w+16829;
-  casadi_real *w36=w+16864, *w37=w+16899, *w38=w+16934, *w39=w+16969, *w40=w+17004, *w41=w+17039, *w42=w+17074, *w43=w+17109, *w44=w+17144, *w45=w+17179, *w46=w+17214, *w47=w+17249;
-  casadi_real *w48=w+17284, *w49=w+17319, *w50=w+17354, *w51=w+17389, *w52=w+17424, *w53=w+17459;
+  casadi_real **res1=res+2, *w00=w+33087, w01, *w03=w+33103, *w04=w+33119, *w05=w+33156, *w06=w+33193, *w07=w+33230, *w08=w+33267, *w09=w+33304, *w10=w+33341, *w11=w+33378;
+  casadi_real *w12=w+33415, *w13=w+33452, *w14=w+33489, *w15=w+33526, *w16=w+33563, *w17=w+33600, *w18=w+33637, *w19=w+33674, *w20=w+33711, *w21=w+33748, *w22=w+33785, *w23=w+33822;
+  casadi_real *w24=w+33859, *w25=w+33896, *w26=w+33933, *w27=w+33970, *w28=w+34007, *w29=w+34044, *w30=w+34081, *w31=w+34118, *w32=w+34155, *w33=w+34192, *w34=w+34229, *w35=w+34266;
+  casadi_real *w36=w+34303, *w37=w+34340, *w38=w+34377, *w39=w+34414, *w40=w+34451, *w41=w+34488, *w42=w+34525, *w43=w+34562, *w44=w+34599, *w45=w+34636, *w46=w+34673, *w47=w+34710;
+  casadi_real *w48=w+34747, *w49=w+34784, *w50=w+34821, *w51=w+34858, *w52=w+34895, *w53=w+34932;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -5398,105 +7791,105 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -5562,24 +7955,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_2_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_2_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 28;
+  if (sz_arg) *sz_arg = 29;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 17494;
+  if (sz_w) *sz_w = 34969;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_2_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 28*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 29*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 17494*sizeof(casadi_real);
+  if (sz_w) *sz_w = 34969*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11725, w1, *w3=w+11741;
+  casadi_real **res1=res+1, *w0=w+24752, w1, *w3=w+24768;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -5604,9 +7997,9 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_3:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_zhai_3:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+15632, w1, *w3=w+15648, *w4=w+15664;
+  casadi_real **res1=res+2, *w0=w+32997, w1, *w3=w+33013, *w4=w+33029;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -5630,17 +8023,17 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_zhai_3:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_zhai_3:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+19574, w01, *w03=w+19590, *w04=w+19606, *w05=w+19641, *w06=w+19676, *w07=w+19711, *w08=w+19746, *w09=w+19781, *w10=w+19816, *w11=w+19851;
-  casadi_real *w12=w+19886, *w13=w+19921, *w14=w+19956, *w15=w+19991, *w16=w+20026, *w17=w+20061, *w18=w+20096, *w19=w+20131, *w20=w+20166, *w21=w+20201, *w22=w+20236, *w23=w+20271;
-  casadi_real *w24=w+20306, *w25=w+20341, *w26=w+20376, *w27=w+20411, *w28=w+20446, *w29=w+20481, *w30=w+20516, *w31=w+20551, *w32=w+20586, *w33=w+20621, *w34=w+20656, *w35=w+20691;
-  casadi_real *w36=w+20726, *w37=w+20761, *w38=w+20796, *w39=w+20831, *w40=w+20866, *w41=w+20901, *w42=w+20936, *w43=w+20971, *w44=w+21006, *w45=w+21041, *w46=w+21076, *w47=w+21111;
-  casadi_real *w48=w+21146, *w49=w+21181, *w50=w+21216, *w51=w+21251, *w52=w+21286, *w53=w+21321;
+  casadi_real **res1=res+2, *w00=w+41279, w01, *w03=w+41295, *w04=w+41311, *w05=w+41348, *w06=w+41385, *w07=w+41422, *w08=w+41459, *w09=w+41496, *w10=w+41533, *w11=w+41570;
+  casadi_real *w12=w+41607, *w13=w+41644, *w14=w+41681, *w15=w+41718, *w16=w+41755, *w17=w+41792, *w18=w+41829, *w19=w+41866, *w20=w+41903, *w21=w+41940, *w22=w+41977, *w23=w+42014;
+  casadi_real *w24=w+42051, *w25=w+42088, *w26=w+42125, *w27=w+42162, *w28=w+42199, *w29=w+42236, *w30=w+42273, *w31=w+42310, *w32=w+42347, *w33=w+42384, *w34=w+42421, *w35=w+42458;
+  casadi_real *w36=w+42495, *w37=w+42532, *w38=w+42569, *w39=w+42606, *w40=w+42643, *w41=w+42680, *w42=w+42717, *w43=w+42754, *w44=w+42791, *w45=w+42828, *w46=w+42865, *w47=w+42902;
+  casadi_real *w48=w+42939, *w49=w+42976, *w50=w+43013, *w51=w+43050, *w52=w+43087, *w53=w+43124;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -6007,105 +8400,105 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -6171,24 +8564,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_3_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_3_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 31;
+  if (sz_arg) *sz_arg = 32;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 21356;
+  if (sz_w) *sz_w = 43161;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_3_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 31*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 32*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 21356*sizeof(casadi_real);
+  if (sz_w) *sz_w = 43161*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_3:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_3:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11725, w1, *w3=w+11741;
+  casadi_real **res1=res+1, *w0=w+24752, w1, *w3=w+24768;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -6219,9 +8612,9 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_4:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_zhai_4:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+15632, w1, *w3=w+15648, *w4=w+15664;
+  casadi_real **res1=res+2, *w0=w+32997, w1, *w3=w+33013, *w4=w+33029;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -6245,17 +8638,17 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_zhai_4:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_zhai_4:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+19574, w01, *w03=w+19590, *w04=w+19606, *w05=w+19641, *w06=w+19676, *w07=w+19711, *w08=w+19746, *w09=w+19781, *w10=w+19816, *w11=w+19851;
-  casadi_real *w12=w+19886, *w13=w+19921, *w14=w+19956, *w15=w+19991, *w16=w+20026, *w17=w+20061, *w18=w+20096, *w19=w+20131, *w20=w+20166, *w21=w+20201, *w22=w+20236, *w23=w+20271;
-  casadi_real *w24=w+20306, *w25=w+20341, *w26=w+20376, *w27=w+20411, *w28=w+20446, *w29=w+20481, *w30=w+20516, *w31=w+20551, *w32=w+20586, *w33=w+20621, *w34=w+20656, *w35=w+20691;
-  casadi_real *w36=w+20726, *w37=w+20761, *w38=w+20796, *w39=w+20831, *w40=w+20866, *w41=w+20901, *w42=w+20936, *w43=w+20971, *w44=w+21006, *w45=w+21041, *w46=w+21076, *w47=w+21111;
-  casadi_real *w48=w+21146, *w49=w+21181, *w50=w+21216, *w51=w+21251, *w52=w+21286, *w53=w+21321;
+  casadi_real **res1=res+2, *w00=w+41279, w01, *w03=w+41295, *w04=w+41311, *w05=w+41348, *w06=w+41385, *w07=w+41422, *w08=w+41459, *w09=w+41496, *w10=w+41533, *w11=w+41570;
+  casadi_real *w12=w+41607, *w13=w+41644, *w14=w+41681, *w15=w+41718, *w16=w+41755, *w17=w+41792, *w18=w+41829, *w19=w+41866, *w20=w+41903, *w21=w+41940, *w22=w+41977, *w23=w+42014;
+  casadi_real *w24=w+42051, *w25=w+42088, *w26=w+42125, *w27=w+42162, *w28=w+42199, *w29=w+42236, *w30=w+42273, *w31=w+42310, *w32=w+42347, *w33=w+42384, *w34=w+42421, *w35=w+42458;
+  casadi_real *w36=w+42495, *w37=w+42532, *w38=w+42569, *w39=w+42606, *w40=w+42643, *w41=w+42680, *w42=w+42717, *w43=w+42754, *w44=w+42791, *w45=w+42828, *w46=w+42865, *w47=w+42902;
+  casadi_real *w48=w+42939, *w49=w+42976, *w50=w+43013, *w51=w+43050, *w52=w+43087, *w53=w+43124;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -6622,105 +9015,105 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -6786,24 +9179,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_4_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_4_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 31;
+  if (sz_arg) *sz_arg = 32;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 21356;
+  if (sz_w) *sz_w = 43161;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_4_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 31*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 32*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 21356*sizeof(casadi_real);
+  if (sz_w) *sz_w = 43161*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11725, w1, *w3=w+11741;
+  casadi_real **res1=res+1, *w0=w+24752, w1, *w3=w+24768;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -6828,9 +9221,9 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15632, w1, *w3=w+15648;
+  casadi_real **res1=res+1, *w0=w+32997, w1, *w3=w+33013;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -6861,9 +9254,9 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_5:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_zhai_5:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+19539, w1, *w3=w+19555, *w4=w+19571;
+  casadi_real **res1=res+2, *w0=w+41242, w1, *w3=w+41258, *w4=w+41274;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -6887,17 +9280,17 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_zhai_5:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_zhai_5:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+23481, w01, *w03=w+23497, *w04=w+23513, *w05=w+23548, *w06=w+23583, *w07=w+23618, *w08=w+23653, *w09=w+23688, *w10=w+23723, *w11=w+23758;
-  casadi_real *w12=w+23793, *w13=w+23828, *w14=w+23863, *w15=w+23898, *w16=w+23933, *w17=w+23968, *w18=w+24003, *w19=w+24038, *w20=w+24073, *w21=w+24108, *w22=w+24143, *w23=w+24178;
-  casadi_real *w24=w+24213, *w25=w+24248, *w26=w+24283, *w27=w+24318, *w28=w+24353, *w29=w+24388, *w30=w+24423, *w31=w+24458, *w32=w+24493, *w33=w+24528, *w34=w+24563, *w35=w+24598;
-  casadi_real *w36=w+24633, *w37=w+24668, *w38=w+24703, *w39=w+24738, *w40=w+24773, *w41=w+24808, *w42=w+24843, *w43=w+24878, *w44=w+24913, *w45=w+24948, *w46=w+24983, *w47=w+25018;
-  casadi_real *w48=w+25053, *w49=w+25088, *w50=w+25123, *w51=w+25158, *w52=w+25193, *w53=w+25228;
+  casadi_real **res1=res+2, *w00=w+49524, w01, *w03=w+49540, *w04=w+49556, *w05=w+49593, *w06=w+49630, *w07=w+49667, *w08=w+49704, *w09=w+49741, *w10=w+49778, *w11=w+49815;
+  casadi_real *w12=w+49852, *w13=w+49889, *w14=w+49926, *w15=w+49963, *w16=w+50000, *w17=w+50037, *w18=w+50074, *w19=w+50111, *w20=w+50148, *w21=w+50185, *w22=w+50222, *w23=w+50259;
+  casadi_real *w24=w+50296, *w25=w+50333, *w26=w+50370, *w27=w+50407, *w28=w+50444, *w29=w+50481, *w30=w+50518, *w31=w+50555, *w32=w+50592, *w33=w+50629, *w34=w+50666, *w35=w+50703;
+  casadi_real *w36=w+50740, *w37=w+50777, *w38=w+50814, *w39=w+50851, *w40=w+50888, *w41=w+50925, *w42=w+50962, *w43=w+50999, *w44=w+51036, *w45=w+51073, *w46=w+51110, *w47=w+51147;
+  casadi_real *w48=w+51184, *w49=w+51221, *w50=w+51258, *w51=w+51295, *w52=w+51332, *w53=w+51369;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -7264,105 +9657,105 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -7428,24 +9821,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_5_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_5_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 34;
+  if (sz_arg) *sz_arg = 35;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 25263;
+  if (sz_w) *sz_w = 51406;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_5_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 34*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 35*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 25263*sizeof(casadi_real);
+  if (sz_w) *sz_w = 51406*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11725, w1, *w3=w+11741;
+  casadi_real **res1=res+1, *w0=w+24752, w1, *w3=w+24768;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -7470,9 +9863,9 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15632, w1, *w3=w+15648;
+  casadi_real **res1=res+1, *w0=w+32997, w1, *w3=w+33013;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -7503,9 +9896,9 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_9:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_9:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+19539, w1, *w3=w+19555;
+  casadi_real **res1=res+1, *w0=w+41242, w1, *w3=w+41258;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -7548,9 +9941,9 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_10:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_zhai_10:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+23446, w1, *w3=w+23462, *w4=w+23478;
+  casadi_real **res1=res+2, *w0=w+49487, w1, *w3=w+49503, *w4=w+49519;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -7574,17 +9967,17 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_zhai_10:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_zhai_10:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+27388, w01, *w03=w+27404, *w04=w+27420, *w05=w+27455, *w06=w+27490, *w07=w+27525, *w08=w+27560, *w09=w+27595, *w10=w+27630, *w11=w+27665;
-  casadi_real *w12=w+27700, *w13=w+27735, *w14=w+27770, *w15=w+27805, *w16=w+27840, *w17=w+27875, *w18=w+27910, *w19=w+27945, *w20=w+27980, *w21=w+28015, *w22=w+28050, *w23=w+28085;
-  casadi_real *w24=w+28120, *w25=w+28155, *w26=w+28190, *w27=w+28225, *w28=w+28260, *w29=w+28295, *w30=w+28330, *w31=w+28365, *w32=w+28400, *w33=w+28435, *w34=w+28470, *w35=w+28505;
-  casadi_real *w36=w+28540, *w37=w+28575, *w38=w+28610, *w39=w+28645, *w40=w+28680, *w41=w+28715, *w42=w+28750, *w43=w+28785, *w44=w+28820, *w45=w+28855, *w46=w+28890, *w47=w+28925;
-  casadi_real *w48=w+28960, *w49=w+28995, *w50=w+29030, *w51=w+29065, *w52=w+29100, *w53=w+29135;
+  casadi_real **res1=res+2, *w00=w+57769, w01, *w03=w+57785, *w04=w+57801, *w05=w+57838, *w06=w+57875, *w07=w+57912, *w08=w+57949, *w09=w+57986, *w10=w+58023, *w11=w+58060;
+  casadi_real *w12=w+58097, *w13=w+58134, *w14=w+58171, *w15=w+58208, *w16=w+58245, *w17=w+58282, *w18=w+58319, *w19=w+58356, *w20=w+58393, *w21=w+58430, *w22=w+58467, *w23=w+58504;
+  casadi_real *w24=w+58541, *w25=w+58578, *w26=w+58615, *w27=w+58652, *w28=w+58689, *w29=w+58726, *w30=w+58763, *w31=w+58800, *w32=w+58837, *w33=w+58874, *w34=w+58911, *w35=w+58948;
+  casadi_real *w36=w+58985, *w37=w+59022, *w38=w+59059, *w39=w+59096, *w40=w+59133, *w41=w+59170, *w42=w+59207, *w43=w+59244, *w44=w+59281, *w45=w+59318, *w46=w+59355, *w47=w+59392;
+  casadi_real *w48=w+59429, *w49=w+59466, *w50=w+59503, *w51=w+59540, *w52=w+59577, *w53=w+59614;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -7951,105 +10344,105 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -8115,24 +10508,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_10_sparsity_out(casadi_int i) 
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_10_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 37;
+  if (sz_arg) *sz_arg = 38;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 29170;
+  if (sz_w) *sz_w = 59651;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_10_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 37*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 38*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 29170*sizeof(casadi_real);
+  if (sz_w) *sz_w = 59651*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11725, w1, *w3=w+11741;
+  casadi_real **res1=res+1, *w0=w+24752, w1, *w3=w+24768;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -8157,9 +10550,9 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15632, w1, *w3=w+15648;
+  casadi_real **res1=res+1, *w0=w+32997, w1, *w3=w+33013;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -8190,9 +10583,9 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_8:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+19539, w1, *w3=w+19555;
+  casadi_real **res1=res+1, *w0=w+41242, w1, *w3=w+41258;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -8229,9 +10622,9 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_19:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_19:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+23446, w1, *w3=w+23462;
+  casadi_real **res1=res+1, *w0=w+49487, w1, *w3=w+49503;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -8286,9 +10679,9 @@ static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_20:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_zhai_20:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+27353, w1, *w3=w+27369, *w4=w+27385;
+  casadi_real **res1=res+2, *w0=w+57732, w1, *w3=w+57748, *w4=w+57764;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -8312,17 +10705,17 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_zhai_20:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_zhai_20:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+31295, w01, *w03=w+31311, *w04=w+31327, *w05=w+31362, *w06=w+31397, *w07=w+31432, *w08=w+31467, *w09=w+31502, *w10=w+31537, *w11=w+31572;
-  casadi_real *w12=w+31607, *w13=w+31642, *w14=w+31677, *w15=w+31712, *w16=w+31747, *w17=w+31782, *w18=w+31817, *w19=w+31852, *w20=w+31887, *w21=w+31922, *w22=w+31957, *w23=w+31992;
-  casadi_real *w24=w+32027, *w25=w+32062, *w26=w+32097, *w27=w+32132, *w28=w+32167, *w29=w+32202, *w30=w+32237, *w31=w+32272, *w32=w+32307, *w33=w+32342, *w34=w+32377, *w35=w+32412;
-  casadi_real *w36=w+32447, *w37=w+32482, *w38=w+32517, *w39=w+32552, *w40=w+32587, *w41=w+32622, *w42=w+32657, *w43=w+32692, *w44=w+32727, *w45=w+32762, *w46=w+32797, *w47=w+32832;
-  casadi_real *w48=w+32867, *w49=w+32902, *w50=w+32937, *w51=w+32972, *w52=w+33007, *w53=w+33042;
+  casadi_real **res1=res+2, *w00=w+66014, w01, *w03=w+66030, *w04=w+66046, *w05=w+66083, *w06=w+66120, *w07=w+66157, *w08=w+66194, *w09=w+66231, *w10=w+66268, *w11=w+66305;
+  casadi_real *w12=w+66342, *w13=w+66379, *w14=w+66416, *w15=w+66453, *w16=w+66490, *w17=w+66527, *w18=w+66564, *w19=w+66601, *w20=w+66638, *w21=w+66675, *w22=w+66712, *w23=w+66749;
+  casadi_real *w24=w+66786, *w25=w+66823, *w26=w+66860, *w27=w+66897, *w28=w+66934, *w29=w+66971, *w30=w+67008, *w31=w+67045, *w32=w+67082, *w33=w+67119, *w34=w+67156, *w35=w+67193;
+  casadi_real *w36=w+67230, *w37=w+67267, *w38=w+67304, *w39=w+67341, *w40=w+67378, *w41=w+67415, *w42=w+67452, *w43=w+67489, *w44=w+67526, *w45=w+67563, *w46=w+67600, *w47=w+67637;
+  casadi_real *w48=w+67674, *w49=w+67711, *w50=w+67748, *w51=w+67785, *w52=w+67822, *w53=w+67859;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -8689,105 +11082,105 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -8853,24 +11246,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_20_sparsity_out(casadi_int i) 
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_20_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 40;
+  if (sz_arg) *sz_arg = 41;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 33077;
+  if (sz_w) *sz_w = 67896;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_20_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 40*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 41*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 33077*sizeof(casadi_real);
+  if (sz_w) *sz_w = 67896*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11725, w1, *w3=w+11741;
+  casadi_real **res1=res+1, *w0=w+24752, w1, *w3=w+24768;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -8895,9 +11288,9 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15632, w1, *w3=w+15648;
+  casadi_real **res1=res+1, *w0=w+32997, w1, *w3=w+33013;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -8928,9 +11321,9 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_8:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+19539, w1, *w3=w+19555;
+  casadi_real **res1=res+1, *w0=w+41242, w1, *w3=w+41258;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -8967,9 +11360,9 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_16:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_16:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+23446, w1, *w3=w+23462;
+  casadi_real **res1=res+1, *w0=w+49487, w1, *w3=w+49503;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9012,9 +11405,9 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_49:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_49:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+27353, w1, *w3=w+27369;
+  casadi_real **res1=res+1, *w0=w+57732, w1, *w3=w+57748;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9075,9 +11468,9 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_50:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_zhai_50:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+31260, w1, *w3=w+31276, *w4=w+31292;
+  casadi_real **res1=res+2, *w0=w+65977, w1, *w3=w+65993, *w4=w+66009;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9101,17 +11494,17 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_zhai_50:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_zhai_50:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+35202, w01, *w03=w+35218, *w04=w+35234, *w05=w+35269, *w06=w+35304, *w07=w+35339, *w08=w+35374, *w09=w+35409, *w10=w+35444, *w11=w+35479;
-  casadi_real *w12=w+35514, *w13=w+35549, *w14=w+35584, *w15=w+35619, *w16=w+35654, *w17=w+35689, *w18=w+35724, *w19=w+35759, *w20=w+35794, *w21=w+35829, *w22=w+35864, *w23=w+35899;
-  casadi_real *w24=w+35934, *w25=w+35969, *w26=w+36004, *w27=w+36039, *w28=w+36074, *w29=w+36109, *w30=w+36144, *w31=w+36179, *w32=w+36214, *w33=w+36249, *w34=w+36284, *w35=w+36319;
-  casadi_real *w36=w+36354, *w37=w+36389, *w38=w+36424, *w39=w+36459, *w40=w+36494, *w41=w+36529, *w42=w+36564, *w43=w+36599, *w44=w+36634, *w45=w+36669, *w46=w+36704, *w47=w+36739;
-  casadi_real *w48=w+36774, *w49=w+36809, *w50=w+36844, *w51=w+36879, *w52=w+36914, *w53=w+36949;
+  casadi_real **res1=res+2, *w00=w+74259, w01, *w03=w+74275, *w04=w+74291, *w05=w+74328, *w06=w+74365, *w07=w+74402, *w08=w+74439, *w09=w+74476, *w10=w+74513, *w11=w+74550;
+  casadi_real *w12=w+74587, *w13=w+74624, *w14=w+74661, *w15=w+74698, *w16=w+74735, *w17=w+74772, *w18=w+74809, *w19=w+74846, *w20=w+74883, *w21=w+74920, *w22=w+74957, *w23=w+74994;
+  casadi_real *w24=w+75031, *w25=w+75068, *w26=w+75105, *w27=w+75142, *w28=w+75179, *w29=w+75216, *w30=w+75253, *w31=w+75290, *w32=w+75327, *w33=w+75364, *w34=w+75401, *w35=w+75438;
+  casadi_real *w36=w+75475, *w37=w+75512, *w38=w+75549, *w39=w+75586, *w40=w+75623, *w41=w+75660, *w42=w+75697, *w43=w+75734, *w44=w+75771, *w45=w+75808, *w46=w+75845, *w47=w+75882;
+  casadi_real *w48=w+75919, *w49=w+75956, *w50=w+75993, *w51=w+76030, *w52=w+76067, *w53=w+76104;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -9478,105 +11871,105 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -9642,24 +12035,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_50_sparsity_out(casadi_int i) 
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_50_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 43;
+  if (sz_arg) *sz_arg = 44;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 36984;
+  if (sz_w) *sz_w = 76141;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_50_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 43*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 44*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 36984*sizeof(casadi_real);
+  if (sz_w) *sz_w = 76141*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11725, w1, *w3=w+11741;
+  casadi_real **res1=res+1, *w0=w+24752, w1, *w3=w+24768;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9684,9 +12077,9 @@ static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15632, w1, *w3=w+15648;
+  casadi_real **res1=res+1, *w0=w+32997, w1, *w3=w+33013;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9717,9 +12110,9 @@ static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_8:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+19539, w1, *w3=w+19555;
+  casadi_real **res1=res+1, *w0=w+41242, w1, *w3=w+41258;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9756,9 +12149,9 @@ static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_16:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_16:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+23446, w1, *w3=w+23462;
+  casadi_real **res1=res+1, *w0=w+49487, w1, *w3=w+49503;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9801,9 +12194,9 @@ static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_32:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_32:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+27353, w1, *w3=w+27369;
+  casadi_real **res1=res+1, *w0=w+57732, w1, *w3=w+57748;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9852,9 +12245,9 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_99:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_99:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+31260, w1, *w3=w+31276;
+  casadi_real **res1=res+1, *w0=w+65977, w1, *w3=w+65993;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9927,9 +12320,9 @@ static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_100:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_zhai_100:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+35167, w1, *w3=w+35183, *w4=w+35199;
+  casadi_real **res1=res+2, *w0=w+74222, w1, *w3=w+74238, *w4=w+74254;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -9953,17 +12346,17 @@ static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_zhai_100:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_zhai_100:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+39109, w01, *w03=w+39125, *w04=w+39141, *w05=w+39176, *w06=w+39211, *w07=w+39246, *w08=w+39281, *w09=w+39316, *w10=w+39351, *w11=w+39386;
-  casadi_real *w12=w+39421, *w13=w+39456, *w14=w+39491, *w15=w+39526, *w16=w+39561, *w17=w+39596, *w18=w+39631, *w19=w+39666, *w20=w+39701, *w21=w+39736, *w22=w+39771, *w23=w+39806;
-  casadi_real *w24=w+39841, *w25=w+39876, *w26=w+39911, *w27=w+39946, *w28=w+39981, *w29=w+40016, *w30=w+40051, *w31=w+40086, *w32=w+40121, *w33=w+40156, *w34=w+40191, *w35=w+40226;
-  casadi_real *w36=w+40261, *w37=w+40296, *w38=w+40331, *w39=w+40366, *w40=w+40401, *w41=w+40436, *w42=w+40471, *w43=w+40506, *w44=w+40541, *w45=w+40576, *w46=w+40611, *w47=w+40646;
-  casadi_real *w48=w+40681, *w49=w+40716, *w50=w+40751, *w51=w+40786, *w52=w+40821, *w53=w+40856;
+  casadi_real **res1=res+2, *w00=w+82504, w01, *w03=w+82520, *w04=w+82536, *w05=w+82573, *w06=w+82610, *w07=w+82647, *w08=w+82684, *w09=w+82721, *w10=w+82758, *w11=w+82795;
+  casadi_real *w12=w+82832, *w13=w+82869, *w14=w+82906, *w15=w+82943, *w16=w+82980, *w17=w+83017, *w18=w+83054, *w19=w+83091, *w20=w+83128, *w21=w+83165, *w22=w+83202, *w23=w+83239;
+  casadi_real *w24=w+83276, *w25=w+83313, *w26=w+83350, *w27=w+83387, *w28=w+83424, *w29=w+83461, *w30=w+83498, *w31=w+83535, *w32=w+83572, *w33=w+83609, *w34=w+83646, *w35=w+83683;
+  casadi_real *w36=w+83720, *w37=w+83757, *w38=w+83794, *w39=w+83831, *w40=w+83868, *w41=w+83905, *w42=w+83942, *w43=w+83979, *w44=w+84016, *w45=w+84053, *w46=w+84090, *w47=w+84127;
+  casadi_real *w48=w+84164, *w49=w+84201, *w50=w+84238, *w51=w+84275, *w52=w+84312, *w53=w+84349;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -10330,105 +12723,105 @@ static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -10494,24 +12887,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_100_sparsity_out(casadi_int i)
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_100_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 46;
+  if (sz_arg) *sz_arg = 47;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 40891;
+  if (sz_w) *sz_w = 84386;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_100_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 46*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 47*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 40891*sizeof(casadi_real);
+  if (sz_w) *sz_w = 84386*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11725, w1, *w3=w+11741;
+  casadi_real **res1=res+1, *w0=w+24752, w1, *w3=w+24768;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -10536,9 +12929,9 @@ static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15632, w1, *w3=w+15648;
+  casadi_real **res1=res+1, *w0=w+32997, w1, *w3=w+33013;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -10569,9 +12962,9 @@ static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_8:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+19539, w1, *w3=w+19555;
+  casadi_real **res1=res+1, *w0=w+41242, w1, *w3=w+41258;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -10608,9 +13001,9 @@ static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_16:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_16:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+23446, w1, *w3=w+23462;
+  casadi_real **res1=res+1, *w0=w+49487, w1, *w3=w+49503;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -10653,9 +13046,9 @@ static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_32:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_32:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+27353, w1, *w3=w+27369;
+  casadi_real **res1=res+1, *w0=w+57732, w1, *w3=w+57748;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -10704,9 +13097,9 @@ static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_64:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_64:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+31260, w1, *w3=w+31276;
+  casadi_real **res1=res+1, *w0=w+65977, w1, *w3=w+65993;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -10761,9 +13154,9 @@ static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_199:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_199:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+35167, w1, *w3=w+35183;
+  casadi_real **res1=res+1, *w0=w+74222, w1, *w3=w+74238;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -10848,9 +13241,9 @@ static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_200:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_zhai_200:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+39074, w1, *w3=w+39090, *w4=w+39106;
+  casadi_real **res1=res+2, *w0=w+82467, w1, *w3=w+82483, *w4=w+82499;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -10874,17 +13267,17 @@ static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_zhai_200:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_zhai_200:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+43016, w01, *w03=w+43032, *w04=w+43048, *w05=w+43083, *w06=w+43118, *w07=w+43153, *w08=w+43188, *w09=w+43223, *w10=w+43258, *w11=w+43293;
-  casadi_real *w12=w+43328, *w13=w+43363, *w14=w+43398, *w15=w+43433, *w16=w+43468, *w17=w+43503, *w18=w+43538, *w19=w+43573, *w20=w+43608, *w21=w+43643, *w22=w+43678, *w23=w+43713;
-  casadi_real *w24=w+43748, *w25=w+43783, *w26=w+43818, *w27=w+43853, *w28=w+43888, *w29=w+43923, *w30=w+43958, *w31=w+43993, *w32=w+44028, *w33=w+44063, *w34=w+44098, *w35=w+44133;
-  casadi_real *w36=w+44168, *w37=w+44203, *w38=w+44238, *w39=w+44273, *w40=w+44308, *w41=w+44343, *w42=w+44378, *w43=w+44413, *w44=w+44448, *w45=w+44483, *w46=w+44518, *w47=w+44553;
-  casadi_real *w48=w+44588, *w49=w+44623, *w50=w+44658, *w51=w+44693, *w52=w+44728, *w53=w+44763;
+  casadi_real **res1=res+2, *w00=w+90749, w01, *w03=w+90765, *w04=w+90781, *w05=w+90818, *w06=w+90855, *w07=w+90892, *w08=w+90929, *w09=w+90966, *w10=w+91003, *w11=w+91040;
+  casadi_real *w12=w+91077, *w13=w+91114, *w14=w+91151, *w15=w+91188, *w16=w+91225, *w17=w+91262, *w18=w+91299, *w19=w+91336, *w20=w+91373, *w21=w+91410, *w22=w+91447, *w23=w+91484;
+  casadi_real *w24=w+91521, *w25=w+91558, *w26=w+91595, *w27=w+91632, *w28=w+91669, *w29=w+91706, *w30=w+91743, *w31=w+91780, *w32=w+91817, *w33=w+91854, *w34=w+91891, *w35=w+91928;
+  casadi_real *w36=w+91965, *w37=w+92002, *w38=w+92039, *w39=w+92076, *w40=w+92113, *w41=w+92150, *w42=w+92187, *w43=w+92224, *w44=w+92261, *w45=w+92298, *w46=w+92335, *w47=w+92372;
+  casadi_real *w48=w+92409, *w49=w+92446, *w50=w+92483, *w51=w+92520, *w52=w+92557, *w53=w+92594;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -11251,105 +13644,105 @@ static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -11415,24 +13808,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_200_sparsity_out(casadi_int i)
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_200_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 49;
+  if (sz_arg) *sz_arg = 50;
   if (sz_res) *sz_res = 16;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 44798;
+  if (sz_w) *sz_w = 92631;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_200_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 49*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 50*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 16*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 44798*sizeof(casadi_real);
+  if (sz_w) *sz_w = 92631*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_zhai_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11725, w1, *w3=w+11741;
+  casadi_real **res1=res+1, *w0=w+24752, w1, *w3=w+24768;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11457,9 +13850,9 @@ static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15632, w1, *w3=w+15648;
+  casadi_real **res1=res+1, *w0=w+32997, w1, *w3=w+33013;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11490,9 +13883,9 @@ static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_8:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_8:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+19539, w1, *w3=w+19555;
+  casadi_real **res1=res+1, *w0=w+41242, w1, *w3=w+41258;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11529,9 +13922,9 @@ static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_16:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_16:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+23446, w1, *w3=w+23462;
+  casadi_real **res1=res+1, *w0=w+49487, w1, *w3=w+49503;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11574,9 +13967,9 @@ static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_32:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_32:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+27353, w1, *w3=w+27369;
+  casadi_real **res1=res+1, *w0=w+57732, w1, *w3=w+57748;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11625,9 +14018,9 @@ static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_64:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_64:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+31260, w1, *w3=w+31276;
+  casadi_real **res1=res+1, *w0=w+65977, w1, *w3=w+65993;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11682,9 +14075,9 @@ static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_128:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_128:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+35167, w1, *w3=w+35183;
+  casadi_real **res1=res+1, *w0=w+74222, w1, *w3=w+74238;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11745,9 +14138,9 @@ static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_zhai_499:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_zhai_499:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+39074, w1, *w3=w+39090;
+  casadi_real **res1=res+1, *w0=w+82467, w1, *w3=w+82483;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11850,9 +14243,9 @@ static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_zhai_500:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_zhai_500:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+42981, w1, *w3=w+42997, *w4=w+43013;
+  casadi_real **res1=res+2, *w0=w+90712, w1, *w3=w+90728, *w4=w+90744;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -11876,17 +14269,17 @@ static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_zhai_500:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_zhai_500:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+46923, w01, *w03=w+46939, *w04=w+46955, *w05=w+46990, *w06=w+47025, *w07=w+47060, *w08=w+47095, *w09=w+47130, *w10=w+47165, *w11=w+47200;
-  casadi_real *w12=w+47235, *w13=w+47270, *w14=w+47305, *w15=w+47340, *w16=w+47375, *w17=w+47410, *w18=w+47445, *w19=w+47480, *w20=w+47515, *w21=w+47550, *w22=w+47585, *w23=w+47620;
-  casadi_real *w24=w+47655, *w25=w+47690, *w26=w+47725, *w27=w+47760, *w28=w+47795, *w29=w+47830, *w30=w+47865, *w31=w+47900, *w32=w+47935, *w33=w+47970, *w34=w+48005, *w35=w+48040;
-  casadi_real *w36=w+48075, *w37=w+48110, *w38=w+48145, *w39=w+48180, *w40=w+48215, *w41=w+48250, *w42=w+48285, *w43=w+48320, *w44=w+48355, *w45=w+48390, *w46=w+48425, *w47=w+48460;
-  casadi_real *w48=w+48495, *w49=w+48530, *w50=w+48565, *w51=w+48600, *w52=w+48635, *w53=w+48670;
+  casadi_real **res1=res+2, *w00=w+98994, w01, *w03=w+99010, *w04=w+99026, *w05=w+99063, *w06=w+99100, *w07=w+99137, *w08=w+99174, *w09=w+99211, *w10=w+99248, *w11=w+99285;
+  casadi_real *w12=w+99322, *w13=w+99359, *w14=w+99396, *w15=w+99433, *w16=w+99470, *w17=w+99507, *w18=w+99544, *w19=w+99581, *w20=w+99618, *w21=w+99655, *w22=w+99692, *w23=w+99729;
+  casadi_real *w24=w+99766, *w25=w+99803, *w26=w+99840, *w27=w+99877, *w28=w+99914, *w29=w+99951, *w30=w+99988, *w31=w+100025, *w32=w+100062, *w33=w+100099, *w34=w+100136, *w35=w+100173;
+  casadi_real *w36=w+100210, *w37=w+100247, *w38=w+100284, *w39=w+100321, *w40=w+100358, *w41=w+100395, *w42=w+100432, *w43=w+100469, *w44=w+100506, *w45=w+100543, *w46=w+100580, *w47=w+100617;
+  casadi_real *w48=w+100654, *w49=w+100691, *w50=w+100728, *w51=w+100765, *w52=w+100802, *w53=w+100839;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -12253,105 +14646,105 @@ static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -12417,24 +14810,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_zhai_500_sparsity_out(casadi_int i)
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_500_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 52;
+  if (sz_arg) *sz_arg = 53;
   if (sz_res) *sz_res = 17;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 48705;
+  if (sz_w) *sz_w = 100876;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_zhai_500_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 52*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 53*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 17*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 48705*sizeof(casadi_real);
+  if (sz_w) *sz_w = 100876*sizeof(casadi_real);
   return 0;
 }
 
-/* sample_rk4_1:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_rk4_1:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, w1, *w3=w+11789, *w4=w+11805;
+  casadi_real **res1=res+2, w1, *w3=w+24824, *w4=w+24840;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -12452,17 +14845,17 @@ static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #4: output[0][0] = @3 */
   casadi_copy(w3, 16, res[0]);
   /* #5: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_rk4_1:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_rk4_1:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+15731, w01, *w03=w+15747, *w04=w+15763, *w05=w+15798, *w06=w+15833, *w07=w+15868, *w08=w+15903, *w09=w+15938, *w10=w+15973, *w11=w+16008;
-  casadi_real *w12=w+16043, *w13=w+16078, *w14=w+16113, *w15=w+16148, *w16=w+16183, *w17=w+16218, *w18=w+16253, *w19=w+16288, *w20=w+16323, *w21=w+16358, *w22=w+16393, *w23=w+16428;
-  casadi_real *w24=w+16463, *w25=w+16498, *w26=w+16533, *w27=w+16568, *w28=w+16603, *w29=w+16638, *w30=w+16673, *w31=w+16708, *w32=w+16743, *w33=w+16778, *w34=w+16813, *w35=w+16848;
-  casadi_real *w36=w+16883, *w37=w+16918, *w38=w+16953, *w39=w+16988, *w40=w+17023, *w41=w+17058, *w42=w+17093, *w43=w+17128, *w44=w+17163, *w45=w+17198, *w46=w+17233, *w47=w+17268;
-  casadi_real *w48=w+17303, *w49=w+17338, *w50=w+17373, *w51=w+17408, *w52=w+17443, *w53=w+17478;
+  casadi_real **res1=res+2, *w00=w+33106, w01, *w03=w+33122, *w04=w+33138, *w05=w+33175, *w06=w+33212, *w07=w+33249, *w08=w+33286, *w09=w+33323, *w10=w+33360, *w11=w+33397;
+  casadi_real *w12=w+33434, *w13=w+33471, *w14=w+33508, *w15=w+33545, *w16=w+33582, *w17=w+33619, *w18=w+33656, *w19=w+33693, *w20=w+33730, *w21=w+33767, *w22=w+33804, *w23=w+33841;
+  casadi_real *w24=w+33878, *w25=w+33915, *w26=w+33952, *w27=w+33989, *w28=w+34026, *w29=w+34063, *w30=w+34100, *w31=w+34137, *w32=w+34174, *w33=w+34211, *w34=w+34248, *w35=w+34285;
+  casadi_real *w36=w+34322, *w37=w+34359, *w38=w+34396, *w39=w+34433, *w40=w+34470, *w41=w+34507, *w42=w+34544, *w43=w+34581, *w44=w+34618, *w45=w+34655, *w46=w+34692, *w47=w+34729;
+  casadi_real *w48=w+34766, *w49=w+34803, *w50=w+34840, *w51=w+34877, *w52=w+34914, *w53=w+34951;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -12823,105 +15216,105 @@ static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #53: output[0][0] = @0 */
   casadi_copy(w00, 16, res[0]);
   /* #54: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #55: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #56: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #57: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #58: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #59: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #60: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #61: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #62: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #63: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #64: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #65: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #66: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #67: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #68: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #69: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #70: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #71: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #72: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #73: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #74: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #75: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #76: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #77: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #78: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #79: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #80: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #81: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #82: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #83: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #84: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #85: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #86: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #87: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #88: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #89: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #90: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #91: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #92: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #93: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #94: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #95: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #96: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #97: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #98: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #99: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #100: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #101: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #102: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #103: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -12987,24 +15380,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_1_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_1_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 28;
+  if (sz_arg) *sz_arg = 29;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 17513;
+  if (sz_w) *sz_w = 34988;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_1_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 28*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 29*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 17513*sizeof(casadi_real);
+  if (sz_w) *sz_w = 34988*sizeof(casadi_real);
   return 0;
 }
 
-/* sample_rk4_2:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_rk4_2:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+11789, w1, *w3=w+11805, *w4=w+11821;
+  casadi_real **res1=res+2, *w0=w+24824, w1, *w3=w+24840, *w4=w+24856;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -13028,17 +15421,17 @@ static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_rk4_2:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_rk4_2:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+15731, w01, *w03=w+15747, *w04=w+15763, *w05=w+15798, *w06=w+15833, *w07=w+15868, *w08=w+15903, *w09=w+15938, *w10=w+15973, *w11=w+16008;
-  casadi_real *w12=w+16043, *w13=w+16078, *w14=w+16113, *w15=w+16148, *w16=w+16183, *w17=w+16218, *w18=w+16253, *w19=w+16288, *w20=w+16323, *w21=w+16358, *w22=w+16393, *w23=w+16428;
-  casadi_real *w24=w+16463, *w25=w+16498, *w26=w+16533, *w27=w+16568, *w28=w+16603, *w29=w+16638, *w30=w+16673, *w31=w+16708, *w32=w+16743, *w33=w+16778, *w34=w+16813, *w35=w+16848;
-  casadi_real *w36=w+16883, *w37=w+16918, *w38=w+16953, *w39=w+16988, *w40=w+17023, *w41=w+17058, *w42=w+17093, *w43=w+17128, *w44=w+17163, *w45=w+17198, *w46=w+17233, *w47=w+17268;
-  casadi_real *w48=w+17303, *w49=w+17338, *w50=w+17373, *w51=w+17408, *w52=w+17443, *w53=w+17478;
+  casadi_real **res1=res+2, *w00=w+33106, w01, *w03=w+33122, *w04=w+33138, *w05=w+33175, *w06=w+33212, *w07=w+33249, *w08=w+33286, *w09=w+33323, *w10=w+33360, *w11=w+33397;
+  casadi_real *w12=w+33434, *w13=w+33471, *w14=w+33508, *w15=w+33545, *w16=w+33582, *w17=w+33619, *w18=w+33656, *w19=w+33693, *w20=w+33730, *w21=w+33767, *w22=w+33804, *w23=w+33841;
+  casadi_real *w24=w+33878, *w25=w+33915, *w26=w+33952, *w27=w+33989, *w28=w+34026, *w29=w+34063, *w30=w+34100, *w31=w+34137, *w32=w+34174, *w33=w+34211, *w34=w+34248, *w35=w+34285;
+  casadi_real *w36=w+34322, *w37=w+34359, *w38=w+34396, *w39=w+34433, *w40=w+34470, *w41=w+34507, *w42=w+34544, *w43=w+34581, *w44=w+34618, *w45=w+34655, *w46=w+34692, *w47=w+34729;
+  casadi_real *w48=w+34766, *w49=w+34803, *w50=w+34840, *w51=w+34877, *w52=w+34914, *w53=w+34951;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -13405,105 +15798,105 @@ static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -13569,24 +15962,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_2_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_2_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 28;
+  if (sz_arg) *sz_arg = 29;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 17513;
+  if (sz_w) *sz_w = 34988;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_2_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 28*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 29*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 17513*sizeof(casadi_real);
+  if (sz_w) *sz_w = 34988*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11744, w1, *w3=w+11760;
+  casadi_real **res1=res+1, *w0=w+24771, w1, *w3=w+24787;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -13611,9 +16004,9 @@ static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_3:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_rk4_3:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+15651, w1, *w3=w+15667, *w4=w+15683;
+  casadi_real **res1=res+2, *w0=w+33016, w1, *w3=w+33032, *w4=w+33048;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -13637,17 +16030,17 @@ static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_rk4_3:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_rk4_3:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+19593, w01, *w03=w+19609, *w04=w+19625, *w05=w+19660, *w06=w+19695, *w07=w+19730, *w08=w+19765, *w09=w+19800, *w10=w+19835, *w11=w+19870;
-  casadi_real *w12=w+19905, *w13=w+19940, *w14=w+19975, *w15=w+20010, *w16=w+20045, *w17=w+20080, *w18=w+20115, *w19=w+20150, *w20=w+20185, *w21=w+20220, *w22=w+20255, *w23=w+20290;
-  casadi_real *w24=w+20325, *w25=w+20360, *w26=w+20395, *w27=w+20430, *w28=w+20465, *w29=w+20500, *w30=w+20535, *w31=w+20570, *w32=w+20605, *w33=w+20640, *w34=w+20675, *w35=w+20710;
-  casadi_real *w36=w+20745, *w37=w+20780, *w38=w+20815, *w39=w+20850, *w40=w+20885, *w41=w+20920, *w42=w+20955, *w43=w+20990, *w44=w+21025, *w45=w+21060, *w46=w+21095, *w47=w+21130;
-  casadi_real *w48=w+21165, *w49=w+21200, *w50=w+21235, *w51=w+21270, *w52=w+21305, *w53=w+21340;
+  casadi_real **res1=res+2, *w00=w+41298, w01, *w03=w+41314, *w04=w+41330, *w05=w+41367, *w06=w+41404, *w07=w+41441, *w08=w+41478, *w09=w+41515, *w10=w+41552, *w11=w+41589;
+  casadi_real *w12=w+41626, *w13=w+41663, *w14=w+41700, *w15=w+41737, *w16=w+41774, *w17=w+41811, *w18=w+41848, *w19=w+41885, *w20=w+41922, *w21=w+41959, *w22=w+41996, *w23=w+42033;
+  casadi_real *w24=w+42070, *w25=w+42107, *w26=w+42144, *w27=w+42181, *w28=w+42218, *w29=w+42255, *w30=w+42292, *w31=w+42329, *w32=w+42366, *w33=w+42403, *w34=w+42440, *w35=w+42477;
+  casadi_real *w36=w+42514, *w37=w+42551, *w38=w+42588, *w39=w+42625, *w40=w+42662, *w41=w+42699, *w42=w+42736, *w43=w+42773, *w44=w+42810, *w45=w+42847, *w46=w+42884, *w47=w+42921;
+  casadi_real *w48=w+42958, *w49=w+42995, *w50=w+43032, *w51=w+43069, *w52=w+43106, *w53=w+43143;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -14014,105 +16407,105 @@ static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -14178,24 +16571,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_3_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_3_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 31;
+  if (sz_arg) *sz_arg = 32;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 21375;
+  if (sz_w) *sz_w = 43180;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_3_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 31*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 32*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 21375*sizeof(casadi_real);
+  if (sz_w) *sz_w = 43180*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_3:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_3:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11744, w1, *w3=w+11760;
+  casadi_real **res1=res+1, *w0=w+24771, w1, *w3=w+24787;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14226,9 +16619,9 @@ static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_4:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_rk4_4:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+15651, w1, *w3=w+15667, *w4=w+15683;
+  casadi_real **res1=res+2, *w0=w+33016, w1, *w3=w+33032, *w4=w+33048;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14252,17 +16645,17 @@ static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_rk4_4:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_rk4_4:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+19593, w01, *w03=w+19609, *w04=w+19625, *w05=w+19660, *w06=w+19695, *w07=w+19730, *w08=w+19765, *w09=w+19800, *w10=w+19835, *w11=w+19870;
-  casadi_real *w12=w+19905, *w13=w+19940, *w14=w+19975, *w15=w+20010, *w16=w+20045, *w17=w+20080, *w18=w+20115, *w19=w+20150, *w20=w+20185, *w21=w+20220, *w22=w+20255, *w23=w+20290;
-  casadi_real *w24=w+20325, *w25=w+20360, *w26=w+20395, *w27=w+20430, *w28=w+20465, *w29=w+20500, *w30=w+20535, *w31=w+20570, *w32=w+20605, *w33=w+20640, *w34=w+20675, *w35=w+20710;
-  casadi_real *w36=w+20745, *w37=w+20780, *w38=w+20815, *w39=w+20850, *w40=w+20885, *w41=w+20920, *w42=w+20955, *w43=w+20990, *w44=w+21025, *w45=w+21060, *w46=w+21095, *w47=w+21130;
-  casadi_real *w48=w+21165, *w49=w+21200, *w50=w+21235, *w51=w+21270, *w52=w+21305, *w53=w+21340;
+  casadi_real **res1=res+2, *w00=w+41298, w01, *w03=w+41314, *w04=w+41330, *w05=w+41367, *w06=w+41404, *w07=w+41441, *w08=w+41478, *w09=w+41515, *w10=w+41552, *w11=w+41589;
+  casadi_real *w12=w+41626, *w13=w+41663, *w14=w+41700, *w15=w+41737, *w16=w+41774, *w17=w+41811, *w18=w+41848, *w19=w+41885, *w20=w+41922, *w21=w+41959, *w22=w+41996, *w23=w+42033;
+  casadi_real *w24=w+42070, *w25=w+42107, *w26=w+42144, *w27=w+42181, *w28=w+42218, *w29=w+42255, *w30=w+42292, *w31=w+42329, *w32=w+42366, *w33=w+42403, *w34=w+42440, *w35=w+42477;
+  casadi_real *w36=w+42514, *w37=w+42551, *w38=w+42588, *w39=w+42625, *w40=w+42662, *w41=w+42699, *w42=w+42736, *w43=w+42773, *w44=w+42810, *w45=w+42847, *w46=w+42884, *w47=w+42921;
+  casadi_real *w48=w+42958, *w49=w+42995, *w50=w+43032, *w51=w+43069, *w52=w+43106, *w53=w+43143;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -14629,105 +17022,105 @@ static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -14793,24 +17186,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_4_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_4_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 31;
+  if (sz_arg) *sz_arg = 32;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 21375;
+  if (sz_w) *sz_w = 43180;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_4_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 31*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 32*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 21375*sizeof(casadi_real);
+  if (sz_w) *sz_w = 43180*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11744, w1, *w3=w+11760;
+  casadi_real **res1=res+1, *w0=w+24771, w1, *w3=w+24787;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14835,9 +17228,9 @@ static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15651, w1, *w3=w+15667;
+  casadi_real **res1=res+1, *w0=w+33016, w1, *w3=w+33032;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14868,9 +17261,9 @@ static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_5:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_rk4_5:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+19558, w1, *w3=w+19574, *w4=w+19590;
+  casadi_real **res1=res+2, *w0=w+41261, w1, *w3=w+41277, *w4=w+41293;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -14894,17 +17287,17 @@ static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_rk4_5:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_rk4_5:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+23500, w01, *w03=w+23516, *w04=w+23532, *w05=w+23567, *w06=w+23602, *w07=w+23637, *w08=w+23672, *w09=w+23707, *w10=w+23742, *w11=w+23777;
-  casadi_real *w12=w+23812, *w13=w+23847, *w14=w+23882, *w15=w+23917, *w16=w+23952, *w17=w+23987, *w18=w+24022, *w19=w+24057, *w20=w+24092, *w21=w+24127, *w22=w+24162, *w23=w+24197;
-  casadi_real *w24=w+24232, *w25=w+24267, *w26=w+24302, *w27=w+24337, *w28=w+24372, *w29=w+24407, *w30=w+24442, *w31=w+24477, *w32=w+24512, *w33=w+24547, *w34=w+24582, *w35=w+24617;
-  casadi_real *w36=w+24652, *w37=w+24687, *w38=w+24722, *w39=w+24757, *w40=w+24792, *w41=w+24827, *w42=w+24862, *w43=w+24897, *w44=w+24932, *w45=w+24967, *w46=w+25002, *w47=w+25037;
-  casadi_real *w48=w+25072, *w49=w+25107, *w50=w+25142, *w51=w+25177, *w52=w+25212, *w53=w+25247;
+  casadi_real **res1=res+2, *w00=w+49543, w01, *w03=w+49559, *w04=w+49575, *w05=w+49612, *w06=w+49649, *w07=w+49686, *w08=w+49723, *w09=w+49760, *w10=w+49797, *w11=w+49834;
+  casadi_real *w12=w+49871, *w13=w+49908, *w14=w+49945, *w15=w+49982, *w16=w+50019, *w17=w+50056, *w18=w+50093, *w19=w+50130, *w20=w+50167, *w21=w+50204, *w22=w+50241, *w23=w+50278;
+  casadi_real *w24=w+50315, *w25=w+50352, *w26=w+50389, *w27=w+50426, *w28=w+50463, *w29=w+50500, *w30=w+50537, *w31=w+50574, *w32=w+50611, *w33=w+50648, *w34=w+50685, *w35=w+50722;
+  casadi_real *w36=w+50759, *w37=w+50796, *w38=w+50833, *w39=w+50870, *w40=w+50907, *w41=w+50944, *w42=w+50981, *w43=w+51018, *w44=w+51055, *w45=w+51092, *w46=w+51129, *w47=w+51166;
+  casadi_real *w48=w+51203, *w49=w+51240, *w50=w+51277, *w51=w+51314, *w52=w+51351, *w53=w+51388;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -15271,105 +17664,105 @@ static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -15435,24 +17828,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_5_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_5_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 34;
+  if (sz_arg) *sz_arg = 35;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 25282;
+  if (sz_w) *sz_w = 51425;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_5_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 34*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 35*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 25282*sizeof(casadi_real);
+  if (sz_w) *sz_w = 51425*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11744, w1, *w3=w+11760;
+  casadi_real **res1=res+1, *w0=w+24771, w1, *w3=w+24787;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -15477,9 +17870,9 @@ static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15651, w1, *w3=w+15667;
+  casadi_real **res1=res+1, *w0=w+33016, w1, *w3=w+33032;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -15510,9 +17903,9 @@ static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_9:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_9:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+19558, w1, *w3=w+19574;
+  casadi_real **res1=res+1, *w0=w+41261, w1, *w3=w+41277;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -15555,9 +17948,9 @@ static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_10:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_rk4_10:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+23465, w1, *w3=w+23481, *w4=w+23497;
+  casadi_real **res1=res+2, *w0=w+49506, w1, *w3=w+49522, *w4=w+49538;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -15581,17 +17974,17 @@ static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_rk4_10:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_rk4_10:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+27407, w01, *w03=w+27423, *w04=w+27439, *w05=w+27474, *w06=w+27509, *w07=w+27544, *w08=w+27579, *w09=w+27614, *w10=w+27649, *w11=w+27684;
-  casadi_real *w12=w+27719, *w13=w+27754, *w14=w+27789, *w15=w+27824, *w16=w+27859, *w17=w+27894, *w18=w+27929, *w19=w+27964, *w20=w+27999, *w21=w+28034, *w22=w+28069, *w23=w+28104;
-  casadi_real *w24=w+28139, *w25=w+28174, *w26=w+28209, *w27=w+28244, *w28=w+28279, *w29=w+28314, *w30=w+28349, *w31=w+28384, *w32=w+28419, *w33=w+28454, *w34=w+28489, *w35=w+28524;
-  casadi_real *w36=w+28559, *w37=w+28594, *w38=w+28629, *w39=w+28664, *w40=w+28699, *w41=w+28734, *w42=w+28769, *w43=w+28804, *w44=w+28839, *w45=w+28874, *w46=w+28909, *w47=w+28944;
-  casadi_real *w48=w+28979, *w49=w+29014, *w50=w+29049, *w51=w+29084, *w52=w+29119, *w53=w+29154;
+  casadi_real **res1=res+2, *w00=w+57788, w01, *w03=w+57804, *w04=w+57820, *w05=w+57857, *w06=w+57894, *w07=w+57931, *w08=w+57968, *w09=w+58005, *w10=w+58042, *w11=w+58079;
+  casadi_real *w12=w+58116, *w13=w+58153, *w14=w+58190, *w15=w+58227, *w16=w+58264, *w17=w+58301, *w18=w+58338, *w19=w+58375, *w20=w+58412, *w21=w+58449, *w22=w+58486, *w23=w+58523;
+  casadi_real *w24=w+58560, *w25=w+58597, *w26=w+58634, *w27=w+58671, *w28=w+58708, *w29=w+58745, *w30=w+58782, *w31=w+58819, *w32=w+58856, *w33=w+58893, *w34=w+58930, *w35=w+58967;
+  casadi_real *w36=w+59004, *w37=w+59041, *w38=w+59078, *w39=w+59115, *w40=w+59152, *w41=w+59189, *w42=w+59226, *w43=w+59263, *w44=w+59300, *w45=w+59337, *w46=w+59374, *w47=w+59411;
+  casadi_real *w48=w+59448, *w49=w+59485, *w50=w+59522, *w51=w+59559, *w52=w+59596, *w53=w+59633;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -15958,105 +18351,105 @@ static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -16122,24 +18515,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_10_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_10_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 37;
+  if (sz_arg) *sz_arg = 38;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 29189;
+  if (sz_w) *sz_w = 59670;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_10_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 37*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 38*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 29189*sizeof(casadi_real);
+  if (sz_w) *sz_w = 59670*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11744, w1, *w3=w+11760;
+  casadi_real **res1=res+1, *w0=w+24771, w1, *w3=w+24787;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -16164,9 +18557,9 @@ static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15651, w1, *w3=w+15667;
+  casadi_real **res1=res+1, *w0=w+33016, w1, *w3=w+33032;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -16197,9 +18590,9 @@ static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_8:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_8:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+19558, w1, *w3=w+19574;
+  casadi_real **res1=res+1, *w0=w+41261, w1, *w3=w+41277;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -16236,9 +18629,9 @@ static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_19:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_19:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+23465, w1, *w3=w+23481;
+  casadi_real **res1=res+1, *w0=w+49506, w1, *w3=w+49522;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -16293,9 +18686,9 @@ static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_20:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_rk4_20:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+27372, w1, *w3=w+27388, *w4=w+27404;
+  casadi_real **res1=res+2, *w0=w+57751, w1, *w3=w+57767, *w4=w+57783;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -16319,17 +18712,17 @@ static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_rk4_20:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_rk4_20:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+31314, w01, *w03=w+31330, *w04=w+31346, *w05=w+31381, *w06=w+31416, *w07=w+31451, *w08=w+31486, *w09=w+31521, *w10=w+31556, *w11=w+31591;
-  casadi_real *w12=w+31626, *w13=w+31661, *w14=w+31696, *w15=w+31731, *w16=w+31766, *w17=w+31801, *w18=w+31836, *w19=w+31871, *w20=w+31906, *w21=w+31941, *w22=w+31976, *w23=w+32011;
-  casadi_real *w24=w+32046, *w25=w+32081, *w26=w+32116, *w27=w+32151, *w28=w+32186, *w29=w+32221, *w30=w+32256, *w31=w+32291, *w32=w+32326, *w33=w+32361, *w34=w+32396, *w35=w+32431;
-  casadi_real *w36=w+32466, *w37=w+32501, *w38=w+32536, *w39=w+32571, *w40=w+32606, *w41=w+32641, *w42=w+32676, *w43=w+32711, *w44=w+32746, *w45=w+32781, *w46=w+32816, *w47=w+32851;
-  casadi_real *w48=w+32886, *w49=w+32921, *w50=w+32956, *w51=w+32991, *w52=w+33026, *w53=w+33061;
+  casadi_real **res1=res+2, *w00=w+66033, w01, *w03=w+66049, *w04=w+66065, *w05=w+66102, *w06=w+66139, *w07=w+66176, *w08=w+66213, *w09=w+66250, *w10=w+66287, *w11=w+66324;
+  casadi_real *w12=w+66361, *w13=w+66398, *w14=w+66435, *w15=w+66472, *w16=w+66509, *w17=w+66546, *w18=w+66583, *w19=w+66620, *w20=w+66657, *w21=w+66694, *w22=w+66731, *w23=w+66768;
+  casadi_real *w24=w+66805, *w25=w+66842, *w26=w+66879, *w27=w+66916, *w28=w+66953, *w29=w+66990, *w30=w+67027, *w31=w+67064, *w32=w+67101, *w33=w+67138, *w34=w+67175, *w35=w+67212;
+  casadi_real *w36=w+67249, *w37=w+67286, *w38=w+67323, *w39=w+67360, *w40=w+67397, *w41=w+67434, *w42=w+67471, *w43=w+67508, *w44=w+67545, *w45=w+67582, *w46=w+67619, *w47=w+67656;
+  casadi_real *w48=w+67693, *w49=w+67730, *w50=w+67767, *w51=w+67804, *w52=w+67841, *w53=w+67878;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -16696,105 +19089,105 @@ static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -16860,24 +19253,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_20_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_20_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 40;
+  if (sz_arg) *sz_arg = 41;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 33096;
+  if (sz_w) *sz_w = 67915;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_20_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 40*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 41*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 33096*sizeof(casadi_real);
+  if (sz_w) *sz_w = 67915*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11744, w1, *w3=w+11760;
+  casadi_real **res1=res+1, *w0=w+24771, w1, *w3=w+24787;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -16902,9 +19295,9 @@ static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15651, w1, *w3=w+15667;
+  casadi_real **res1=res+1, *w0=w+33016, w1, *w3=w+33032;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -16935,9 +19328,9 @@ static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_8:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_8:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+19558, w1, *w3=w+19574;
+  casadi_real **res1=res+1, *w0=w+41261, w1, *w3=w+41277;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -16974,9 +19367,9 @@ static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* steps_rk4_16:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_16:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+23465, w1, *w3=w+23481;
+  casadi_real **res1=res+1, *w0=w+49506, w1, *w3=w+49522;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -17019,9 +19412,9 @@ static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_49:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_49:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+27372, w1, *w3=w+27388;
+  casadi_real **res1=res+1, *w0=w+57751, w1, *w3=w+57767;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -17082,9 +19475,9 @@ static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* sample_rk4_50:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_rk4_50:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+31279, w1, *w3=w+31295, *w4=w+31311;
+  casadi_real **res1=res+2, *w0=w+65996, w1, *w3=w+66012, *w4=w+66028;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -17108,17 +19501,17 @@ static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* i
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_rk4_50:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_rk4_50:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+35221, w01, *w03=w+35237, *w04=w+35253, *w05=w+35288, *w06=w+35323, *w07=w+35358, *w08=w+35393, *w09=w+35428, *w10=w+35463, *w11=w+35498;
-  casadi_real *w12=w+35533, *w13=w+35568, *w14=w+35603, *w15=w+35638, *w16=w+35673, *w17=w+35708, *w18=w+35743, *w19=w+35778, *w20=w+35813, *w21=w+35848, *w22=w+35883, *w23=w+35918;
-  casadi_real *w24=w+35953, *w25=w+35988, *w26=w+36023, *w27=w+36058, *w28=w+36093, *w29=w+36128, *w30=w+36163, *w31=w+36198, *w32=w+36233, *w33=w+36268, *w34=w+36303, *w35=w+36338;
-  casadi_real *w36=w+36373, *w37=w+36408, *w38=w+36443, *w39=w+36478, *w40=w+36513, *w41=w+36548, *w42=w+36583, *w43=w+36618, *w44=w+36653, *w45=w+36688, *w46=w+36723, *w47=w+36758;
-  casadi_real *w48=w+36793, *w49=w+36828, *w50=w+36863, *w51=w+36898, *w52=w+36933, *w53=w+36968;
+  casadi_real **res1=res+2, *w00=w+74278, w01, *w03=w+74294, *w04=w+74310, *w05=w+74347, *w06=w+74384, *w07=w+74421, *w08=w+74458, *w09=w+74495, *w10=w+74532, *w11=w+74569;
+  casadi_real *w12=w+74606, *w13=w+74643, *w14=w+74680, *w15=w+74717, *w16=w+74754, *w17=w+74791, *w18=w+74828, *w19=w+74865, *w20=w+74902, *w21=w+74939, *w22=w+74976, *w23=w+75013;
+  casadi_real *w24=w+75050, *w25=w+75087, *w26=w+75124, *w27=w+75161, *w28=w+75198, *w29=w+75235, *w30=w+75272, *w31=w+75309, *w32=w+75346, *w33=w+75383, *w34=w+75420, *w35=w+75457;
+  casadi_real *w36=w+75494, *w37=w+75531, *w38=w+75568, *w39=w+75605, *w40=w+75642, *w41=w+75679, *w42=w+75716, *w43=w+75753, *w44=w+75790, *w45=w+75827, *w46=w+75864, *w47=w+75901;
+  casadi_real *w48=w+75938, *w49=w+75975, *w50=w+76012, *w51=w+76049, *w52=w+76086, *w53=w+76123;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -17485,105 +19878,105 @@ static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -17649,24 +20042,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_50_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_50_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 43;
+  if (sz_arg) *sz_arg = 44;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 37003;
+  if (sz_w) *sz_w = 76160;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_50_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 43*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 44*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 37003*sizeof(casadi_real);
+  if (sz_w) *sz_w = 76160*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11744, w1, *w3=w+11760;
+  casadi_real **res1=res+1, *w0=w+24771, w1, *w3=w+24787;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -17691,9 +20084,9 @@ static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15651, w1, *w3=w+15667;
+  casadi_real **res1=res+1, *w0=w+33016, w1, *w3=w+33032;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -17724,9 +20117,9 @@ static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_8:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_8:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+19558, w1, *w3=w+19574;
+  casadi_real **res1=res+1, *w0=w+41261, w1, *w3=w+41277;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -17763,9 +20156,9 @@ static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_16:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_16:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+23465, w1, *w3=w+23481;
+  casadi_real **res1=res+1, *w0=w+49506, w1, *w3=w+49522;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -17808,9 +20201,9 @@ static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_32:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_32:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+27372, w1, *w3=w+27388;
+  casadi_real **res1=res+1, *w0=w+57751, w1, *w3=w+57767;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -17859,9 +20252,9 @@ static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_99:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_99:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+31279, w1, *w3=w+31295;
+  casadi_real **res1=res+1, *w0=w+65996, w1, *w3=w+66012;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -17934,9 +20327,9 @@ static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* sample_rk4_100:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_rk4_100:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+35186, w1, *w3=w+35202, *w4=w+35218;
+  casadi_real **res1=res+2, *w0=w+74241, w1, *w3=w+74257, *w4=w+74273;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -17960,17 +20353,17 @@ static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* i
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_rk4_100:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_rk4_100:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+39128, w01, *w03=w+39144, *w04=w+39160, *w05=w+39195, *w06=w+39230, *w07=w+39265, *w08=w+39300, *w09=w+39335, *w10=w+39370, *w11=w+39405;
-  casadi_real *w12=w+39440, *w13=w+39475, *w14=w+39510, *w15=w+39545, *w16=w+39580, *w17=w+39615, *w18=w+39650, *w19=w+39685, *w20=w+39720, *w21=w+39755, *w22=w+39790, *w23=w+39825;
-  casadi_real *w24=w+39860, *w25=w+39895, *w26=w+39930, *w27=w+39965, *w28=w+40000, *w29=w+40035, *w30=w+40070, *w31=w+40105, *w32=w+40140, *w33=w+40175, *w34=w+40210, *w35=w+40245;
-  casadi_real *w36=w+40280, *w37=w+40315, *w38=w+40350, *w39=w+40385, *w40=w+40420, *w41=w+40455, *w42=w+40490, *w43=w+40525, *w44=w+40560, *w45=w+40595, *w46=w+40630, *w47=w+40665;
-  casadi_real *w48=w+40700, *w49=w+40735, *w50=w+40770, *w51=w+40805, *w52=w+40840, *w53=w+40875;
+  casadi_real **res1=res+2, *w00=w+82523, w01, *w03=w+82539, *w04=w+82555, *w05=w+82592, *w06=w+82629, *w07=w+82666, *w08=w+82703, *w09=w+82740, *w10=w+82777, *w11=w+82814;
+  casadi_real *w12=w+82851, *w13=w+82888, *w14=w+82925, *w15=w+82962, *w16=w+82999, *w17=w+83036, *w18=w+83073, *w19=w+83110, *w20=w+83147, *w21=w+83184, *w22=w+83221, *w23=w+83258;
+  casadi_real *w24=w+83295, *w25=w+83332, *w26=w+83369, *w27=w+83406, *w28=w+83443, *w29=w+83480, *w30=w+83517, *w31=w+83554, *w32=w+83591, *w33=w+83628, *w34=w+83665, *w35=w+83702;
+  casadi_real *w36=w+83739, *w37=w+83776, *w38=w+83813, *w39=w+83850, *w40=w+83887, *w41=w+83924, *w42=w+83961, *w43=w+83998, *w44=w+84035, *w45=w+84072, *w46=w+84109, *w47=w+84146;
+  casadi_real *w48=w+84183, *w49=w+84220, *w50=w+84257, *w51=w+84294, *w52=w+84331, *w53=w+84368;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -18337,105 +20730,105 @@ static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* i
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -18501,24 +20894,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_100_sparsity_out(casadi_int i) 
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_100_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 46;
+  if (sz_arg) *sz_arg = 47;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 40910;
+  if (sz_w) *sz_w = 84405;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_100_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 46*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 47*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 40910*sizeof(casadi_real);
+  if (sz_w) *sz_w = 84405*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11744, w1, *w3=w+11760;
+  casadi_real **res1=res+1, *w0=w+24771, w1, *w3=w+24787;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -18543,9 +20936,9 @@ static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15651, w1, *w3=w+15667;
+  casadi_real **res1=res+1, *w0=w+33016, w1, *w3=w+33032;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -18576,9 +20969,9 @@ static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_8:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_8:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+19558, w1, *w3=w+19574;
+  casadi_real **res1=res+1, *w0=w+41261, w1, *w3=w+41277;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -18615,9 +21008,9 @@ static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_16:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_16:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+23465, w1, *w3=w+23481;
+  casadi_real **res1=res+1, *w0=w+49506, w1, *w3=w+49522;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -18660,9 +21053,9 @@ static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_32:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_32:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+27372, w1, *w3=w+27388;
+  casadi_real **res1=res+1, *w0=w+57751, w1, *w3=w+57767;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -18711,9 +21104,9 @@ static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_64:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_64:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+31279, w1, *w3=w+31295;
+  casadi_real **res1=res+1, *w0=w+65996, w1, *w3=w+66012;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -18768,9 +21161,9 @@ static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_199:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_199:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+35186, w1, *w3=w+35202;
+  casadi_real **res1=res+1, *w0=w+74241, w1, *w3=w+74257;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -18855,9 +21248,9 @@ static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* sample_rk4_200:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_rk4_200:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+39093, w1, *w3=w+39109, *w4=w+39125;
+  casadi_real **res1=res+2, *w0=w+82486, w1, *w3=w+82502, *w4=w+82518;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -18881,17 +21274,17 @@ static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* i
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_rk4_200:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_rk4_200:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+43035, w01, *w03=w+43051, *w04=w+43067, *w05=w+43102, *w06=w+43137, *w07=w+43172, *w08=w+43207, *w09=w+43242, *w10=w+43277, *w11=w+43312;
-  casadi_real *w12=w+43347, *w13=w+43382, *w14=w+43417, *w15=w+43452, *w16=w+43487, *w17=w+43522, *w18=w+43557, *w19=w+43592, *w20=w+43627, *w21=w+43662, *w22=w+43697, *w23=w+43732;
-  casadi_real *w24=w+43767, *w25=w+43802, *w26=w+43837, *w27=w+43872, *w28=w+43907, *w29=w+43942, *w30=w+43977, *w31=w+44012, *w32=w+44047, *w33=w+44082, *w34=w+44117, *w35=w+44152;
-  casadi_real *w36=w+44187, *w37=w+44222, *w38=w+44257, *w39=w+44292, *w40=w+44327, *w41=w+44362, *w42=w+44397, *w43=w+44432, *w44=w+44467, *w45=w+44502, *w46=w+44537, *w47=w+44572;
-  casadi_real *w48=w+44607, *w49=w+44642, *w50=w+44677, *w51=w+44712, *w52=w+44747, *w53=w+44782;
+  casadi_real **res1=res+2, *w00=w+90768, w01, *w03=w+90784, *w04=w+90800, *w05=w+90837, *w06=w+90874, *w07=w+90911, *w08=w+90948, *w09=w+90985, *w10=w+91022, *w11=w+91059;
+  casadi_real *w12=w+91096, *w13=w+91133, *w14=w+91170, *w15=w+91207, *w16=w+91244, *w17=w+91281, *w18=w+91318, *w19=w+91355, *w20=w+91392, *w21=w+91429, *w22=w+91466, *w23=w+91503;
+  casadi_real *w24=w+91540, *w25=w+91577, *w26=w+91614, *w27=w+91651, *w28=w+91688, *w29=w+91725, *w30=w+91762, *w31=w+91799, *w32=w+91836, *w33=w+91873, *w34=w+91910, *w35=w+91947;
+  casadi_real *w36=w+91984, *w37=w+92021, *w38=w+92058, *w39=w+92095, *w40=w+92132, *w41=w+92169, *w42=w+92206, *w43=w+92243, *w44=w+92280, *w45=w+92317, *w46=w+92354, *w47=w+92391;
+  casadi_real *w48=w+92428, *w49=w+92465, *w50=w+92502, *w51=w+92539, *w52=w+92576, *w53=w+92613;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -19258,105 +21651,105 @@ static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* i
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -19422,24 +21815,24 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_200_sparsity_out(casadi_int i) 
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_200_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 49;
+  if (sz_arg) *sz_arg = 50;
   if (sz_res) *sz_res = 16;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 44817;
+  if (sz_w) *sz_w = 92650;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_200_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 49*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 50*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 16*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 44817*sizeof(casadi_real);
+  if (sz_w) *sz_w = 92650*sizeof(casadi_real);
   return 0;
 }
 
-/* steps_rk4_2:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_2:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+11744, w1, *w3=w+11760;
+  casadi_real **res1=res+1, *w0=w+24771, w1, *w3=w+24787;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19464,9 +21857,9 @@ static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_4:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_4:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f122(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+15651, w1, *w3=w+15667;
+  casadi_real **res1=res+1, *w0=w+33016, w1, *w3=w+33032;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19497,9 +21890,9 @@ static int casadi_f122(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_8:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_8:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f123(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+19558, w1, *w3=w+19574;
+  casadi_real **res1=res+1, *w0=w+41261, w1, *w3=w+41277;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19536,9 +21929,9 @@ static int casadi_f123(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_16:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_16:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f124(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+23465, w1, *w3=w+23481;
+  casadi_real **res1=res+1, *w0=w+49506, w1, *w3=w+49522;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19581,9 +21974,9 @@ static int casadi_f124(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_32:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_32:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f125(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+27372, w1, *w3=w+27388;
+  casadi_real **res1=res+1, *w0=w+57751, w1, *w3=w+57767;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19632,9 +22025,9 @@ static int casadi_f125(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_64:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_64:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f126(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+31279, w1, *w3=w+31295;
+  casadi_real **res1=res+1, *w0=w+65996, w1, *w3=w+66012;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19689,9 +22082,9 @@ static int casadi_f126(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_128:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_128:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f127(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+35186, w1, *w3=w+35202;
+  casadi_real **res1=res+1, *w0=w+74241, w1, *w3=w+74257;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19752,9 +22145,9 @@ static int casadi_f127(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* steps_rk4_499:(carry[16],dt,parameters[3874])->(carry_next[16]) */
+/* steps_rk4_499:(carry[16],dt,parameters[8212])->(carry_next[16]) */
 static int casadi_f120(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+1, *w0=w+39093, w1, *w3=w+39109;
+  casadi_real **res1=res+1, *w0=w+82486, w1, *w3=w+82502;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19857,9 +22250,9 @@ static int casadi_f120(const casadi_real** arg, casadi_real** res, casadi_int* i
   return 0;
 }
 
-/* sample_rk4_500:(carry[16],dt,parameters[3874])->(carry_next[16],row[35]) */
+/* sample_rk4_500:(carry[16],dt,parameters[8212])->(carry_next[16],row[37]) */
 static int casadi_f128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w0=w+43000, w1, *w3=w+43016, *w4=w+43032;
+  casadi_real **res1=res+2, *w0=w+90731, w1, *w3=w+90747, *w4=w+90763;
   const casadi_real **arg1=arg+3, *wr0, *wr2;
   /* #0: @0 = input[0][0] */
   wr0 = arg[0] ? arg[0] : casadi_zeros;
@@ -19883,17 +22276,17 @@ static int casadi_f128(const casadi_real** arg, casadi_real** res, casadi_int* i
   /* #5: output[0][0] = @0 */
   casadi_copy(w0, 16, res[0]);
   /* #6: output[1][0] = @4 */
-  casadi_copy(w4, 35, res[1]);
+  casadi_copy(w4, 37, res[1]);
   return 0;
 }
 
-/* chunk_rk4_500:(carry[16],dt,parameters[3874])->(carry_end[16],samples[35x50]) */
+/* chunk_rk4_500:(carry[16],dt,parameters[8212])->(carry_end[16],samples[37x50]) */
 static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w00=w+46942, w01, *w03=w+46958, *w04=w+46974, *w05=w+47009, *w06=w+47044, *w07=w+47079, *w08=w+47114, *w09=w+47149, *w10=w+47184, *w11=w+47219;
-  casadi_real *w12=w+47254, *w13=w+47289, *w14=w+47324, *w15=w+47359, *w16=w+47394, *w17=w+47429, *w18=w+47464, *w19=w+47499, *w20=w+47534, *w21=w+47569, *w22=w+47604, *w23=w+47639;
-  casadi_real *w24=w+47674, *w25=w+47709, *w26=w+47744, *w27=w+47779, *w28=w+47814, *w29=w+47849, *w30=w+47884, *w31=w+47919, *w32=w+47954, *w33=w+47989, *w34=w+48024, *w35=w+48059;
-  casadi_real *w36=w+48094, *w37=w+48129, *w38=w+48164, *w39=w+48199, *w40=w+48234, *w41=w+48269, *w42=w+48304, *w43=w+48339, *w44=w+48374, *w45=w+48409, *w46=w+48444, *w47=w+48479;
-  casadi_real *w48=w+48514, *w49=w+48549, *w50=w+48584, *w51=w+48619, *w52=w+48654, *w53=w+48689;
+  casadi_real **res1=res+2, *w00=w+99013, w01, *w03=w+99029, *w04=w+99045, *w05=w+99082, *w06=w+99119, *w07=w+99156, *w08=w+99193, *w09=w+99230, *w10=w+99267, *w11=w+99304;
+  casadi_real *w12=w+99341, *w13=w+99378, *w14=w+99415, *w15=w+99452, *w16=w+99489, *w17=w+99526, *w18=w+99563, *w19=w+99600, *w20=w+99637, *w21=w+99674, *w22=w+99711, *w23=w+99748;
+  casadi_real *w24=w+99785, *w25=w+99822, *w26=w+99859, *w27=w+99896, *w28=w+99933, *w29=w+99970, *w30=w+100007, *w31=w+100044, *w32=w+100081, *w33=w+100118, *w34=w+100155, *w35=w+100192;
+  casadi_real *w36=w+100229, *w37=w+100266, *w38=w+100303, *w39=w+100340, *w40=w+100377, *w41=w+100414, *w42=w+100451, *w43=w+100488, *w44=w+100525, *w45=w+100562, *w46=w+100599, *w47=w+100636;
+  casadi_real *w48=w+100673, *w49=w+100710, *w50=w+100747, *w51=w+100784, *w52=w+100821, *w53=w+100858;
   const casadi_real **arg1=arg+3, *wr00, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -20260,105 +22653,105 @@ static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* i
   /* #54: output[0][0] = @3 */
   casadi_copy(w03, 16, res[0]);
   /* #55: output[1][0] = @4 */
-  casadi_copy(w04, 35, res[1]);
+  casadi_copy(w04, 37, res[1]);
   /* #56: output[1][1] = @5 */
-  if (res[1]) casadi_copy(w05, 35, res[1]+35);
+  if (res[1]) casadi_copy(w05, 37, res[1]+37);
   /* #57: output[1][2] = @6 */
-  if (res[1]) casadi_copy(w06, 35, res[1]+70);
+  if (res[1]) casadi_copy(w06, 37, res[1]+74);
   /* #58: output[1][3] = @7 */
-  if (res[1]) casadi_copy(w07, 35, res[1]+105);
+  if (res[1]) casadi_copy(w07, 37, res[1]+111);
   /* #59: output[1][4] = @8 */
-  if (res[1]) casadi_copy(w08, 35, res[1]+140);
+  if (res[1]) casadi_copy(w08, 37, res[1]+148);
   /* #60: output[1][5] = @9 */
-  if (res[1]) casadi_copy(w09, 35, res[1]+175);
+  if (res[1]) casadi_copy(w09, 37, res[1]+185);
   /* #61: output[1][6] = @10 */
-  if (res[1]) casadi_copy(w10, 35, res[1]+210);
+  if (res[1]) casadi_copy(w10, 37, res[1]+222);
   /* #62: output[1][7] = @11 */
-  if (res[1]) casadi_copy(w11, 35, res[1]+245);
+  if (res[1]) casadi_copy(w11, 37, res[1]+259);
   /* #63: output[1][8] = @12 */
-  if (res[1]) casadi_copy(w12, 35, res[1]+280);
+  if (res[1]) casadi_copy(w12, 37, res[1]+296);
   /* #64: output[1][9] = @13 */
-  if (res[1]) casadi_copy(w13, 35, res[1]+315);
+  if (res[1]) casadi_copy(w13, 37, res[1]+333);
   /* #65: output[1][10] = @14 */
-  if (res[1]) casadi_copy(w14, 35, res[1]+350);
+  if (res[1]) casadi_copy(w14, 37, res[1]+370);
   /* #66: output[1][11] = @15 */
-  if (res[1]) casadi_copy(w15, 35, res[1]+385);
+  if (res[1]) casadi_copy(w15, 37, res[1]+407);
   /* #67: output[1][12] = @16 */
-  if (res[1]) casadi_copy(w16, 35, res[1]+420);
+  if (res[1]) casadi_copy(w16, 37, res[1]+444);
   /* #68: output[1][13] = @17 */
-  if (res[1]) casadi_copy(w17, 35, res[1]+455);
+  if (res[1]) casadi_copy(w17, 37, res[1]+481);
   /* #69: output[1][14] = @18 */
-  if (res[1]) casadi_copy(w18, 35, res[1]+490);
+  if (res[1]) casadi_copy(w18, 37, res[1]+518);
   /* #70: output[1][15] = @19 */
-  if (res[1]) casadi_copy(w19, 35, res[1]+525);
+  if (res[1]) casadi_copy(w19, 37, res[1]+555);
   /* #71: output[1][16] = @20 */
-  if (res[1]) casadi_copy(w20, 35, res[1]+560);
+  if (res[1]) casadi_copy(w20, 37, res[1]+592);
   /* #72: output[1][17] = @21 */
-  if (res[1]) casadi_copy(w21, 35, res[1]+595);
+  if (res[1]) casadi_copy(w21, 37, res[1]+629);
   /* #73: output[1][18] = @22 */
-  if (res[1]) casadi_copy(w22, 35, res[1]+630);
+  if (res[1]) casadi_copy(w22, 37, res[1]+666);
   /* #74: output[1][19] = @23 */
-  if (res[1]) casadi_copy(w23, 35, res[1]+665);
+  if (res[1]) casadi_copy(w23, 37, res[1]+703);
   /* #75: output[1][20] = @24 */
-  if (res[1]) casadi_copy(w24, 35, res[1]+700);
+  if (res[1]) casadi_copy(w24, 37, res[1]+740);
   /* #76: output[1][21] = @25 */
-  if (res[1]) casadi_copy(w25, 35, res[1]+735);
+  if (res[1]) casadi_copy(w25, 37, res[1]+777);
   /* #77: output[1][22] = @26 */
-  if (res[1]) casadi_copy(w26, 35, res[1]+770);
+  if (res[1]) casadi_copy(w26, 37, res[1]+814);
   /* #78: output[1][23] = @27 */
-  if (res[1]) casadi_copy(w27, 35, res[1]+805);
+  if (res[1]) casadi_copy(w27, 37, res[1]+851);
   /* #79: output[1][24] = @28 */
-  if (res[1]) casadi_copy(w28, 35, res[1]+840);
+  if (res[1]) casadi_copy(w28, 37, res[1]+888);
   /* #80: output[1][25] = @29 */
-  if (res[1]) casadi_copy(w29, 35, res[1]+875);
+  if (res[1]) casadi_copy(w29, 37, res[1]+925);
   /* #81: output[1][26] = @30 */
-  if (res[1]) casadi_copy(w30, 35, res[1]+910);
+  if (res[1]) casadi_copy(w30, 37, res[1]+962);
   /* #82: output[1][27] = @31 */
-  if (res[1]) casadi_copy(w31, 35, res[1]+945);
+  if (res[1]) casadi_copy(w31, 37, res[1]+999);
   /* #83: output[1][28] = @32 */
-  if (res[1]) casadi_copy(w32, 35, res[1]+980);
+  if (res[1]) casadi_copy(w32, 37, res[1]+1036);
   /* #84: output[1][29] = @33 */
-  if (res[1]) casadi_copy(w33, 35, res[1]+1015);
+  if (res[1]) casadi_copy(w33, 37, res[1]+1073);
   /* #85: output[1][30] = @34 */
-  if (res[1]) casadi_copy(w34, 35, res[1]+1050);
+  if (res[1]) casadi_copy(w34, 37, res[1]+1110);
   /* #86: output[1][31] = @35 */
-  if (res[1]) casadi_copy(w35, 35, res[1]+1085);
+  if (res[1]) casadi_copy(w35, 37, res[1]+1147);
   /* #87: output[1][32] = @36 */
-  if (res[1]) casadi_copy(w36, 35, res[1]+1120);
+  if (res[1]) casadi_copy(w36, 37, res[1]+1184);
   /* #88: output[1][33] = @37 */
-  if (res[1]) casadi_copy(w37, 35, res[1]+1155);
+  if (res[1]) casadi_copy(w37, 37, res[1]+1221);
   /* #89: output[1][34] = @38 */
-  if (res[1]) casadi_copy(w38, 35, res[1]+1190);
+  if (res[1]) casadi_copy(w38, 37, res[1]+1258);
   /* #90: output[1][35] = @39 */
-  if (res[1]) casadi_copy(w39, 35, res[1]+1225);
+  if (res[1]) casadi_copy(w39, 37, res[1]+1295);
   /* #91: output[1][36] = @40 */
-  if (res[1]) casadi_copy(w40, 35, res[1]+1260);
+  if (res[1]) casadi_copy(w40, 37, res[1]+1332);
   /* #92: output[1][37] = @41 */
-  if (res[1]) casadi_copy(w41, 35, res[1]+1295);
+  if (res[1]) casadi_copy(w41, 37, res[1]+1369);
   /* #93: output[1][38] = @42 */
-  if (res[1]) casadi_copy(w42, 35, res[1]+1330);
+  if (res[1]) casadi_copy(w42, 37, res[1]+1406);
   /* #94: output[1][39] = @43 */
-  if (res[1]) casadi_copy(w43, 35, res[1]+1365);
+  if (res[1]) casadi_copy(w43, 37, res[1]+1443);
   /* #95: output[1][40] = @44 */
-  if (res[1]) casadi_copy(w44, 35, res[1]+1400);
+  if (res[1]) casadi_copy(w44, 37, res[1]+1480);
   /* #96: output[1][41] = @45 */
-  if (res[1]) casadi_copy(w45, 35, res[1]+1435);
+  if (res[1]) casadi_copy(w45, 37, res[1]+1517);
   /* #97: output[1][42] = @46 */
-  if (res[1]) casadi_copy(w46, 35, res[1]+1470);
+  if (res[1]) casadi_copy(w46, 37, res[1]+1554);
   /* #98: output[1][43] = @47 */
-  if (res[1]) casadi_copy(w47, 35, res[1]+1505);
+  if (res[1]) casadi_copy(w47, 37, res[1]+1591);
   /* #99: output[1][44] = @48 */
-  if (res[1]) casadi_copy(w48, 35, res[1]+1540);
+  if (res[1]) casadi_copy(w48, 37, res[1]+1628);
   /* #100: output[1][45] = @49 */
-  if (res[1]) casadi_copy(w49, 35, res[1]+1575);
+  if (res[1]) casadi_copy(w49, 37, res[1]+1665);
   /* #101: output[1][46] = @50 */
-  if (res[1]) casadi_copy(w50, 35, res[1]+1610);
+  if (res[1]) casadi_copy(w50, 37, res[1]+1702);
   /* #102: output[1][47] = @51 */
-  if (res[1]) casadi_copy(w51, 35, res[1]+1645);
+  if (res[1]) casadi_copy(w51, 37, res[1]+1739);
   /* #103: output[1][48] = @52 */
-  if (res[1]) casadi_copy(w52, 35, res[1]+1680);
+  if (res[1]) casadi_copy(w52, 37, res[1]+1776);
   /* #104: output[1][49] = @53 */
-  if (res[1]) casadi_copy(w53, 35, res[1]+1715);
+  if (res[1]) casadi_copy(w53, 37, res[1]+1813);
   return 0;
 }
 
@@ -20424,18 +22817,18 @@ CASADI_SYMBOL_EXPORT const casadi_int* chunk_rk4_500_sparsity_out(casadi_int i) 
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_500_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 52;
+  if (sz_arg) *sz_arg = 53;
   if (sz_res) *sz_res = 17;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 48724;
+  if (sz_w) *sz_w = 100895;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int chunk_rk4_500_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 52*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 53*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 17*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 48724*sizeof(casadi_real);
+  if (sz_w) *sz_w = 100895*sizeof(casadi_real);
   return 0;
 }
 
