@@ -42,13 +42,15 @@ branch from e0 = 0 is followed, so the state is continuous in e0; where it ends 
 fold (the air-gap forces' negative stiffness overtaking the rotor's support: static
 pull-in), there is no steady state and the error says where.
 
-Light traction, coasting and braking. Below about half of the full torque the mesh force no longer
-holds the rotor against one side of its bearing clearances, the air-gap forces' negative stiffness takes
-over there, and the settling run or the continuation in e0 from the centred rotor does not find the
-stable state (or meets the symmetric branch's fold). Where the direct solve fails at a net rotor torque
-|T - T_d| below :data:`TORQUE_REFERENCE`, the state is continued in the torque from T_ref with the sign of
-the requested net torque (drive or back flank in contact), down (or up) to the requested one, with step
-halving: the branch the mesh force preloads is followed to light load.
+Light traction, coasting and braking (docs/model/statics.md). The settling run leaves a lightly loaded pinion
+inside its backlash (singular spin row): every pinion is seated on the flank of the net torque's sign, at the
+force (T - T_d) / R_p, before Newton (:meth:`_SteadyProblem.seat_pinions`; T = T_d exactly: no unique state).
+Below about 1 kN m the bearings' loads turn with the torque and a branch ends where a roller of a pair unloads
+(one roller gives no stiffness across its line; the air-gap forces' negative stiffness wins): a fold of the
+bearings, passed by a snap (:meth:`_SteadyProblem.snap`: relaxation beyond it, then Newton, accepted with every
+air-gap margin positive). Where the direct solve fails at a net torque |T - T_d| below :data:`TORQUE_REFERENCE`,
+the state is continued in the torque from a start of the same sign (the flank in contact): +-TORQUE_LIGHT
+(the weight on the bearings), then +-TORQUE_STARTS of TORQUE_REFERENCE (the mesh force on them).
 """
 from __future__ import annotations
 
@@ -71,6 +73,8 @@ MAX_ITERATIONS = 400
 ECCENTRICITY = "rotor_initial_eccentricity"  # continued from 0 in the steady-running solve
 CONTINUATION_STEP = 0.25e-3  # m: first step in e0
 CONTINUATION_MIN_STEP = 1e-6  # m: a step this short that still fails marks the end of the branch (a fold)
+SNAP_STEP = 2e-6  # m of e0 beyond a fold of the bearings, where the snapped state is sought
+SNAP_ITERATIONS = 400  # of the relaxation that follows a snap
 DIFFERENCE_STEP = 1e-9  # m, rad, rad/s: forward differences of the steady-running Jacobian
 NEWTON_TOLERANCE = 1e-2 * RESIDUAL_TOLERANCE  # the solve aims below the tolerance, it need not reach it
 JACOBIANS_PER_STEP = 4  # fresh Jacobians a continuation step may use before its step is halved
@@ -83,7 +87,12 @@ DRAG_TORQUE = "motor_drag_torque"  # the motor's losses (friction, windage): the
 TORQUE_REFERENCE = 5.0e3  # N*m: a net torque at which the mesh force preloads the motor bearings
 TORQUE_STARTS = (1.0, 0.7, 0.5)  # of TORQUE_REFERENCE: the net torques tried in turn as the continuation's start
 TORQUE_STEPS = 6  # first steps of the torque continuation
-TORQUE_MIN_STEP = 5.0  # N*m: a step this short that still fails ends the continuation
+TORQUE_LIGHT = 50.0  # N*m: the net torque of the light start (coasting: the drag alone), the weight on the bearings
+TORQUE_MIN_STEP = 5.0  # N*m: a step this short that still fails ends the branch (a fold of the bearings: snap)
+TORQUE_SNAP_STEP = 5.0  # N*m beyond such a fold, where the snapped state is sought
+PINION_BASE_RADIUS = "pinion_base_radius"  # the lever of the mesh force on the rotor's spin
+HALF_BACKLASH = "gear_half_backlash"
+MESH_STIFFNESS = "mesh_stiffness_single_pair"  # the softer tooth-pair level: the widest bracket the force needs
 
 
 class SteadyStateWarning(UserWarning):
@@ -285,6 +294,7 @@ def _steady_running(model, p: np.ndarray, time: float, guess, continue_in_torque
     """(q, q_dot) of steady running: a guess polished, or the settled state at e0 = 0 continued in e0; where
     that fails at light net torque, the state at TORQUE_REFERENCE continued in the torque."""
     problem = _SteadyProblem(model, p, time)
+    problem.check_net_torque()
     if guess is not None:
         try:
             return problem.finish(_polished(problem, np.asarray(guess, float)))
@@ -315,25 +325,37 @@ def _polished(problem, q: np.ndarray, rates=None) -> np.ndarray:
 
 
 def _continued_in_torque(model, p: np.ndarray, time: float, net: float):
-    """Steady running at a light net rotor torque ``net``: solved at the net torque +-TORQUE_REFERENCE of the
-    same sign (the same flank in contact; coasting against the motor's drag is on the back flank), then
-    continued in the torque to the requested one (natural-parameter continuation, step halving)."""
+    """Steady running at a light net rotor torque ``net`` where the direct solve fails: solved directly at a
+    start of the same sign (the same flank in contact; coasting against the motor's drag is on the back flank)
+    and continued in the torque to the requested one (natural-parameter continuation, step halving, snaps past
+    the folds of the bearings). The starts, in turn: the net torque +-TORQUE_LIGHT, where the rotor's weight
+    loads its bearings, then +-TORQUE_STARTS of TORQUE_REFERENCE, where the mesh force does."""
     index = model.parameter_names.index(TORQUE)
     target = float(p[index])
     sign = 1.0 if net > 0 else -1.0
-    at = p.copy()
-    for fraction in TORQUE_STARTS:  # the same drag, a net torque of +-fraction TORQUE_REFERENCE
-        start = target + sign * fraction * TORQUE_REFERENCE - net
+    starts = [target + sign * fraction * TORQUE_REFERENCE - net for fraction in TORQUE_STARTS]
+    if abs(net) > TORQUE_LIGHT:
+        starts.insert(0, target + sign * TORQUE_LIGHT - net)
+    failure = None
+    for start in starts:
         if abs(start - target) <= TORQUE_MIN_STEP:
-            raise NoSteadyState(f"no steady running state found for {model.name} at {TORQUE} = {target:g} N*m",
-                                model=model.name, parameter=TORQUE, requested=target)
-        at[index] = start
+            continue
         try:
-            q, q_dot = _steady_running(model, at, time, None, continue_in_torque=False)
-            break
-        except NoSteadyState:
-            if fraction == TORQUE_STARTS[-1]:
-                raise
+            return _continued_from(model, p, time, index, start)
+        except NoSteadyState as exc:
+            failure = failure or exc
+    if failure is None:
+        failure = NoSteadyState(f"no steady running state found for {model.name} at {TORQUE} = {target:g} N*m",
+                                model=model.name, parameter=TORQUE, requested=target)
+    raise failure
+
+
+def _continued_from(model, p: np.ndarray, time: float, index: int, start: float):
+    """(q, q_dot) at p's torque, solved directly at the torque ``start`` and continued from there."""
+    target = float(p[index])
+    at = p.copy()
+    at[index] = start
+    q, q_dot = _steady_running(model, at, time, None, continue_in_torque=False)
     torque, step = start, (target - start) / TORQUE_STEPS
     while torque != target:
         trial = target if abs(target - torque) <= abs(step) * (1 + 1e-12) else torque + step
@@ -346,11 +368,47 @@ def _continued_in_torque(model, p: np.ndarray, time: float, net: float):
         except NoSteadyState as failure:
             step /= 2
             if abs(step) < TORQUE_MIN_STEP:
+                beyond = torque + np.sign(target - torque) * min(TORQUE_SNAP_STEP, abs(target - torque))
+                snapped = _snapped_in_torque(model, at, index, beyond, time, q, q_dot)
+                if snapped is not None:
+                    (q, q_dot), torque, step = snapped, beyond, (target - beyond) / TORQUE_STEPS
+                    continue
                 raise NoSteadyState(f"no steady running state found for {model.name} at {TORQUE} = {target:g} "
                                     f"N*m: continued from {start:g} N*m, the branch ends at {torque:g} N*m "
                                     f"({failure})", model=model.name, parameter=TORQUE, requested=target) \
                     from None
     return q, q_dot
+
+
+def _mesh_force_offsets(model, spins: list[str]):
+    """Offsets in the outputs of the mesh force of each group's rotor (``rotor_<i>_pitch`` ->
+    ``mesh_force_motor<i>``), or None if the model lacks one of them or the torque parameters."""
+    names = set(model.parameter_names)
+    if not {TORQUE, PINION_BASE_RADIUS, HALF_BACKLASH, MESH_STIFFNESS} <= names:
+        return None
+    offsets = {o["name"]: o["offset"] for o in model.manifest["outputs"] if o["size"] == 1}
+    wanted = []
+    for spin in spins:
+        if not (spin.startswith("rotor_") and spin.endswith("_pitch")):
+            return None
+        wanted.append(offsets.get(f"mesh_force_motor{spin[len('rotor_'):-len('_pitch')]}"))
+    return None if None in wanted else np.array(wanted)
+
+
+def _snapped_in_torque(model, at: np.ndarray, index: int, torque: float, time: float, q, q_dot):
+    """(q, q_dot) at ``torque`` after the snap past a fold of the bearings (:meth:`_SteadyProblem.snap`) from
+    the last state (q, q_dot) before it, or None."""
+    at[index] = torque
+    problem = _SteadyProblem(model, at, time)
+    z = problem.gauged(np.concatenate([q, np.linalg.lstsq(problem.rate_map, q_dot, rcond=None)[0]]))
+    problem.find_translation(z)
+    z = problem.snap(np.append(z, 0.0))
+    if z is None:
+        return None
+    try:
+        return problem.finish(z)
+    except NoSteadyState:
+        return None
 
 
 def _base_solution(model, problem):
@@ -368,7 +426,7 @@ def _base_solution(model, problem):
     first_failure = None
     for step_scale in SETTLING_STEP_SCALES:
         try:
-            z = problem.gauged(_settled_guess(model, base, problem.rate_map, step_scale))
+            z = problem.seat_pinions(problem.gauged(_settled_guess(model, base, problem.rate_map, step_scale)))
             problem.find_translation(z)
             z = np.append(z, 0.0)
             try:
@@ -404,6 +462,9 @@ class _SteadyProblem:
         self.rate_map = np.column_stack([np.asarray(velocity(e, p)).ravel() for e in np.eye(g)])
         # gauge of each group: its fastest member (the rotor), whose angle carries the unbalance phase
         self.spin = [int(np.argmax(np.abs(self.rate_map[:, k]))) for k in range(g)]
+        # each group's other member (the wheelset, whose angle turns the gear), and its rotor's mesh force
+        self.partners = [int(np.argsort(np.abs(self.rate_map[:, k]))[-2]) for k in range(g)]
+        self.mesh_outputs = _mesh_force_offsets(model, [model.state_names[i] for i in self.spin])
         self.acceleration = model.frozen_acceleration(time, p)
         names = model.parameter_names
         self.eccentricity = names.index(ECCENTRICITY) if ECCENTRICITY in names else None
@@ -413,7 +474,65 @@ class _SteadyProblem:
         self.psi = np.zeros(n)
         self._factors = None  # LU factors of the last Jacobian (chord steps)
         self._jacobians_used = 0  # by the last Newton solve
+        self.snaps = 0  # folds of the bearings passed by a snap (:meth:`snap`)
         self.names = model.state_names + [f"slip rate of group {k + 1}" for k in range(g)] + ["unit acceleration"]
+
+    # --- the start ---------------------------------------------------------------------
+    def mesh_forces(self, z: np.ndarray) -> np.ndarray:
+        """Each group's mesh force [N] (forward minus back flank) at z, from the model's outputs."""
+        q, v = z[:self.n], self.rate_map @ z[self.n:self.n + self.groups]
+        y = np.asarray(self.model.function("outputs")(q, v, self.time, self.parameters)).ravel()
+        return y[self.mesh_outputs]
+
+    def target_mesh_force(self) -> float:
+        """The mesh force that balances each rotor's spin: (T - T_d) / R_p."""
+        names = self.model.parameter_names
+        p = self.parameters
+        drag = p[names.index(DRAG_TORQUE)] if DRAG_TORQUE in names else 0.0
+        return float((p[names.index(TORQUE)] - drag) / p[names.index(PINION_BASE_RADIUS)])
+
+    def check_net_torque(self) -> None:
+        """NoSteadyState if the net rotor torque is exactly 0 (T = T_d): no flank carries load, and each pinion
+        may rest anywhere in its backlash (no unique steady state)."""
+        if self.mesh_outputs is not None and self.target_mesh_force() == 0.0:
+            raise NoSteadyState(f"no unique steady running state for {self.model.name}: at {TORQUE} = "
+                                f"{DRAG_TORQUE} the net rotor torque is 0, so no gear flank carries load and each "
+                                f"pinion may rest anywhere in its backlash", model=self.model.name, parameter=TORQUE,
+                                requested=float(self.parameters[self.model.parameter_names.index(TORQUE)]))
+
+    def seat_pinions(self, z: np.ndarray) -> np.ndarray:
+        """z with each group's pinion on the flank that carries the net rotor torque, at the force that balances it.
+
+        The settling run averages a pinion that rattles in its backlash; at light net torque (coasting: the
+        drag alone, -50 N m, 563 N on the back flank) its mean lies inside the backlash, where no flank
+        touches, the spin's row of the Jacobian is zero and Newton's step is meaningless. Turning the
+        group's other member (the wheelset, with the gear) relative to the gauged rotor changes only the
+        mesh's approach (its angle is cyclic), and the mesh force is monotone in it: a bracketed root
+        (Brent) for F_m = (T - T_d) / R_p, per group. A net torque of exactly 0 leaves the pinion anywhere
+        in its backlash: no unique steady state (NoSteadyState).
+        """
+        if self.mesh_outputs is None:
+            return z
+        target = self.target_mesh_force()
+        self.check_net_torque()
+        z = np.array(z, dtype=float)
+        p = self.parameters
+        names = self.model.parameter_names
+        reach = (4 * p[names.index(HALF_BACKLASH)] + 4 * abs(target) / p[names.index(MESH_STIFFNESS)] + 1e-4)
+        for k, member in enumerate(self.partners):
+            per_angle = abs(self.rate_map[member, k] / self.rate_map[self.spin[k], k])  # gear turns slower
+            span = reach * per_angle / p[names.index(PINION_BASE_RADIUS)]
+
+            def excess(shift, member=member, k=k):
+                trial = z.copy()
+                trial[member] += shift
+                return self.mesh_forces(trial)[k] - target
+
+            low, high = excess(-span), excess(span)
+            if not (np.isfinite(low) and np.isfinite(high)) or low * high > 0:
+                continue  # no bracket (a pinion far off): leave it to Newton and the relaxation
+            z[member] += optimize.brentq(excess, -span, span, xtol=1e-14 * max(1.0, span), rtol=1e-12)
+        return z
 
     # --- gauges --------------------------------------------------------------------------
     def gauged(self, z: np.ndarray) -> np.ndarray:
@@ -598,12 +717,41 @@ class _SteadyProblem:
             except NoSteadyState:
                 step /= 2
                 if step < CONTINUATION_MIN_STEP:
-                    raise self._fold(z, e) from None
+                    e_next = min(e + SNAP_STEP, target)
+                    self.set_eccentricity(e_next)
+                    snapped = self.snap(z)
+                    if snapped is None:
+                        raise self._fold(z, e) from None
+                    previous, z, e, step = None, snapped, e_next, CONTINUATION_STEP / 4
                 continue
             previous, z, e = (e, z), z_next, e_next
             if self._jacobians_used <= 2:
                 step *= 1.6
         return z
+
+    def snap(self, z: np.ndarray):
+        """The stable state the rotors snap to past a fold of the bearings (z beyond it), or None.
+
+        A branch of the frozen statics ends where a roller of a bearing unloads and the ring rests on one
+        roller alone: that gives no stiffness across the roller's line, the air-gap forces' negative stiffness
+        (unbalanced magnetic pull and the centrifugal force of the rotor's offset, ~7.5e7 N/m) makes the
+        state unstable, and the ring moves on to the next pair of rollers or across its clearance: a snap
+        with hysteresis, not pull-in. The model's overdamped dynamics (:meth:`relax`) from the last state
+        beyond the fold, then Newton, finds where it goes; it is accepted if no rotor touches its stator
+        (every air-gap margin positive), else None (the fold is pull-in).
+        """
+        try:
+            z_new, _ = self.newton(self.relax(z.copy(), iterations=SNAP_ITERATIONS), NEWTON_TOLERANCE, iterations=40)
+        except NoSteadyState:
+            return None
+        q, v = z_new[:self.n], self.rate_map @ z_new[self.n:self.n + self.groups]
+        y = np.asarray(self.model.function("outputs")(q, v, self.time, self.acceleration.parameters)).ravel()
+        margins = [y[o["offset"]] for o in self.model.manifest["outputs"]
+                   if o["name"].startswith("air_gap_margin") and o["size"] == 1]
+        if not margins or min(margins) <= 0.0 or not np.all(np.isfinite(y)):
+            return None
+        self.snaps += 1
+        return z_new
 
     def where(self) -> dict:
         """The model and the continued parameter with its requested value, for the errors of this solve."""
