@@ -228,7 +228,7 @@ def generation(variant: str) -> dict:
     code = ("import json, sys, time, tempfile, pathlib\n"
             "sys.path.insert(0, 'benchmarks')\n"
             "from bench_locomotive import peak_rss_mb\n"
-            "from symbolic.generate import write_variant\n"
+            "from tmdyn.symbolic.codegen.generate import write_variant\n"
             "with tempfile.TemporaryDirectory() as d:\n"
             "    t0 = time.perf_counter()\n"
             f"    path = write_variant({variant!r}, pathlib.Path(d))\n"
