@@ -12,7 +12,7 @@ lasts ``--window`` seconds (2 s by default). Per wheel, over the window:
   wheels): its maximum; limit 0.6 (GB 5599's safe value, EN 14363's twist-test limit);
 * the wheel load P: minimum, maximum, mean and standard deviation.
 
-    PYTHONPATH=. .venv/bin/python benchmarks/acceptance.py [--model locomotive_rigid] [--window 2.0]
+    PYTHONPATH=. .venv/bin/python benchmarks/acceptance.py [--model locomotive_rigid] [--window 2.0] [--dt 1e-5]
 
 Markdown to stdout, progress to stderr.
 """
@@ -45,13 +45,14 @@ def sliding_mean(values: np.ndarray, samples: int) -> np.ndarray:
     return np.apply_along_axis(lambda column: np.convolve(column, kernel, mode="valid"), 0, values)
 
 
-def evaluate(model, params, case: str, window: float, seed: int = 1) -> dict:
+def evaluate(model, params, case: str, window: float, seed: int = 1, dt: float | None = None) -> dict:
     speed = SPEED_KMH / 3.6
     behind = 2 * (params["bogie_centre_half_distance"] + params["wheelbase_half_distance"])
     start = (LEAD_IN + behind) / speed
     t_end = round((start + window) / 0.01) * 0.01
     began = time.perf_counter()
-    ds = model.simulate(params, t_end, track=case, seed=seed, speed_kmh=SPEED_KMH, output_interval=1e-3).dataset
+    ds = model.simulate(params, t_end, track=case, seed=seed, speed_kmh=SPEED_KMH, output_interval=1e-3,
+                        dt=dt).dataset
     wall = time.perf_counter() - began
     kept = ds["time"].values >= start
     spacing = float(np.median(np.diff(ds["time"].values))) * speed
@@ -73,13 +74,14 @@ def main(argv=None) -> int:
     parser.add_argument("--model", default="locomotive_rigid")
     parser.add_argument("--window", type=float, default=2.0, help="evaluated seconds after the lead-in")
     parser.add_argument("--cases", nargs="+", default=list(CASES), choices=CASES)
+    parser.add_argument("--dt", type=float, default=None, help="time step [s] (default: the model's)")
     args = parser.parse_args(argv)
     model = Model.load(args.model)
     params = Parameters.load("hx_locomotive")
     rows = []
     for case in args.cases:
         print(f"running {case} ...", file=sys.stderr)
-        rows.append(evaluate(model, params, case, args.window))
+        rows.append(evaluate(model, params, case, args.window, dt=args.dt))
         print(f"  {rows[-1]['wall_s']:.0f} s", file=sys.stderr)
     print(f"`{args.model}` at {SPEED_KMH:g} km/h, {args.window:g} s after the lead-in, every wheel "
           f"(Q/P limit {QUOTIENT_LIMIT}, Delta P / P limit {UNLOADING_LIMIT}):\n")
