@@ -95,9 +95,9 @@ class StabilitySweep(NamedTuple):
     ``dominant_share``: the state with the largest share and its share; ``least_damping_ratio``,
     ``least_frequency_hz``, ``least_dominant_state`` (speed): of the least-damped oscillating mode among all (what
     V_c is defined on); ``critical``: a :class:`CriticalSpeed`, ``critical_method`` ("grid" or "bisection") and
-    ``critical_tolerance`` [m/s] (NaN for "grid"); provenance: ``variant``, ``parameter_set``, ``parameters``
-    (name, SI value, unit) of the model, ``lookups`` (table name, its source), ``model_digest``,
-    ``casadi_version``, ``backend``."""
+    ``critical_tolerance`` [m/s] (NaN for "grid"); ``stopped``: why the sweep ended before its last speed ("" if
+    it did not); provenance: ``variant``, ``parameter_set``, ``parameters`` (name, SI value, unit) of the model,
+    ``lookups`` (table name, its source), ``model_digest``, ``casadi_version``, ``backend``."""
 
     speeds: np.ndarray
     eigenvalues: np.ndarray
@@ -118,6 +118,7 @@ class StabilitySweep(NamedTuple):
     model_digest: str
     casadi_version: str
     backend: str
+    stopped: str = ""
 
 
 # --- the state matrix and its modes ----------------------------------------------------------------------------
@@ -351,7 +352,9 @@ def stability_sweep(model, params: Parameters, speeds, modes_kept: int = 6, crit
 
     The critical speed: with ``critical_tolerance`` [m/s], bisection in the first interval of the sweep where the
     least damping ratio changes sign (:func:`critical_speed` with the sweep as its scan); without, the zero of
-    zeta interpolated linearly in that interval ("grid"). Deterministic: the same inputs give the same numbers."""
+    zeta interpolated linearly in that interval ("grid"). A speed without steady running ends the sweep there:
+    the speeds before it are kept and ``stopped`` says why (NoSteadyState if it is the first). Deterministic: the
+    same inputs give the same numbers."""
     _check_params(params)
     check_speed_model(model)
     values = _speeds(speeds)
@@ -359,7 +362,16 @@ def stability_sweep(model, params: Parameters, speeds, modes_kept: int = 6, crit
         raise OptionError(f"modes_kept = {modes_kept!r}: allowed a whole number >= 1")
     if critical_tolerance is not None:
         _check_range(values[0], values[-1], critical_tolerance)
-    per_speed = [_modes_at(model, params, v) for v in values]
+    per_speed, stopped = [], ""
+    for speed in values:
+        try:
+            per_speed.append(_modes_at(model, params, speed))
+        except NoSteadyState as exc:
+            if not per_speed or type(exc) is not NoSteadyState:
+                raise
+            stopped = f"the sweep stopped at {speed:g} m/s: {exc}"
+            break
+    values = values[:len(per_speed)]
     margins, least = zip(*(_margin(modes) for modes in per_speed))
     tracks = _tracks(per_speed)
     ranked = sorted(range(len(tracks)), key=lambda t: (min(m.damping_ratio for m in tracks[t].values()),
@@ -392,7 +404,7 @@ def stability_sweep(model, params: Parameters, speeds, modes_kept: int = 6, crit
         parameters=tuple((n, float(v), units[n]) for n, v in zip(names, vector)),
         lookups=tuple((e["name"], model.lookup(e["name"]).source) for e in model.lookup_tables),
         model_digest=str(model.manifest.get("symbolic_source_digest", "")),
-        casadi_version=str(model.manifest.get("casadi_version", "")), backend=model.backend)
+        casadi_version=str(model.manifest.get("casadi_version", "")), backend=model.backend, stopped=stopped)
 
 
 def _grid_crossing(speeds: np.ndarray, margins: np.ndarray, least: list) -> CriticalSpeed:

@@ -129,6 +129,8 @@ class StabilityResult:
             lines.append(f"  mode {mode}: {ds['mode_state'].values[j]}, least damping ratio {zeta[k]:+.5f} at "
                          f"{speeds[k]:g} m/s, {ds['frequency_hz'].values[k, j]:.3f} Hz there")
         lines.append("  " + self.critical_text())
+        if ds.attrs.get("stopped"):
+            lines.append("  " + ds.attrs["stopped"])
         return "\n".join(lines)
 
     def plot(self):
@@ -235,6 +237,6 @@ def _dataset(sweep: linear_stability.StabilitySweep) -> xr.Dataset:
              "critical_bracket_low": float(critical.bracket[0]), "critical_bracket_high": float(critical.bracket[1]),
              "critical_mode_state": "" if mode is None else mode.dominant_state,
              "critical_frequency_hz": math.nan if mode is None else float(mode.frequency_hz),
-             "critical_evaluations": int(critical.evaluations)}
+             "critical_evaluations": int(critical.evaluations), "stopped": sweep.stopped}
     attrs.update({f"lookup_{name}": source for name, source in sweep.lookups})
     return xr.Dataset(variables, coords=coords, attrs=attrs)

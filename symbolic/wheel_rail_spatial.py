@@ -3,17 +3,17 @@ contact-geometry tables read at the wheelset's lateral displacement (docs/model/
 
 Geometry. The runtime computes, from the wheel and rail profiles, the rigid contact of the wheelset on the track
 as functions of its lateral displacement y relative to the track (runtime.contact_geometry): the wheelset's roll
-phi_0(y) and centre height z_0(y), and per wheel s (left s = +1 at y > 0, right s = -1) the rolling radius
-r_s = R_w + Delta r_s(y), the contact angle gamma_s(y) (in the side's outward frame, + towards the flange), the
-contact point's lateral position y_c,s(y) (track frame) and Hertz's constant G_s(y). They reach the equations as
-a :class:`~tmdyn.symbolic.system.LookupTable` (CONTACT_CHANNELS) read by linear interpolation, so a new profile
-pair needs no regeneration.
+phi_0(y) and centre height z_0(y) on its treads, and per wheel s (left s = +1 at y > 0, right s = -1) and zone
+the rolling radius r_s = R_w + Delta r_s(y), the contact angle gamma_s(y) (in the side's outward frame, +
+towards the flange), the contact point's lateral position y_c,s(y) (track frame) and Hertz's constant G_s(y).
+They reach the equations as a :class:`~tmdyn.symbolic.system.LookupTable` (CONTACT_CHANNELS) read by linear
+interpolation, so a new profile pair needs no regeneration.
 
 Two-point contact: each wheel's profile has a tread zone and a flange zone, each with its own point, the
-minimum of the gap in that zone (searched apart, as multibody codes do for tread and flange contact, e.g. Pombo,
-Ambrosio and Silva, VSD 45, 2007); the table gives both, and each is an
-elastic contact of its own, so that tread and flange share the load where both touch and nothing jumps when the
-flange comes in (docs/model/contact-geometry.md#two-point-contact).
+minimum of the gap in that zone (searched apart, as multibody codes do for tread and flange contact, e.g.
+Pombo, Ambrosio and Silva, VSD 45, 2007); the table gives both, and each is an elastic contact of its own, so
+that tread and flange share the load where both touch and nothing jumps when the flange comes in
+(docs/model/contact-geometry.md#two-point-contact).
 
 Normal contact (elastic, Zhai 2020, Ch. 2), in the track plane under the wheelset (the plane through the two
 rails' irregular tops, rolled by theta = (z_L - z_R) / (2 b); level on smooth track): the table's
@@ -227,9 +227,9 @@ def wheel_contact(name: str, law: Law, axle, side: str, table: LookupTable, *, l
     ``lateral_displacement`` the wheelset's relative to the rail (the table's argument), ``roll`` and ``height``
     its roll and centre height over the plane (the height defaults to the wheelset's z); ``rail_rise`` the rail
     top's elastic rise in it under the wheel; the contact forces are turned by theta into the track frame.
-    ``rail_velocity``: the rail's material velocity at the contact (track
-    frame); ``nominal_radius``: R_w, the radius the nominal spin V / R_w refers to; ``rail_loads``: the
-    reactions on the track (Loads with sign -1), added to each zone's interaction.
+    ``rail_velocity``: the rail's material velocity at the contact (track frame); ``nominal_radius``: R_w, the
+    radius the nominal spin V / R_w refers to; ``rail_loads``: the reactions on the track (Loads with sign -1),
+    added to each zone's interaction.
     """
     sign = SIDES[side]
     height = axle.q("z") if height is None else height

@@ -17,7 +17,7 @@ from scipy.optimize import brentq
 
 from tmdyn import Model, Parameters
 from tmdyn.runtime import contact_lookup, linear_stability
-from tmdyn.runtime.errors import OptionError
+from tmdyn.runtime.errors import NoSteadyState, OptionError
 from tmdyn.runtime.linearisation import jacobians
 from tmdyn.studies import cli
 from tmdyn.studies.stability import StabilityResult
@@ -344,6 +344,30 @@ def test_bad_arguments_name_the_argument_its_value_and_what_is_allowed(rig, para
 def test_a_model_without_a_running_speed_is_refused(model, params):
     with pytest.raises(OptionError, match="'motor_rig_rigid' has no parameter 'running_speed'"):
         linear_stability.critical_speed(model, params, 10.0, 30.0)
+
+
+def test_a_speed_without_steady_running_ends_the_sweep_and_keeps_the_speeds_before_it(rig, params, monkeypatch):
+    """Speeds 20, 40, 60 m/s with no steady running from 50 m/s on (made so: the model's own states are
+    refused there): the sweep keeps 20 and 40 m/s with the numbers a sweep over just those gives, and says at
+    which speed and why it stopped; if the first speed fails, the error is raised."""
+    p = params.replace(**SOFT)
+    real = linear_stability.linear_modes
+
+    def refusing(model, at):
+        if at[linear_stability.SPEED_PARAMETER] > 50.0:
+            raise NoSteadyState("no state here (test)", model=model.name)
+        return real(model, at)
+
+    with _coned(rig, p, 0.05):
+        short = StabilityResult.compute(rig, p, [20.0, 40.0], modes_kept=2).dataset
+        monkeypatch.setattr(linear_stability, "linear_modes", refusing)
+        kept = StabilityResult.compute(rig, p, [20.0, 40.0, 60.0], modes_kept=2).dataset
+        with pytest.raises(NoSteadyState, match="60 m/s"):
+            StabilityResult.compute(rig, p, [60.0, 80.0], modes_kept=2)
+    assert list(kept["speed"].values) == [20.0, 40.0]
+    np.testing.assert_array_equal(kept["damping_ratio"].values, short["damping_ratio"].values)
+    assert kept.attrs["stopped"].startswith("the sweep stopped at 60 m/s") and "no state here" in kept.attrs["stopped"]
+    assert short.attrs["stopped"] == ""
 
 
 def test_the_sweep_follows_the_modes_is_deterministic_and_round_trips_through_netcdf(rig, params, tmp_path):
