@@ -146,6 +146,9 @@ def simulate_sensitivity(model, params: Parameters, t_end: float, wrt, dt: float
     """
     index = _directions(model, wrt)
     names = [model.parameter_names[i] for i in index]
+    if isinstance(initial_state, str) and initial_state == "balanced":
+        raise OptionError("initial_state = 'balanced': not for sensitivities (that start is the state of other "
+                          "parameters, without the unbalance); allowed 'static', 'zero', an array or a dict")
     run = prepare_run(model, params, t_end, dt, "zhai", output_interval, initial_state, None,
                       allow_unstable_dt, track, seed, speed_kmh)
     n, n_b = model.n, len(model.parameter_names)

@@ -28,6 +28,7 @@ from .parameters import Parameters
 from .result import Result
 from .run_checks import BlockSizes, SampleRows, describe, divergence_criteria, raise_diverged
 from .stability import spectral_radii, stability_bound
+from .statics import ECCENTRICITY as BALANCED_PARAMETER
 from .statics import steady_state
 
 FIXED_STEP_METHODS = ("zhai", "rk4")  # generated chunks (symbolic/codegen/integrators.py)
@@ -84,18 +85,32 @@ def whole_steps(output_interval: float, dt: float) -> int:
     return k
 
 
+LOADED_STARTS = ("static", "balanced")  # initial states at a loaded equilibrium (the step bound is taken there)
+
+
 def initial_conditions(model, p: np.ndarray, key: bytes, initial_state, initial_velocity):
-    """(q0, v0) of a run with the parameter vector ``p`` (its ``model.evaluation_key`` at t = 0: ``key``)."""
+    """(q0, v0) of a run with the parameter vector ``p`` (its ``model.evaluation_key`` at t = 0: ``key``).
+
+    ``initial_state``: "static" the static (steady running) state with the rotor's unbalance frozen at t = 0;
+    "balanced" that of the rotor without its unbalance (``rotor_initial_eccentricity`` = 0), the mean over a
+    revolution of the unbalance's rotating forces, for a light load where the frozen unbalance's pull exceeds
+    what the bearings carry and no frozen state exists (docs/model/statics.md#balanced-start); "zero"; an array
+    of n values or a dict of state names."""
     n = model.n
     steady_v = None
     if isinstance(initial_state, str):
         if initial_state == "static":
             q0, steady_v = steady_state(model, p, 0.0, key=key)
+        elif initial_state == "balanced":
+            balanced = np.array(p, dtype=float)
+            if BALANCED_PARAMETER in model.parameter_names:
+                balanced[model.parameter_names.index(BALANCED_PARAMETER)] = 0.0
+            q0, steady_v = steady_state(model, balanced, 0.0)
         elif initial_state == "zero":
             q0 = np.zeros(n)
         else:
-            raise OptionError(f"initial_state = {initial_state!r}: allowed 'static', 'zero', an array of {n} "
-                              f"values or a dict of state names")
+            raise OptionError(f"initial_state = {initial_state!r}: allowed 'static', 'balanced', 'zero', an array "
+                              f"of {n} values or a dict of state names")
     elif isinstance(initial_state, dict):
         unknown = [k for k in initial_state if k not in model.state_names]
         if unknown:
@@ -122,7 +137,7 @@ def step_bound(model, p, key, method, q0, initial_state, v0=None):
     """
     bound, omega = stability_bound(model, p, method, q0, v0, key=key)
     undamped = spectral_radii(model, p, q0, v0, key=key)[0]
-    if not (isinstance(initial_state, str) and initial_state == "static"):
+    if not (isinstance(initial_state, str) and initial_state in LOADED_STARTS):
         try:
             loaded = stability_bound(model, p, method, key=key)
             undamped = max(undamped, spectral_radii(model, p, key=key)[0])

@@ -415,8 +415,10 @@ def build_parser() -> argparse.ArgumentParser:
                         "tolerance is rtol x 10 um for displacements, 1e-4 rad for tilts, 1 cm/s and "
                         "0.1 rad/s for their rates")
     s.add_argument("--max-step", type=_seconds, default=None, help="dopri5 only: longest step [s] (default: none)")
-    s.add_argument("--initial-state", default="static", choices=["static", "zero"],
-                   help="start at the static equilibrium (default) or at zero displacement")
+    s.add_argument("--initial-state", default="static", choices=["static", "balanced", "zero"],
+                   help="start at the static equilibrium (default; the rotor's unbalance frozen at t = 0), at "
+                        "that of the rotor without its unbalance (balanced: coasting, where no frozen state "
+                        "exists), or at zero displacement")
     s.add_argument("--track", default=None,
                    help="track irregularity for the locomotive models: 1 none, 2 measured (shipped stand-in "
                         "sample), 3 aar6, 4 aar5, or a CSV file of distance_m,vertical_left_m,vertical_right_m "

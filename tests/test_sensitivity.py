@@ -96,6 +96,8 @@ def test_bad_parameter_names_are_refused(rig, smooth):
         rig.sensitivity(smooth, T_END, ["not_a_parameter"], dt=DT)
     with pytest.raises(OptionError, match="twice"):
         rig.sensitivity(smooth, T_END, ["air_gap", "air_gap"], dt=DT)
+    with pytest.raises(OptionError, match="'balanced'"):  # that start's state is of other parameters
+        rig.sensitivity(smooth, T_END, ["air_gap"], dt=DT, initial_state="balanced")
 
 
 def test_flexible_motor_tangents_by_shaft_diameter_match_central_differences():

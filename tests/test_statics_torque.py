@@ -119,3 +119,24 @@ def test_the_light_state_is_continuous_in_the_torque(rigid, base):
     mask = units == "m"
     assert 0 < np.max(np.abs(first[mask & rotor])) < 10e-6
     assert np.max(np.abs(second[mask])) < 0.02 * np.max(np.abs(first[mask]))
+
+
+@pytest.mark.slow
+def test_the_balanced_start_is_steady_running_without_the_unbalance(rigid, base):
+    """initial_state = "balanced" starts a run at the steady running of the rotors without their unbalance
+    (e0 = 0; the mean of its rotating forces over a revolution): the first sample is that state to 1e-12, which
+    balances the equations at e0 = 0 and not at the run's e0 = 0.1 mm, where the frozen unbalance's pull and
+    centrifugal force, (k_ump + M Omega^2) e0 = 7.5 kN, act on each rotor (of about 700 kg); the
+    run then goes on from there (10 ms)."""
+    p = base.replace(motor_torque="0 N*m")
+    mean = p.replace(rotor_initial_eccentricity="0 mm")
+    q_mean, v_mean = rigid.steady_state(mean)
+    ds = rigid.simulate(p, 0.01, initial_state="balanced", output_interval=1e-3).dataset
+    names = rigid.state_names
+    first = np.array([ds[name].values[0] for name in names])
+    np.testing.assert_allclose(first, q_mean, rtol=0, atol=1e-12)
+    check_balanced(rigid, mean, q_mean, v_mean)
+    r = rigid.acceleration(q_mean, v_mean, 0.0, p)
+    lift = [abs(r[names.index(f"rotor_{i}_z")]) for i in MOTORS]
+    assert min(lift) > 1.0  # m/s^2: the unbalance's force, absent from the start state
+    assert np.all(np.isfinite(ds["rotor_1_z"].values)) and ds["time"].values[-1] == pytest.approx(0.01)
