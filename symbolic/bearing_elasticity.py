@@ -320,7 +320,8 @@ def ring_section_second_moment(width, thickness):
 def thin_ring_k2(mean_radius, second_moment, youngs_modulus):
     """K2 = R_m^3 / (9 pi E I): the cos 2 psi term of a free thin ring under a point load W
     balanced by a sinusoidal reaction, u = (W R_m^3/(pi E I)) sum_{k>=2} cos k psi/(k^2-1)^2
-    (docs/model/bearings.md#thin-ring-k2 [D]). An upper bound for a ring in a housing (10-100x stiffer, [E])."""
+    (docs/model/bearings.md#thin-ring-k2 [D]). An upper bound for a ring in a housing; the parameter
+    set's values are the finite-element fit of symbolic/ring_fe.py (docs/model/bearings.md#ring-fe)."""
     return mean_radius ** 3 / (9 * sp.pi * youngs_modulus * second_moment)
 
 

@@ -65,19 +65,20 @@ def test_fm_tends_to_rm_as_shaft_and_bearing_compliances_vanish(model, flexible,
     """The FM-RM difference is linear in the compliances of shaft, roller bodies and rings.
 
     Rotor at rest (no EHL film, no ring expansion), so FM differs from RM only by the shaft's
-    flexibility, the rollers' body compliance and the outer rings' distortion. Once these are
+    flexibility, the rollers' body compliance and the rings' distortion. Once these are
     small the difference is linear in them: stiffening all by another 4 (from 16 to 64 times the
-    default; shaft E I through d x f^(1/4), roller body through E x f, ring K2 / f) must shrink
-    it by 4 (we allow 3 to 5), statically and in a 5 ms run from rest. (At the default the ring
-    distortion is as large as the contact deflection, far from that linear range.)
+    default; shaft E I through d x f^(1/4), roller body through E x f, every ring K0, K1, K2 / f)
+    must shrink it by 4 (we allow 3 to 5), statically and in a 5 ms run from rest.
     """
     base = params.replace(rotor_speed=0.0)
+
+    rings = [f"{ring}_ring_distortion_k{k}_{end}" for ring in ("outer", "inner") for k in range(3)
+             for end in ("db", "ndb")]
 
     def stiffened(factor):
         return base.replace(shaft_diameter=base["shaft_diameter"] * factor ** 0.25,
                             bearing_youngs_modulus=base["bearing_youngs_modulus"] * factor,
-                            outer_ring_distortion_k2_db=base["outer_ring_distortion_k2_db"] / factor,
-                            outer_ring_distortion_k2_ndb=base["outer_ring_distortion_k2_ndb"] / factor)
+                            **{key: base[key] / factor for key in rings})
 
     factors = (16.0, 64.0)
     diff = {f: np.abs(flexible.static_equilibrium(stiffened(f)) - model.static_equilibrium(stiffened(f)))

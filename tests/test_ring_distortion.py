@@ -22,7 +22,7 @@ DB = dict(radial_clearance=0.12e-3, roller_diameter=0.038, pitch_diameter=0.205,
           poisson_ratio=0.3, steel_density=7850.0, shear_form_factor=10 / 9, lubricant_viscosity=0.02,
           lubricant_pressure_viscosity=2e-8, inner_ring_bore_diameter=0.130, film_load_offset=100.0)
 NO_DISTORTION = {key: 0.0 for key in DISTORTION_KEYS}
-# m/N, thin-ring K2 of the DB outer ring (7.75e-9, docs/parameters.md#ring-distortion) / 10 for the housing fit
+# m/N, thin-ring K2 of the DB outer ring (7.75e-9) / 10: the former default, kept as a strong-coupling test case
 K2_OUTER = 7.7e-10
 SPEED = 171.0  # rad/s
 
