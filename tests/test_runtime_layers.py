@@ -26,7 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("runtime", "studies")
 LOWER_LAYERS = ("core", "statics", "stability", "run_checks", "integrate", "adaptive", "forward_sensitivity",
                 "native_calls")
-FOLD_MM = {"locomotive_rigid": 1.36, "locomotive_flexible": 0.89}  # README, hx_locomotive
+FOLD_MM = {"locomotive_rigid": 1.36, "locomotive_flexible": 0.90}  # golden values: README, hx_locomotive
 
 
 # --- layers ---------------------------------------------------------------------------------------
