@@ -19,8 +19,10 @@ radians (1 mm and 1 mrad weigh alike), 1 for other units; the sums run over the 
 spins follow every motion through the creep and the gears), unless they hold next to nothing of it (1e-9: a
 pure spin mode).
 
-Critical speed. V_c is the lowest running speed at which the least-damped oscillating mode has zeta = 0: a scan of
-the speed range brackets the first sign change of min zeta, bisection narrows the bracket to the tolerance, and
+Critical speed. V_c is the lowest running speed at which the least-damped oscillating mode has zeta = 0, among
+the modes of at least DRIFT_FREQUENCY_HZ (slower ones, a period of over 10 s, are drifts of the whole unit, such as
+the slow longitudinal one that the rotors' frozen centrifugal forces give the locomotive at high speed, not a
+vehicle's hunting): a scan of the speed range brackets the first sign change of min zeta, bisection narrows the bracket to the tolerance, and
 V_c is the zero of zeta interpolated linearly between the bracket's ends (within the bracket, so within the
 tolerance of the crossing).
 """
@@ -42,6 +44,7 @@ SHARE_SCALES = {"m": 1e-3, "rad": 1e-3}  # what a unit of an eigenvector means w
 SHARE_LISTED = 0.05  # a mode lists the states with at least this share of it
 SPIN_MODE_SHARE = 1e-9  # below this share of the non-spinning states a mode is attributed to the spins
 RIGID_BODY_RATE = 1e-6  # 1/s: an eigenvalue smaller than this is a neutral (rigid-body) motion, not a mode
+DRIFT_FREQUENCY_HZ = 0.1  # Hz: slower oscillating modes are drifts, left out of the critical speed (docstring)
 SCAN_STEP = 2.0  # m/s: the critical speed's scan spacing (at most; the scan has at least 3 points)
 MATCH_COST_LIMIT = 1.0  # a mode at the next speed continues a track only below this cost (1 - MAC + distance)
 MAX_SWEEP_POINTS = 10_000
@@ -241,8 +244,9 @@ def _modes_at(model, params: Parameters, speed: float) -> list[Mode]:
 
 
 def _margin(modes: list[Mode]) -> tuple[float, Mode | None]:
-    """(least damping ratio of the oscillating modes, that mode); (inf, None) without oscillating modes."""
-    pool = [m for m in modes if m.oscillating]
+    """(least damping ratio of the oscillating modes of at least DRIFT_FREQUENCY_HZ, that mode); (inf, None)
+    without such modes."""
+    pool = [m for m in modes if m.oscillating and m.frequency_hz >= DRIFT_FREQUENCY_HZ]
     if not pool:
         return math.inf, None
     mode = least_damped(pool)

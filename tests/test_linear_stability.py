@@ -370,6 +370,28 @@ def test_a_speed_without_steady_running_ends_the_sweep_and_keeps_the_speeds_befo
     assert short.attrs["stopped"] == ""
 
 
+def test_a_slow_drift_is_not_the_critical_speed(rig, params, monkeypatch):
+    """Two modes per speed: a vehicle mode at 4 Hz whose damping ratio falls from +0.1 at 20 m/s to -0.1 at 40 m/s,
+    and a 0.005 Hz drift of the whole unit, unstable (-0.3) at both: V_c is the 4 Hz mode's crossing, 30 m/s
+    (grid), not "unstable from the start"; the drift is still in the sweep's modes."""
+    zeta = {20.0: 0.1, 40.0: -0.1}
+
+    def mode(f, z, state, shape):
+        w = 2 * math.pi * f
+        sigma = -z * w / math.sqrt(1 - z * z)
+        return linear_stability.Mode(complex(sigma, w), f, z, ((state, 1.0),), np.array(shape, complex))
+
+    def synthetic(model, at):
+        speed = at[linear_stability.SPEED_PARAMETER]
+        return [mode(0.005, -0.3, "carbody_x", [1, 0]), mode(4.0, zeta[speed], "wheelset_y", [0, 1])]
+
+    monkeypatch.setattr(linear_stability, "linear_modes", synthetic)
+    sweep = linear_stability.stability_sweep(rig, params, [20.0, 40.0], modes_kept=2)
+    assert sweep.critical.status == "crossing" and sweep.critical.speed == pytest.approx(30.0, rel=1e-12)
+    assert sweep.critical.mode.dominant_state == "wheelset_y"
+    assert "carbody_x" in set(sweep.dominant_state.ravel())
+
+
 def test_the_sweep_follows_the_modes_is_deterministic_and_round_trips_through_netcdf(rig, params, tmp_path):
     """Mode 1 is the hunting mode: wheelset_y at every speed, its frequency rising with V, its damping ratio
     through zero at the critical speed; a fresh model gives the same numbers bit for bit, and netCDF keeps them."""
