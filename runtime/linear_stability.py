@@ -22,9 +22,9 @@ pure spin mode).
 Critical speed. V_c is the lowest running speed at which the least-damped oscillating mode has zeta = 0, among
 the modes of at least DRIFT_FREQUENCY_HZ (slower ones, a period of over 10 s, are drifts of the whole unit, such as
 the slow longitudinal one that the rotors' frozen centrifugal forces give the locomotive at high speed, not a
-vehicle's hunting): a scan of the speed range brackets the first sign change of min zeta, bisection narrows the bracket to the tolerance, and
-V_c is the zero of zeta interpolated linearly between the bracket's ends (within the bracket, so within the
-tolerance of the crossing).
+vehicle's hunting): a scan of the speed range brackets the first sign change of min zeta, bisection narrows the
+bracket to the tolerance, and V_c is the zero of zeta interpolated linearly between the bracket's ends (within the
+bracket, so within the tolerance of the crossing).
 """
 from __future__ import annotations
 
