@@ -3,7 +3,7 @@
 The layers (issue 16): ``core`` (the compiled model) below ``statics``, ``stability``,
 ``run_checks``, the loops and the sensitivities, with the façade ``model`` on top. The
 errors the studies decide by are typed, their attributes in SI: the fold of the
-locomotive's steady state in e0 (README: 1.36 mm RM, 0.89 mm FM with ``hx_locomotive``)
+locomotive's steady state in e0 (README: 1.36 mm RM, 0.90 mm FM with ``hx_locomotive``)
 is :class:`PullIn`'s ``branch_end``, and the critical-eccentricity search reads it (and a
 run's :class:`DynamicPullIn`) from attributes, not from the messages.
 """
