@@ -4,7 +4,7 @@
 ..., 1.0 mm) with both locomotive models on the study file's track (default
 case 2). ``zero_e0_mm`` (default 0: the nominal value) can replace e0 = 0 by a
 small value, which the report states; :mod:`tmdyn.runtime.statics` finds the steady
-state at every e0 up to the static pull-in (1.36 mm RM, 0.89 mm FM with the
+state at every e0 up to the static pull-in (1.36 mm RM, 0.90 mm FM with the
 default parameters), e0 = 0 included. Metrics: those of :mod:`tmdyn.studies.track` plus the loaded zone of each
 bearing (:func:`loaded_zone_width`). A run that diverges (e.g. the FM shaft
 balance failing at a large eccentricity) keeps its partial samples and is
