@@ -15,6 +15,7 @@ import warnings
 
 import numpy as np
 import pytest
+from locomotive_balance import longitudinal, unit_mass
 
 from tmdyn.runtime import Model, Parameters
 from tmdyn.runtime.errors import TmdynError
@@ -36,18 +37,6 @@ def base():
 
 def at(params, e0_mm):
     return params.replace(rotor_initial_eccentricity=f"{e0_mm!r} mm")
-
-
-def unit_mass(p):
-    return p["carbody_mass"] + 2 * p["bogie_mass"] + 4 * p["wheelset_mass"] + 4 * (p["rotor_mass"] + p["housing_mass"])
-
-
-def longitudinal(model):
-    """Indices of the unit's x coordinates and their sign in the vehicle frame (motors are turned by 180 deg)."""
-    names = model.state_names
-    idx = [i for i, s in enumerate(model.manifest["states"]) if s["name"].endswith("_x") and s["unit"] == "m"]
-    sign = np.array([-1.0 if names[i].startswith(("rotor_", "housing_")) else 1.0 for i in idx])
-    return np.array(idx), sign
 
 
 @pytest.mark.parametrize("e0_mm", [0.0, 0.01, 0.4])

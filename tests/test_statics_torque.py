@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from locomotive_balance import longitudinal, unit_mass
 
 from tmdyn.runtime import Model, Parameters
 from tmdyn.runtime.errors import NoSteadyState
@@ -30,20 +31,11 @@ def base():
     return Parameters.load("hx_locomotive")
 
 
-def unit_mass(p):
-    return p["carbody_mass"] + 2 * p["bogie_mass"] + 4 * p["wheelset_mass"] + 4 * (p["rotor_mass"] + p["housing_mass"])
-
-
-def x_coordinates(model):
-    return [i for i, s in enumerate(model.manifest["states"]) if s["name"].endswith("_x") and s["unit"] == "m"]
-
-
 def check_balanced(model, p, q, v):
     """Every acceleration but the unit's x below the tolerance; the x ones one uniform value (+-1 by frame)."""
     r = model.acceleration(q, v, 0.0, p)
-    idx = x_coordinates(model)
+    idx, sign = longitudinal(model)
     assert np.max(np.abs(np.delete(r, idx))) < RESIDUAL_TOLERANCE
-    sign = np.array([-1.0 if model.state_names[i].startswith(("rotor_", "housing_")) else 1.0 for i in idx])
     assert np.ptp(sign * r[idx]) < RESIDUAL_TOLERANCE
     assert abs(np.mean(sign * r[idx])) < 0.02  # m/s^2
 
